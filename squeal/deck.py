@@ -12,6 +12,14 @@ Coordinates are those of the decks: cylindrical CSYS 1 with r in m, theta in
 degrees and z in m (axial), plus Cartesian x = r cos(theta), y = r sin(theta).
 The pads' z placement in the decks is not physical (the inboard pad overlaps
 the disc mid-plane); see :func:`z_layout`.
+
+Pad node readings: the pad outline is mirror-symmetric about theta = 30 deg up
+to four printed defects (:func:`unpaired_back_face_nodes`).  The stored tables
+read node 838 at 57 deg (copying slip of lines 3659 / 4008 corrected); the
+variants ``'literal'`` (838 at the printed 60 deg) and ``'mirror'`` (842, 1042,
+1048 on the mirror pattern) are applied by ``pad_deck(side, node_reading)``
+from ``data/pad_node_readings.csv`` (:func:`pad_node_readings`,
+:func:`reading_moves`).
 """
 
 from __future__ import annotations
@@ -20,6 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
+from scipy.optimize import linear_sum_assignment
 
 from .data import load_table
 
@@ -28,6 +37,13 @@ __all__ = [
     "DeckModel",
     "disc_deck",
     "pad_deck",
+    "PAD_NODE_READINGS",
+    "pad_node_readings",
+    "base_node_numbers",
+    "reading_moves",
+    "apply_node_reading",
+    "PAD_AXIS_DEG",
+    "unpaired_back_face_nodes",
     "nodal_forces",
     "interface_pairs",
     "friction_face_nodes",
@@ -37,6 +53,24 @@ __all__ = [
 
 #: Pad sides and the deck that defines each (Appendix II).
 SIDES = {"inboard": "SUBPAD1", "outboard": "SUBPAD2"}
+
+#: Readings of the pad node positions (``data/pad_node_readings.csv``): ``'primary'`` =
+#: the node tables as stored (node 838 at 57 deg, copying slip of lines 3659 / 4008
+#: corrected), ``'literal'`` = 838 at the printed 60 deg, ``'mirror'`` = 842, 1042, 1048
+#: moved to the mirror image of their leading-side partners about theta = 30 deg.
+PAD_NODE_READINGS = ("primary", "literal", "mirror")
+
+#: Node-number offset of each pad node layer from its base back-face node: NGEN copies
+#: +2000 (line 3701), +4000 (3779), +5000 (3849); abutment ground nodes +7000 (4534).
+LAYER_OFFSETS = {"back_face": 0, "backplate_top": 2000, "friction_face_layer": 4000,
+                 "support_ground": 5000, "abutment_ground": 7000}
+
+#: Node-number offset of each pad (SUBPAD2 = SUBPAD1 + 10000, lines 3953-4032).
+SIDE_OFFSETS = {"inboard": 0, "outboard": 10000}
+
+#: Centre-line of the pad (thesis §4.4.1: a 60 deg sector); the outline is mirror-symmetric
+#: about it up to the defects listed by :func:`unpaired_back_face_nodes`.
+PAD_AXIS_DEG = 30.0
 
 
 def _check_side(side: str) -> str:
@@ -109,6 +143,12 @@ class DeckModel:
         return self.nodes.loc[ids, ["x_m", "y_m", "z_m"]].to_numpy(dtype=float)
 
 
+def _check_reading(node_reading: str) -> str:
+    if node_reading not in PAD_NODE_READINGS:
+        raise ValueError(f"node_reading must be one of {list(PAD_NODE_READINGS)}, got {node_reading!r}")
+    return node_reading
+
+
 def _deck_rows(table: str, deck: str) -> pd.DataFrame:
     t = load_table(table)
     return t[t["deck"] == deck].drop(columns="deck").reset_index(drop=True)
@@ -140,7 +180,7 @@ def disc_deck() -> DeckModel:
     )
 
 
-def pad_deck(side: str) -> DeckModel:
+def pad_deck(side: str, node_reading: str = "primary") -> DeckModel:
     """Pad substructure SUBPAD1 (``'inboard'``, lines 3579-3910) or SUBPAD2 (``'outboard'``, 3920-4230).
 
     144 STIF45 bricks (80 backplate, MAT 2; 64 friction material, MAT 3; 28 of
@@ -155,13 +195,24 @@ def pad_deck(side: str) -> DeckModel:
     springs of the STABILITY deck that act on this pad (UX and UY at two nodes per
     ear, 1.2 MN/m each); ``constraints`` the fixed ground nodes of both.
 
+    Parameters
+    ----------
+    side : {'inboard', 'outboard'}
+    node_reading : {'primary', 'literal', 'mirror'}
+        Reading of the nodes that break the pad's mirror symmetry
+        (:data:`PAD_NODE_READINGS`, :func:`apply_node_reading`); ``'primary'``
+        returns the node table as stored.
+
     Raises
     ------
     ValueError
-        If ``side`` is not ``'inboard'`` or ``'outboard'``.
+        If ``side`` is not ``'inboard'`` or ``'outboard'``, or ``node_reading``
+        is not one of :data:`PAD_NODE_READINGS`.
     """
     deck = _check_side(side)
+    _check_reading(node_reading)
     nodes = load_table(f"pad_{side}_nodes").set_index("node")
+    nodes = apply_node_reading(nodes, side, node_reading)
     elements = load_table(f"pad_{side}_elements").set_index("element")
     springs = load_table("model_springs")
     pad_nodes = set(nodes.index)
@@ -180,6 +231,201 @@ def pad_deck(side: str) -> DeckModel:
         master_dofs=_deck_rows("model_master_dofs", deck),
         nrotat=pd.Index(_deck_rows("model_nrotat", deck)["node"], name="node"),
     )
+
+
+def pad_node_readings() -> pd.DataFrame:
+    """The named alternative readings of pad back-face nodes (``data/pad_node_readings.csv``).
+
+    One row per (``reading``, ``base_node``) override: ``r_m``, ``theta_deg``
+    of the reading, ``primary_r_m``, ``primary_theta_deg`` as stored in the
+    node tables, the leading-side ``partner_node`` whose mirror image (theta ->
+    60 deg - theta, same r) the node should be, ``why`` and ``provenance``.
+
+    * ``literal``: node 838 at the printed theta = 60 deg (SUBPAD1 line 3659,
+      SUBPAD2 line 4008) instead of the primary 57 deg (mirror of node 16 at
+      3 deg, line 3622; the printed 60 deg is node 848's, line 3657).
+    * ``mirror``: 842 at 58.5 deg (printed 57.5, partner 19, line 3663), 1042 at
+      r = 112 mm (printed 112.5 mm, partner 2, line 3677), 1048 at 60.33 deg
+      (printed 59, partner 5, line 3683).
+    """
+    return load_table("pad_node_readings")
+
+
+def base_node_numbers(nodes: pd.DataFrame, side: str) -> pd.Series:
+    """Base back-face node (1 ... 1148) of every pad node, by its layer.
+
+    node = base + :data:`SIDE_OFFSETS` [side] + :data:`LAYER_OFFSETS` [layer]:
+    the NGEN copies of lines 3701 (+2000), 3779 (+4000), 3849 (+5000), the
+    abutment ground nodes (+7000, line 4534) and the outboard pad (+10000).
+
+    Parameters
+    ----------
+    nodes : pandas.DataFrame
+        Pad node table indexed by node number, with a ``layer`` column.
+    side : {'inboard', 'outboard'}
+
+    Returns
+    -------
+    pandas.Series
+        Base node number, indexed like ``nodes``.
+    """
+    _check_side(side)
+    off = nodes["layer"].map(LAYER_OFFSETS)
+    if off.isna().any():
+        raise ValueError(f"unknown pad node layers {sorted(set(nodes['layer'][off.isna()]))}")
+    base = nodes.index.to_numpy() - SIDE_OFFSETS[side] - off.to_numpy(dtype=np.int64)
+    return pd.Series(base, index=nodes.index, name="base_node")
+
+
+def reading_moves(side: str, node_reading: str) -> pd.DataFrame:
+    """The pad nodes a reading moves, with their stored and their new position.
+
+    Parameters
+    ----------
+    side : {'inboard', 'outboard'}
+    node_reading : {'primary', 'literal', 'mirror'}
+        ``'primary'`` moves nothing (empty table).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Index: ANSYS node number (base node and all its copies, see
+        :func:`base_node_numbers`). Columns ``base_node``, ``layer``,
+        ``primary_r_m``, ``primary_theta_deg`` (stored), ``r_m``,
+        ``theta_deg`` (this reading), ``z_m``.
+
+    Raises
+    ------
+    ValueError
+        If ``side`` or ``node_reading`` is not valid.
+    """
+    _check_side(side)
+    _check_reading(node_reading)
+    nodes = load_table(f"pad_{side}_nodes").set_index("node")
+    base = base_node_numbers(nodes, side)
+    table = pad_node_readings()
+    over = table[table["reading"] == node_reading].set_index("base_node")
+    hit = base.isin(over.index)
+    out = pd.DataFrame({"base_node": base[hit], "layer": nodes.loc[hit, "layer"],
+                        "primary_r_m": nodes.loc[hit, "r_m"],
+                        "primary_theta_deg": nodes.loc[hit, "theta_deg"]})
+    out["r_m"] = over.loc[out["base_node"], "r_m"].to_numpy()
+    out["theta_deg"] = over.loc[out["base_node"], "theta_deg"].to_numpy()
+    out["z_m"] = nodes.loc[hit, "z_m"]
+    return out
+
+
+def apply_node_reading(nodes: pd.DataFrame, side: str, node_reading: str) -> pd.DataFrame:
+    """Pad node table with the overrides of ``node_reading`` applied (a copy).
+
+    Every node whose base node (:func:`base_node_numbers`) has an override in
+    :func:`pad_node_readings` for this reading gets the override's r and theta;
+    x = r cos(theta), y = r sin(theta) are recomputed, z is kept.
+
+    Parameters
+    ----------
+    nodes : pandas.DataFrame
+        Pad node table as stored (``pad_<side>_nodes``), indexed by node.
+    side : {'inboard', 'outboard'}
+    node_reading : {'primary', 'literal', 'mirror'}
+
+    Raises
+    ------
+    ValueError
+        If ``side`` or ``node_reading`` is not valid.
+    """
+    _check_side(side)
+    _check_reading(node_reading)
+    out = nodes.copy()
+    if node_reading == "primary":
+        return out
+    moves = reading_moves(side, node_reading)
+    ids = moves.index[moves.index.isin(out.index)]
+    r = moves.loc[ids, "r_m"].to_numpy(float)
+    th = np.radians(moves.loc[ids, "theta_deg"].to_numpy(float))
+    out.loc[ids, "r_m"] = r
+    out.loc[ids, "theta_deg"] = moves.loc[ids, "theta_deg"].to_numpy(float)
+    out.loc[ids, "x_m"] = r * np.cos(th)
+    out.loc[ids, "y_m"] = r * np.sin(th)
+    if "provenance" in out.columns:
+        out.loc[ids, "provenance"] = out.loc[ids, "provenance"].astype(str) + \
+            f"; reading {node_reading!r} (pad_node_readings.csv)"
+    return out
+
+
+def _mirror_paired(r, th, tol_r_m, tol_theta_deg):
+    """Mask of the nodes whose mirror image (r, 60 deg - theta) is a node."""
+    dr = np.abs(r[:, None] - r[None, :]) < tol_r_m
+    dt = np.abs(th[None, :] - (2 * PAD_AXIS_DEG - th[:, None])) < tol_theta_deg
+    return (dr & dt).any(axis=1)
+
+
+def _match_leftovers(r, th, trail, lead):
+    """Optimal assignment of unpaired trailing to unpaired leading nodes (in-plane distance)."""
+    img = np.radians(2 * PAD_AXIS_DEG - th[trail])
+    xi, yi = r[trail] * np.cos(img), r[trail] * np.sin(img)
+    tl = np.radians(th[lead])
+    xl, yl = r[lead] * np.cos(tl), r[lead] * np.sin(tl)
+    dist = np.hypot(xi[:, None] - xl[None, :], yi[:, None] - yl[None, :])
+    rows, cols = linear_sum_assignment(dist)
+    return rows, cols, dist[rows, cols]
+
+
+def unpaired_back_face_nodes(side: str, node_reading: str = "primary", tol_r_m: float = 1e-6,
+                             tol_theta_deg: float = 1e-6) -> pd.DataFrame:
+    """Back-face nodes that are not the mirror image of another about theta = 30 deg.
+
+    Node n is *paired* if a back-face node lies at (r_n, 60 deg - theta_n)
+    within ``tol_r_m`` and ``tol_theta_deg`` (centre-line nodes pair with
+    themselves).  The unpaired trailing-side nodes (theta > 30 deg) are then
+    matched to the unpaired leading-side ones by an optimal assignment on the
+    in-plane distance between the trailing node's mirror image and the leading
+    node (the nearest node of *all* would be wrong: node 1048's image lies
+    0.83 mm from node 10, which is already the partner of 948).  SUBPAD1
+    node lines 3604-3699, SUBPAD2 3953-4032.
+
+    Parameters
+    ----------
+    side : {'inboard', 'outboard'}
+    node_reading : {'primary', 'literal', 'mirror'}
+        Node positions (:func:`pad_deck`).
+    tol_r_m, tol_theta_deg : float
+        Pairing tolerances (m, deg).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per unpaired trailing-side node (index ``node``): ``partner``
+        (leading-side node, -1 if none is left), ``r_m``, ``theta_deg``,
+        ``partner_r_m``, ``partner_theta_deg``, ``dtheta_deg`` = theta -
+        (60 deg - partner theta), ``dr_m`` = r - partner r, ``distance_m``.
+        Unpaired leading-side nodes without a trailing partner get rows with
+        ``partner`` -1 as well (index = the leading node).
+
+    Raises
+    ------
+    ValueError
+        If ``side`` or ``node_reading`` is not valid.
+    """
+    nodes = pad_deck(side, node_reading).nodes
+    back = nodes[nodes["layer"] == "back_face"]
+    ids = back.index.to_numpy()
+    r, th = back["r_m"].to_numpy(float), back["theta_deg"].to_numpy(float)
+    free = ~_mirror_paired(r, th, tol_r_m, tol_theta_deg)
+    trail = np.flatnonzero(free & (th > PAD_AXIS_DEG))
+    lead = np.flatnonzero(free & (th < PAD_AXIS_DEG))
+    rows, cols, dist = _match_leftovers(r, th, trail, lead)
+    out = []
+    for i, j, d in zip(trail[rows], lead[cols], dist):
+        out.append(dict(node=ids[i], partner=ids[j], r_m=r[i], theta_deg=th[i], partner_r_m=r[j],
+                        partner_theta_deg=th[j], dtheta_deg=th[i] - (2 * PAD_AXIS_DEG - th[j]),
+                        dr_m=r[i] - r[j], distance_m=d))
+    for i in sorted(set(trail) - set(trail[rows])) + sorted(set(lead) - set(lead[cols])):
+        out.append(dict(node=ids[i], partner=-1, r_m=r[i], theta_deg=th[i], partner_r_m=np.nan,
+                        partner_theta_deg=np.nan, dtheta_deg=np.nan, dr_m=np.nan, distance_m=np.nan))
+    cols_out = ["node", "partner", "r_m", "theta_deg", "partner_r_m", "partner_theta_deg",
+                "dtheta_deg", "dr_m", "distance_m"]
+    return pd.DataFrame(out, columns=cols_out).set_index("node").sort_index()
 
 
 def friction_face_nodes(side: str) -> np.ndarray:

@@ -51,6 +51,7 @@ __all__ = [
     "pad_model",
     "pad_mesh",
     "pad_model_backplate",
+    "pad_reading_moves",
     "coupled_model",
 ]
 
@@ -242,9 +243,17 @@ class PadModel(ComponentModel):
         The thesis's suffixes (T2a, T2b) are the frequency order of modes with
         the same label.  The rule reads the displacement field only, so it
         applies to Guyan-reduced modes (expanded) as well.
+
+    Attributes
+    ----------
+    side : {'inboard', 'outboard'}
+    node_reading : {'primary', 'literal', 'mirror'}
+        Reading of the pad node positions the mesh was built with
+        (:func:`pad_model`, ``data/pad_node_readings.csv``).
     """
 
     side: str = "inboard"
+    node_reading: str = "primary"
 
     def pad_coordinates(self):
         """Normalised (s, rho) of every node and the ear mask (see the class docstring)."""
@@ -452,15 +461,24 @@ def disc_model(radii_m=None, thickness_m=None, n_segments: int = 60, E_pa=None, 
 
 # ----------------------------------------------------------------------------- pads
 def pad_mesh(side: str = "inboard", E_backplate_pa=None, E_friction_pa=None, nu=None,
-             rho_backplate=None, rho_friction=None, supports: bool = False) -> Mesh:
+             rho_backplate=None, rho_friction=None, supports: bool = False,
+             node_reading: str = "primary") -> Mesh:
     """Brick mesh of a thesis pad from its deck (SUBPAD1 inboard / SUBPAD2 outboard).
 
     Elements whose deck node order has a negative Jacobian (the outboard pad is
     the mirror image of the inboard one, and some chamfer wedges) get their two
     faces swapped, which changes nothing but the orientation.  ``supports=True``
     adds the deck's support springs (UZ, 1.2 MN/m each, to ground).
+    ``node_reading`` selects the node positions (see :func:`pad_model`); the
+    other parameters are those of :func:`pad_model`.
+
+    Raises
+    ------
+    ValueError
+        If ``side`` or ``node_reading`` is not valid, or a material value is
+        not positive.
     """
-    d = deck.pad_deck(side)
+    d = deck.pad_deck(side, node_reading)
     mats = d.materials
     E = {2: E_backplate_pa, 3: E_friction_pa}
     R = {2: rho_backplate, 3: rho_friction}
@@ -485,7 +503,8 @@ def pad_mesh(side: str = "inboard", E_backplate_pa=None, E_friction_pa=None, nu=
 
 
 def pad_model(side: str = "inboard", E_backplate_pa=None, E_friction_pa=None, nu=None,
-              rho_backplate=None, rho_friction=None, supports: bool = False) -> PadModel:
+              rho_backplate=None, rho_friction=None, supports: bool = False,
+              node_reading: str = "primary") -> PadModel:
     """A thesis pad (§4.4.1), free-free unless ``supports=True``.
 
     Parameters
@@ -499,17 +518,55 @@ def pad_model(side: str = "inboard", E_backplate_pa=None, E_friction_pa=None, nu
         Densities (default deck: 7725, 2500 kg/m^3).
     supports : bool
         Add the deck's support springs (piston ring inboard, paw nodes outboard).
+    node_reading : {'primary', 'literal', 'mirror'}
+        Positions of the pad nodes that break the outline's mirror symmetry
+        about theta = 30 deg (``data/pad_node_readings.csv``, applied to the base
+        back-face node and every copy of it through the thickness, and to the
+        outboard pad, node + 10000):
+
+        * ``'primary'`` -- the node tables as stored: node 838 at theta = 57 deg,
+          the mirror image of node 16 (copying slip of deck lines 3659 / 4008
+          corrected; the printed 60 deg is node 848's, line 3657);
+        * ``'literal'`` -- node 838 at the printed 60 deg;
+        * ``'mirror'`` -- also 842 at 58.5 deg (printed 57.5, line 3663), 1042
+          at r = 112 mm (printed 112.5, line 3677) and 1048 at 60.33 deg
+          (printed 59, line 3683), the images of nodes 19, 2 and 5.
+
+        :func:`pad_reading_moves` lists the nodes a reading moves.
 
     Returns
     -------
     PadModel
+
+    Raises
+    ------
+    ValueError
+        If ``side`` or ``node_reading`` is not valid, or a material value is
+        not positive.
     """
-    mesh = pad_mesh(side, E_backplate_pa, E_friction_pa, nu, rho_backplate, rho_friction, supports)
+    mesh = pad_mesh(side, E_backplate_pa, E_friction_pa, nu, rho_backplate, rho_friction, supports,
+                    node_reading)
     asm = assemble(mesh)
-    return PadModel(f"pad_{side}", mesh, asm, asm.constrain([]), side=side)
+    return PadModel(f"pad_{side}", mesh, asm, asm.constrain([]), side=side, node_reading=node_reading)
 
 
-def pad_model_backplate(backplate_m: float, side: str = "inboard", **kwargs) -> PadModel:
+def pad_reading_moves(side: str = "inboard", node_reading: str = "literal") -> pd.DataFrame:
+    """The pad nodes ``node_reading`` moves away from the primary data, old and new (r, theta).
+
+    A thin wrapper of :func:`squeal.deck.reading_moves` (deck lines 3659, 3663,
+    3677, 3683 and their SUBPAD2 copies 4008, 4010, 4019, 4022).  Empty for
+    ``'primary'``.
+
+    Raises
+    ------
+    ValueError
+        If ``side`` or ``node_reading`` is not valid.
+    """
+    return deck.reading_moves(side, node_reading)
+
+
+def pad_model_backplate(backplate_m: float, side: str = "inboard", node_reading: str = "primary",
+                        **kwargs) -> PadModel:
     """A pad with another backplate thickness (text of §4.4.1: 5 mm; decks: 4.75 mm).
 
     The deck's node positions through the thickness are mapped, measured from
@@ -524,8 +581,17 @@ def pad_model_backplate(backplate_m: float, side: str = "inboard", **kwargs) -> 
     backplate_m : float
         Backplate thickness (m), 1 mm ... 20 mm.
     side : {'inboard', 'outboard'}
+    node_reading : {'primary', 'literal', 'mirror'}
+        Pad node positions, as in :func:`pad_model` (deck lines 3659 / 4008 for
+        node 838; ``data/pad_node_readings.csv``).
     **kwargs
         Passed to :func:`pad_mesh` (materials, ``supports``).
+
+    Raises
+    ------
+    ValueError
+        If ``backplate_m`` is out of range, or ``side`` or ``node_reading`` is
+        not valid.
     """
     t = float(backplate_m)
     if not (np.isfinite(t) and 1e-3 <= t <= 2e-2):
@@ -533,7 +599,7 @@ def pad_model_backplate(backplate_m: float, side: str = "inboard", **kwargs) -> 
     if side not in deck.SIDES:
         raise ValueError(f"side must be one of {sorted(deck.SIDES)}, got {side!r}")
     z_back = deck.z_layout()[f"{side}_back"]
-    mesh = pad_mesh(side, **kwargs)
+    mesh = pad_mesh(side, node_reading=node_reading, **kwargs)
     nodes = deck.pad_deck(side).nodes
     z_top = float(nodes.loc[nodes["layer"] == "backplate_top", "z_m"].iloc[0])
     t0 = abs(z_top - z_back)
@@ -543,7 +609,7 @@ def pad_model_backplate(backplate_m: float, side: str = "inboard", **kwargs) -> 
     mesh.coords = mesh.coords.copy()
     mesh.coords[:, 2] = z_back + sgn * d_new
     asm = assemble(mesh)
-    return PadModel(f"pad_{side}", mesh, asm, asm.constrain([]), side=side)
+    return PadModel(f"pad_{side}", mesh, asm, asm.constrain([]), side=side, node_reading=node_reading)
 
 
 # ----------------------------------------------------------------------------- coupled

@@ -12,7 +12,9 @@ What it does
 2. Applies generic clean-ups (markdown fences and headings dropped, ``$``/``$$``
    LaTeX wrapping removed, ``\\*`` unescaped, trailing blanks stripped) and the
    explicit line-by-line fixes in :data:`FIXES` (OCR corrections, reconstructed
-   elided parts, literal readings kept on purpose).  Every fix checks the raw
+   elided parts, copying slips of the printed deck corrected from the deck's
+   own pattern -- node 838, lines 3659 / 4008 -- and literal readings kept on
+   purpose).  Every fix checks the raw
    thesis text it replaces, so a changed input fails loudly.
 3. Interprets the subset of ANSYS commands used (N, NGEN, E, EGEN, EDELE,
    NUMSTR, TYPE, MAT, REAL, ET, MP, R, RMORE, CSYS, D, M, NROTAT, NSEL, SE,
@@ -56,7 +58,7 @@ class Fix:
     line: int
     raw: str
     used: tuple[str, ...]
-    kind: str          # ocr | reconstruction | interpretation | literal-kept | prose
+    kind: str          # ocr | reconstruction | copying-slip | literal-kept | prose
     why: str
     alternative: str = ""
 
@@ -68,6 +70,19 @@ def _f(line, raw, used, kind, why, alternative=""):
 
 
 P2C = "OCR read comma(s) as period(s)"
+
+# Pad node 838 (Appendix II lines 3659 and 4008): the pad outline is mirror-symmetric about
+# its centre-line theta = 30 deg (node 1 at -7.33 / 1040 at 67.33 deg, 18 at 2 / 840 at 58 deg,
+# ...).  838 is printed at 60 deg, but its mirror partner 16 (r 107.5 mm, 3 deg, line 3622)
+# puts it at 57 deg; 60 deg is exactly the theta of node 848 printed two lines above it
+# (3657 / 4006): a copying slip.  The other mirror defects (842, 1042, 1048; 1 deg, 0.5 mm,
+# 1.33 deg) are kept as printed; data/pad_node_readings.csv records both variants.
+SLIP_838 = ("copying slip: the pad outline is mirror-symmetric about theta = 30 deg and 838's mirror "
+            "partner is node 16 (r 107.5 mm, 3 deg, line 3622), so 838 belongs at 60 - 3 = 57 deg; the "
+            "printed 60 deg is the theta of node 848 on the neighbouring deck line (3657 / 4006). The "
+            "largest of four mirror defects (842: 1 deg, 1042: 0.5 mm, 1048: 1.33 deg are kept as printed)")
+SLIP_838_ALT = ("literal: theta = 60 deg for 838 and its copies (reading 'literal' of "
+                "data/pad_node_readings.csv)")
 
 # ---------------------------------------------------------------- SUBDISC
 FIXES: list[Fix] = [
@@ -105,6 +120,7 @@ FIXES: list[Fix] = [
        "(UZ-only spring), read from 'ET,2,4,14,,3' at 4249 and consistent with ground nodes offset in z only",
        "type 4 = COMBIN14 KEYOPT(2)=0 (3-D longitudinal spring): same stiffness for these z-aligned springs"),
     _f(3642, "NGEN.7,100,120,132,,,6,", "NGEN,7,100,120,132,,,6", "ocr", P2C),
+    _f(3659, "N,838,107.5E-3,60", "N,838,107.5E-3,57", "copying-slip", SLIP_838, SLIP_838_ALT),
     _f(3701, "NGEN.2,200.1,1148,1,,4.75E-3", "NGEN,2,2000,1,1148,1,,,4.75E-3", "ocr",
        "INC must be 2000 (elements use 2001..3148) and the 4.75E-3 offset is DZ: a comma and a 0 "
        "were lost; backplate thickness 4.75 mm",
@@ -185,7 +201,6 @@ _ZZ = [
     (4004, "N,10846.97.5E-3,58.5.ZZ", "N,10846,97.5E-3,58.5,ZZ"),
     (4005, "N,10836.97.5E-3,57.5.ZZ", "N,10836,97.5E-3,57.5,ZZ"),
     (4006, "N,10848,103.5E-3,60.ZZ", "N,10848,103.5E-3,60,ZZ"),
-    (4008, "N,10838,107.5E-3,60.ZZ", "N,10838,107.5E-3,60,ZZ"),
     (4009, "N,10840,116E-3,58.ZZ", "N,10840,116E-3,58,ZZ"),
     (4010, "N,10842,119E-3,57.5.ZZ", "N,10842,119E-3,57.5,ZZ"),
     (4012, "N,10940,104.5E-3,66.ZZ", "N,10940,104.5E-3,66,ZZ"),
@@ -216,6 +231,11 @@ for _line, _raw, _used in _ZZ:
                 "the masters of line 4217 use; as printed those nodes would be undefined")
         _alt = "literal node " + _raw[2:7] + " (elements 1081-1084 would reference undefined nodes)"
     FIXES.append(_f(_line, _raw, _used, "ocr", _why, _alt))
+
+# 4008 carries both the OCR comma fix and the 838 copying slip (outboard copy of line 3659)
+FIXES.append(_f(4008, "N,10838,107.5E-3,60.ZZ", "N,10838,107.5E-3,57,ZZ", "copying-slip",
+                P2C + "; " + SLIP_838 + "; same slip in the outboard deck (inboard line 3659)",
+                SLIP_838_ALT))
 
 FIXES += [
     _f(4061, "E,10022,10012,10024,10024,12022,2012,12024,12024",
@@ -861,7 +881,11 @@ def write_all(interp: Interpreter, log: list[dict], raw: dict[int, str]):
               ["Every change between the OCR thesis text (Appendix II, lines 3495-4554) and the ANSYS "
                "commands interpreted by tools/transcribe_decks.py.",
                "line: OCR line; raw: thesis text (trailing blanks stripped); used: command(s) "
-               "interpreted, ' | ' separates several; kind: ocr | reconstruction | literal-kept | prose | generic.",
+               "interpreted, ' | ' separates several; kind: ocr | reconstruction | copying-slip | "
+               "literal-kept | prose | generic.",
+               "copying-slip rows correct a value the author mistyped in the printed deck (not an OCR "
+               "error), shown by the deck's own pattern; 'alternative' gives the literal reading (node 838: "
+               "mirror symmetry of the pad outline, variants in pad_node_readings.csv).",
                "Not listed (generic, no content change): blank lines, markdown code fences and headings "
                "(lines starting with ``` or a hash sign or **), trailing blanks.",
                "literal-kept rows record a doubtful reading deliberately left as printed; "
