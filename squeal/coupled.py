@@ -15,6 +15,34 @@ The nodal contact stiffness is eq 3.3, :math:`k_i = (F_i / F_{TOT})\,K_c`,
 with the Appendix II nodal forces :math:`F_i` and :math:`F_{TOT} = 1734.9` N
 (deck line 4259).
 
+Two forms of the structure (option ``components``)
+    ``'full'``: the disc shells and the full brick pads, every FE DOF.
+    ``'reduced'``: the model *as run* (§7.2: "the reduced (substructured)
+    models of the pads and the disc are coupled"): the disc and each pad
+    (with its support springs, which belong to SUBPAD1/2) are Guyan
+    superelements on the decks' master DOFs (thesis §4.2.2, eqs 4.5-4.11),
+
+    .. math::  u_c = T_c\,u_{m,c},\quad T_c = \begin{bmatrix} I \\ -K_{ss}^{-1}K_{sm}\end{bmatrix},
+               \quad \hat K_c = T_c^T K_c T_c,\quad \hat M_c = T_c^T M_c T_c,
+
+    in the nodal frames of the full model (disc cylindrical; pads Cartesian,
+    or cylindrical friction-face nodes with ``pad_friction_frame='tangential'``).
+    The interface elements and the abutment springs (elements of the
+    STABILITY deck) act on master DOFs only.  The masters
+    (``data/model_master_dofs.csv``): disc UZ at the 300 nodes r >= 78.5 mm;
+    each pad 247 (back-face UZ, ear UX/UY, friction-face UY/UZ; 1115 and
+    1148 carry no element).  The friction-face node 4824 (14824 outboard) has
+    no master in the deck; its deck force is 0, so with ``distribution='thesis'``
+    it is not needed, but a distribution that loads it (``'uniform'``,
+    ``'trailing'``, ``'ch5'``, custom forces) adds its UY and UZ to the masters,
+    listed in :attr:`CoupledModel.added_masters`.  ``masters='all'`` makes every
+    DOF a master (T = I: the reduced model is the full one; a verification).
+    The support springs act on masters too (back-face UZ), so reducing a pad
+    with or without them gives the same T, and the springs enter
+    :math:`\hat K` unchanged.  Eigenvectors of the reduced model are in its
+    master coordinates; :meth:`CoupledModel.expand` (u = T u_m) and
+    :meth:`CoupledModel.nodal_field` give the displacement of every node.
+
 Reading of the deck (see ``data/transcription_note.md`` and
 ``data/declared_deviations.csv``, ids ``ch7-*``):
 
@@ -24,17 +52,21 @@ Reading of the deck (see ``data/transcription_note.md`` and
   shell they are decoupled from bending, and with them the disc-side friction
   row of the interface element (it acts on disc UY) cannot change any
   eigenvalue (block-triangular system).  ``disc_inplane=True`` keeps them and
-  applies the disc-side friction.
-* pads: full brick models (not Guyan-reduced).  The friction-face nodes are
-  not rotated by NROTAT, so the pad friction force acts along global Y
-  (``pad_friction_frame='literal'``); ``'tangential'`` rotates those nodes
-  into cylindrical axes (friction along e_theta), a labelled variant.
-* support springs (UZ, piston ring inboard, paw fingers outboard): the deck's
-  real constant R,4 is per spring, 20 inboard and 30 outboard, so
-  ``support_mode='per_node'`` gives each spring ``ks / 20`` (inboard total
-  ``ks``, outboard ``1.5 ks``); ``'total'`` gives each pad the total ``ks``.
+  applies the disc-side friction (full model only).
+* pads: the friction-face nodes are not rotated by NROTAT, so the pad
+  friction force acts along global Y (``pad_friction_frame='literal'``);
+  ``'tangential'`` rotates those nodes into cylindrical axes (friction along
+  e_theta), a labelled variant.
+* support springs (UZ, piston ring inboard, paw fingers outboard): their real
+  constant set is never defined in the decks, so the text governs: K_s is
+  "24 MN/m for both" connections (§7.2) and the "total stiffness" of the
+  support (§7.3.2).  ``support_mode='total'`` (primary reading, default): each
+  pad's springs sum to K_s (inboard 20 springs of K_s/20, outboard 30 of
+  K_s/30).  ``'per_node'`` (labelled variant, the deck's spring count): each
+  spring K_s/20, so inboard K_s and outboard 1.5 K_s.
 * abutments (reconstructed, rule R-AB): UX and UY springs of
-  ``abutment_stiffness`` at two back-face nodes per ear.
+  ``abutment_stiffness`` at two back-face nodes per ear (nodes 1, 2, 1040,
+  1042 and +10000: all masters).
 
 All quantities SI (N/m, Pa, kg/m^3); Hz only for band limits.
 """
@@ -50,22 +82,25 @@ import scipy.sparse as sp
 
 from . import deck
 from .assembly import assemble, cylindrical_frames
+from .contact_tables import ch5_force_distribution
 from .elements.interface import assemble_interface
 from .mesh import Mesh
+from .modal import guyan, solve_modes
 from .models import DISC_THICKNESS_M, disc_mesh, pad_mesh
-from .modal import solve_modes
-from .projection import LinearFamily, assemble_basis, interface_loads, static_vectors
+from .projection import assemble_basis, interface_loads, static_vectors, LinearFamily
 from .stability import complex_modes
 
 __all__ = [
     "FTOT_N",
     "SUPPORT_NODES_REFERENCE",
     "DISTRIBUTIONS",
+    "COMPONENTS",
     "CoupledOptions",
     "CoupledModel",
     "coupled_model",
     "interface_forces",
     "rigid_pad_factor",
+    "ABUTMENT_NODES",
 ]
 
 _PAR = deck.stability_parameters()
@@ -75,11 +110,25 @@ FTOT_N = float(_PAR["FTOT"])
 SUPPORT_NODES_REFERENCE = 20
 #: Named contact-stiffness distributions (Ch 7 baseline and the Ch 8.5 variants).
 DISTRIBUTIONS = ("thesis", "uniform", "trailing", "ch5")
+#: The three components (substructures) of the coupled model, in DOF order.
+COMPONENTS = ("disc", "inboard", "outboard")
 _SIDES = ("inboard", "outboard")
 _ABUTMENTS = ("both", "leading", "trailing", "none")
+_FORMS = ("full", "reduced")
+_MASTERS = ("deck", "all")
+_SUPPORT_MODES = ("total", "per_node")
+_PAD_NODES = ("primary", "literal", "mirror")
+#: Abutment spring nodes per ear (base numbers; +10000 outboard): the reconstruction R-AB
+#: (``'ear_end'``: the two extreme-theta nodes of each ear) and the next pair along the
+#: ear's end edge (``'ear_outer'``), a reading variant (Appendix II line 4534, §8.4).
+ABUTMENT_NODES = {"ear_end": ((1, 2), (1040, 1042)), "ear_outer": ((2, 3), (1042, 1044))}
 _DISC_SEG_DEG = 6.0
 #: Factor on both pad moduli for ``rigid_pads=True`` (lowest flexible pad mode ~ 80 kHz).
 _RIGID_FACTOR = 1e3
+#: Options that define the full structure (K_s, M) -- the key of :func:`_structure`.
+_FULL_FIELDS = ("ks", "support_mode", "abutment_stiffness", "abutments", "rigid_pads",
+                "disc_E_pa", "disc_rho", "slots", "slot_depth_m", "slot_rotation_deg",
+                "pad_friction_frame", "disc_inplane", "pad_nodes", "abutment_nodes")
 
 
 def _nonneg(name, v, allow_zero=True):
@@ -89,8 +138,19 @@ def _nonneg(name, v, allow_zero=True):
     return v
 
 
+def _choice(name, value, valid):
+    if not (isinstance(value, str) and value in valid):
+        raise ValueError(f"{name} must be one of {valid}, got {value!r}")
+
+
 def rigid_pad_factor(rigid_pads) -> float:
-    """Modulus factor for ``rigid_pads``: False -> 1, True -> 1e3, a number >= 1 as given."""
+    """Modulus factor for ``rigid_pads``: False -> 1, True -> 1e3, a number >= 1 as given.
+
+    Examples
+    --------
+    >>> rigid_pad_factor(True)
+    1000.0
+    """
     if rigid_pads is False or rigid_pads is None:
         return 1.0
     if rigid_pads is True:
@@ -103,12 +163,20 @@ def rigid_pad_factor(rigid_pads) -> float:
 
 @dataclass(frozen=True)
 class CoupledOptions:
-    """Every parameter of the coupled model (SI units); see :func:`coupled_model`."""
+    """Every parameter of the coupled model (SI units); see :func:`coupled_model`.
+
+    ``components`` ('full' or 'reduced', the Guyan superelements of §7.2) and
+    ``masters`` ('deck' or 'all', reduced model only) choose the form of the
+    structure (module docstring).  ``support_mode='total'`` (default, the
+    primary reading of §7.2 / §7.3.2): each pad's support springs sum to
+    ``ks`` (inboard 20 springs of ks/20, outboard 30 of ks/30);
+    ``'per_node'`` (labelled variant): every spring ks/20, outboard total 1.5 ks.
+    """
 
     kc: float = float(_PAR["KC"])
     ks: float = 24e6
     mu: float = float(_PAR["MU"])
-    support_mode: str = "per_node"
+    support_mode: str = "total"
     abutment_stiffness: float = float(_PAR["KA"])
     abutments: str = "both"
     distribution: object = "thesis"
@@ -121,28 +189,33 @@ class CoupledOptions:
     slot_rotation_deg: float = 0.0
     pad_friction_frame: str = "literal"
     disc_inplane: bool = False
+    pad_nodes: str = "primary"
+    abutment_nodes: str = "ear_end"
+    components: str = "reduced"         # primary: the as-run substructured model (§7.2)
+    masters: str = "deck"
+
+    def full_key(self):
+        """The options that define the full structure's K_s and M (key of the structure cache)."""
+        return tuple(rigid_pad_factor(self.rigid_pads) if f == "rigid_pads" else getattr(self, f)
+                     for f in _FULL_FIELDS)
 
     def structural_key(self):
         """The options that change K_s or M (not kc, mu, distribution, ftot)."""
-        return (self.ks, self.support_mode, self.abutment_stiffness, self.abutments,
-                rigid_pad_factor(self.rigid_pads), self.disc_E_pa, self.disc_rho, self.slots,
-                self.slot_depth_m, self.slot_rotation_deg, self.pad_friction_frame,
-                self.disc_inplane)
+        return self.full_key() + (self.components, self.masters)
 
     def validate(self):
+        """Check every option; returns ``self``, raises ``ValueError`` naming the bad one."""
         _nonneg("kc (total contact stiffness, N/m)", self.kc)
         _nonneg("ks (support stiffness, N/m)", self.ks)
         _nonneg("abutment_stiffness (N/m per node and direction)", self.abutment_stiffness)
         _nonneg("ftot (total force of eq 3.3, N)", self.ftot, allow_zero=False)
         if not (np.isfinite(self.mu) and 0 <= self.mu < 1):
             raise ValueError(f"mu (friction coefficient) must lie in [0, 1), got {self.mu!r}")
-        if self.support_mode not in ("per_node", "total"):
-            raise ValueError(f"support_mode must be 'per_node' or 'total', got {self.support_mode!r}")
-        if self.abutments not in _ABUTMENTS:
-            raise ValueError(f"abutments must be one of {_ABUTMENTS}, got {self.abutments!r}")
-        if self.pad_friction_frame not in ("literal", "tangential"):
-            raise ValueError("pad_friction_frame must be 'literal' or 'tangential', "
-                             f"got {self.pad_friction_frame!r}")
+        _choice("support_mode", self.support_mode, _SUPPORT_MODES)
+        _choice("abutments", self.abutments, _ABUTMENTS)
+        _choice("pad_friction_frame", self.pad_friction_frame, ("literal", "tangential"))
+        _choice("pad_nodes", self.pad_nodes, _PAD_NODES)
+        _choice("abutment_nodes", self.abutment_nodes, tuple(ABUTMENT_NODES))
         if isinstance(self.distribution, str) and self.distribution not in DISTRIBUTIONS:
             raise ValueError(f"distribution must be one of {DISTRIBUTIONS} or forces by pad "
                              f"node, got {self.distribution!r}")
@@ -150,6 +223,11 @@ class CoupledOptions:
         for name in ("disc_E_pa", "disc_rho"):
             if getattr(self, name) is not None:
                 _nonneg(name, getattr(self, name), allow_zero=False)
+        self._validate_slots()
+        self._validate_form()
+        return self
+
+    def _validate_slots(self):
         if not (isinstance(self.slots, (int, np.integer)) and self.slots >= 0
                 and (self.slots == 0 or 60 % self.slots == 0)):
             raise ValueError("slots must be 0 or a divisor of 60 (equispaced 6-degree sectors), "
@@ -161,7 +239,16 @@ class CoupledOptions:
         if not (np.isfinite(steps) and abs(steps - round(steps)) < 1e-9):
             raise ValueError("slot_rotation_deg must be a multiple of 6 degrees (the disc mesh "
                              f"must stay compatible with the pads), got {self.slot_rotation_deg!r}")
-        return self
+
+    def _validate_form(self):
+        _choice("components", self.components, _FORMS)
+        _choice("masters", self.masters, _MASTERS)
+        if self.components == "full" and self.masters != "deck":
+            raise ValueError(f"masters={self.masters!r} needs components='reduced' "
+                             "(the full model has no masters)")
+        if self.components == "reduced" and self.disc_inplane:
+            raise ValueError("disc_inplane=True needs components='full': the SUBDISC masters "
+                             "are UZ only, so the reduced disc has no in-plane DOFs")
 
 
 # ----------------------------------------------------------------------------- forces
@@ -225,7 +312,6 @@ def interface_forces(side, distribution="thesis") -> pd.Series:
         mm = _mirror_map(side)
         out = pd.Series(F.loc[[mm[n] for n in F.index]].to_numpy(), index=F.index)
     elif distribution == "ch5":
-        from .contact_tables import ch5_force_distribution
         out = ch5_force_distribution(side).reindex(F.index).astype(float)
     else:
         raise ValueError(f"distribution must be one of {DISTRIBUTIONS} or forces by pad node, "
@@ -264,26 +350,46 @@ def _merge(parts) -> Mesh:
     return mesh
 
 
+def _support_each(o: CoupledOptions, n_springs: int) -> float:
+    """Stiffness of one support spring: ks / n ('total') or ks / 20 ('per_node'), N/m."""
+    return o.ks / (n_springs if o.support_mode == "total" else SUPPORT_NODES_REFERENCE)
+
+
 def _add_springs(mesh, o: CoupledOptions):
     """Support springs (UZ) and abutment springs (UX, UY) to ground, in the pad nodal axes."""
     for side in _SIDES:
         sp_ = deck.pad_deck(side).springs
         sup = sp_[sp_["role"].str.startswith("support")]
-        n_sup = len(sup)
-        k_each = o.ks / (SUPPORT_NODES_REFERENCE if o.support_mode == "per_node" else n_sup)
+        k_each = _support_each(o, len(sup))
         if k_each > 0:
             mesh.add_block("spring_ground", sup["pad_node"].to_numpy(), name=f"support_{side}",
                            dof="uz", k=k_each)
-        ab = sp_[sp_["role"] == "abutment"]
-        theta = deck.pad_deck(side).nodes.loc[ab["pad_node"], "theta_deg"].to_numpy()
-        keep = {"both": theta == theta, "leading": theta < 30, "trailing": theta > 30,
-                "none": np.zeros(theta.size, bool)}[o.abutments]
-        ab = ab[keep]
-        if o.abutment_stiffness > 0 and len(ab):
-            for dof in ("UX", "UY"):
-                nodes = ab.loc[ab["dof"] == dof, "pad_node"].to_numpy()
-                mesh.add_block("spring_ground", nodes, name=f"abutment_{side}_{dof.lower()}",
-                               dof=dof.lower(), k=o.abutment_stiffness)
+        nodes = _abutment_nodes(side, o)
+        if o.abutment_stiffness > 0 and len(nodes):
+            for dof in ("ux", "uy"):
+                mesh.add_block("spring_ground", nodes, name=f"abutment_{side}_{dof}",
+                               dof=dof, k=o.abutment_stiffness)
+
+
+def _abutment_nodes(side, o: CoupledOptions) -> np.ndarray:
+    """Pad nodes carrying the UX and UY abutment springs (``abutments``, ``abutment_nodes``).
+
+    ``'ear_end'`` gives the reconstructed deck springs (rule R-AB,
+    ``data/model_springs.csv``); ``'ear_outer'`` the pair next to them along
+    each ear's end edge.  ``abutments`` keeps both ears, the leading one
+    (theta < 30 deg), the trailing one or none.
+    """
+    off = 10000 if side == "outboard" else 0
+    if o.abutment_nodes == "ear_end":
+        sp_ = deck.pad_deck(side).springs
+        ab = sp_[(sp_["role"] == "abutment") & (sp_["dof"] == "UX")]
+        lead = [n for n in ab["pad_node"].to_numpy() if n - off < 1000]
+        trail = [n for n in ab["pad_node"].to_numpy() if n - off >= 1000]
+    else:
+        lead_b, trail_b = ABUTMENT_NODES[o.abutment_nodes]
+        lead, trail = [n + off for n in lead_b], [n + off for n in trail_b]
+    keep = {"both": lead + trail, "leading": lead, "trailing": trail, "none": []}[o.abutments]
+    return np.asarray(sorted(keep), np.int64)
 
 
 def _repaired_disc_node(disc_node, steps):
@@ -292,56 +398,192 @@ def _repaired_disc_node(disc_node, steps):
     return 20010 + 100 * ((k - steps) % 60) + rest
 
 
+def _component_of(node_ids) -> np.ndarray:
+    """Component name of each ANSYS node id (disc >= 20000, outboard 10000-19999, inboard < 10000)."""
+    n = np.asarray(node_ids)
+    return np.where(n >= 20000, "disc", np.where(n >= 10000, "outboard", "inboard"))
+
+
+def _split(labels_node) -> dict:
+    """DOF indices of each component from the node label of every DOF."""
+    comp = _component_of(labels_node)
+    return {c: np.flatnonzero(comp == c) for c in COMPONENTS}
+
+
 @dataclass
 class _Structure:
+    """The full structure: mesh, free-DOF system, K_s, M and the interface pairs.
+
+    ``dofs`` are the free-set DOFs (disc-y or -1, disc-z, pad-y, pad-z) of each
+    pair, ``labels`` the (node, dof) of every free DOF, ``comp`` the DOF
+    indices of each component; ``T`` (None: identity) and ``cache`` (bases)
+    make it one of the two spaces a :class:`CoupledModel` works in.
+    """
+
     mesh: Mesh
     system: object
     pairs: pd.DataFrame
     dofs: np.ndarray
     K: sp.csr_matrix
     M: sp.csr_matrix
+    labels: tuple
+    comp: dict
+    T: object = None
+    added: pd.DataFrame = field(default_factory=lambda: pd.DataFrame(columns=["component", "node", "dof"]))
     cache: dict = field(default_factory=dict)
 
 
-@lru_cache(maxsize=8)
-def _structure(key) -> _Structure:
-    o = CoupledOptions(ks=key[0], support_mode=key[1], abutment_stiffness=key[2], abutments=key[3],
-                       rigid_pads=key[4], disc_E_pa=key[5], disc_rho=key[6], slots=key[7],
-                       slot_depth_m=key[8], slot_rotation_deg=key[9], pad_friction_frame=key[10],
-                       disc_inplane=key[11])
-    f = rigid_pad_factor(o.rigid_pads)
-    pads = []
-    for side in _SIDES:
-        mats = deck.pad_deck(side).materials
-        pads.append(pad_mesh(side, E_backplate_pa=f * mats.loc[2, "E_pa"],
-                             E_friction_pa=f * mats.loc[3, "E_pa"]))
-    disc = _disc_part(o)
-    mesh = _merge([disc] + pads)
-    _add_springs(mesh, o)
+def _frames(mesh, disc, o):
     frames = cylindrical_frames(mesh, disc.node_ids)
     if o.pad_friction_frame == "tangential":
         frames.update(cylindrical_frames(mesh, np.concatenate(
             [deck.friction_face_nodes(s) for s in _SIDES])))
-    asm = assemble(mesh, frames=frames)
-    r = np.hypot(disc.coords[:, 0], disc.coords[:, 1])
-    fixed = [(disc.node_ids[np.isclose(r, r.min())], ("ux", "uy", "uz"))]
-    if not o.disc_inplane:
-        fixed.append((disc.node_ids, ("ux", "uy", "rz")))
-    system = asm.constrain(fixed)
-    steps = int(round(o.slot_rotation_deg / _DISC_SEG_DEG))
+    return frames
+
+
+def _pair_table(steps) -> pd.DataFrame:
     rows = []
     for side in _SIDES:
         p = deck.interface_pairs(side)[["disc_node", "pad_node"]].copy()
         p.insert(0, "side", side)
         p["disc_node"] = _repaired_disc_node(p["disc_node"].to_numpy(), steps)
         rows.append(p.reset_index())
-    pairs = pd.concat(rows, ignore_index=True)
-    dy = (system.index(pairs["disc_node"].to_numpy(), "uy") if o.disc_inplane
-          else np.full(len(pairs), -1))
-    dofs = np.stack([dy, system.index(pairs["disc_node"].to_numpy(), "uz"),
-                     system.index(pairs["pad_node"].to_numpy(), "uy"),
-                     system.index(pairs["pad_node"].to_numpy(), "uz")], axis=1).astype(np.int64)
-    return _Structure(mesh, system, pairs, dofs, system.K, system.M)
+    return pd.concat(rows, ignore_index=True)
+
+
+def _pair_dofs(system, pairs, disc_inplane) -> np.ndarray:
+    disc, pad = pairs["disc_node"].to_numpy(), pairs["pad_node"].to_numpy()
+    dy = system.index(disc, "uy") if disc_inplane else np.full(len(pairs), -1)
+    return np.stack([dy, system.index(disc, "uz"), system.index(pad, "uy"),
+                     system.index(pad, "uz")], axis=1).astype(np.int64)
+
+
+@lru_cache(maxsize=8)
+def _structure(key) -> _Structure:
+    """The full structure for :meth:`CoupledOptions.full_key` ``key`` (cached)."""
+    o = CoupledOptions(**dict(zip(_FULL_FIELDS, key)))
+    f = rigid_pad_factor(o.rigid_pads)
+    pads = []
+    for side in _SIDES:
+        mats = deck.pad_deck(side).materials
+        pads.append(pad_mesh(side, E_backplate_pa=f * mats.loc[2, "E_pa"],
+                             E_friction_pa=f * mats.loc[3, "E_pa"], node_reading=o.pad_nodes))
+    disc = _disc_part(o)
+    mesh = _merge([disc] + pads)
+    _add_springs(mesh, o)
+    asm = assemble(mesh, frames=_frames(mesh, disc, o))
+    r = np.hypot(disc.coords[:, 0], disc.coords[:, 1])
+    fixed = [(disc.node_ids[np.isclose(r, r.min())], ("ux", "uy", "uz"))]
+    if not o.disc_inplane:
+        fixed.append((disc.node_ids, ("ux", "uy", "rz")))
+    system = asm.constrain(fixed)
+    pairs = _pair_table(int(round(o.slot_rotation_deg / _DISC_SEG_DEG)))
+    node, dof = system.parent.dofs.labels()
+    labels = (node[system.free], dof[system.free])
+    return _Structure(mesh, system, pairs, _pair_dofs(system, pairs, o.disc_inplane),
+                      system.K, system.M, labels, _split(labels[0]))
+
+
+# ----------------------------------------------------------------------------- reduction
+@dataclass
+class _Reduced:
+    """Guyan superelements of the disc and the two pads on their masters (§4.2.2, §7.2).
+
+    Attributes
+    ----------
+    full : _Structure
+    masters : ndarray of int
+        Full free-set index of each reduced DOF (component by component, ascending).
+    T : sparse (n_full, n_red)
+        u = T u_m (block-diagonal over the components; identity rows at the masters).
+    K, M : sparse (n_red, n_red)
+        ``K_hat = T^T K_s T``, ``M_hat = T^T M T`` (eqs 4.7, 4.11).
+    dofs, labels, comp, added, cache
+        As :class:`_Structure`, in reduced coordinates; ``added``: masters
+        beyond the deck's.
+    """
+
+    full: _Structure
+    masters: np.ndarray
+    T: sp.csr_matrix
+    K: sp.csr_matrix
+    M: sp.csr_matrix
+    dofs: np.ndarray
+    labels: tuple
+    comp: dict
+    added: pd.DataFrame
+    cache: dict = field(default_factory=dict)
+
+
+def _deck_masters(st: _Structure) -> np.ndarray:
+    """Free-set indices of the deck's master DOFs (M commands of SUBDISC, SUBPAD1, SUBPAD2)."""
+    if "deck_masters" not in st.cache:
+        md = pd.concat([deck.disc_deck().master_dofs]
+                       + [deck.pad_deck(s).master_dofs for s in _SIDES])
+        md = md[np.isin(md["node"], st.mesh.node_ids)]   # 1115, 1148 (+10000): no element
+        idx = [st.system.index(g["node"].to_numpy(), d.lower()) for d, g in md.groupby("dof")]
+        st.cache["deck_masters"] = np.unique(np.concatenate(idx))
+    return st.cache["deck_masters"]
+
+
+def _required_masters(st: _Structure, active) -> np.ndarray:
+    """Free-set DOFs the STABILITY deck's elements act on: loaded interface pairs, abutments."""
+    d = st.dofs[np.asarray(active, bool)]
+    req = [d[d >= 0]]
+    for b in st.mesh.blocks:
+        if b.name and b.name.startswith("abutment_"):
+            req.append(st.system.index(b.conn.ravel(), b.options["dof"]))
+    return np.unique(np.concatenate(req))
+
+
+def _guyan_block(st: _Structure, dofs, chosen):
+    """Guyan reduction (T, K_hat, M_hat) of one component onto the ``chosen`` DOFs in it."""
+    loc = np.flatnonzero(np.isin(dofs, chosen))
+    K, M = st.K[dofs][:, dofs], st.M[dofs][:, dofs]
+    if loc.size == dofs.size:
+        return dofs, sp.identity(dofs.size, format="coo"), K.tocsr(), M.tocsr()
+    g = guyan(K, M, loc)
+    return dofs[g.masters], sp.coo_matrix(g.T), sp.csr_matrix(g.K), sp.csr_matrix(g.M)
+
+
+def _added_table(st: _Structure, extra) -> pd.DataFrame:
+    node, dof = st.labels[0][extra], st.labels[1][extra]
+    return pd.DataFrame({"component": _component_of(node), "node": node.astype(np.int64),
+                         "dof": dof})
+
+
+@lru_cache(maxsize=8)
+def _reduction(key, masters, extra) -> _Reduced:
+    """Guyan superelements for full-structure ``key``; ``masters`` 'deck' (+ ``extra``) or 'all'."""
+    st = _structure(key)
+    n = st.K.shape[0]
+    extra = np.asarray(extra, np.int64)
+    chosen = np.arange(n) if masters == "all" else np.union1d(_deck_masters(st), extra)
+    blocks = [_guyan_block(st, st.comp[c], chosen) for c in COMPONENTS]
+    sizes = [b[0].size for b in blocks]
+    offs = np.concatenate([[0], np.cumsum(sizes)])
+    rows = np.concatenate([st.comp[c][b[1].row] for c, b in zip(COMPONENTS, blocks)])
+    cols = np.concatenate([o + b[1].col for o, b in zip(offs, blocks)])
+    vals = np.concatenate([b[1].data for b in blocks])
+    T = sp.csr_matrix((vals, (rows, cols)), shape=(n, offs[-1]))
+    mast = np.concatenate([b[0] for b in blocks])
+    g2r = np.full(n, -1, np.int64)
+    g2r[mast] = np.arange(mast.size)
+    dofs = np.where(st.dofs >= 0, g2r[st.dofs], -1)
+    labels = (st.labels[0][mast], st.labels[1][mast])
+    comp = {c: np.arange(offs[i], offs[i + 1]) for i, c in enumerate(COMPONENTS)}
+    return _Reduced(st, mast, T, sp.block_diag([b[2] for b in blocks], format="csr"),
+                    sp.block_diag([b[3] for b in blocks], format="csr"), dofs, labels, comp,
+                    _added_table(st, extra))
+
+
+def _space(st: _Structure, o: CoupledOptions, active):
+    """The structure the model works in: the full one or its reduction (cached)."""
+    if o.components == "full":
+        return st
+    extra = () if o.masters == "all" else tuple(
+        np.setdiff1d(_required_masters(st, active), _deck_masters(st)).tolist())
+    return _reduction(o.full_key(), o.masters, extra)
 
 
 def _component_basis(model, fmax_hz, cutoff_factor, active):
@@ -365,11 +607,17 @@ def _component_basis(model, fmax_hz, cutoff_factor, active):
     stiff = o.ks > 0 and o.abutment_stiffness > 0 and o.abutments != "none"
     X, a = static_vectors(model.K_struct, model.M, L, 0.0 if stiff else 0.05 * fmax_hz)
     return assemble_basis(model.M, lam, Phi, X, L, a, None, 1e-10, cut)
-
-
 # ----------------------------------------------------------------------------- model
+def _pairs_with_forces(st: _Structure, o: CoupledOptions) -> pd.DataFrame:
+    forces = pd.concat([interface_forces(s, o.distribution) for s in _SIDES])
+    pairs = st.pairs.copy()
+    pairs["force_n"] = forces.loc[pairs["pad_node"]].to_numpy()
+    pairs["k_n_per_m"] = pairs["force_n"].to_numpy() / o.ftot * o.kc
+    return pairs
+
+
 class CoupledModel:
-    """The coupled disc + two pads system at one parameter set.
+    r"""The coupled disc + two pads system at one parameter set (full or Guyan-reduced).
 
     Attributes
     ----------
@@ -378,42 +626,60 @@ class CoupledModel:
         Disc, both pads and springs (ANSYS node numbers; deck z placement,
         see :func:`squeal.deck.z_layout`).
     system : squeal.assembly.Constrained
-        Free-DOF partition (``system.index(node, dof)``, ``system.nodal_field(v)``).
+        Free-DOF partition of the *full* structure (for the reduced model the
+        eigenvectors are mapped to it by :meth:`expand`; use :meth:`index`,
+        :meth:`nodal_field`, :meth:`dof_labels` for the model's own DOFs).
     pairs : DataFrame
         ``side, pair, disc_node, pad_node, force_n, k_n_per_m`` for the 106 elements.
     interface_dofs : ndarray (106, 4)
-        Free-set DOFs (disc-y or -1, disc-z, pad-y, pad-z) of each pair.
+        Model DOFs (disc-y or -1, disc-z, pad-y, pad-z) of each pair; in the
+        reduced model -1 also marks a slave DOF of a pair without contact force.
     K_struct, M : sparse (n, n)
-        Structure stiffness (symmetric) and mass.
+        Structure stiffness (symmetric) and mass: the full matrices, or the
+        superelements ``K_hat = T^T K_s T``, ``M_hat = T^T M T`` (eqs 4.7, 4.11).
     K_normal_unit, K_friction_unit : sparse (n, n)
         Interface parts at K_c = 1 N/m (with the distribution) and mu = 1.
+    reduction : object or None
+        The Guyan reduction (``masters``: full free-set index of each DOF,
+        ``T``); None for the full model.
+    added_masters : DataFrame
+        ``component, node, dof`` of masters added to the deck's (loaded
+        interface DOFs without a deck master, e.g. node 4824 for
+        ``distribution='uniform'``); empty for the full model.
     """
 
     def __init__(self, options: CoupledOptions):
         self.options = options.validate()
-        st = _structure(options.structural_key())
-        self._st = st
+        st = _structure(options.full_key())
         self.mesh, self.system = st.mesh, st.system
-        self.K_struct, self.M = st.K, st.M
-        self.interface_dofs = st.dofs
-        forces = pd.concat([interface_forces(s, options.distribution) for s in _SIDES])
-        self.pairs = st.pairs.copy()
-        self.pairs["force_n"] = forces.loc[self.pairs["pad_node"]].to_numpy()
+        self.pairs = _pairs_with_forces(st, options)
         unit = self.pairs["force_n"].to_numpy() / options.ftot
-        self.pairs["k_n_per_m"] = unit * options.kc
-        n = self.K_struct.shape[0]
-        side = self.pairs["side"].to_numpy()
-        self.K_normal_unit = assemble_interface(st.dofs, unit, 0.0, side, n, part="normal")
-        self.K_friction_unit = assemble_interface(st.dofs, unit, 1.0, side, n, part="friction")
+        self._st = _space(st, options, unit > 0)
+        self.K_struct, self.M = self._st.K, self._st.M
+        self.interface_dofs = self._st.dofs
+        n, side = self.K_struct.shape[0], self.pairs["side"].to_numpy()
+        self.K_normal_unit = assemble_interface(self.interface_dofs, unit, 0.0, side, n,
+                                                part="normal")
+        self.K_friction_unit = assemble_interface(self.interface_dofs, unit, 1.0, side, n,
+                                                  part="friction")
 
     def __repr__(self):
         o = self.options
-        return (f"CoupledModel(n_dof={self.n_dof}, kc={o.kc / 1e6:g} MN/m, ks={o.ks / 1e6:g} MN/m, "
-                f"mu={o.mu:g}, distribution={o.distribution if isinstance(o.distribution, str) else 'custom'})")
+        return (f"CoupledModel(components={o.components!r}, n_dof={self.n_dof}, "
+                f"kc={o.kc / 1e6:g} MN/m, ks={o.ks / 1e6:g} MN/m, mu={o.mu:g}, distribution="
+                f"{o.distribution if isinstance(o.distribution, str) else 'custom'})")
 
     @property
     def n_dof(self) -> int:
         return self.K_struct.shape[0]
+
+    @property
+    def reduction(self):
+        return None if self.options.components == "full" else self._st
+
+    @property
+    def added_masters(self) -> pd.DataFrame:
+        return self._st.added.copy()
 
     def with_(self, **changes) -> "CoupledModel":
         """A model with some options changed (the structure is shared when it can be)."""
@@ -447,7 +713,8 @@ class CoupledModel:
         """Projection basis (cached; independent of kc and mu).
 
         Component modes -- the real modes of the disc and of each pad on its
-        springs (``K_s`` is block-diagonal over the three components) up to
+        springs (``K_s`` is block-diagonal over the three components; for the
+        reduced model the modes of the superelements) up to
         ``cutoff_factor * fmax_hz`` -- plus the residual-flexibility vectors
         ``[K_s^-1 - Phi Lambda^-1 Phi^T] L`` of the two force patterns of every
         loaded interface pair (normal ``e_z1 - e_z2``, friction ``e_y1 - e_y2``;
@@ -473,9 +740,13 @@ class CoupledModel:
                       mu=None, cutoff_factor=3.0, **kwargs):
         """Complex modes in the band, as :func:`squeal.stability.complex_modes`.
 
-        ``method='direct'``: sparse shift-invert on the full matrices;
-        ``'projected'``: the cached :meth:`basis` (eigenvectors expanded to all DOFs).
-        Returns ``(s, V)``: ``s = sigma + j omega`` (1/s, rad/s), ``V`` (n_dof, m).
+        ``method='direct'``: sparse shift-invert on the model's own matrices
+        (also for the 794-DOF reduced model, whose superelement blocks are
+        dense: 0.1 s against 0.5 s for dense LAPACK, ``benchmarks/bench_coupled.py``);
+        ``'projected'``: the cached :meth:`basis` (eigenvectors expanded to
+        the model's DOFs).  Returns ``(s, V)``: ``s = sigma + j omega``
+        (1/s, rad/s), ``V`` (n_dof, m) in the model's DOFs (:meth:`expand`
+        maps reduced ones to every FE DOF).
         """
         K = self.stiffness(kc, mu)
         if method == "projected":
@@ -483,26 +754,47 @@ class CoupledModel:
         return complex_modes(K, self.M, None, fmin_hz, fmax_hz, method, **kwargs)
 
     # ------------------------------------------------------------------ lookups
+    def expand(self, V) -> np.ndarray:
+        """Full free-set vectors of model vectors: ``u = T u_m`` (eq 4.5, F_s = 0), identity if full."""
+        V = np.asarray(V)
+        if V.shape[0] != self.n_dof:
+            raise ValueError(f"V must have {self.n_dof} rows (model DOFs), got {V.shape[0]}")
+        return V if self._st.T is None else self._st.T @ V
+
     def index(self, node_ids, dof) -> np.ndarray:
-        """Free-set indices of ``dof`` ('ux'..'rz', nodal axes) at ANSYS ``node_ids``."""
-        return self.system.index(node_ids, dof)
+        """Model DOF indices of ``dof`` ('ux'..'rz', nodal axes) at ANSYS ``node_ids``.
+
+        Raises ``ValueError`` for a fixed DOF or, in the reduced model, a slave DOF.
+        """
+        full = self.system.index(node_ids, dof)
+        if self._st.T is None:
+            return full
+        g2r = np.full(self.system.K.shape[0], -1, np.int64)
+        g2r[self._st.masters] = np.arange(self.n_dof)
+        out = g2r[full]
+        if np.any(out < 0):
+            bad = np.atleast_1d(node_ids)[np.atleast_1d(out) < 0]
+            raise ValueError(f"{dof} at nodes {bad[:5].tolist()} is not a master DOF of the "
+                             "reduced model (components='reduced'); see dof_labels()")
+        return out
+
+    def dof_labels(self):
+        """(ANSYS node id, DOF name) of every model DOF, as two arrays."""
+        return self._st.labels[0].copy(), self._st.labels[1].copy()
 
     def nodal_field(self, V, frame="global") -> np.ndarray:
-        """Per-node field (n_nodes, 6[, m]) of free-set vectors (NaN where absent)."""
-        return self.system.nodal_field(V, frame)
+        """Per-node field (n_nodes, 6[, m]) of model vectors, expanded (NaN where absent)."""
+        return self.system.nodal_field(self.expand(V), frame)
 
     def component_nodes(self) -> dict:
-        """ANSYS node ids of ``'disc'``, ``'inboard'``, ``'outboard'``."""
+        """ANSYS node ids of ``'disc'``, ``'inboard'``, ``'outboard'`` (all mesh nodes)."""
         ids = self.mesh.node_ids
-        return {"disc": ids[ids >= 20000], "inboard": ids[ids < 10000],
-                "outboard": ids[(ids >= 10000) & (ids < 20000)]}
+        comp = _component_of(ids)
+        return {c: ids[comp == c] for c in COMPONENTS}
 
     def component_dofs(self) -> dict:
-        """Free-set DOF indices of each component."""
-        labels_node, _ = self.system.parent.dofs.labels()
-        node = labels_node[self.system.free]
-        return {"disc": np.flatnonzero(node >= 20000), "inboard": np.flatnonzero(node < 10000),
-                "outboard": np.flatnonzero((node >= 10000) & (node < 20000))}
+        """Model DOF indices of each component."""
+        return {c: v.copy() for c, v in self._st.comp.items()}
 
 
 def coupled_model(kc=350e6, ks=24e6, mu=0.4, **options) -> CoupledModel:
@@ -517,15 +809,24 @@ def coupled_model(kc=350e6, ks=24e6, mu=0.4, **options) -> CoupledModel:
     mu : float
         Friction coefficient, 0 <= mu < 1 (0.4, §7.2).
     **options
-        ``support_mode`` ('per_node': each deck spring ks/20, outboard total
-        1.5 ks as the deck; 'total': ks per pad), ``abutment_stiffness`` (N/m per
-        node and direction, 1.2 MN/m), ``abutments`` ('both', 'leading',
-        'trailing', 'none'), ``distribution`` ('thesis', 'uniform', 'trailing',
-        'ch5' or forces by pad node), ``ftot`` (N, 1734.9), ``rigid_pads``
-        (bool or modulus factor), ``disc_E_pa``, ``disc_rho``, ``slots`` (0 or a
-        divisor of 60), ``slot_depth_m`` (5.5 mm, §8.8), ``slot_rotation_deg``
-        (multiple of 6), ``pad_friction_frame`` ('literal', 'tangential'),
-        ``disc_inplane`` (bool).
+        ``components`` ('full': every FE DOF; 'reduced': the Guyan
+        superelements on the deck masters, as run, §7.2), ``masters``
+        ('deck', or 'all' = every DOF a master, reduced only),
+        ``support_mode`` ('total': each pad's springs sum to ks, the primary
+        reading; 'per_node': each deck spring ks/20, outboard total 1.5 ks),
+        ``abutment_stiffness`` (N/m per node and direction, 1.2 MN/m),
+        ``abutments`` ('both', 'leading', 'trailing', 'none'),
+        ``abutment_nodes`` ('ear_end': the reconstructed deck nodes 1, 2 /
+        1040, 1042, primary; 'ear_outer': 2, 3 / 1042, 1044, a variant),
+        ``pad_nodes`` (pad node reading: 'primary' = node 838 at 57 deg,
+        'literal' = 60 deg as printed, 'mirror' = also 842, 1042, 1048 on the
+        mirror pattern; :func:`squeal.models.pad_mesh` ``node_reading``),
+        ``distribution`` ('thesis', 'uniform', 'trailing', 'ch5' or forces by
+        pad node), ``ftot`` (N, 1734.9), ``rigid_pads`` (bool or modulus
+        factor), ``disc_E_pa``, ``disc_rho``, ``slots`` (0 or a divisor of 60),
+        ``slot_depth_m`` (5.5 mm, §8.8), ``slot_rotation_deg`` (multiple of 6),
+        ``pad_friction_frame`` ('literal', 'tangential'), ``disc_inplane``
+        (bool, full model only).
 
     Returns
     -------
@@ -534,7 +835,15 @@ def coupled_model(kc=350e6, ks=24e6, mu=0.4, **options) -> CoupledModel:
     Raises
     ------
     ValueError
-        For a negative stiffness, mu outside [0, 1), an unknown option value.
+        For a negative stiffness, mu outside [0, 1), an unknown option or
+        option value, ``disc_inplane=True`` with ``components='reduced'``.
+
+    Examples
+    --------
+    >>> m = coupled_model(components="reduced")
+    >>> m.n_dof
+    794
+    >>> s, V = m.complex_modes(2000.0, 11000.0)
     """
     bad = sorted(set(options) - set(CoupledOptions.__dataclass_fields__))
     if bad:

@@ -14,8 +14,13 @@ r"""Sweeps and post-processing of the coupled pad–disc CEA (thesis Ch 7).
   representative nodes (Table 7.2, Fig 7.16, eq 7.7).
 * :func:`participation` -- kinetic-energy shares of disc and pads and the
   projection on the component modes (disc on its inner-edge constraint, pads
-  free-free as in Ch 4).
+  free-free as in Ch 4; for the reduced model the modes of its superelements).
 * :func:`line_pressure_bar` -- K_c to line pressure (Ch 6 relation) for Fig 7.17.
+
+Every function works on both forms of :class:`squeal.coupled.CoupledModel`
+(``components='full'`` or ``'reduced'``): vectors are in the model's DOFs and
+are mapped to the nodes by ``model.nodal_field`` (the Guyan expansion
+u = T u_m for the reduced model), DOFs are matched by ``model.dof_labels()``.
 
 Conventions: s = sigma + j omega (1/s, rad/s); the thesis prints
 "sigma/2pi + j f" (ANSYS form), see :func:`squeal.stability.to_ansys`.
@@ -30,9 +35,14 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
+import scipy.linalg as sla
 from scipy.optimize import brentq
 
 from .coupled import CoupledModel, coupled_model
+from .data import load_table
+from .gw import thesis_contact_stiffness
+from .modal import guyan, solve_modes
+from .models import pad_model
 from .sweeps import SweepResult, sweep
 
 __all__ = [
@@ -104,7 +114,7 @@ class CoupledSweep:
         return self.result.table
 
     def vectors(self, point: int) -> np.ndarray:
-        """Eigenvectors (n_dof, m) of one point in the model's free DOFs."""
+        """Eigenvectors (n_dof, m) of one point in the model's DOFs (see ``model.expand``)."""
         s, V = self.result.modes[point]
         if V is None:
             raise ValueError("sweep was run without eigenvectors")
@@ -371,44 +381,70 @@ def phase_study(sw: CoupledSweep, branch: int, values=None, nodes=PHASE_NODES) -
 
 
 # ----------------------------------------------------------------------------- participation
-_FREE_MODES: dict = {}
+def _disc_modes(model: CoupledModel, dofs, fmax_hz):
+    """The model's own disc block (inner edge as the deck): modes, frequencies, diametral labels."""
+    md = solve_modes(model.K_struct[dofs][:, dofs], model.M[dofs][:, dofs], band_hz=(0.0, fmax_hz))
+    order = disc_harmonics(model, _embed(model, dofs, md.shapes)).argmax(axis=0)
+    labels = [f"{n}D" if n >= 2 else ("0 (umbrella)" if n == 0 else "1") for n in order]
+    return md.shapes, md.freq_hz, labels
+
+
+def _pad_rows(model: CoupledModel, dofs, pm) -> np.ndarray:
+    """Pad-model free-set index of each model DOF in ``dofs`` (matched by node and DOF name)."""
+    nodes_c, dof_c = (a[dofs] for a in model.dof_labels())
+    nodes_p, dof_p = pm.system.parent.dofs.labels()
+    nodes_p, dof_p = nodes_p[pm.system.free], dof_p[pm.system.free]
+    key_p = {(int(n), str(d)): i for i, (n, d) in enumerate(zip(nodes_p, dof_p))}
+    return np.array([key_p[(int(n), str(d))] for n, d in zip(nodes_c, dof_c)])
+
+
+def _pad_free_modes(model: CoupledModel, pm, sel, fmax_hz):
+    """Free-free pad modes on the pad model's free DOFs: full (Ch 4) or Guyan on the model's masters.
+
+    The reduced model's pad is the superelement ``K_hat = T^T K T``, ``M_hat =
+    T^T M T`` on its masters ``sel``; its free-free modes ``Y`` are
+    ``M_hat``-orthonormal and ``T Y`` is their displacement field (eq 4.5).
+    """
+    if model.reduction is None:
+        m = pm.modes(0.0, fmax_hz)
+        return m.shapes, m.freq_hz
+    red = guyan(pm.system.K, pm.system.M, sel)
+    lam, Y = sla.eigh(red.K, red.M)
+    f = np.sign(lam) * np.sqrt(np.abs(lam)) / (2 * np.pi)
+    keep = f <= fmax_hz
+    return red.T @ Y[:, keep], f[keep]
+
+
+def _pad_modes(model: CoupledModel, name, dofs, fmax_hz):
+    """Free-free pad modes on the model's DOFs of pad ``name``, with their §4.4.2 labels."""
+    if model.options.pad_friction_frame == "tangential" or model.options.rigid_pads:
+        raise ValueError("participation on free-free pad modes needs the literal pad "
+                         "(pad_friction_frame='literal', rigid_pads=False)")
+    pm = pad_model(name)
+    sel = _pad_rows(model, dofs, pm)
+    shapes, freq = _pad_free_modes(model, pm, sel, fmax_hz)
+    flex = freq >= 1.0
+    labels = np.full(freq.size, "rigid", dtype=object)
+    if np.any(flex):
+        labels[flex] = pm.shape_features(shapes[:, flex])["label"].to_numpy()
+    return shapes[sel], freq, list(labels)
 
 
 def _free_component_modes(model: CoupledModel, name: str, fmax_hz: float):
-    """Modes of the disc (inner edge as in the deck) or of a free-free pad, on the model's DOFs."""
-    from .models import pad_model
-    key = (id(model._st), name, fmax_hz)
-    if key in _FREE_MODES:
-        return _FREE_MODES[key]
-    dofs = model.component_dofs()[name]
-    if name == "disc":
-        from .modal import solve_modes
-        md = solve_modes(model.K_struct[dofs][:, dofs], model.M[dofs][:, dofs], band_hz=(0.0, fmax_hz))
-        shapes, freq = md.shapes, md.freq_hz
-        order = disc_harmonics(model, _embed(model, dofs, shapes)).argmax(axis=0)
-        labels = [f"{n}D" if n >= 2 else ("0 (umbrella)" if n == 0 else "1") for n in order]
-    else:
-        pm = pad_model(name)
-        mods = pm.modes(0.0, fmax_hz)
-        labs_all = pm.mode_labels(1.0, fmax_hz)
-        f_sorted = np.sort(mods.freq_hz)
-        flex = f_sorted[f_sorted >= 1.0]
-        lab = {float(f): l for f, l in zip(flex, labs_all)}
-        # map pad-model DOFs to the coupled model's DOFs by (node, dof)
-        nodes_c, dof_c = model.system.parent.dofs.labels()
-        nodes_c, dof_c = nodes_c[model.system.free][dofs], dof_c[model.system.free][dofs]
-        nodes_p, dof_p = pm.system.parent.dofs.labels()
-        nodes_p, dof_p = nodes_p[pm.system.free], dof_p[pm.system.free]
-        key_p = {(int(n), str(d)): i for i, (n, d) in enumerate(zip(nodes_p, dof_p))}
-        sel = np.array([key_p[(int(n), str(d))] for n, d in zip(nodes_c, dof_c)])
-        shapes, freq = mods.shapes[sel], mods.freq_hz
-        labels = [lab.get(float(f), "rigid") if f >= 1.0 else "rigid" for f in freq]
-        if model.options.pad_friction_frame == "tangential" or model.options.rigid_pads:
-            raise ValueError("participation on free-free pad modes needs the literal pad "
-                             "(pad_friction_frame='literal', rigid_pads=False)")
-    out = (dofs, shapes, np.asarray(freq), labels)
-    _FREE_MODES[key] = out
-    return out
+    """Modes of the disc (inner edge as in the deck) or of a free-free pad, on the model's DOFs.
+
+    Cached with the model's structure (shared by models differing in kc, mu, distribution).
+    """
+    cache = model._st.cache
+    key = ("free_modes", name, float(fmax_hz))
+    if key not in cache:
+        dofs = model.component_dofs()[name]
+        if name == "disc":
+            shapes, freq, labels = _disc_modes(model, dofs, fmax_hz)
+        else:
+            shapes, freq, labels = _pad_modes(model, name, dofs, fmax_hz)
+        cache[key] = (dofs, shapes, np.asarray(freq), labels)
+    return cache[key]
 
 
 def _embed(model, dofs, X):
@@ -424,7 +460,8 @@ def participation(model: CoupledModel, v, n_top=3, fmax_hz=20000.0) -> pd.DataFr
     ``M_c``: the kinetic-energy share ``v_c^H M_c v_c / v^H M v``, and the
     projection ``q = Phi_c^T M_c v_c`` on the component's modes up to
     ``fmax_hz`` (disc with the deck's inner-edge constraint, pads free-free as
-    in Ch 4, both M-orthonormal): the ``n_top`` modes with the largest
+    in Ch 4, both M-orthonormal; for the reduced model the modes of its
+    superelements, the pads' Guyan-reduced free-free): the ``n_top`` modes with the largest
     ``|q_j|^2`` (share of ``v_c^H M_c v_c``), their frequency and label
     (disc: diametral order; pad: the §4.4.2 labels of
     :meth:`squeal.models.PadModel.mode_labels`).
@@ -469,11 +506,9 @@ def line_pressure_bar(kc, relation="gw"):
     if not np.all(np.isfinite(kc_arr)) or np.any(kc_arr <= 0):
         raise ValueError(f"kc must be finite and > 0 (N/m), got {kc!r}")
     if relation == "eq6.49":
-        from .data import load_table
         slope = float(load_table("ch6_published").set_index("id").loc["eq649_slope", "value"]) * 1e6
         out = kc_arr / slope
     elif relation == "gw":
-        from .gw import thesis_contact_stiffness
         hi = 2000.0
         kmax = float(thesis_contact_stiffness(hi))
         if np.any(kc_arr >= kmax):

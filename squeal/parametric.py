@@ -634,15 +634,22 @@ def slotted_disc_model(slots: int = 0, slot_depth_m: float = 5.5e-3, *, E_pa=Non
     return DiscModel("disc", mesh, asm, system)
 
 
-def doublets(disc: DiscModel, orders=range(2, 9), fmax_hz=14000.0) -> pd.DataFrame:
+def doublets(disc: DiscModel, orders=range(2, 9), fmax_hz=14000.0, reduced=False) -> pd.DataFrame:
     """Lower and upper frequency of the first diametral pair of each order.
 
     The two lowest-frequency modes classified as order k
     (:meth:`squeal.models.DiscModel.classify`) form the pair (no nodal
     circle); ``split_hz = f2 - f1``, ``rel_split = split / mean``.
+    ``reduced=True`` uses the modes of the Guyan reduction onto the SUBDISC
+    masters (UZ, :meth:`squeal.models.ComponentModel.guyan_modes`), the disc
+    substructure of the thesis's coupled run; otherwise the full shell model.
     """
-    f = np.asarray(disc.modes(0.0, fmax_hz).freq_hz)
-    o = disc.classify(0.0, fmax_hz).order
+    if reduced:
+        md = disc.guyan_modes(disc.master_dofs(), 0.0, fmax_hz)
+        f, o = np.asarray(md.freq_hz), disc.classify_shapes(md.shapes).order
+    else:
+        f = np.asarray(disc.modes(0.0, fmax_hz).freq_hz)
+        o = disc.classify(0.0, fmax_hz).order
     rows = []
     for k in orders:
         ff = np.sort(f[o == k])

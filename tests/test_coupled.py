@@ -49,7 +49,9 @@ def test_nodal_stiffness_is_eq_3_3(model):
     # the normal part at unit Kc carries sum F_i / FTOT on its z-z diagonal terms
     d = model.interface_dofs
     diag = model.K_normal_unit.diagonal()
-    np.testing.assert_allclose(diag[d[:, 3]], p["force_n"] / FTOT_N)
+    has = d[:, 3] >= 0                 # all pairs (full); zero-force slave DOFs are -1 (reduced)
+    assert np.all(has | (p["force_n"].to_numpy() == 0))
+    np.testing.assert_allclose(diag[d[has, 3]], p["force_n"][has] / FTOT_N)
 
 
 def test_phase_nodes_and_pairing():
@@ -69,11 +71,18 @@ def test_support_modes_and_abutments():
             if b.kind == "spring_ground":
                 out[b.name] = float(b.props["k"].sum())
         return out
+    # default support_mode='total' (primary reading, §7.2 "24 MN/m for both", §7.3.2
+    # "total stiffness"): each pad's springs sum to ks -- inboard 20 x ks/20, outboard 30 x ks/30
     t = totals(coupled_model(ks=24e6))
     assert t["support_inboard"] == pytest.approx(24e6)
-    assert t["support_outboard"] == pytest.approx(36e6)        # 30 deck springs x ks / 20
-    t2 = totals(coupled_model(ks=24e6, support_mode="total"))
-    assert t2["support_outboard"] == pytest.approx(24e6)
+    assert t["support_outboard"] == pytest.approx(24e6)
+    sup = {b.name: b.props["k"] for b in coupled_model(ks=24e6).mesh.blocks if b.kind == "spring_ground"}
+    assert sup["support_inboard"].size == 20 and sup["support_outboard"].size == 30
+    np.testing.assert_allclose(sup["support_outboard"], 24e6 / 30)
+    # the labelled variant 'per_node': each deck spring ks/20, so the outboard total is 1.5 ks
+    t2 = totals(coupled_model(ks=24e6, support_mode="per_node"))
+    assert t2["support_inboard"] == pytest.approx(24e6)
+    assert t2["support_outboard"] == pytest.approx(36e6)       # 30 deck springs x ks / 20
     assert t["abutment_inboard_ux"] == pytest.approx(4 * 1.2e6)
     lead = coupled_model(abutments="leading")
     b = [x for x in lead.mesh.blocks if x.name == "abutment_inboard_ux"][0]
@@ -185,7 +194,7 @@ def test_basis_is_shared_across_kc_and_mu(model):
 def test_disc_side_friction_cannot_change_eigenvalues():
     # with the disc's in-plane DOFs kept, the disc-side friction (disc UY rows) only
     # loads the membrane block, which feeds nothing back: block-triangular system
-    m = coupled_model(disc_inplane=True)
+    m = coupled_model(disc_inplane=True, components="full")
     assert np.all(m.interface_dofs[:, 0] >= 0)
     K_with = m.K
     d = m.interface_dofs.copy()
@@ -199,7 +208,7 @@ def test_disc_side_friction_cannot_change_eigenvalues():
     assert s1.size == s2.size
     np.testing.assert_allclose(s1, s2, rtol=0, atol=1e-7 * np.abs(s1).max())
     # and the membrane-free literal model has the same eigenvalues minus the membrane modes
-    s0, _ = coupled_model().complex_modes(vectors=False)
+    s0, _ = coupled_model(components="full").complex_modes(vectors=False)
     i, j = match_modes(s0, s1)
     np.testing.assert_allclose(s1[j], s0[i], rtol=1e-7)
     assert s1.size - s0.size == 3      # in-plane disc modes at 7.8 kHz and 9.6 kHz (doublet)

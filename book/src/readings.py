@@ -1,0 +1,95 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Readings of the thesis and what each one changes
+#
+# The thesis's text and its Appendix II decks do not fix every detail of the model that
+# produced its Chapter 7 and 8 results. Where they leave a choice, this book makes one
+# *reading* the primary model and keeps the alternative as a labelled variant. The readings
+# are decided on the thesis's own evidence (its text, the geometry and commands of its decks)
+# before their effect is looked at; the one decided after seeing its effect says so.
+#
+# This page first lists the readings and the evidence behind each, then changes **one
+# reading at a time** from the primary model and shows what moves: the Table 7.1 families
+# A–F found at $K_s$ = 24 MN/m and their $K_c$ ranges, the §7.3.2 families at $K_s$ = 2.4
+# and 240 MN/m (with the thesis's modes B and G, which decide two of the chapter's verdicts),
+# the smallest critical friction coefficient of §8.3 and the 6D splits of Table 8.4. The
+# study shows how much each reading matters; it does not choose between them.
+
+# %% tags=["remove-cell"]
+from concurrent.futures import ProcessPoolExecutor
+
+import pandas as pd
+from IPython.display import HTML
+
+from squeal import readings as rd
+from squeal import deck
+
+pd.set_option("display.max_colwidth", None)
+
+# %% [markdown]
+# ## 1 The readings and their evidence
+
+# %% tags=["remove-input"]
+tab = pd.DataFrame([{"reading": r.key, "what": r.label, "primary": r.primary_text,
+                     "variant": r.variant_text, "evidence": r.evidence, "decided": r.decided}
+                    for r in rd.READINGS])
+HTML(tab.to_html(index=False))
+
+# %% [markdown]
+# ### Node 838: a copying slip
+#
+# The pad outline is mirror-symmetric about its centreline at $\theta$ = 30° to within a few
+# tenths of a millimetre: nearly every back-face node on the trailing side is the image
+# $\theta \to 60° - \theta$ of a leading-side node at the same radius. The check below pairs
+# every back-face node of the deck with its mirror partner and lists the ones without a
+# partner, as printed. Node 838 is off by 3°, far more than the other three, and its
+# printed 60° is the angle of node 848 on the line above it in the deck: the mark of a
+# copied value. The primary model therefore puts 838 (and every copy of it through the
+# thickness, on both pads) at 57°, the mirror image of node 16; the printed value is the
+# variant. The other three offsets have no such signature and stay as printed.
+
+# %%
+# NBVAL_CHECK_OUTPUT
+for reading in ("literal", "primary", "mirror"):
+    un = deck.unpaired_back_face_nodes("inboard", node_reading=reading)
+    print(f"{reading:8s}: " + ("none" if un.empty else ", ".join(
+        f"{int(n)} (dtheta {r.dtheta_deg:+.2f} deg, dr {1e3 * r.dr_m:+.2f} mm)"
+        for n, r in un.iterrows())))
+
+# %% [markdown]
+# ## 2 One reading at a time
+#
+# Each row is the primary model with only the named reading changed (the disc-membrane
+# reading exists only in the full model, so its comparison is made on the full model: the
+# `context` row). All sweeps are those of the chapters: $K_c$ = 50–600 MN/m in the thesis's
+# 50 MN/m steps, $\mu$ = 0–0.7 in steps of 0.025 at $K_c$ = 300 MN/m with exact onsets. A
+# family letter is listed when one of our significant unstable modes matches it by the
+# Chapter 7 rule. Real parts do not enter; $K_c$ in MN/m, splits in Hz.
+
+# %% tags=["hide-input"]
+with ProcessPoolExecutor(2) as pool:
+    study = rd.readings_study(executor=pool)
+
+# %%
+# NBVAL_CHECK_OUTPUT
+cols = ["reading", "role", "families_ks24", "n_significant_ks24", "A_kc_mn", "B_kc_mn", "C_kc_mn",
+        "D_kc_mn", "E_kc_mn", "F_kc_mn", "families_ks2.4", "families_ks240", "mu_crit_min_kc300",
+        "split_6d_4slots_hz", "split_6d_6slots_hz", "split_6d_12slots_hz", "error"]
+print(study[cols].to_string(index=False))
+
+# %% [markdown]
+# How to read it. The thesis finds A–F at 24 MN/m, A, C and F at 2.4 MN/m, G and F at
+# 240 MN/m, a smallest critical $\mu$ of 0.35, and 6D splits of 197, 283 and 536 Hz for 4, 6
+# and 12 slots. A reading matters to a verdict when changing it alone moves a letter in or
+# out of those columns or moves a number across its tolerance.
