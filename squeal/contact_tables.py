@@ -30,34 +30,17 @@ contact and applied forces, h the pad thickness, F_t the friction resultant):
 the shift is set by statics, not by the mesh (:func:`implied_moment_arm`).
 *Trailing-edge lift*: the gap opened at the trailing-edge nodes (theta > 54 deg).
 
-Tolerances (how each was chosen)
---------------------------------
-``COUNT_TOL`` = 2 nodes (absolute)
-    the count is a threshold quantity: nodes at the edge of the contact patch
-    carry forces of a few N or less (the thesis's own outboard forces include
-    0.0022 N at node 14724), and the undocumented choices of the model move one
-    or two of them across -- Poisson's ratio 0.25 vs 0.3 changes the counts by
-    1-2 (:func:`variants_frame`).
-``FORCE_TOL`` = ``STD_TOL`` = 5 % (relative)
-    forces and standard deviations: the stated-but-ambiguous Poisson's ratio
-    alone moves the peak force by 3 % and the standard deviation by 1-3 %, and
-    the load area, load nodes and abutment nodes are reconstructions (declared
-    deviations ``ch5-load-area``, ``ch5-abutment-nodes``).
-``SHIFT_TOL`` = 5 % (relative)
-    of the leading-edge shift, the same 5 % as the forces it is made of.
-``MIRROR_TOL`` = 5 % of the peak force (absolute, on the fraction)
-    for "symmetric about the centre line": the largest difference between a
-    node and its mirror image about 30 deg (:func:`mirror_asymmetry`); the
-    same 5 % as the forces.  (The centre of force alone would be no test: by
-    statics it sits on the load centre whenever mu = 0.)
-``DIFF_TOL_PP`` = 1 percentage point (absolute)
-    for the relative differences between abutment cases (3.1 %, 3.9 %): two
-    solves of the same model, so common errors cancel; the thesis states them
-    to 0.1 point and concludes from them being below about 4 %.
-node-by-node: ``rms`` tolerance ``FORCE_TOL`` x the thesis's maximum force;
-    the correlation tolerance is what that rms allows, ``0.5 (rms_tol / std)^2``.
-claims (``yes=1`` rows): exact (tolerance 0).
-The Appendix II sums get the sum of the half-units of their printed digits.
+Tolerances
+----------
+The kinds of ``data/tolerances.csv`` (:func:`squeal.validation.tolerances`,
+where each is justified): ``contact_force``, ``contact_std``,
+``contact_shift`` (5 %), ``mirror_asymmetry`` (5 % of the peak force),
+``abutment_diff_pp`` (1 point), ``count`` (any count off by one or more
+differs: nodes near the edge of the contact patch are threshold quantities,
+and a count that differs is reported as differing, with that reason),
+``nodewise_rms`` / ``nodewise_correlation`` (what a 5 % rms difference of the
+thesis's largest force allows), ``equilibrium``, ``printed_sum`` (the Appendix
+II sums: the half-units of their printed digits), ``claim`` (``yes=1`` rows).
 """
 
 from __future__ import annotations
@@ -72,15 +55,9 @@ from . import deck
 from .contact_thesis import ThesisPadContact, thesis_pad_contact
 from .contact_variants import pad_contact_variant
 from .data import data_path, load_table
-from .validation import ComparisonTable, Row, compare, round_sig
+from .validation import ComparisonTable, Row, compare, round_sig, row
 
 __all__ = [
-    "COUNT_TOL",
-    "FORCE_TOL",
-    "STD_TOL",
-    "SHIFT_TOL",
-    "MIRROR_TOL",
-    "DIFF_TOL_PP",
     "MODULI_PA",
     "PRESSURES_BAR",
     "published",
@@ -112,12 +89,6 @@ __all__ = [
     "all_tables",
 ]
 
-COUNT_TOL = 2.0
-FORCE_TOL = 0.05
-STD_TOL = 0.05
-SHIFT_TOL = 0.05
-MIRROR_TOL = 0.05
-DIFF_TOL_PP = 1.0
 #: friction material moduli of §5.4.4 (18.75 %, 50 %, 100 %, 125 % of 8 GPa)
 MODULI_PA = (1.5e9, 4.0e9, 8.0e9, 10.0e9)
 #: line pressures of §5.4.2 (1 to 10 bar in 1 bar steps)
@@ -227,10 +198,10 @@ def centre_of_force(forces, side: str | None = None) -> tuple[float, float]:
 def mirror_asymmetry(forces, side: str | None = None) -> tuple[float, int]:
     """Largest |F_i - F_i'| over nodes i with a mirror node i' about theta = 30 deg, / max F.
 
-    Mirror pairs have the same radius and theta' = 60 deg - theta; 51 of the 53
-    face nodes have one (the corner nodes at 3 deg and 60 deg, r = 107.5 mm,
-    do not: the mesh ends are not mirror images).  Returns the fraction and
-    the node where it occurs.
+    Mirror pairs have the same radius and theta' = 60 deg - theta; a face node
+    without one is skipped (with the deck's node 838 read at 57 deg, as its
+    mirror partner 16 implies, every friction-face node has one).  Returns the
+    fraction and the node where it occurs.
     """
     f = _as_series(forces)
     c = _face(side or _side_of(f)).loc[f.index]
@@ -476,16 +447,17 @@ def penalty_convergence(side: str = "inboard", mu: float = 0.4, factors=(1, 10, 
 _sig = round_sig
 
 
-def _row(quantity, thesis, ours, tol, source, reason, unit, tol_kind="rel", sig=4) -> Row:
-    return Row(quantity, float(thesis), _sig(ours), _sig(tol), source, reason, unit, tol_kind, sig=sig)
+def _row(quantity, thesis, ours, kind, source, reason, unit, sig=4, scale=None) -> Row:
+    return row(kind, quantity, thesis, ours, source=source, reason=reason, unit=unit, sig=sig,
+               scale=None if scale is None else _sig(scale))
 
 
 def _count(quantity, thesis, ours, source, reason) -> Row:
-    return _row(quantity, thesis, ours, COUNT_TOL, source, reason, "nodes", "abs", sig=2)
+    return _row(quantity, thesis, ours, "count", source, reason, "nodes", sig=2)
 
 
 def _claim(quantity, holds: bool, source, reason) -> Row:
-    return Row(quantity, 1.0, 1.0 if holds else 0.0, 0.0, source, reason, _YES, "abs", sig=1)
+    return Row(quantity, 1.0, 1.0 if holds else 0.0, kind="claim", source=source, reason=reason, unit=_YES, sig=1)
 
 
 def _printed_half_units(side: str) -> float:
@@ -509,12 +481,12 @@ def friction_table() -> ComparisonTable:
     ri = solve("inboard", 0.4)
     rows = []
     v, src = _pub("max_inboard_mu0")
-    rows.append(_row("max force, piston, mu = 0", v, s["inboard", 0.0]["max_n"], FORCE_TOL, src,
+    rows.append(_row("max force, piston, mu = 0", v, s["inboard", 0.0]["max_n"], "contact_force", src,
                      {"*": "our peak is lower: the load spreads less evenly over the face than in the thesis "
                            "(see the node-by-node comparison)"}, "N"))
     v, src = _pub("max_inboard_mu04")
     top = ri.normal_forces.sort_values(ascending=False)
-    rows.append(_row("max force, piston, mu = 0.4", v, s["inboard", 0.4]["max_n"], FORCE_TOL, src,
+    rows.append(_row("max force, piston, mu = 0.4", v, s["inboard", 0.4]["max_n"], "contact_force", src,
                      f"ours at node {top.index[0]} (30 deg, {1e3 * ri.r_m[top.index[0]]:.1f} mm), node "
                      f"{top.index[1]} ({1e3 * ri.r_m[top.index[1]]:.1f} mm) carries {top.iloc[1]:.1f} N; the "
                      "thesis's peak is node 4428 (30 deg, 107.5 mm)", "N"))
@@ -554,22 +526,21 @@ def friction_table() -> ComparisonTable:
                        f"ours {s['outboard', 0.0]['n_contact']} -> {s['outboard', 0.4]['n_contact']} nodes "
                        "(thesis 50 -> 38)"))
     v, src = _pub("max_outboard_mu04")
-    rows.append(_row("max force, paw, mu = 0.4", v, s["outboard", 0.4]["max_n"], FORCE_TOL, src,
+    rows.append(_row("max force, paw, mu = 0.4", v, s["outboard", 0.4]["max_n"], "contact_force", src,
                      {"*": "the thesis's peak is at the leading edge (6 deg), ours near the trailing finger "
                            "(48 deg): the paw-load distributions differ in shape"}, "N"))
     c30, _ = _pub("centre_line_deg")
     for side, load in (("inboard", "piston"), ("outboard", "paw")):
         asym, node = mirror_asymmetry(solve(side, 0.0))
-        rows.append(_row(f"asymmetry about 30 deg, {load}, mu = 0", 0.0, asym, MIRROR_TOL,
+        rows.append(_row(f"asymmetry about 30 deg, {load}, mu = 0", 0.0, asym, "mirror_asymmetry",
                          "§5.4.1 (line 1905): symmetric about 30 deg",
-                         f"largest node-mirror difference / peak, at node {node}; the mesh ends are not mirror "
-                         "images (corner nodes at 3 and 60 deg), so exact symmetry is impossible", "-", "abs",
+                         f"largest node-mirror difference / peak, at node {node}", "-",
                          sig=2))
     for side, load in (("inboard", "piston"), ("outboard", "paw")):
         shift_thesis = c30 - th[side]["centre_theta_deg"]
         shift_ours = s[side, 0.0]["centre_theta_deg"] - s[side, 0.4]["centre_theta_deg"]
         h = implied_moment_arm(thesis_forces(side), 0.4, side)
-        rows.append(_row(f"leading-edge shift of centre, {load}", shift_thesis, shift_ours, SHIFT_TOL,
+        rows.append(_row(f"leading-edge shift of centre, {load}", shift_thesis, shift_ours, "contact_shift",
                          "§5.4.1; Appendix II forces",
                          {"*": f"set by statics (shift = h F_t / P): the thesis's forces imply a moment arm of "
                                f"{1e3 * h['h_m']:.1f} mm with our load centre, the pad is "
@@ -601,29 +572,30 @@ def nodewise_table() -> ComparisonTable:
     for side, load in (("inboard", "piston"), ("outboard", "paw")):
         a = thesis_forces(side)
         st = nodewise_stats(side)
-        rms_tol = FORCE_TOL * float(a.max())
-        corr_tol = 0.5 * (rms_tol / force_std(a)) ** 2
-        rows.append(_row(f"correlation with App. II, {load}", 1.0, st["correlation"], corr_tol,
+        fmax = float(a.max())
+        rms = _row(f"rms difference from App. II, {load}", 0.0, st["rms_diff_n"], "nodewise_rms",
+                   "Appendix II", f"largest nodal difference {st['max_abs_diff_n']:.1f} N", "N", sig=3, scale=fmax)
+        rows.append(_row(f"correlation with App. II, {load}", 1.0, st["correlation"], "nodewise_correlation",
                          "Appendix II F(201..253) / F(301..353)",
-                         f"tolerance: what an rms difference of {rms_tol:.1f} N allows", "-", "abs", sig=3))
-        rows.append(_row(f"rms difference from App. II, {load}", 0.0, st["rms_diff_n"], rms_tol,
-                         "Appendix II", f"largest nodal difference {st['max_abs_diff_n']:.1f} N", "N", "abs", sig=3))
+                         f"tolerance: what an rms difference of {rms.tol:.1f} N allows", "-", sig=3,
+                         scale=(fmax / force_std(a)) ** 2))
+        rows.append(rms)
         rows.append(_row(f"contact state differs from App. II, {load}", 0.0,
-                         st["contact_only_thesis"] + st["contact_only_ours"], COUNT_TOL, "Appendix II",
+                         st["contact_only_thesis"] + st["contact_only_ours"], "count", "Appendix II",
                          f"{st['contact_only_thesis']} nodes in contact only in the thesis, "
-                         f"{st['contact_only_ours']} only in ours", "nodes", "abs", sig=2))
+                         f"{st['contact_only_ours']} only in ours", "nodes", sig=2))
         r = solve(side, 0.4)
-        rows.append(_row(f"sum of contact forces = p A, {load}", ftot, r.normal_forces.sum(), 1e-6, src_ftot,
+        rows.append(_row(f"sum of contact forces = p A, {load}", ftot, r.normal_forces.sum(), "equilibrium", src_ftot,
                          "equilibrium (eq 3.2a): the contact alone carries the load normal to the disc", "N", sig=6))
         key = "sum_inboard_deck" if side == "inboard" else "sum_outboard_deck"
         v, src = _pub(key)
         rows.append(_row(f"sum of App. II forces vs ours, {load}", v, r.normal_forces.sum(),
-                         _printed_half_units(side) / v, src, {"reproduced": "the thesis's printed forces balance FTOT within their rounding",
+                         "printed_sum", src, {"reproduced": "the thesis's printed forces balance FTOT within their rounding",
                                "*": f"the thesis's printed forces are {ftot - v:.2f} N ({100 * (ftot - v) / ftot:.2f} %) "
                                     "short of FTOT, more than their rounding allows (tolerance: sum of half-units "
-                                    "of the printed digits)"}, "N", sig=6))
+                                    "of the printed digits)"}, "N", sig=6, scale=_printed_half_units(side)))
     rows.append(_row("std of App. II forces (population) vs Table 5.1", std_both, force_std(thesis_forces("inboard")),
-                     STD_TOL, src_std,
+                     "contact_std", src_std,
                      "the thesis's own forces; sample std 34.354 N, contact nodes only 32.490 N: no definition gives "
                      "all digits (rounding of the printed forces moves it by < 0.04 N)", "N"))
     return compare("Chapter 5: node-by-node comparison with the Appendix II forces (mu = 0.4, 10 bar)", rows)
@@ -666,13 +638,13 @@ def abutment_table() -> ComparisonTable:
     label = {"trailing": "trailing edge", "leading": "leading edge", "both": "both"}
     for a in ("trailing", "leading", "both"):
         v, src = _pub(f"t51_max_{a}")
-        rows.append(_row(f"Table 5.1 max force, {label[a]}", v, s[a]["max_n"], FORCE_TOL, src,
+        rows.append(_row(f"Table 5.1 max force, {label[a]}", v, s[a]["max_n"], "contact_force", src,
                          {"reproduced": "", "*": "held at the leading ear only, our pad spreads more load to the "
                                                  "leading corner and lowers its peak: ours varies with the "
                                                  "abutment two to three times as much as the thesis's"}, "N"))
     for a in ("trailing", "leading", "both"):
         v, src = _pub(f"t51_std_{a}")
-        rows.append(_row(f"Table 5.1 std, {label[a]}", v, s[a]["std_n"], STD_TOL, src,
+        rows.append(_row(f"Table 5.1 std, {label[a]}", v, s[a]["std_n"], "contact_std", src,
                          "population std over the 53 nodes" if a == "trailing" else "", "N", sig=5))
     for a in ("trailing", "leading", "both"):
         rows.append(_count(f"nodes in contact, {label[a]}", n39, s[a]["n_contact"],
@@ -691,10 +663,10 @@ def abutment_table() -> ComparisonTable:
         v, src = _pub(key)
         d = 100 * (s["trailing"][stat] / s["leading"][stat] - 1)
         dt = 100 * (thr["trailing"][stat] / thr["leading"][stat] - 1)
-        rows.append(_row(f"trailing vs leading, {what}", v, d, DIFF_TOL_PP, src,
+        rows.append(_row(f"trailing vs leading, {what}", v, d, "abutment_diff_pp", src,
                          {"reproduced": "", "*": f"the sensitivity comes from how the ears are held: with the ears "
                                                  f"held through the backplate thickness (variant) it is {dt:.1f} %"},
-                         "%", "abs", sig=2))
+                         "%", sig=2))
     for stat, what in (("max_n", "max force"), ("std_n", "std")):
         order = s["trailing"][stat] > s["both"][stat] > s["leading"][stat]
         rows.append(_claim(f"order trailing > both > leading, {what}", order, "Table 5.1", ""))

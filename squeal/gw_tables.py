@@ -7,21 +7,12 @@ Each function recomputes one group of published Chapter 6 numbers with
 numbers).  The notebook ``book/ch6_contact_stiffness.ipynb`` prints them and
 ``tests/test_gw.py`` asserts their statuses.
 
-Tolerances (how each was chosen):
-
-``one unit of the last printed digit`` (absolute)
-    for numbers the thesis computed deterministically (Omega, beta, eta, c,
-    program stiffness, ratios).  The thesis's tables truncate rather than round
-    (e.g. ``c = 1019727.9`` is printed 1019727), so a half unit would be too tight.
-``reading uncertainty`` (relative, about 1 %)
-    between an exact-function value and the thesis's digitised-graph value: the
-    effect on K of a 0.5 mm reading error on each of the two graphs
-    (:func:`squeal.gw_appendix.reading_uncertainty`).
-``FIGURE_TOL`` = 1 % (relative)
-    for values the thesis read off its own figures (496 MN/m from Fig 6.12, the
-    eq 6.49 line, 279.9 MN/m): a 0.5–1 mm reading on an axis of roughly
-    50–100 mm spanning 0–550 MN/m; the upper value is used.  Exact-function
-    values compared with figure readings get both tolerances added.
+Tolerances: the kinds of ``data/tolerances.csv`` (:func:`squeal.validation.tolerances`):
+``printed_digit`` (one unit of the last printed digit: the thesis's tables
+truncate), ``gw_reading`` (exact functions vs the digitised-graph program: the
+graph-reading uncertainty, :func:`squeal.gw_appendix.reading_uncertainty`),
+``gw_figure`` (values read off the thesis's figures, 1 %), ``gw_figure_exact``
+(both added), ``gw_reading_sum``, ``count`` (trend violations).
 """
 
 from __future__ import annotations
@@ -32,10 +23,9 @@ import pandas as pd
 from . import gw
 from . import gw_appendix as ap
 from .data import data_path, load_table
-from .validation import ComparisonTable, Row, compare, round_sig
+from .validation import ComparisonTable, Row, compare, round_sig, row
 
 __all__ = [
-    "FIGURE_TOL",
     "PROGRAM_PRESSURES_BAR",
     "published",
     "printed_unit",
@@ -55,7 +45,6 @@ __all__ = [
     "all_tables",
 ]
 
-FIGURE_TOL = 0.01
 #: line pressures of the Appendix I load loop (i = 1..11 bar)
 PROGRAM_PRESSURES_BAR = np.arange(1, 12, dtype=float)
 
@@ -95,9 +84,10 @@ def _program_load(pressure_bar):
 _sig = round_sig
 
 
-def R(quantity, thesis, ours, tol, source="", reason="", unit="", tol_kind="rel", sig=4) -> Row:
-    """A :class:`Row` with ``ours`` and ``tol`` rounded to 9 significant figures."""
-    return Row(quantity, float(thesis), _sig(ours), _sig(tol), source, reason, unit, tol_kind, sig=sig)
+def R(quantity, thesis, ours, kind, source="", reason="", unit="", sig=4, scale=None):
+    """A :class:`squeal.validation.Row` of ``kind``; ``ours`` and ``scale`` rounded to 9 significant figures."""
+    return row(kind, quantity, thesis, ours, source=source, reason=reason, unit=unit, sig=sig,
+               scale=None if scale is None else _sig(scale))
 
 
 def _order_violations(x, y, increasing: bool) -> int:
@@ -113,6 +103,7 @@ def inputs_table() -> ComparisonTable:
     s = load_table("ch6_surfaces").set_index("surface")
     raw = _raw("ch6_surfaces").set_index("surface")
     t3 = load_table("ch6_table6_3")
+    raw3 = _raw("ch6_table6_3").set_index("material")
     rows = []
     for w in ("pad", "disc"):
         rows.append(
@@ -120,25 +111,27 @@ def inputs_table() -> ComparisonTable:
                 f"rms {w}: sqrt(program variance)",
                 s.loc[w, "rms_um"],
                 float(np.sqrt(s.loc[w, "variance_program_um2"])),
-                printed_unit(raw.loc[w, "rms_um"]),
+                "printed_digit",
                 "Table 6.1; Appendix I std1/std2",
                 "the program's unused variances confirm Table 6.1",
                 "um",
-                "abs",
+                scale=printed_unit(raw.loc[w, "rms_um"]),
             )
         )
     for w in ("disc", "pad"):
         for col, q, unit in (("rms_um", "rms roughness", "um"), ("decay_per_mm", "autocorrelation decay a", "1/mm")):
             rows.append(
-                Row(f"{q} {w} from the profile", s.loc[w, col], None, printed_unit(raw.loc[w, col]), "Table 6.1; Figs 6.8-6.11",
-                    "measured from digitised Talysurf profiles that the thesis does not reproduce; used as inputs", unit, "abs")
+                Row(f"{q} {w} from the profile", s.loc[w, col], None, kind="printed_digit", source="Table 6.1; Figs 6.8-6.11",
+                    reason="the thesis does not give the Talysurf profiles these were measured from (only "
+                           "their plots, Figs 6.8-6.11); used as inputs", unit=unit,
+                    scale=printed_unit(raw.loc[w, col]))
             )
     e = gw.thesis_interface().modulus
     v, u, src = _pub("e_eff")
-    rows.append(R("effective modulus E' (eq 6.9)", v, e / 1e9, u, src, "1/E' = sum (1-nu^2)/E over pad and disc", "GPa", "abs"))
+    rows.append(R("effective modulus E' (eq 6.9)", v, e / 1e9, "printed_digit", src, "1/E' = sum (1-nu^2)/E over pad and disc", "GPa", scale=u))
     v, u, src = _pub("rms_ratio")
     rows.append(
-        R("pad rms / disc rms", v, s.loc["pad", "rms_um"] / s.loc["disc", "rms_um"], u, src, "'five times smaller' (one significant figure)", "-", "abs")
+        R("pad rms / disc rms", v, s.loc["pad", "rms_um"] / s.loc["disc", "rms_um"], "printed_digit", src, "'five times smaller' (one significant figure)", "-", scale=u)
     )
     for _, m in t3.iterrows():
         rows.append(
@@ -146,11 +139,11 @@ def inputs_table() -> ComparisonTable:
                 f"E/sigma_y, {m['material']}",
                 m["e_over_yield"],
                 m["modulus_gpa"] * 1e3 / m["yield_mpa"],
-                1.0,
+                "printed_digit",
                 "Table 6.3",
                 "printed ratio column against E and sigma_y of the same table",
                 "-",
-                "abs",
+                scale=printed_unit(raw3.loc[m["material"], "e_over_yield"]),
             )
         )
     return compare("Chapter 6 inputs (Tables 6.1-6.3): measured values and internal consistency", rows)
@@ -223,18 +216,20 @@ def table_6_2() -> ComparisonTable:
         src = "Table 6.2"
         for rule_label, itf in (("printed Omega", tab), ("Omega reconstructed", rec)):
             s = itf.surface(w)
-            rows.append(R(f"beta {w} ({rule_label})", t2.loc[w, "beta_mm"], s.summit_radius * 1e3, printed_unit(raw.loc[w, "beta_mm"]), src,
-                            "eq 6.27 with the thesis's 1.50", "mm", "abs"))
-            rows.append(R(f"eta {w} ({rule_label})", t2.loc[w, "eta_per_mm2"], s.summit_density * 1e-6, printed_unit(raw.loc[w, "eta_per_mm2"]), src,
-                            "eq 6.25", "1/mm^2", "abs"))
+            rows.append(R(f"beta {w} ({rule_label})", t2.loc[w, "beta_mm"], s.summit_radius * 1e3, "printed_digit", src,
+                            "eq 6.27 with the thesis's 1.50", "mm", scale=printed_unit(raw.loc[w, "beta_mm"])))
+            rows.append(R(f"eta {w} ({rule_label})", t2.loc[w, "eta_per_mm2"], s.summit_density * 1e-6, "printed_digit", src,
+                            "eq 6.25", "1/mm^2", scale=printed_unit(raw.loc[w, "eta_per_mm2"])))
         u = printed_unit(raw.loc[w, "omega"])
-        rows.append(R(f"Omega {w}, reconstructed rule", t2.loc[w, "omega"], rec.surface(w).omega, u, "§6.4.4",
-                        "inferred rule (target: the printed Omega): m2 = (2/pi) sigma_y/E with the surface's own E", "-", "abs", sig=6))
-        rows.append(R(f"Omega {w}, eq 6.30 as printed", t2.loc[w, "omega"], lit.surface(w).omega, u, "§6.4.4; eq 6.30; Appendix I",
+        rows.append(R(f"Omega {w}, reconstructed rule", t2.loc[w, "omega"], rec.surface(w).omega, "printed_digit", "§6.4.4",
+                        "inferred rule (target: the printed Omega): m2 = (2/pi) sigma_y/E with the surface's own E", "-", sig=6,
+                        scale=u))
+        rows.append(R(f"Omega {w}, eq 6.30 as printed", t2.loc[w, "omega"], lit.surface(w).omega, "printed_digit", "§6.4.4; eq 6.30; Appendix I",
                         {"differs": "eq 6.30 as printed (squared sigma_y/E') with the stated materials does not give the printed Omega", "*": ""},
-                        "-", "abs", sig=6))
-        rows.append(R(f"beta {w}, eq 6.30 as printed", t2.loc[w, "beta_mm"], lit.surface(w).summit_radius * 1e3, printed_unit(raw.loc[w, "beta_mm"]), src,
-                        {"differs": "follows from the eq 6.30 Omega above", "*": ""}, "mm", "abs"))
+                        "-", sig=6, scale=u))
+        rows.append(R(f"beta {w}, eq 6.30 as printed", t2.loc[w, "beta_mm"], lit.surface(w).summit_radius * 1e3, "printed_digit", src,
+                        {"differs": "follows from the eq 6.30 Omega above", "*": ""}, "mm",
+                        scale=printed_unit(raw.loc[w, "beta_mm"])))
     return compare("Table 6.2 and the bandwidths Omega", rows)
 
 
@@ -275,44 +270,45 @@ def load_stiffness_table() -> ComparisonTable:
     rows = []
     # load ratios at 1 bar (thesis text: 173 N)
     v, u, src = _pub("load_ratio_pad_1bar")
-    rows.append(R("P/c pad at 1 bar", v, float(_program_load(1.0)) / itf.constant("pad"), u, src, "eq 6.22 with the pad's eta and rms", "-", "abs"))
+    rows.append(R("P/c pad at 1 bar", v, float(_program_load(1.0)) / itf.constant("pad"), "printed_digit", src, "eq 6.22 with the pad's eta and rms", "-", scale=u))
     v, u, src = _pub("load_ratio_disc_1bar")
-    rows.append(R("P/c disc at 1 bar", v, float(_program_load(1.0)) / itf.constant("disc"), u, src, "printed to one significant figure", "-", "abs"))
+    rows.append(R("P/c disc at 1 bar", v, float(_program_load(1.0)) / itf.constant("disc"), "printed_digit", src, "printed to one significant figure", "-", scale=u))
     v, u, src = _pub("load_ratio_limit")
-    rows.append(R("largest P/c with h > 0", v, gw.separation_limit(), u, src, "F_3/2(0) = 0.4300; the thesis rounds to 0.4", "-", "abs"))
+    rows.append(R("largest P/c with h > 0", v, gw.separation_limit(), "printed_digit", src, "F_3/2(0) = 0.4300; the thesis rounds to 0.4", "-", scale=u))
     v, u, src = _pub("beta_ratio")
-    rows.append(R("beta pad / beta disc", v, itf.pad.summit_radius / itf.disc.summit_radius, u, src, "'thirty-three times'", "-", "abs"))
+    rows.append(R("beta pad / beta disc", v, itf.pad.summit_radius / itf.disc.summit_radius, "printed_digit", src, "'thirty-three times'", "-", scale=u))
     v, u, src = _pub("load_1bar")
-    rows.append(R("load at 1 bar", v, gw.line_force(1.0), u, src, "thesis force 1734.9 N at 10 bar (declared deviation ch6-piston-force)", "N", "abs"))
+    rows.append(R("load at 1 bar", v, gw.line_force(1.0), "printed_digit", src, "thesis force 1734.9 N at 10 bar (declared deviation ch6-piston-force)", "N", scale=u))
     # stiffness at 10 bar
     k10p = float(run.loc[run.pressure_bar == 10, "k_graph_n_per_m"].iloc[0]) * 1e-6
     k10e = gw.thesis_contact_stiffness(10.0) * 1e-6
     du10 = float(run.loc[run.pressure_bar == 10, "reading_uncertainty"].iloc[0])
     v, u, src = _pub("k_10bar_fig612")
-    rows.append(R("K at 10 bar, Fig 6.12 (program path)", v, k10p, FIGURE_TOL, src,
+    rows.append(R("K at 10 bar, Fig 6.12 (program path)", v, k10p, "gw_figure", src,
                     {"*": "value read from Fig 6.12; our program-path curve at 10 bar is Table 6.4's 481.4"}, "MN/m"))
-    rows.append(R("K at 10 bar, Fig 6.12 (exact functions)", v, k10e, FIGURE_TOL + du10, src,
-                    {"*": "figure reading plus graph-reading tolerance"}, "MN/m"))
+    rows.append(R("K at 10 bar, Fig 6.12 (exact functions)", v, k10e, "gw_figure_exact", src,
+                    {"*": "figure reading plus graph-reading tolerance"}, "MN/m", scale=du10))
     slope, _, src = _pub("eq649_slope")
-    rows.append(R("K at 10 bar from eq 6.49 (program path)", slope * 10, k10p, FIGURE_TOL, src,
+    rows.append(R("K at 10 bar from eq 6.49 (program path)", slope * 10, k10p, "gw_figure", src,
                     {"*": "eq 6.49 read as 47.221 MN/m per bar (printed unit N/m is N/mm)"}, "MN/m"))
     fits = linear_fits(run.pressure_bar, run.k_graph_n_per_m)
     s0 = float(fits.slope_mn_per_m_per_bar.iloc[0])
-    rows.append(R("eq 6.49 slope, least squares through origin (program path, 1-11 bar)", slope, s0, FIGURE_TOL, src,
+    rows.append(R("eq 6.49 slope, least squares through origin (program path, 1-11 bar)", slope, s0, "gw_figure", src,
                     {"*": "K/P falls from 57.6 to 47.8 MN/m per bar over 1-11 bar, so a proportional law fits poorly; "
                           "a line with intercept has slope 46.5"}, "MN/m/bar"))
     fe = linear_fits(run.pressure_bar, run.k_exact_n_per_m)
     rows.append(R("eq 6.49 slope, least squares through origin (exact functions)", slope, float(fe.slope_mn_per_m_per_bar.iloc[0]),
-                    FIGURE_TOL + du10, src, "", "MN/m/bar"))
+                    "gw_figure_exact", src, "", "MN/m/bar", scale=du10))
     v, u, src = _pub("k_similar_load")
-    p57, _, _ = _pub("p_similar_load")
+    p57, u57, _ = _pub("p_similar_load")
     k57p = ap.appendix_stiffness(float(_program_load(p57)), itf.constant(), itf.disc.rms) * 1e-6
-    rows.append(R("K at 5.7 bar (program path)", v, k57p, FIGURE_TOL, src,
+    rows.append(R("K at 5.7 bar (program path)", v, k57p, "gw_figure", src,
                     {"*": "the thesis cites a 'figure 6.16' that does not exist; a proportional fit through the origin gives 279.3"}, "MN/m"))
-    rows.append(R("K at 5.7 bar (exact functions)", v, gw.thesis_contact_stiffness(p57) * 1e-6,
-                    FIGURE_TOL + ap.reading_uncertainty(float(_program_load(p57)) / itf.constant()), src, "", "MN/m"))
+    rows.append(R("K at 5.7 bar (exact functions)", v, gw.thesis_contact_stiffness(p57) * 1e-6, "gw_figure_exact", src, "", "MN/m",
+                    scale=ap.reading_uncertainty(float(_program_load(p57)) / itf.constant())))
     ls, _, src = _pub("load_sherif")
-    rows.append(R("line pressure of a 1 kN load", p57, ls / gw.line_force(1.0), 0.1, src, "5.76 bar, printed 5.7 (truncated)", "bar", "abs"))
+    rows.append(R("line pressure of a 1 kN load", p57, ls / gw.line_force(1.0), "printed_digit", src, "5.76 bar, printed 5.7 (truncated)", "bar",
+                  scale=u57))
     return compare("Fig 6.12 and eq 6.49: total contact stiffness against line pressure", rows)
 
 
@@ -366,12 +362,15 @@ def table_6_4() -> ComparisonTable:
             reason = note
             if case == "measured pad" and col == "eta_pad_per_mm2":
                 reason = {"differs": "printed 0.415 here but 0.0415 in Table 6.2 for the same surface (decimal slip); ours agrees with Table 6.2", "*": ""}
-            rows.append(R(f"{q}, {label}", tr[col], ours, u(col), src, reason, unit, "abs", sig=7 if col.startswith("c_") else 4))
+            rows.append(R(f"{q}, {label}", tr[col], ours, "printed_digit", src, reason, unit,
+                          sig=7 if col.startswith("c_") else 4, scale=u(col)))
         kp = ap.appendix_stiffness(load, itf.constant(), itf.disc.rms) * 1e-6
         ke = itf.stiffness(gw.line_force(10.0)) * 1e-6
-        rows.append(R(f"K 10 bar program path, {label}", tr["k_10bar_mn_per_m"], kp, u("k_10bar_mn_per_m"), src, note, "MN/m", "abs"))
-        rows.append(R(f"K 10 bar exact functions, {label}", tr["k_10bar_mn_per_m"], ke, ap.reading_uncertainty(load / itf.constant()), src,
-                        {"close": "exact F-ratio vs the thesis's graph readings (reading tolerance ~1 %)", "*": ""}, "MN/m"))
+        rows.append(R(f"K 10 bar program path, {label}", tr["k_10bar_mn_per_m"], kp, "printed_digit", src, note, "MN/m",
+                      scale=u("k_10bar_mn_per_m")))
+        rows.append(R(f"K 10 bar exact functions, {label}", tr["k_10bar_mn_per_m"], ke, "gw_reading", src,
+                        {"close": "exact F-ratio vs the thesis's graph readings (reading tolerance ~1 %)", "*": ""}, "MN/m",
+                        scale=ap.reading_uncertainty(load / itf.constant())))
     return compare("Table 6.4: pad surface parameters and K at 10 bar", rows)
 
 
@@ -430,18 +429,18 @@ def sensitivity_table(rule: str = "reconstructed") -> ComparisonTable:
     rows = []
     v, u, src = _pub("fig613_e_over_yield")
     s = load_table("ch6_surfaces").set_index("surface")
-    rows.append(R("baseline pad E/sigma_y", v, s.loc["pad", "modulus_mpa"] / s.loc["pad", "yield_mpa"], u, src,
+    rows.append(R("baseline pad E/sigma_y", v, s.loc["pad", "modulus_mpa"] / s.loc["pad", "yield_mpa"], "printed_digit", src,
                     {"differs": "the text's 40 contradicts its own baseline 8000/20 = 400; with 40 the pad beta would be 0.49 mm, not 14.33", "*": ""},
-                    "-", "abs"))
+                    "-", scale=u))
     v, u, src = _pub("fig613_beta_pad")
     for e in (10000.0, 2000.0):
-        rows.append(R(f"beta pad at E = {e:.0f} MPa", v, float(m.loc[e, "beta_pad_mm"]), u, src,
+        rows.append(R(f"beta pad at E = {e:.0f} MPa", v, float(m.loc[e, "beta_pad_mm"]), "printed_digit", src,
                         "at constant E/sigma_y the pad Omega is unchanged, so beta equals the baseline 14.356 (Table 6.2 prints 14.35)",
-                        "mm", "abs"))
+                        "mm", scale=u))
     v, u, src = _pub("fig613_k_diff")
     dk = float(m.loc[10000.0, "k_program_mn_per_m"] - m.loc[1000.0, "k_program_mn_per_m"])
-    rows.append(R("K(E=10000) - K(E=1000) at 10 bar, program path", v, dk, u, src,
-                    {"*": "only E' changes (9846 vs 1058 MPa) at constant E/sigma_y"}, "MN/m", "abs"))
+    rows.append(R("K(E=10000) - K(E=1000) at 10 bar, program path", v, dk, "printed_digit", src,
+                    {"*": "only E' changes (9846 vs 1058 MPa) at constant E/sigma_y"}, "MN/m", scale=u))
     dke = float(m.loc[10000.0, "k_exact_mn_per_m"] - m.loc[1000.0, "k_exact_mn_per_m"])
     # graph-reading tolerance of each of the two program values, added (worst case)
     itf_hi = _study_interface(load_table("ch6_sensitivity").query("study == 'fig6.13' and pad_modulus_mpa == 10000").iloc[0], rule)
@@ -449,19 +448,19 @@ def sensitivity_table(rule: str = "reconstructed") -> ComparisonTable:
     load = float(_program_load(10.0))
     tol = sum(ap.reading_uncertainty(load / it.constant()) * float(m.loc[e, "k_program_mn_per_m"])
               for it, e in ((itf_hi, 10000.0), (itf_lo, 1000.0)))
-    rows.append(R("K(E=10000) - K(E=1000) at 10 bar, exact functions", v, dke, tol, src,
-                  "tolerance: graph-reading uncertainty of both program values", "MN/m", "abs"))
+    rows.append(R("K(E=10000) - K(E=1000) at 10 bar, exact functions", v, dke, "gw_reading_sum", src,
+                  "tolerance: graph-reading uncertainty of both program values", "MN/m", scale=tol))
     v, u, src = _pub("fig613_k_change")
-    rows.append(R("relative change of K, E 10000 -> 1000 MPa", v, 100 * dk / float(m.loc[10000.0, "k_program_mn_per_m"]), u, src, "'about 20 %'", "%", "abs"))
-    rows.append(R("Fig 6.13: K rises with pad modulus (violations)", 0, _order_violations(m.index, m.k_exact_mn_per_m, True), 0, "§6.4.4.1", "", "count", "abs"))
+    rows.append(R("relative change of K, E 10000 -> 1000 MPa", v, 100 * dk / float(m.loc[10000.0, "k_program_mn_per_m"]), "printed_digit", src, "'about 20 %'", "%", scale=u))
+    rows.append(R("Fig 6.13: K rises with pad modulus (violations)", 0, _order_violations(m.index, m.k_exact_mn_per_m, True), "count", "§6.4.4.1", "", "count"))
     d = at10[at10.study == "fig6.14"]
-    rows.append(R("Fig 6.14: lower disc E/sigma_y, higher K (violations)", 0, _order_violations(d.disc_e_over_yield, d.k_exact_mn_per_m, False), 0,
-                    "§6.4.4.2", "", "count", "abs"))
+    rows.append(R("Fig 6.14: lower disc E/sigma_y, higher K (violations)", 0, _order_violations(d.disc_e_over_yield, d.k_exact_mn_per_m, False), "count",
+                    "§6.4.4.2", "", "count"))
     r = at10[at10.study == "fig6.15"]
-    rows.append(R("Fig 6.15: lower disc rms, higher K (violations)", 0, _order_violations(r.disc_rms_um, r.k_exact_mn_per_m, False), 0,
-                    "§6.4.4.3", "", "count", "abs"))
-    rows.append(R("Fig 6.15: disc beta rises with rms (violations)", 0, _order_violations(r.disc_rms_um, r.beta_disc_mm, True), 0,
-                    "§6.4.4.3", "", "count", "abs"))
+    rows.append(R("Fig 6.15: lower disc rms, higher K (violations)", 0, _order_violations(r.disc_rms_um, r.k_exact_mn_per_m, False), "count",
+                    "§6.4.4.3", "", "count"))
+    rows.append(R("Fig 6.15: disc beta rises with rms (violations)", 0, _order_violations(r.disc_rms_um, r.beta_disc_mm, True), "count",
+                    "§6.4.4.3", "", "count"))
     title = "Figs 6.13-6.15: sensitivity of K" + ("" if rule == "reconstructed" else f" (Omega rule {rule})")
     return compare(title, rows)
 
@@ -493,19 +492,21 @@ def nodal_example() -> ComparisonTable:
     i = load_table("ch6_interface").iloc[0]
     d = float(i["piston_diameter_mm"])
     rows = [
-        R("total force, pi/4 x 46.84^2 x 1 MPa", ft, np.pi / 4 * d**2, uft, src_t,
-            {"differs": "the stated arithmetic gives 1723.2 N; 1735 N is pi/4 x 47.0^2 (declared deviation ch6-piston-force)", "*": ""}, "N", "abs"),
-        R("total force used (Ch 7 deck FTOT)", ft, gw.line_force(10.0), uft, src_t, "", "N", "abs"),
-        R("nodal stiffness, thesis inputs (109.5 N, 1735 N, 496 MN/m)", kn, float(gw.nodal_stiffness([fi], kt * 1e6, ft)[0]) * 1e-6, u, src,
-            "eq 3.3 arithmetic", "MN/m", "abs"),
+        R("total force, pi/4 x 46.84^2 x 1 MPa", ft, np.pi / 4 * d**2, "printed_digit", src_t,
+            {"differs": "the stated arithmetic gives 1723.2 N; 1735 N is pi/4 x 47.0^2 (declared deviation ch6-piston-force)", "*": ""}, "N",
+            scale=uft),
+        R("total force used (Ch 7 deck FTOT)", ft, gw.line_force(10.0), "printed_digit", src_t, "", "N", scale=uft),
+        R("nodal stiffness, thesis inputs (109.5 N, 1735 N, 496 MN/m)", kn, float(gw.nodal_stiffness([fi], kt * 1e6, ft)[0]) * 1e-6, "printed_digit", src,
+            "eq 3.3 arithmetic", "MN/m", scale=u),
         R("nodal stiffness, our K (exact functions)", kn,
             float(gw.nodal_stiffness([fi], gw.thesis_contact_stiffness(10.0), gw.line_force(10.0))[0]) * 1e-6,
-            FIGURE_TOL + ap.reading_uncertainty(gw.line_force(10.0) / gw.thesis_interface().constant()), src,
-            {"*": "follows the total K: ours 487.2 MN/m vs the 496 read from Fig 6.12"}, "MN/m"),
+            "gw_figure_exact", src,
+            {"*": "follows the total K: ours 487.2 MN/m vs the 496 read from Fig 6.12"}, "MN/m",
+            scale=ap.reading_uncertainty(gw.line_force(10.0) / gw.thesis_interface().constant())),
         R("nodal stiffness, our K (program path)", kn,
             float(gw.nodal_stiffness([fi], ap.appendix_stiffness(float(_program_load(10.0)), gw.thesis_interface().constant(),
                                                                  gw.thesis_interface().disc.rms), ft)[0]) * 1e-6,
-            FIGURE_TOL, src, {"*": "follows the total K: 481.4 MN/m (Table 6.4) vs 496"}, "MN/m"),
+            "gw_figure", src, {"*": "follows the total K: 481.4 MN/m (Table 6.4) vs 496"}, "MN/m"),
     ]
     return compare("§6.4.5: nodal contact stiffness example", rows)
 

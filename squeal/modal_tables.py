@@ -35,18 +35,21 @@ Reduction (thesis §4.2, §4.6)
     solved densely.  "Full" means the sparse eigen-solution of the whole model
     (the thesis's full subspace method).
 
-Tolerances (how each was chosen)
-    ``SAME_MESH_TOL`` = 3 % (relative): the issue's target for the disc on the
-    thesis's own mesh; it covers a different but converging 4-node shell
-    formulation (our DKQ plate against STIF63), which differs by O(h^2).
-    ``PAD_TOL`` = 5 % (relative): the issue's target for the pad modes the
-    thesis lists; brick formulation and reconstructed deck details.
-    ``EXP_TOL_PP`` = 3 percentage points (absolute) on a relative difference
-    from the experiment (FE - experiment) / experiment: the same-mesh
-    tolerance carried over, since the experiment is common to both; for the
-    pad ``PAD_EXP_TOL_PP`` = 5 points.  Differences printed in Hz get the same
-    tolerance converted to Hz (3 % or 5 % of the experimental frequency).
-    Counts and yes/no claims (``yes=1`` rows) are exact.
+Tolerances
+    the kinds of ``data/tolerances.csv`` (:func:`squeal.validation.tolerances`,
+    where each is justified): ``freq_component`` (3 %, the disc on the
+    thesis's mesh), ``freq_pad`` (5 %), ``error_vs_exp_pp`` /
+    ``error_vs_exp_pp_pad`` (3 / 5 points on (FE - exp) / exp) and their Hz
+    forms ``error_vs_exp_hz`` / ``error_vs_exp_hz_pad`` (scaled by the
+    experimental frequency), ``reduction_shift_pp``, ``count``, ``exact``,
+    ``claim`` (``yes=1`` rows).
+
+Counterparts and stand-ins
+    a thesis pad mode whose partner by the pairing rule has another label
+    (another type of mode by our label rule, e.g. the thesis's twisting T2
+    against our in-plane IP) has no counterpart: its rows are ``differs``
+    ("no counterpart"), and the comparison with the partner is shown as a
+    stand-in row, not counted.
 """
 
 from __future__ import annotations
@@ -63,13 +66,9 @@ from .analytic import annular_plate_frequencies
 from .data import load_table
 from .models import (DISC_RADII_M, DiscModel, PadModel, disc_model, pad_model,
                      pad_model_backplate)
-from .validation import ComparisonTable, Row, compare, round_sig
+from .validation import NO_COUNTERPART, ComparisonTable, Row, compare, round_sig, row
 
 __all__ = [
-    "SAME_MESH_TOL",
-    "PAD_TOL",
-    "EXP_TOL_PP",
-    "PAD_EXP_TOL_PP",
     "ANGLES_DEG",
     "REFINEMENTS",
     "ORDERS",
@@ -105,10 +104,6 @@ __all__ = [
     "supporting_tables",
 ]
 
-SAME_MESH_TOL = 0.03
-PAD_TOL = 0.05
-EXP_TOL_PP = 3.0
-PAD_EXP_TOL_PP = 5.0
 #: angular definitions of the Fig 4.3 study (degrees per segment)
 ANGLES_DEG = (20, 15, 12, 10, 8, 6)
 #: refinement factors q of the converged-mesh study: q x 60 segments, each deck ring split in q
@@ -138,13 +133,40 @@ def _group(group: str) -> pd.DataFrame:
 _sig = round_sig
 
 
-def _row(quantity, thesis, ours, tol, source, reason, unit, tol_kind="rel", sig=4) -> Row:
-    ours = None if ours is None or not np.isfinite(ours) else _sig(ours)
-    return Row(quantity, float(thesis), ours, _sig(tol), source, reason, unit, tol_kind, sig=sig)
+def _row(quantity, thesis, ours, kind, source, reason, unit, sig=4, scale=None, **flags) -> Row:
+    return row(kind, quantity, thesis, ours, source=source, reason=reason, unit=unit, sig=sig,
+               scale=None if scale is None else _sig(scale), **flags)
 
 
 def _claim(quantity, holds: bool, source, reason) -> Row:
-    return Row(quantity, 1.0, 1.0 if holds else 0.0, 0.0, source, reason, _YES, "abs", sig=1)
+    return Row(quantity, 1.0, 1.0 if holds else 0.0, kind="claim", source=source, reason=reason, unit=_YES, sig=1)
+
+
+def _has_counterpart(thesis_label, *ours_labels) -> bool:
+    """Our partner(s) of a thesis pad mode carry its label (suffix a/b dropped)."""
+    return all(o is not None and _base_label(thesis_label) == o for o in ours_labels)
+
+
+def _paired_rows(quantity, thesis_label, ours_labels, thesis, ours, kind, source, reason, unit, sig=4,
+                 scale=None) -> list[Row]:
+    """The row of a paired pad mode, or, without a counterpart, a no-counterpart and a stand-in row.
+
+    ``ours_labels``: our partner's label(s) the value is made of (full and/or
+    Guyan).  ``quantity`` gets the suffix ``(ours X)``, ``(no counterpart)`` or
+    ``(stand-in: ours X)``.
+    """
+    labs = tuple(ours_labels)
+    ours_txt = "/".join(dict.fromkeys(str(o) for o in labs))
+    if _has_counterpart(thesis_label, *labs):
+        return [_row(f"{quantity} (ours {ours_txt})", thesis, ours, kind, source, reason, unit, sig, scale)]
+    why = (f"{NO_COUNTERPART}: no mode of ours of the thesis's type ({_base_label(thesis_label)}) is paired "
+           f"with it; the pairing rule gives our {ours_txt}, by our label rule another type of mode")
+    out = [_row(f"{quantity} (no counterpart)", thesis, None, kind, source, why, unit, sig, scale,
+                no_counterpart=True)]
+    if all(o is not None for o in labs) and ours is not None and np.isfinite(ours):
+        out.append(_row(f"{quantity} (stand-in: ours {ours_txt})", thesis, ours, kind, source, reason, unit, sig,
+                        scale, stand_in=True))
+    return out
 
 
 def _exp_key(n):
@@ -231,16 +253,16 @@ def disc_fe_table() -> ComparisonTable:
            "*": "outside the same-mesh tolerance"}
     for n in ORDERS:
         v, src = _pub(f"disc_fe_{n}d")
-        rows.append(_row(f"{n}D, 6 deg mesh", v, f[n], SAME_MESH_TOL, src, why, "Hz"))
+        rows.append(_row(f"{n}D, 6 deg mesh", v, f[n], "freq_component", src, why, "Hz"))
         if n == 6:
             v, src = _pub("disc_fe_6d_t84")
-            rows.append(_row("6D, 6 deg mesh (Table 8.4 value)", v, f[n], SAME_MESH_TOL, src,
+            rows.append(_row("6D, 6 deg mesh (Table 8.4 value)", v, f[n], "freq_component", src,
                              "Fig 4.7e prints 6518 Hz, Table 8.4 6578 Hz for the same plain disc; "
                              "ours lies nearer 6518", "Hz"))
     v, src = _pub("disc_fe_n_diametral")
     rows.append(_row("diametral orders (no nodal circle) in 1-14 kHz", v,
-                     _n_diametral(thesis_disc(), _BAND), 0, src,
-                     "2D ... 8D; 9D lies just above 14 kHz", "-", "abs", sig=1))
+                     _n_diametral(thesis_disc(), _BAND), "count", src,
+                     "2D ... 8D; 9D lies just above 14 kHz", "-", sig=1))
     return compare("Disc on the thesis mesh (Fig 4.7): thesis FE vs ours", rows)
 
 
@@ -250,7 +272,7 @@ def disc_reduced_table() -> ComparisonTable:
     rows = []
     for n in ORDERS:
         v, src = _pub(f"disc_fe_{n}d")
-        rows.append(_row(f"{n}D, reduced (300 UZ masters)", v, g.loc[n, "guyan_hz"], SAME_MESH_TOL,
+        rows.append(_row(f"{n}D, reduced (300 UZ masters)", v, g.loc[n, "guyan_hz"], "freq_component",
                          src, {"*": "Guyan reduction onto the deck's UZ masters raises each diametral "
                                     f"frequency by {g.loc[n, 'shift_pct']:.2f} %"}, "Hz"))
     return compare("Disc, reduced like the thesis (reduced Householder ~ Guyan): thesis FE vs ours", rows)
@@ -264,25 +286,25 @@ def disc_experiment_table() -> ComparisonTable:
         e, src = _pub(_exp_key(n))
         k = f"{n}D"
         rows.append(_row(f"{k}: (FE - exp) / exp", df.loc[k, "thesis_vs_exp_pct"],
-                         df.loc[k, "ours_vs_exp_pct"], EXP_TOL_PP, f"Table 4.2; Fig 4.7 ({src})",
+                         df.loc[k, "ours_vs_exp_pct"], "error_vs_exp_pp", f"Table 4.2; Fig 4.7 ({src})",
                          {"*": "the thesis's FE is 0.2-1.4 % from ours, so its offset from the "
-                               "experiment carries over"}, "%", "abs", sig=3))
+                               "experiment carries over"}, "%", sig=3))
     e2, _ = _pub("disc_exp_2d")
     e8, _ = _pub("disc_exp_8d")
     v, src = _pub("diff_2d_hz")
-    rows.append(_row("2D: experiment - FE", v, e2 - df.loc["2D", "ours_hz"], EXP_TOL_PP / 100 * e2, src,
+    rows.append(_row("2D: experiment - FE", v, e2 - df.loc["2D", "ours_hz"], "error_vs_exp_hz", src,
                      {"*": "the thesis blames its boundary model; the simplified annulus, pinned at 68 mm "
                            "without the top hat, is too soft in 2D (the clamped variant overshoots, "
-                           "see the variants)"}, "Hz", "abs"))
+                           "see the variants)"}, "Hz", scale=e2))
     for key, n in (("diff_2d_pct", 2), ("diff_3d_pct", 3), ("diff_8d_pct", 8)):
         v, src = _pub(key)
         rows.append(_row(f"{n}D: |FE - exp| / exp", v, abs(df.loc[f"{n}D", "ours_vs_exp_pct"]),
-                         EXP_TOL_PP, src, "", "%", "abs", sig=3))
+                         "error_vs_exp_pp", src, "", "%", sig=3))
     v, src = _pub("diff_8d_hz")
     stiff = 100 * (df.loc["8D", "ours_hz"] / convergence_study().loc["extrapolated", "8D"] - 1)
-    rows.append(_row("8D: FE - experiment", v, df.loc["8D", "ours_hz"] - e8, EXP_TOL_PP / 100 * e8, src,
+    rows.append(_row("8D: FE - experiment", v, df.loc["8D", "ours_hz"] - e8, "error_vs_exp_hz", src,
                      f"the 6 deg mesh is {stiff:.1f} % stiffer than the converged shell in 8D "
-                     "(convergence study): most of the 8D error is discretisation", "Hz", "abs"))
+                     "(convergence study): most of the 8D error is discretisation", "Hz", scale=e8))
     err = df["ours_vs_exp_pct"].abs()
     _, src = _pub("claim_err_lt10")
     rows.append(_claim("errors < 10 % except 2D and 3D", bool((err.drop(["2D", "3D"]) < 10).all()), src,
@@ -377,13 +399,13 @@ def convergence_table() -> ComparisonTable:
     rows = []
     v, src = _pub("full_8d_hz")
     rows.append(_row("8D: refined model - experiment", v, conv["8D"] - exp["8D"],
-                     EXP_TOL_PP / 100 * exp["8D"], src,
+                     "error_vs_exp_hz", src,
                      "thesis: full brick disc with the top hat (1380 bricks); ours: the same shell "
                      "annulus converged (Richardson). Both put a better-resolved disc near +1-2.4 % "
-                     "in 8D", "Hz", "abs"))
+                     "in 8D", "Hz", scale=exp["8D"]))
     v, src = _pub("full_8d_pct")
     rows.append(_row("8D: refined model, relative difference", v, 100 * (conv["8D"] / exp["8D"] - 1),
-                     EXP_TOL_PP, src, "", "%", "abs", sig=3))
+                     "error_vs_exp_pp", src, "", "%", sig=3))
     _, src = _pub("claim_full_better")
     hi = ["5D", "6D", "7D", "8D"]
     closer = (conv[hi] - exp[hi]).abs() < (coarse[hi] - exp[hi]).abs()
@@ -585,14 +607,14 @@ def pad_fe_table(kind: str = "guyan") -> ComparisonTable:
                            f"stiffen by {r['guyan_shift_pct']:.0f} % (full {r['full_hz']:.0f} Hz, "
                            f"{100 * (r['full_hz'] / r['thesis_hz'] - 1):+.1f} %); the thesis calls its "
                            "mode twisting: the pairing of this group (T2-T3) is uncertain"}
-        rows.append(_row(f"{r['thesis_label']} (ours {ours_lab})", r["thesis_hz"], r[f"{kind}_hz"], PAD_TOL,
-                         prov[i], reason, "Hz"))
+        rows += _paired_rows(r["thesis_label"], r["thesis_label"], [ours_lab], r["thesis_hz"], r[f"{kind}_hz"],
+                             "freq_pad", prov[i], reason, "Hz")
     if kind == "guyan":
         v, src = _pub("pad_fe_n_modes")
-        rows.append(_row("modes in 1-14 kHz", v, len(m), 0, src,
+        rows.append(_row("modes in 1-14 kHz", v, len(m), "count", src,
                          {"reproduced": "as the thesis's reduced model; the full model has one more "
                                         "(its T2 at 13.96 kHz rises above 14 kHz when reduced)",
-                          "*": "count of the reduced model in the band"}, "-", "abs", sig=1))
+                          "*": "count of the reduced model in the band"}, "-", sig=1))
     title = {"guyan": "Pad (§4.4.2): thesis reduced FE vs our Guyan reduction (SUBPAD1 masters)",
              "full": "Pad (§4.4.2): thesis reduced FE vs our full model"}[kind]
     return compare(title, rows)
@@ -603,22 +625,23 @@ def pad_reduction_table() -> ComparisonTable:
     pp = pad_pairing().set_index("thesis_label")
     rows = []
     full_t2, src = _pub("pad_t2a_full_hz")
-    rows.append(_row("T2a, full model", full_t2, pp.loc["T2", "full_hz"], PAD_TOL, src,
-                     {"*": f"our partner of T2a is the {pp.loc['T2', 'full_label']} mode; the thesis's "
-                           "full solution shows T2a 12-14 % below its reduced value, and only our "
-                           "in-plane modes move that much under the deck's masters"}, "Hz"))
+    t2 = pp.loc["T2"]
+    rows += _paired_rows("T2a, full model", "T2", [t2["full_label"]], full_t2, t2["full_hz"], "freq_pad", src,
+                         {"*": f"our partner of T2a is the {t2['full_label']} mode; the thesis's "
+                               "full solution shows T2a 12-14 % below its reduced value, and only our "
+                               "in-plane modes move that much under the deck's masters"}, "Hz")
     red_t2 = float(published().loc["pad_fe_t2", "value"])
     for key, red, what in (("pad_fe_t2", red_t2, "§4.4.2 value 9579"),
                            ("derived_t2a_reduced", _pub("derived_t2a_reduced")[0], "§4.6 implied 9479")):
-        rows.append(_row(f"T2a: reduced / full - 1 ({what})", 100 * (red / full_t2 - 1),
-                         pp.loc["T2", "guyan_shift_pct"], 3.0, _pub(key)[1],
-                         {"*": "ours: Guyan onto the 247 SUBPAD1 masters; every transverse mode of ours "
-                               "shifts by less than 1.7 %"}, "%", "abs", sig=3))
+        rows += _paired_rows(f"T2a: reduced / full - 1 ({what})", "T2", [t2["full_label"], t2["guyan_label"]],
+                             100 * (red / full_t2 - 1), t2["guyan_shift_pct"], "reduction_shift_pp", _pub(key)[1],
+                             {"*": "ours: Guyan onto the 247 SUBPAD1 masters; every transverse mode of ours "
+                                   "shifts by less than 1.7 %"}, "%", sig=3)
     tw = pp.loc["T2b"]
-    rows.append(_row("T2b: reduced / full - 1", 0.0, tw["guyan_shift_pct"], 3.0,
-                     "§4.6 (line 1848): only T2a is quoted as moved",
-                     "the thesis quotes a reduced/full gap for T2a alone; a transverse mode barely moves",
-                     "%", "abs", sig=3))
+    rows += _paired_rows("T2b: reduced / full - 1", "T2b", [tw["full_label"], tw["guyan_label"]], 0.0,
+                         tw["guyan_shift_pct"], "reduction_shift_pp", "§4.6 (line 1848): only T2a is quoted as moved",
+                         "the thesis quotes a reduced/full gap for T2a alone; a transverse mode barely moves",
+                         "%", sig=3)
     return compare("Pad: reduced vs full (§4.6)", rows)
 
 
@@ -637,21 +660,23 @@ def pad_experiment_table() -> ComparisonTable:
         if r["exp_label"] is None:
             continue
         e = r["exp_hz"]
-        rows.append(_row(f"{r['thesis_label']}: (FE - exp) / exp (ours {r['guyan_label']})",
-                         100 * (r["thesis_hz"] / e - 1), 100 * (r["guyan_hz"] / e - 1), PAD_EXP_TOL_PP,
-                         str(ex.loc[r["exp_label"], "provenance"]),
-                         {"*": "thesis FE and ours, both reduced onto the deck masters, against the "
-                               "same measurement"}, "%", "abs", sig=3))
+        rows += _paired_rows(f"{r['thesis_label']}: (FE - exp) / exp", r["thesis_label"], [r["guyan_label"]],
+                             100 * (r["thesis_hz"] / e - 1), 100 * (r["guyan_hz"] / e - 1), "error_vs_exp_pp_pad",
+                             str(ex.loc[r["exp_label"], "provenance"]),
+                             {"*": "thesis FE and ours, both reduced onto the deck masters, against the "
+                                   "same measurement"}, "%", sig=3)
     e_t2, _ = _pub("pad_exp_t2a")
     t2 = pp.set_index("thesis_label").loc["T2"]
     v, src = _pub("pad_t2a_reduced_diff_hz")
-    rows.append(_row("T2a: reduced FE - experiment", v, t2["guyan_hz"] - e_t2, PAD_EXP_TOL_PP / 100 * e_t2,
-                     src, "ours: Guyan-reduced partner minus Table 4.3's 8770 Hz; the thesis's 529 Hz and "
-                          "5.90 % imply an experimental 8950 Hz, not 8770", "Hz", "abs"))
+    rows += _paired_rows("T2a: reduced FE - experiment", "T2", [t2["guyan_label"]], v, t2["guyan_hz"] - e_t2,
+                         "error_vs_exp_hz_pad", src,
+                         "ours: Guyan-reduced partner minus Table 4.3's 8770 Hz; the thesis's 529 Hz and "
+                         "5.90 % imply an experimental 8950 Hz, not 8770", "Hz", scale=e_t2)
     v, src = _pub("pad_t2a_full_diff_hz")
-    rows.append(_row("T2a: experiment - full FE", v, e_t2 - t2["full_hz"], PAD_EXP_TOL_PP / 100 * e_t2, src,
-                     "561 Hz is 8950 - 8389 (the implied reference); from 8770 it would be 381 Hz",
-                     "Hz", "abs"))
+    rows += _paired_rows("T2a: experiment - full FE", "T2", [t2["full_label"]], v, e_t2 - t2["full_hz"],
+                         "error_vs_exp_hz_pad", src,
+                         "561 Hz is 8950 - 8389 (the implied reference); from 8770 it would be 381 Hz",
+                         "Hz", scale=e_t2)
     _, src = _pub("pad_claim_be_missing")
     full = pad_modes("full")
     rows.append(_claim("no FE mode for the bent-ears mode (BE)", "BE" not in set(full["label"]), src,
@@ -786,22 +811,22 @@ def sizes_table() -> ComparisonTable:
     rows = []
     v, src = _pub("t41_angle_simple")
     n_seg = np.unique(np.round(thesis_disc().mesh.cylindrical()[1], 9)).size
-    rows.append(_row("simplified disc: angular definition", v, 360 / n_seg, 0, src, "", "deg", "abs",
+    rows.append(_row("simplified disc: angular definition", v, 360 / n_seg, "exact", src, "", "deg",
                      sig=1))
     v, src = _pub("t41_elements_simple")
-    rows.append(_row("simplified disc: elements", v, d["elements"], 0, src, "the SUBDISC shells", "-", "abs",
+    rows.append(_row("simplified disc: elements", v, d["elements"], "count", src, "the SUBDISC shells", "-",
                      sig=3))
     v, src = _pub("t41_dof_simple")
-    rows.append(_row("simplified disc: total DOFs", v, d["free_dof"], 0, src,
+    rows.append(_row("simplified disc: total DOFs", v, d["free_dof"], "count", src,
                      {"*": f"ours: {d['total_dof']:.0f} DOFs (360 nodes x 6), {d['free_dof']:.0f} free after "
                            "pinning the 60 inner nodes; 1800 = 300 nodes x 6 (the nodes off the inner edge) "
                            "or 360 x 5 (no drilling DOF): the thesis's count cannot be told apart"},
-                     "-", "abs"))
+                     "-"))
     for key, what in (("t41_elements_full", "full disc: elements"), ("t41_dof_full", "full disc: total DOFs")):
         v, src = _pub(key)
-        rows.append(_row(what, v, None, 0, src,
-                         "the full model's top-hat geometry is in Fig 4.1, which the text lost; not rebuilt",
-                         "-", "abs"))
+        rows.append(_row(what, v, None, "count", src,
+                         "the thesis does not give the full model's top-hat geometry (Fig 4.1, lost from the "
+                         "text); not rebuilt", "-"))
     v, src = _pub("masters_limit")
     for name in s.index:
         rows.append(_claim(f"{name}: masters within the ~310 limit", s.loc[name, "masters"] <= v, src,

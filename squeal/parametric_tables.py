@@ -4,8 +4,8 @@ Each function recomputes one group of published Chapter 8 numbers
 (``data/ch8_published.csv``) from the study results of
 :func:`squeal.parametric.run_cases` (or, for the free discs, directly) and
 returns a :class:`squeal.validation.ComparisonTable`.  The notebook
-``book/ch8_parametric.ipynb`` prints them, ``tests/test_parametric_tables.py``
-asserts their statuses.
+``book/ch8_parametric.ipynb`` prints them; ``tests/test_verdicts.py`` checks
+that every status follows from the rules of :mod:`squeal.validation`.
 
 Which of our unstable modes is the thesis's mode X?
     Within each study our unstable *episodes* (contiguous unstable runs of a
@@ -21,17 +21,17 @@ Which of our unstable modes is the thesis's mode X?
     (span 0.6), with our exact onsets.  In the rotation study M, N, O, P are identified by the disc
     mode they are made of (:func:`squeal.parametric.rotation_summary`).
 
-Tolerances (fixed before comparing, as in Chapter 7):
+A thesis mode without a counterpart among ours gets ``differs`` (no
+counterpart) rows for its numbers, and so does a stated trend of such a mode.
 
-``KC_TOL`` = 50 MN/m: one step of the thesis's K_c grid.
-``MU_TOL`` = 0.05: half the thesis's mu step (0.1); it quotes 0.35 as well.
-``FREQ_TOL`` = 3 %: as Ch 7 (about twice our component-level differences).
-``REAL_TOL`` = 25 % (at least 5 1/s): real parts and frequency *splits*, both
-    second-order quantities (a split is a difference of two frequencies that
-    each carry the ~1 % model difference).
-``ANGLE_TOL`` = 6 deg: one rotation step; peak angles compared modulo 30 deg.
-``COUNT_TOL`` = 0.5: counts must agree; off by one is ``close``.
-Trend rows ("1 = holds") have tolerance 0: the trend holds or it does not.
+Tolerances: the kinds of ``data/tolerances.csv`` (:func:`squeal.validation.tolerances`,
+where each is justified, shared with Chapter 7): ``kc_grid`` (one step of the
+thesis's 50 MN/m grid), ``critical_mu`` (0.05), ``freq_coupled`` (3 %),
+``freq_component`` (free and slotted discs, 3 %), ``real_part`` (25 %, at least
+5 1/s), ``freq_split`` (25 %: frequency splits are second-order quantities),
+``angle`` (6 deg, peak angles compared modulo 30 deg), ``count`` and
+``diametral_order`` (any other count or order differs), ``exact`` (set-up),
+``claim`` (trend rows, "1 = holds").
 
 Real parts: the thesis prints ANSYS output, most likely sigma/2pi; every
 maximum real part is compared as sigma/2pi and, in a second row, as sigma.
@@ -51,18 +51,12 @@ import numpy as np
 import pandas as pd
 
 from . import parametric as pm
+from .coupled import CoupledOptions
 from .data import load_table
 from .models import disc_model
-from .validation import ComparisonTable, Row, compare, round_sig
+from .validation import NO_COUNTERPART, ComparisonTable, Row, compare, round_sig, row
 
 __all__ = [
-    "KC_TOL_MN",
-    "MU_TOL",
-    "FREQ_TOL",
-    "REAL_TOL",
-    "REAL_FLOOR",
-    "ANGLE_TOL_DEG",
-    "COUNT_TOL",
     "THESIS_ANGLE_OFFSET_DEG",
     "SLOT_COUNTS",
     "published",
@@ -81,13 +75,6 @@ __all__ = [
     "all_tables",
 ]
 
-KC_TOL_MN = 50.0
-MU_TOL = 0.05
-FREQ_TOL = 0.03
-REAL_TOL = 0.25
-REAL_FLOOR = 5.0
-ANGLE_TOL_DEG = 6.0
-COUNT_TOL = 0.5
 #: Thesis rotation angle minus ours (slot axis 30 deg vs our 27 deg ahead of the pad centre).
 THESIS_ANGLE_OFFSET_DEG = 3.0
 #: Slot numbers of Table 8.4 (0 = plain disc).
@@ -133,67 +120,64 @@ def _ch7_mid_f(letter):
 
 
 # ----------------------------------------------------------------------------- rows
-def _real_tol(v):
-    return max(REAL_FLOOR, REAL_TOL * abs(v))
+#: Why a thesis mode has no counterpart, unless a row says otherwise.
+_NO_MODE = "none of our significant unstable modes lies within 8 % of its frequency"
 
 
-def _row_kc(q, key, ours_mn, why):
+def _missing(x) -> bool:
+    return x is None or not np.isfinite(float(x))
+
+
+def _r(kind, q, key, ours, why, unit, sig=4, thesis=None, missing=_NO_MODE, digits=6):
+    """A row of ``kind`` for published ``key``; without a value of ours a no-counterpart row (``missing``: why)."""
     v, src = _pv(key)
-    return Row(q, v, None if ours_mn is None else _sig(ours_mn), KC_TOL_MN, src, why, "MN/m",
-               tol_kind="abs")
+    v = v if thesis is None else thesis
+    if _missing(ours):
+        return row(kind, q, v, None, source=src, reason=f"{NO_COUNTERPART}: {missing}", unit=unit, sig=sig,
+                   no_counterpart=True)
+    return row(kind, q, v, round_sig(float(ours), digits), source=src, reason=why, unit=unit, sig=sig)
 
 
-def _row_f(q, key, ours, why):
-    v, src = _pv(key)
-    return Row(q, v, None if ours is None else _sig(ours), FREQ_TOL, src, why, "Hz")
+def _row_kc(q, key, ours_mn, why, missing=_NO_MODE):
+    return _r("kc_grid", q, key, ours_mn, why, "MN/m", missing=missing)
 
 
-def _rows_real(q, key, ours_sigma, why):
+def _row_f(q, key, ours, why, missing=_NO_MODE):
+    return _r("freq_coupled", q, key, ours, why, "Hz", missing=missing)
+
+
+def _rows_real(q, key, ours_sigma, why, missing=_NO_MODE):
     """Two rows: the real part as sigma/2pi (primary) and as sigma."""
-    v, src = _pv(key)
-    a = None if ours_sigma is None else _sig(ours_sigma / _TWO_PI)
-    b = None if ours_sigma is None else _sig(ours_sigma)
-    return [Row(f"{q} as sigma/2pi", v, a, _real_tol(v), src, why, "1/s", tol_kind="abs", sig=3),
-            Row(f"{q} as sigma", v, b, _real_tol(v), src,
-                {"*": "the same real part read as sigma (1/s), the other convention",
-                 "not reproducible": _why(why, "not reproducible")}, "1/s", tol_kind="abs", sig=3)]
-
-
-def _why(why, status):
-    if isinstance(why, dict):
-        return why.get(status, why.get("*", ""))
-    return why
+    a = None if _missing(ours_sigma) else ours_sigma / _TWO_PI
+    return [_r("real_part", f"{q} as sigma/2pi", key, a, why, "1/s", sig=3, missing=missing),
+            _r("real_part", f"{q} as sigma", key, ours_sigma,
+               {"*": "the same real part read as sigma (1/s), the other convention"}, "1/s", sig=3, missing=missing)]
 
 
 def _row_count(q, key, ours, why):
-    v, src = _pv(key)
-    return Row(q, v, float(ours), COUNT_TOL, src, why, "-", tol_kind="abs")
+    return _r("count", q, key, float(ours), why, "-")
 
 
-def _row_mu(q, key, ours, why, thesis=None):
-    v, src = _pv(key)
-    v = v if thesis is None else thesis
-    return Row(q, v, None if ours is None or not np.isfinite(ours) else round(float(ours), 3), MU_TOL,
-               src, why, "-", tol_kind="abs", sig=3)
+def _row_mu(q, key, ours, why, thesis=None, missing=_NO_MODE):
+    return _r("critical_mu", q, key, None if _missing(ours) else round(float(ours), 3), why, "-", sig=3,
+              thesis=thesis, missing=missing)
 
 
-def _row_holds(q, key, holds, yes, no):
-    """A stated trend: thesis 1 (stated), ours 1 (holds) / 0; provenance from ``key``."""
-    _, src = _pv(key)
-    return Row(q, 1.0, None if holds is None else float(bool(holds)), 0.0, src,
-               {"reproduced": yes, "differs": no, "not reproducible": no}, "-", tol_kind="abs")
+def _row_holds(q, key, holds, yes, no, missing=_NO_MODE):
+    """A stated trend: thesis 1 (stated), ours 1 (holds) / 0 (None: no counterpart); provenance from ``key``."""
+    return _r("claim", q, key, None if holds is None else float(bool(holds)), {"reproduced": yes, "differs": no},
+              "-", thesis=1.0, missing=missing)
 
 
-_WHY_KC = {"reproduced": "within one 50 MN/m step", "close": "two or three steps away",
-           "differs": "our instability sets in / ends at another K_c",
-           "not reproducible": "no counterpart among our unstable modes"}
+_WHY_KC = {"reproduced": "within one 50 MN/m step (the thesis's value is known to one step of its grid)",
+           "close": "two or three steps away", "differs": "our instability sets in / ends at another K_c"}
 _WHY_F = {"reproduced": "matched mode within 3 %", "close": "matched mode, 3-9 % away",
-          "differs": "matched mode at another frequency",
-          "not reproducible": "no counterpart among our unstable modes"}
+          "differs": "matched mode at another frequency"}
 _WHY_RE = {"reproduced": "real part within tolerance", "close": "same order, off by 25-75 %",
-           "differs": "real part differs: growth rates depend on the coalescence details",
-           "not reproducible": "no counterpart among our unstable modes"}
+           "differs": "real part differs: growth rates depend on the coalescence details"}
 _WHY_N = {"*": "significant episodes (max sigma/2pi >= 10 1/s) in 2-11 kHz"}
+_WHY_MU = {"*": "exact coalescence point of our matched mode (root finding); the thesis's value is known to half "
+                "its 0.1 mu step"}
 
 
 def matches(res: dict, name: str, refs: dict, kc_span=550e6, use_onset=False) -> dict:
@@ -215,11 +199,10 @@ def _max_sigma(res, name):
 
 
 def _exists(q, key, e):
-    v, src = _pv(key)
-    return Row(q, 1.0, 0.0 if e is None else 1.0, 0.0, src,
-               {"reproduced": "one of our significant unstable modes matches (8 % gate)",
-                "differs": "none of our significant unstable modes lies within 8 % of its frequency"},
-               "-", tol_kind="abs")
+    _, src = _pv(key)
+    return Row(q, 1.0, 0.0 if e is None else 1.0, kind="claim", source=src,
+               reason={"reproduced": "one of our significant unstable modes matches (8 % gate)",
+                       "differs": _NO_MODE}, unit="-")
 
 
 def _kc(e, col):
@@ -234,22 +217,17 @@ def _sg(e, col="max_sigma"):
 def setup_table(res=None) -> ComparisonTable:
     """§8.2: the baseline of the studies as our model uses it, and its number of unstable modes."""
     res = results(res)
-    from .coupled import CoupledOptions
     o = CoupledOptions()
     rows = [
-        Row("friction coefficient of the baseline", _pv("mu_baseline")[0], o.mu, 0.0,
-            _pv("mu_baseline")[1], {"*": "squeal.coupled default"}, "-", tol_kind="abs"),
-        Row("support stiffness K_s", _pv("ks_baseline")[0], o.ks / 1e6, 0.0, _pv("ks_baseline")[1],
-            {"*": "per deck spring K_s/20 (outboard 30 springs: 1.5 K_s, declared ch7-support-mode)"},
-            "MN/m", tol_kind="abs"),
-        Row("abutment stiffness per spring node", _pv("ka_node_baseline")[0], o.abutment_stiffness / 1e6,
-            0.0, _pv("ka_node_baseline")[1], {"*": "UX and UY spring at two nodes per ear (deck-abutments)"},
-            "MN/m", tol_kind="abs"),
-        Row("abutment stiffness per pad end", _pv("ka_ear_baseline")[0],
-            2 * pm.BASELINE_ABUTMENT_N_PER_M / 1e6, 0.0, _pv("ka_ear_baseline")[1],
-            {"*": "two nodes per end"}, "MN/m", tol_kind="abs"),
-        Row("largest K_c of the sweeps", _pv("kc_max")[0], float(res["baseline"].values.max()) / 1e6, 0.0,
-            _pv("kc_max")[1], {"*": "50-600 MN/m grid"}, "MN/m", tol_kind="abs"),
+        _r("exact", "friction coefficient of the baseline", "mu_baseline", o.mu, {"*": "squeal.coupled default"}, "-"),
+        _r("exact", "support stiffness K_s", "ks_baseline", o.ks / 1e6,
+           {"*": "per deck spring K_s/20 (outboard 30 springs: 1.5 K_s, declared ch7-support-mode)"}, "MN/m"),
+        _r("exact", "abutment stiffness per spring node", "ka_node_baseline", o.abutment_stiffness / 1e6,
+           {"*": "UX and UY spring at two nodes per ear (deck-abutments)"}, "MN/m"),
+        _r("exact", "abutment stiffness per pad end", "ka_ear_baseline", 2 * pm.BASELINE_ABUTMENT_N_PER_M / 1e6,
+           {"*": "two nodes per end"}, "MN/m"),
+        _r("exact", "largest K_c of the sweeps", "kc_max", float(res["baseline"].values.max()) / 1e6,
+           {"*": "50-600 MN/m grid"}, "MN/m"),
         _row_count("baseline: number of unstable modes", "n_unstable_baseline", _n_sig(res, "baseline"),
                    _WHY_N),
     ]
@@ -323,28 +301,25 @@ def mu_table(res=None) -> ComparisonTable:
         if m == "A":
             lo, hi = _pv("muA_onset_lo")[0], _pv("muA_onset_hi")[0]
             rows.append(_row_mu("mode A: critical mu (thesis: between 0.4 and 0.5)", "muA_onset_hi",
-                                onset, {"*": "exact coalescence point of our matched mode"},
+                                onset, _WHY_MU,
                                 thesis=0.5 * (lo + hi)))
         else:
             rows.append(_row_mu(f"mode {m}: critical mu", f"mu{m}_onset", onset,
-                                {"*": "exact coalescence point of our matched mode",
-                                 "not reproducible": "no counterpart among our unstable modes"}))
+                                _WHY_MU))
         pair = [None, None] if e is None else _pair_before(res, name, e, 0.1)
         for j, c in enumerate(("lower", "upper")):
-            why = {"*": "the member of our coalescing pair, followed back to mu = 0.1",
-                   "not reproducible": ("no counterpart among our unstable modes" if e is None else
-                                        "this member passes through another coalescence before mu = 0.1 "
-                                        "is reached: its starting frequency is not defined")}
+            why = {"*": "the member of our coalescing pair, followed back to mu = 0.1"}
+            gone = (_NO_MODE if e is None else "our member of the pair passes through another coalescence "
+                    "before mu = 0.1 is reached, so no mode of ours continues it to mu = 0.1")
             rows.append(_row_f(f"mode {m}: {c} frequency of the pair at mu = 0.1", f"mu{m}_f{j + 1}",
-                               pair[j], why))
+                               pair[j], why, missing=gone))
         rows.append(_row_f(f"mode {m}: frequency at coalescence", f"mu{m}_f_coal",
                            None if e is None else float(e["f_onset_hz"]),
-                           {"*": "our mode just past its exact onset", "not reproducible": _WHY_F["not reproducible"]}))
+                           {"*": "our mode just past its exact onset"}))
         if m == "A":
             s05 = None if e is None else _track_sigma_at(res, name, e, 0.5)
             rows += _rows_real("mode A: real part at mu = 0.5", "muA_re_05", s05,
-                               {"*": "our matched branch at mu = 0.5 (0 if still stable)",
-                                "not reproducible": "no counterpart"})
+                               {"*": "our matched branch at mu = 0.5 (0 if still stable)"})
             rows.append(_row_mu("mode A: mu of the largest real part", "muA_mu_at_max",
                                 None if e is None else float(e["p_at_max"]),
                                 {"*": "grid value (0.025 steps) of our matched episode's maximum"}))
@@ -352,7 +327,8 @@ def mu_table(res=None) -> ComparisonTable:
         ep = res[nm].significant()
         p = np.where(np.isfinite(ep["p_onset"]), ep["p_onset"], ep["p_first"]) if len(ep) else []
         rows.append(_row_mu(f"{lab}: minimum critical mu", key, float(np.min(p)) if len(p) else None,
-                            {"*": "smallest exact onset among our significant modes"}))
+                            {"*": "smallest exact onset among our significant modes"},
+                            missing="none of our modes becomes unstable"))
     t = res[name].table
     band = (t["f_hz"] >= 2000) & (t["f_hz"] <= 11000)
 
@@ -387,13 +363,12 @@ def abutment_table(res=None) -> ComparisonTable:
                        "every significant mode lies above 5 kHz", "a significant mode lies below 5 kHz")]
     rows += _rows_real("0.0024 MN/m: mode F max real part", "ka_low_F_re_max", _sg(F["abutment_low"]), _WHY_RE)
     rows += _rows_real("2.4 MN/m (baseline): mode F max real part", "ka_base_F_re_max", _sg(F["baseline"]), _WHY_RE)
-    v, src = _pv("ka_base_F_re_max")
     grows = None if F["abutment_low"] is None or F["baseline"] is None else \
         float(F["baseline"]["max_sigma"]) > float(F["abutment_low"]["max_sigma"])
-    rows.append(Row("mode F real part grows from 0.0024 to 2.4 MN/m (1 = holds)", 1.0,
-                    None if grows is None else float(grows), 0.0, src,
-                    {"reproduced": "F is more unstable with the baseline abutments",
-                     "differs": "F is not more unstable with the baseline abutments"}, "-", tol_kind="abs"))
+    rows.append(_row_holds("mode F real part grows from 0.0024 to 2.4 MN/m (1 = holds)", "ka_base_F_re_max", grows,
+                           "F is more unstable with the baseline abutments",
+                           "F is not more unstable with the baseline abutments",
+                           missing="mode F is not among our significant unstable modes in one of the two cases"))
     rows.append(_row_kc("2400 MN/m: mode F first unstable K_c", "ka_high_F_kc_lo",
                         _kc(F["abutment_high"], "p_first"), _WHY_KC))
     rows.append(_row_kc("2.4 MN/m: mode F first unstable K_c", "ka_base_F_kc_lo", _kc(F["baseline"], "p_first"),
@@ -537,13 +512,12 @@ def free_disc_table() -> ComparisonTable:
         sel = p[p["group"] == grp]
         for key, r in sel.iterrows():
             k = int(r["order"])
-            rows.append(Row(str(r["quantity"]), float(r["value"]), _lowest_of_order(case, k), FREQ_TOL,
-                            str(r["provenance"]),
-                            {"*": f"our lowest order-{k} mode of the {case} disc (deck density 7520 kg/m3)"}, "Hz"))
+            rows.append(_r("freq_component", str(r["quantity"]), key, _lowest_of_order(case, k),
+                           {"*": f"our lowest order-{k} mode of the {case} disc (deck density 7520 kg/m3)"}, "Hz",
+                           missing=f"our {case} disc has no mode of order {k} in its band", digits=9))
     for key, case in (("mmc_max_order", "almmc"), ("base_max_order", "baseline")):
-        v, src = _pv(key)
-        rows.append(Row(str(p.loc[key, "quantity"]), v, float(_max_order_below(case)), COUNT_TOL, src,
-                        {"*": "highest diametral order with a mode below 12 kHz"}, "-", tol_kind="abs"))
+        rows.append(_r("diametral_order", str(p.loc[key, "quantity"]), key, float(_max_order_below(case)),
+                       {"*": "highest diametral order with a mode below 12 kHz"}, "-"))
     return compare("Tables 8.1-8.3: free disc modes of the Al-MMC, 8000 GPa and rigid discs", rows)
 
 
@@ -568,10 +542,9 @@ def material_table(res=None) -> ComparisonTable:
     for b in (1, 2):
         lo, hi = _pv(f"e8000_band{b}_lo")[0], _pv(f"e8000_band{b}_hi")[0]
         hit = bool(np.any((s["f_max_hz"] >= lo) & (s["f_min_hz"] <= hi)))
-        v, src = _pv(f"e8000_band{b}_lo")
-        rows.append(Row(f"E = 8000 GPa: an unstable mode in {lo / 1e3:g}-{hi / 1e3:g} kHz (1 = holds)", 1.0, float(hit),
-                        0.0, src, {"reproduced": "one of our significant modes overlaps the band",
-                                   "differs": "none of our significant modes overlaps the band"}, "-", tol_kind="abs"))
+        rows.append(_row_holds(f"E = 8000 GPa: an unstable mode in {lo / 1e3:g}-{hi / 1e3:g} kHz (1 = holds)",
+                               f"e8000_band{b}_lo", hit, "one of our significant modes overlaps the band",
+                               "none of our significant modes overlaps the band"))
     refs = {f"RD{i}": dict(f=0.5 * (_pv(f"rd{i}_f_lo")[0] + _pv(f"rd{i}_f_hi")[0]), p=None) for i in (1, 2, 3)}
     mr = matches(res, "rigid_disc", refs)
     for i in (1, 2, 3):
@@ -585,7 +558,8 @@ def material_table(res=None) -> ComparisonTable:
     rows.append(_row_holds("rigid disc: the disc carries < 1 % of the kinetic energy of every unstable mode (1 = holds)",
                            "rd_no_diametral", None if ed is None else ed < 0.01,
                            f"largest disc energy share {ed:.1e}" if ed is not None else "",
-                           f"largest disc energy share {ed:.1e}" if ed is not None else "no unstable mode"))
+                           f"largest disc energy share {ed:.1e}" if ed is not None else "",
+                           missing="none of our rigid-disc modes is unstable"))
     hits = []
     for n in ("baseline", "almmc", "e8000", "rigid_disc"):
         s = res[n].significant()
@@ -623,18 +597,16 @@ def slots_table() -> ComparisonTable:
         for k in range(2, 9):
             for c in ("f1", "f2"):
                 key = f"t84_s{n}_o{k}_{c}"
-                rows.append(Row(str(p.loc[key, "quantity"]), float(p.loc[key, "value"]),
-                                _sig(d.loc[k, f"{c}_hz"]), FREQ_TOL, str(p.loc[key, "provenance"]),
-                                {"*": "our slotted disc (slots on every 10.2 mm ring)"}, "Hz"))
+                rows.append(_r("freq_component", str(p.loc[key, "quantity"]), key, d.loc[k, f"{c}_hz"],
+                               {"*": "our slotted disc (slots on every 10.2 mm ring)"}, "Hz"))
     for key, n in (("sep4_6d", 4), ("sep6_6d", 6), ("sep12_6d", 12), ("s6_sep_fig", 6)):
-        v, src = _pv(key)
-        rows.append(Row(str(p.loc[key, "quantity"]), v, _sig(_doublets(n).set_index("order").loc[6, "split_hz"]),
-                        REAL_TOL, src, {"*": "f2 - f1 of our 6D pair"}, "Hz"))
+        rows.append(_r("freq_split", str(p.loc[key, "quantity"]), key,
+                       _doublets(n).set_index("order").loc[6, "split_hz"], {"*": "f2 - f1 of our 6D pair"}, "Hz"))
     d6 = _doublets(6).set_index("order")
-    rows.append(_row_f("six slots: lower 6D frequency (Fig 8.15)", "s6_lower_6d", d6.loc[6, "f1_hz"],
-                       {"*": "our lower 6D mode"}))
-    rows.append(_row_f("six slots: upper 6D frequency (Fig 8.16)", "s6_upper_6d", d6.loc[6, "f2_hz"],
-                       {"*": "our upper 6D mode"}))
+    rows.append(_r("freq_component", "six slots: lower 6D frequency (Fig 8.15)", "s6_lower_6d", d6.loc[6, "f1_hz"],
+                   {"*": "our lower 6D mode"}, "Hz"))
+    rows.append(_r("freq_component", "six slots: upper 6D frequency (Fig 8.16)", "s6_upper_6d", d6.loc[6, "f2_hz"],
+                   {"*": "our upper 6D mode"}, "Hz"))
     disc6 = pm.slotted_disc_model(6)
     off = pm.antinode_offset_deg(disc6, d6.loc[6, "f1_hz"], 6)
     off_u = pm.antinode_offset_deg(disc6, d6.loc[6, "f2_hz"], 6)
@@ -651,11 +623,11 @@ def slots_table() -> ComparisonTable:
               for k in range(2, 9)}
         ours = _split_rule_holds(n, lambda k: d.loc[k, "rel_split"] > 1e-4)
         rows.append(Row(f"{n} slots: the orders that split are those with 2k = 0 mod {n} (1 = holds)",
-                        float(_split_rule_holds(n, lambda k: th[k])), float(ours), 0.0,
-                        f"Table 8.4 lines 3070-3079; §8.8 line 3081",
-                        {"reproduced": "thesis table and our disc both follow the symmetry rule "
-                                       "(relative split > 1e-4 counts as split)",
-                         "differs": "the split pattern departs from the rule"}, "-", tol_kind="abs"))
+                        float(_split_rule_holds(n, lambda k: th[k])), float(ours), kind="claim",
+                        source="Table 8.4 lines 3070-3079; §8.8 line 3081",
+                        reason={"reproduced": "thesis table and our disc both follow the symmetry rule "
+                                              "(relative split > 1e-4 counts as split)",
+                                "differs": "the split pattern departs from the rule"}, unit="-"))
     return compare("Table 8.4, Fig 8.13: free-free diametral pairs of the slotted discs", rows)
 
 
@@ -676,11 +648,12 @@ def slots_variant_table() -> ComparisonTable:
             if not pm.splits_expected(n, k):
                 continue
             a, b = float(p.loc[f"t84_s{n}_o{k}_f1", "value"]), float(p.loc[f"t84_s{n}_o{k}_f2", "value"])
-            rows.append(Row(f"{n} slots, {k}D: separation f2 - f1 (variant)", b - a, _sig(d.loc[k, "split_hz"]),
-                            REAL_TOL, f"Table 8.4 (printed 8.3) lines {3070 + 2 * SLOT_COUNTS[1:].index(n)}-"
-                                      f"{3071 + 2 * SLOT_COUNTS[1:].index(n)}",
-                            {"*": "slots on the rings r >= 89.5 mm only (reading variant, chosen after comparing)"},
-                            "Hz"))
+            rows.append(row("freq_split", f"{n} slots, {k}D: separation f2 - f1 (variant)", b - a,
+                            _sig(d.loc[k, "split_hz"]),
+                            source=f"Table 8.4 (printed 8.3) lines {3070 + 2 * SLOT_COUNTS[1:].index(n)}-"
+                                   f"{3071 + 2 * SLOT_COUNTS[1:].index(n)}",
+                            reason={"*": "slots on the rings r >= 89.5 mm only (reading variant, chosen after "
+                                         "comparing)"}, unit="Hz"))
     return compare("Table 8.4 variant: slots over the friction path only (r >= 89.5 mm)", rows)
 
 
@@ -701,50 +674,49 @@ def rotation_table(res=None) -> ComparisonTable:
     cols = [c for c in rs.columns if c != "angle_deg"]
     same = bool(np.allclose(r0[cols].astype(float).fillna(-1).to_numpy(),
                             r60[cols].astype(float).fillna(-1).to_numpy(), atol=1e-6))
-    v, src = _pv("rot_period")
-    rows = [Row("60 deg rotation reproduces 0 deg (1 = holds)", 1.0, float(same), 0.0, src,
-                {"reproduced": "every entry of the 60 deg row equals the 0 deg row",
-                 "differs": "the 60 deg result differs from 0 deg"}, "-", tol_kind="abs")]
+    rows = [_row_holds("60 deg rotation reproduces 0 deg (1 = holds)", "rot_period", same,
+                       "every entry of the 60 deg row equals the 0 deg row", "the 60 deg result differs from 0 deg")]
     for lab, lo, hi in (("M", "rot_M_kc_lo", "rot_M_kc_hi"), ("N", "rot_N_kc_lo", "rot_N_kc_hi")):
         have = r0[lab] > 0
-        why = {"*": f"K_c range of our unstable {lab} points at 0 deg (25 MN/m grid)",
-               "not reproducible": f"our mode {lab} is stable at 0 deg"}
-        rows.append(_row_kc(f"0 deg: mode {lab} first unstable K_c", lo, r0[f"{lab}_kc_lo"] if have else None, why))
-        rows.append(_row_kc(f"0 deg: mode {lab} last unstable K_c", hi, r0[f"{lab}_kc_hi"] if have else None, why))
+        why = {"*": f"K_c range of our unstable {lab} points at 0 deg (ours on a 25 MN/m grid; the thesis's value "
+                    "is known to one step of its 50 MN/m grid)"}
+        gone = f"our mode {lab} is stable at 0 deg"
+        rows.append(_row_kc(f"0 deg: mode {lab} first unstable K_c", lo, r0[f"{lab}_kc_lo"] if have else None, why,
+                            missing=gone))
+        rows.append(_row_kc(f"0 deg: mode {lab} last unstable K_c", hi, r0[f"{lab}_kc_hi"] if have else None, why,
+                            missing=gone))
     for lab, key in (("O", "rot_O_kc_lo"), ("P", "rot_P_kc_lo")):
         have = r0[lab] > 0
         rows.append(_row_kc(f"0 deg: mode {lab} first unstable K_c", key, r0[f"{lab}_kc_lo"] if have else None,
-                            {"*": f"lowest K_c of our unstable {lab} points at 0 deg",
-                             "not reproducible": f"no unstable {lab} point at 0 deg"}))
+                            {"*": f"lowest K_c of our unstable {lab} points at 0 deg (25 MN/m grid)"},
+                            missing=f"no unstable {lab} point of ours at 0 deg"))
     a = rs[rs["angle_deg"] < 60]
     for lab, key in (("M", "rot_M_peak_phase"), ("N", "rot_N_peak_phase")):
         v, src = _pv(key)
         pk = pm.cyclic_peak_deg(a["angle_deg"], a[lab], 30.0)
         ours = None if not np.isfinite(pk) else (pk + THESIS_ANGLE_OFFSET_DEG) % 30.0
         d = None if ours is None else ((ours - v + 15.0) % 30.0) - 15.0
-        rows.append(Row(f"mode {lab}: peak angle modulo 30 deg (thesis convention)", v,
-                        None if ours is None else round(v + d, 1), ANGLE_TOL_DEG, src,
-                        {"*": f"first 30-deg harmonic of our {lab}(angle), +3 deg; our value is {ours:.1f} deg "
-                              "written next to the thesis's (circular distance)" if ours is not None else ""},
-                        "deg", tol_kind="abs", sig=3))
+        rows.append(_r("angle", f"mode {lab}: peak angle modulo 30 deg (thesis convention)", key,
+                       None if ours is None else round(v + d, 1),
+                       {"*": f"first 30-deg harmonic of our {lab}(angle), +3 deg; our value is {ours:.1f} deg "
+                             "written next to the thesis's (circular distance)" if ours is not None else ""},
+                       "deg", sig=3, missing=f"our mode {lab} does not vary with the angle (no peak)"))
     corr = float(np.corrcoef(a["M"], a["N"])[0, 1]) if a["M"].std() > 0 and a["N"].std() > 0 else None
     rows.append(_row_holds("M and N in antiphase: correlation over angle < 0 (1 = holds)", "rot_MN_antiphase",
                            None if corr is None else corr < 0,
                            f"correlation {corr:+.2f}" if corr is not None else "",
-                           f"correlation {corr:+.2f}" if corr is not None else "M or N constant"))
+                           f"correlation {corr:+.2f}" if corr is not None else "",
+                           missing="our M or N does not vary with the angle"))
     for lab, key in (("M", "rot_M_min"), ("N", "rot_N_min")):
-        v, src = _pv(key)
-        rows.append(Row(f"mode {lab}: smallest max real part over angle (sigma/2pi)", v, _sig(a[lab].min()),
-                        _real_tol(v), src, {"*": "0 = stable over the whole K_c sweep at some angle"}, "1/s",
-                        tol_kind="abs", sig=3))
-    v, src = _pv("rot_OP_var")
+        rows.append(_r("real_part", f"mode {lab}: smallest max real part over angle (sigma/2pi)", key,
+                       a[lab].min(), {"*": "0 = stable over the whole K_c sweep at some angle"}, "1/s", sig=3))
     for lab in "OP":
         for col, where in ((f"{lab}_at", "at Kc = 550 MN/m"), (lab, "max over K_c")):
             half = 0.5 * float(a[col].max() - a[col].min())
-            rows.append(Row(f"mode {lab}: half-range of the real part over angle, {where} (sigma/2pi)", v,
-                            _sig(half), _real_tol(v), src,
-                            {"*": f"(max - min)/2 over 0-54 deg; our values span {a[col].min():.1f}-{a[col].max():.1f}"},
-                            "1/s", tol_kind="abs", sig=3))
+            rows.append(_r("real_part", f"mode {lab}: half-range of the real part over angle, {where} (sigma/2pi)",
+                           "rot_OP_var", half,
+                           {"*": f"(max - min)/2 over 0-54 deg; our values span {a[col].min():.1f}-{a[col].max():.1f}"},
+                           "1/s", sig=3))
 
     def rel(col):
         m = float(a[col].max())

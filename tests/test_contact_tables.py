@@ -1,9 +1,8 @@
 """Chapter 5 comparison tables (squeal.contact_tables) and the statistics behind them.
 
-The status of every comparison row is pinned, so a change in the solver that
-moves a Chapter 5 number across a tolerance fails here as well as in the
-notebook.  The statistics are checked on cases with known answers (statics,
-hand-computable distributions).
+Statuses are not pinned here (``tests/test_verdicts.py`` checks that each follows from the
+verdict rules; nbval pins the printed tables).  The statistics are checked on cases with
+known answers (statics, hand-computable distributions).
 """
 
 import numpy as np
@@ -13,84 +12,18 @@ import pytest
 from squeal import contact_tables as T
 from squeal import deck
 
-EXPECTED = {
-    "friction": {
-        "max force, piston, mu = 0": "close",
-        "max force, piston, mu = 0.4": "reproduced",
-        "friction lowers the piston-load peak": "differs",
-        "nodes in contact, piston, mu = 0.4": "reproduced",
-        "friction adds nodes to the piston-load contact": "reproduced",
-        "all nodes ahead of the centre line in contact, mu = 0.4": "reproduced",
-        "friction brings node 4722 (48 deg, inner radius) into contact": "differs",
-        "nodes in contact, paw, mu = 0": "differs",
-        "nodes in contact, paw, mu = 0.4": "close",
-        "friction removes nodes from the paw-load contact": "reproduced",
-        "max force, paw, mu = 0.4": "close",
-        "asymmetry about 30 deg, piston, mu = 0": "reproduced",
-        "asymmetry about 30 deg, paw, mu = 0": "close",
-        "leading-edge shift of centre, piston": "close",
-        "leading-edge shift of centre, paw": "close",
-        "friction raises the leading-edge force, piston": "reproduced",
-        "friction raises the leading-edge force, paw": "reproduced",
-        "trailing-edge nodes in contact, piston, mu = 0.4": "reproduced",
-        "trailing edge lifts off, piston, mu = 0.4": "reproduced",
-        "peak force on the 30 deg line, piston, mu = 0.4": "reproduced",
-    },
-    "nodewise": {
-        "correlation with App. II, piston": "differs",
-        "rms difference from App. II, piston": "differs",
-        "contact state differs from App. II, piston": "close",
-        "sum of contact forces = p A, piston": "reproduced",
-        "sum of App. II forces vs ours, piston": "differs",
-        "correlation with App. II, paw": "differs",
-        "rms difference from App. II, paw": "close",
-        "contact state differs from App. II, paw": "close",
-        "sum of contact forces = p A, paw": "reproduced",
-        "sum of App. II forces vs ours, paw": "reproduced",
-        "std of App. II forces (population) vs Table 5.1": "reproduced",
-    },
-    "pressure": {
-        "contact set independent of pressure, mu = 0": "reproduced",
-        "forces proportional to pressure, mu = 0": "reproduced",
-        "contact set independent of pressure, mu = 0.4": "reproduced",
-        "forces proportional to pressure, mu = 0.4": "reproduced",
-        "outer-arc distribution shifted to the leading edge with friction": "reproduced",
-    },
-    "abutment": {
-        "Table 5.1 max force, trailing edge": "reproduced",
-        "Table 5.1 max force, leading edge": "close",
-        "Table 5.1 max force, both": "reproduced",
-        "Table 5.1 std, trailing edge": "reproduced",
-        "Table 5.1 std, leading edge": "close",
-        "Table 5.1 std, both": "reproduced",
-        "nodes in contact, trailing edge": "close",
-        "nodes in contact, leading edge": "reproduced",
-        "nodes in contact, both": "reproduced",
-        "contact count the same for all three": "differs",
-        "trailing vs leading, max force": "differs",
-        "trailing vs leading, std": "differs",
-        "order trailing > both > leading, max force": "reproduced",
-        "order trailing > both > leading, std": "reproduced",
-    },
-    "modulus": {
-        "nodes in contact, E = 1500 MPa": "reproduced",
-        "nodes in contact, E = 10000 MPa": "reproduced",
-        "fewer nodes in contact for a stiffer material": "reproduced",
-        "std rises with the modulus (Fig 5.11)": "reproduced",
-        "... but not linearly": "reproduced",
-        "a softer material lowers the peak force": "reproduced",
-    },
-}
-
-
 @pytest.fixture(scope="module")
 def tables():
     return T.all_tables()
 
 
-@pytest.mark.parametrize("name", sorted(EXPECTED))
-def test_row_statuses(tables, name):
-    assert tables[name].statuses() == EXPECTED[name]
+def test_tables_and_kinds(tables):
+    assert set(tables) == {"friction", "nodewise", "pressure", "abutment", "modulus"}
+    kinds = {r.kind for t in tables.values() for r in t.rows}
+    # every contact-node count is compared as a count: off by one or more differs
+    counts = [r for t in tables.values() for r in t.rows if r.unit == "nodes"]
+    assert counts and all(r.kind == "count" for r in counts)
+    assert {"contact_force", "contact_std", "claim", "count"} <= kinds
 
 
 def test_tables_print_deterministically(tables):
@@ -141,8 +74,9 @@ def test_mirror_asymmetry():
     assert a == pytest.approx(0.4) and node in (4124, 4724)
     f[4724] = 4.0
     assert T.mirror_asymmetry(f)[0] == 0.0
-    f[4016] = 7.0  # corner node at 3 deg has no mirror: ignored
-    assert T.mirror_asymmetry(f)[0] == 0.0
+    f[4016] = 7.0  # corner node (107.5 mm, 3 deg): its mirror is 4838 at 57 deg (deck node 838 read as 57 deg)
+    a, node = T.mirror_asymmetry(f)
+    assert a == pytest.approx(0.7) and node in (4016, 4838)
 
 
 def test_centre_of_force_of_a_single_node():

@@ -279,46 +279,11 @@ def test_bad_input_raises(call, match):
         call()
 
 
-# ----------------------------------------------------------------------------- comparison statuses
-EXPECTED = {
-    "inputs": {"reproduced": 9, "close": 0, "differs": 0, "not reproducible": 4},
-    "table_6_2": {"reproduced": 10, "close": 0, "differs": 4, "not reproducible": 0},
-    "load_stiffness": {"reproduced": 7, "close": 4, "differs": 2, "not reproducible": 0},
-    "table_6_4": {"reproduced": 20, "close": 4, "differs": 6, "not reproducible": 0},
-    "sensitivity": {"reproduced": 5, "close": 3, "differs": 2, "not reproducible": 0},
-    "nodal": {"reproduced": 3, "close": 1, "differs": 1, "not reproducible": 0},
-}
-
-
+# ----------------------------------------------------------------------------- comparison tables
+# (statuses are not pinned: tests/test_verdicts.py checks that each follows from the verdict rules)
 @pytest.fixture(scope="module")
 def tables():
     return gt.all_tables()
-
-
-@pytest.mark.parametrize("name", sorted(EXPECTED))
-def test_comparison_status_counts(tables, name):
-    assert tables[name].counts() == EXPECTED[name]
-
-
-def test_key_comparison_statuses(tables):
-    s2 = tables["table_6_2"].statuses()
-    assert s2["beta disc (printed Omega)"] == "reproduced"
-    assert s2["eta pad (printed Omega)"] == "reproduced"
-    assert s2["Omega pad, reconstructed rule"] == "reproduced"
-    assert s2["Omega disc, eq 6.30 as printed"] == "differs"
-    s4 = tables["table_6_4"].statuses()
-    for case in ("smoother pad", "measured pad", "lower decay (inferred inputs)"):
-        assert s4[f"K 10 bar program path, {case}"] == "reproduced"
-        assert s4[f"K 10 bar exact functions, {case}"] == "close"
-        assert s4[f"c disc, {case}"] == "reproduced"
-    assert s4["c pad, lower decay (printed inputs)"] == "differs"
-    sl = tables["load_stiffness"].statuses()
-    assert sl["K at 10 bar, Fig 6.12 (program path)"] == "close"
-    assert sl["eq 6.49 slope, least squares through origin (program path, 1-11 bar)"] == "differs"
-    assert sl["largest P/c with h > 0"] == "reproduced"
-    sn = tables["nodal"].statuses()
-    assert sn["nodal stiffness, thesis inputs (109.5 N, 1735 N, 496 MN/m)"] == "reproduced"
-    assert sn["total force, pi/4 x 46.84^2 x 1 MPa"] == "differs"
 
 
 def test_tables_text_is_deterministic(tables):

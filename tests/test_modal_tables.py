@@ -1,8 +1,7 @@
 """Tests of the Chapter 4 replication (squeal.modal_tables) and of the pad mode-label rule.
 
-The status of every comparison row is asserted, so a change in the solver,
-the models or the data that moves a published number fails here (and in the
-notebook's checked cells).
+Statuses are not pinned here (``tests/test_verdicts.py`` checks that each follows from the
+verdict rules; nbval pins the printed tables).
 """
 
 import numpy as np
@@ -13,78 +12,30 @@ from squeal import modal_tables as mt
 from squeal.analytic import annular_plate_frequencies
 from squeal.models import DISC_RADII_M, pad_model, pad_model_backplate
 
-R, C, D, N = "reproduced", "close", "differs", "not reproducible"
-
-EXPECTED = {
-    "disc_fe": {
-        "2D, 6 deg mesh": R, "3D, 6 deg mesh": R, "4D, 6 deg mesh": R, "5D, 6 deg mesh": R,
-        "6D, 6 deg mesh": R, "6D, 6 deg mesh (Table 8.4 value)": R, "7D, 6 deg mesh": R,
-        "8D, 6 deg mesh": R, "diametral orders (no nodal circle) in 1-14 kHz": R,
-    },
-    "disc_reduced": {f"{n}D, reduced (300 UZ masters)": R for n in range(2, 9)},
-    "angular": {
-        "below 5D, every angular definition under the experiment": D,
-        "above 5D, every angular definition over the experiment": R,
-        "refining the angle reduces the difference from experiment": D,
-        "the least total difference at 6 deg": R,
-    },
-    "convergence": {
-        "8D: refined model - experiment": R,
-        "8D: refined model, relative difference": R,
-        "refined model closer to the experiment (5D-8D)": D,
-    },
-    "disc_experiment": {
-        **{f"{n}D: (FE - exp) / exp": R for n in range(2, 9)},
-        "2D: experiment - FE": R, "2D: |FE - exp| / exp": R, "3D: |FE - exp| / exp": R,
-        "8D: |FE - exp| / exp": R, "8D: FE - experiment": R,
-        "errors < 10 % except 2D and 3D": R, "5D-8D errors < 5 %": D,
-    },
-    "pad_fe": {
-        "B1 (ours B1)": R, "B2 (ours B2)": R, "T1 (ours T1)": R, "B3 (ours B3)": C,
-        "T2 (ours IP)": R, "T2b (ours TE)": R, "TE (ours TE)": C, "B4 (ours B4)": R,
-        "T3 (ours IP)": D, "modes in 1-14 kHz": R,
-    },
-    "pad_fe_full": {
-        "B1 (ours B1)": R, "B2 (ours B2)": R, "T1 (ours T1)": R, "B3 (ours B3)": C,
-        "T2 (ours IP)": C, "T2b (ours TE)": R, "TE (ours TE)": C, "B4 (ours B4)": R,
-        "T3 (ours IP)": R,
-    },
-    "pad_reduction": {
-        "T2a, full model": R,
-        "T2a: reduced / full - 1 (§4.4.2 value 9579)": R,
-        "T2a: reduced / full - 1 (§4.6 implied 9479)": R,
-        "T2b: reduced / full - 1": R,
-    },
-    "pad_experiment": {
-        "B1: (FE - exp) / exp (ours B1)": R, "B2: (FE - exp) / exp (ours B2)": R,
-        "B3: (FE - exp) / exp (ours B3)": C, "T2: (FE - exp) / exp (ours IP)": C,
-        "T2b: (FE - exp) / exp (ours TE)": R, "TE: (FE - exp) / exp (ours TE)": C,
-        "B4: (FE - exp) / exp (ours B4)": R, "T2a: reduced FE - experiment": R,
-        "T2a: experiment - full FE": R, "no FE mode for the bent-ears mode (BE)": R,
-        "all modes but T2a within 5 % of the experiment": D,
-    },
-    "sizes": {
-        "simplified disc: angular definition": R, "simplified disc: elements": R,
-        "simplified disc: total DOFs": D, "full disc: elements": N, "full disc: total DOFs": N,
-        "disc, simplified (shells): masters within the ~310 limit": R,
-        "pad (bricks): masters within the ~310 limit": R,
-    },
-}
-
 
 @pytest.fixture(scope="module")
 def tables():
     return {**mt.all_tables(), **mt.supporting_tables()}
 
 
-@pytest.mark.parametrize("name", sorted(EXPECTED))
-def test_statuses(tables, name):
-    assert tables[name].statuses() == EXPECTED[name]
-
-
-def test_every_table_is_checked(tables):
-    assert set(tables) == set(EXPECTED)
+def test_tables(tables):
+    assert set(tables) == {"disc_fe", "disc_reduced", "angular", "convergence", "disc_experiment", "pad_fe",
+                           "pad_fe_full", "pad_reduction", "pad_experiment", "sizes"}
     assert not set(mt.all_tables()) & set(mt.supporting_tables())
+
+
+def test_pad_modes_of_another_type_are_stand_ins(tables):
+    """A thesis pad mode paired with one of ours of another label has no counterpart (differs) and a stand-in."""
+    pp = mt.pad_pairing()
+    rows = {r.quantity: r for r in tables["pad_fe"].rows}
+    for _, p in pp.iterrows():
+        lab, ours = p["thesis_label"], p["guyan_label"]
+        if ours is not None and mt._base_label(lab) == ours:
+            assert rows[f"{lab} (ours {ours})"].counted
+        else:
+            assert rows[f"{lab} (no counterpart)"].status == "differs"
+            if ours is not None:
+                assert rows[f"{lab} (stand-in: ours {ours})"].stand_in
 
 
 def test_published_rows_have_provenance():
