@@ -590,8 +590,8 @@ def pad_fe_table(kind: str = "guyan") -> ComparisonTable:
         ours_lab = r[f"{kind}_label"]
         same = ours_lab is not None and _base_label(r["thesis_label"]) == ours_lab
         note = {
-            "IP": "our partner is an in-plane mode (transverse share below 0.5); its Guyan shift "
-                  "matches the thesis's reduced-vs-full gap for T2a (pad_reduction_table)",
+            "IP": "our partner is an in-plane mode (transverse share below 0.5); compare its Guyan "
+                  "shift with the thesis's reduced-vs-full gap for T2a (pad_reduction_table)",
         }.get(ours_lab, "")
         reason = {"*": ("same label" if same else f"paired by frequency order with our {ours_lab}")
                   + (f"; {note}" if note else "")}
@@ -600,21 +600,23 @@ def pad_fe_table(kind: str = "guyan") -> ComparisonTable:
             peg = pv.loc[_PEG, "B3"]
             reason = {"*": "same label; the deck's literal MAT,2 for the 'peg' elements 315-318 is used; "
                            f"read as friction material (MAT 3) B3 falls to {peg:.0f} Hz "
-                           f"({100 * (peg / r['thesis_hz'] - 1):+.1f} %), no material variant of the "
-                           "text brings it within 5 % (pad variants)"}
+                           f"({100 * (peg / r['thesis_hz'] - 1):+.1f} %, pad variants)"}
         if r["thesis_label"] == "T3" and ours_lab == "IP":
-            reason = {"*": "paired by frequency order with our IP mode, which the deck's UY masters "
-                           f"stiffen by {r['guyan_shift_pct']:.0f} % (full {r['full_hz']:.0f} Hz, "
-                           f"{100 * (r['full_hz'] / r['thesis_hz'] - 1):+.1f} %); the thesis calls its "
-                           "mode twisting: the pairing of this group (T2-T3) is uncertain"}
+            reason = {"*": "paired by frequency order with our Guyan IP mode; the full model's partner "
+                           f"by the same rule is our {r['full_label']} at {r['full_hz']:.0f} Hz "
+                           f"({100 * (r['full_hz'] / r['thesis_hz'] - 1):+.1f} %): the deck's masters "
+                           "mix our full IP and TE modes of this range, so the reduced and full partners "
+                           "need not be one mode; the thesis calls its mode twisting: the pairing of "
+                           "this group (T2-T3) is uncertain"}
         rows += _paired_rows(r["thesis_label"], r["thesis_label"], [ours_lab], r["thesis_hz"], r[f"{kind}_hz"],
                              "freq_pad", prov[i], reason, "Hz")
     if kind == "guyan":
         v, src = _pub("pad_fe_n_modes")
+        n_ip = int((m["label"] == "IP").sum())
         rows.append(_row("modes in 1-14 kHz", v, len(m), "count", src,
-                         {"reproduced": "as the thesis's reduced model; the full model has one more "
-                                        "(its T2 at 13.96 kHz rises above 14 kHz when reduced)",
-                          "*": "count of the reduced model in the band"}, "-", sig=1))
+                         {"*": f"count of the reduced model in the band ({n_ip} of them in-plane, IP): "
+                               + ", ".join(f"{lab} {f:.0f}" for lab, f in zip(m["label"], m["freq_hz"]))},
+                         "-", sig=1))
     title = {"guyan": "Pad (§4.4.2): thesis reduced FE vs our Guyan reduction (SUBPAD1 masters)",
              "full": "Pad (§4.4.2): thesis reduced FE vs our full model"}[kind]
     return compare(title, rows)

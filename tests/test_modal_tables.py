@@ -53,8 +53,9 @@ def test_published_rows_have_provenance():
 
 
 # ----------------------------------------------------------------------------- pad label rule
-FULL_LABELS = ["B1", "B2", "T1", "B3", "IP", "TE", "TE", "B4", "IP", "T2"]
-GUYAN_LABELS = ["B1", "B2", "T1", "B3", "IP", "TE", "TE", "B4", "IP"]
+# Labels of the primary pad (node 838 at 57 deg, data/pad_node_readings.csv), 1-14 kHz.
+FULL_LABELS = ["B1", "B2", "T1", "B3", "IP", "TE", "IP", "TE", "B4", "T2"]
+GUYAN_LABELS = ["B1", "B2", "T1", "B3", "IP", "TE", "TE", "IP", "B4", "T2"]
 
 
 def test_pad_labels_of_the_thesis_pad():
@@ -94,12 +95,13 @@ def pad():
 def test_label_rule_on_constructed_shapes(pad):
     s, rho, ear = pad.pad_coordinates()
     r, th, _ = pad.mesh.cylindrical()
+    sc = np.clip(s, -1.0, 1.0)                    # ears follow the face ends (no ear growth)
     shapes = {
         "B1": s ** 2 - 0.3,                       # two nodal lines, ears up with the ends
         "B2": np.sin(0.9 * np.pi * s),            # three nodal lines (s = 0 and in the ears)
         "B3": np.cos(1.5 * np.pi * s),            # nodal lines at s = +-1/3 and +-1 (ears)
         "T1": s * rho,                            # one transverse + the longitudinal nodal line
-        "T2": (s ** 2 - 0.3) * rho,               # two transverse + the longitudinal
+        "T2": (sc ** 2 - 0.3) * rho,              # two transverse + the longitudinal
     }
     X = np.column_stack([_field(pad, w) for w in shapes.values()])
     assert pad.shape_features(X)["label"].tolist() == list(shapes)
