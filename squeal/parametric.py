@@ -486,30 +486,41 @@ def run_cases(cases, executor=None, progress=False) -> dict:
     return out
 
 
-def study_cases(which=None) -> list:
+def study_cases(which=None, **common) -> list:
     """The cases of the Chapter 8 studies (and the Ch 7 baseline), by study name.
 
     ``which``: iterable of study names among ``'baseline', 'mu', 'abutment',
     'distribution', 'rigid_pads', 'material', 'rotation'`` (default all).
+    ``**common``: options of :func:`squeal.coupled.coupled_model` added to
+    every case, e.g. ``components='full'`` to run every study on the full
+    model (the physics check beside the as-run reduced model).
     """
-    studies = {
-        "baseline": [Case.make("baseline")],
-        "mu": [Case.make("mu_kc300", param="mu", kc=300e6, onsets=True),
-               Case.make("mu_kc250", param="mu", kc=250e6, onsets=True)],
-        "abutment": [Case.make("abutment_low", abutment_stiffness=abutment_per_node(ABUTMENT_EAR_MN[0])),
-                     Case.make("abutment_high", abutment_stiffness=abutment_per_node(ABUTMENT_EAR_MN[2]))],
-        "distribution": [Case.make(d, distribution=d) for d in ("uniform", "trailing", "ch5")],
-        "rigid_pads": [Case.make("rigid_pads", rigid_pads=True)],
-        "material": [Case.make(k, **{a: b for a, b in v.items() if b is not None})
-                     for k, v in DISC_MATERIALS.items() if k != "baseline"],
-        "rotation": [Case.make(f"rot_{a}", values=ROTATION_KC_N_PER_M, slots=6,
-                               slot_rotation_deg=float(a)) for a in ROTATION_DEG],
-    }
+    studies = _studies(common)
     which = list(studies) if which is None else list(which)
     bad = sorted(set(which) - set(studies))
     if bad:
         raise ValueError(f"unknown studies {bad}; valid: {sorted(studies)}")
     return [c for w in which for c in studies[w]]
+
+
+def _studies(common: dict) -> dict:
+    """Study name -> its cases, each with the ``common`` options added."""
+    def make(name, **kw):
+        return Case.make(name, **dict(common, **kw))
+
+    return {
+        "baseline": [make("baseline")],
+        "mu": [make("mu_kc300", param="mu", kc=300e6, onsets=True),
+               make("mu_kc250", param="mu", kc=250e6, onsets=True)],
+        "abutment": [make("abutment_low", abutment_stiffness=abutment_per_node(ABUTMENT_EAR_MN[0])),
+                     make("abutment_high", abutment_stiffness=abutment_per_node(ABUTMENT_EAR_MN[2]))],
+        "distribution": [make(d, distribution=d) for d in ("uniform", "trailing", "ch5")],
+        "rigid_pads": [make("rigid_pads", rigid_pads=True)],
+        "material": [make(k, **{a: b for a, b in v.items() if b is not None})
+                     for k, v in DISC_MATERIALS.items() if k != "baseline"],
+        "rotation": [make(f"rot_{a}", values=ROTATION_KC_N_PER_M, slots=6,
+                          slot_rotation_deg=float(a)) for a in ROTATION_DEG],
+    }
 
 
 # ----------------------------------------------------------------------------- onsets

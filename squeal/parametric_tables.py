@@ -73,6 +73,7 @@ __all__ = [
     "slots_variant_table",
     "rotation_table",
     "all_tables",
+    "results_form",
 ]
 
 #: Thesis rotation angle minus ours (slot axis 30 deg vs our 27 deg ahead of the pad centre).
@@ -731,7 +732,20 @@ def rotation_table(res=None) -> ComparisonTable:
 def all_tables(res=None) -> dict[str, ComparisonTable]:
     """Every Chapter 8 comparison table, by name (``res`` from :func:`squeal.parametric.run_cases`)."""
     res = results(res)
-    return {"setup": setup_table(res), "mu": mu_table(res), "abutment": abutment_table(res),
-            "distribution": distribution_table(res), "rigid_pads": rigid_pads_table(res),
-            "free_disc": free_disc_table(), "material": material_table(res), "slots": slots_table(),
-            "slots_variant": slots_variant_table(), "rotation": rotation_table(res)}
+    out = {"setup": setup_table(res), "mu": mu_table(res), "abutment": abutment_table(res),
+           "distribution": distribution_table(res), "rigid_pads": rigid_pads_table(res),
+           "free_disc": free_disc_table(), "material": material_table(res), "slots": slots_table(),
+           "slots_variant": slots_variant_table(), "rotation": rotation_table(res)}
+    if results_form(res) == "full":
+        for name in ("setup", "mu", "abutment", "distribution", "rigid_pads", "material", "rotation"):
+            out[name].title += " (full model)"
+    return out
+
+
+def results_form(res) -> str:
+    """Coupled-model form (``'reduced'`` or ``'full'``) the case results were computed on."""
+    forms = {dict(r.case.options).get("components", CoupledOptions().components)
+             for r in res.values()}
+    if len(forms) != 1:
+        raise ValueError(f"case results mix model forms {sorted(forms)}")
+    return forms.pop()

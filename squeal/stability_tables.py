@@ -36,6 +36,7 @@ maximum real part is compared both as ``sigma / 2 pi`` and as ``sigma``.
 
 from __future__ import annotations
 
+from contextlib import contextmanager
 from functools import lru_cache
 
 import numpy as np
@@ -54,6 +55,8 @@ __all__ = [
     "thesis_sweep",
     "thesis_episodes",
     "label_episodes",
+    "model_form",
+    "current_form",
     "mode_matches",
     "splane_table",
     "table_7_1",
@@ -91,23 +94,62 @@ def _pv(key):
 
 
 # ----------------------------------------------------------------------------- sweeps
-@lru_cache(maxsize=8)
-def thesis_sweep(ks_mn: float = 24.0, kc_mn: tuple | None = None) -> ca.CoupledSweep:
-    """Projected, tracked K_c sweep of the baseline at ``ks_mn`` MN/m (cached).
+#: The coupled-model form the tables use (``'reduced'``: the as-run superelements, primary;
+#: ``'full'``: every FE DOF, the physics check).  Set only through :func:`model_form`.
+_FORM = {"components": "reduced"}
+_FORMS = ("reduced", "full")
 
-    ``kc_mn``: K_c values in MN/m (default the thesis's 50..600 step 50).
+
+@contextmanager
+def model_form(components: str):
+    """Compute the tables of this module on the ``'reduced'`` or the ``'full'`` coupled model.
+
+    The sweeps are cached per form, so switching back costs nothing::
+
+        with model_form("full"):
+            t = table_7_1()
     """
+    if components not in _FORMS:
+        raise ValueError(f"components must be one of {_FORMS}, got {components!r}")
+    old = _FORM["components"]
+    _FORM["components"] = components
+    try:
+        yield components
+    finally:
+        _FORM["components"] = old
+
+
+def current_form() -> str:
+    """The form the tables are computed on now (:func:`model_form`)."""
+    return _FORM["components"]
+
+
+@lru_cache(maxsize=16)
+def _sweep(ks_mn, kc_mn, components) -> ca.CoupledSweep:
     kc = ca.THESIS_KC_N_PER_M if kc_mn is None else np.asarray(kc_mn, float) * 1e6
-    return ca.sweep_kc(kc, ks=ks_mn * 1e6)
+    return ca.sweep_kc(kc, ks=ks_mn * 1e6, components=components)
 
 
-@lru_cache(maxsize=8)
-def thesis_episodes(ks_mn: float = 24.0, kc_mn: tuple | None = None) -> pd.DataFrame:
-    """:func:`squeal.coupled_analysis.unstable_episodes` of :func:`thesis_sweep` (K_c in MN/m)."""
-    ep = ca.unstable_episodes(thesis_sweep(ks_mn, kc_mn))
+def thesis_sweep(ks_mn: float = 24.0, kc_mn: tuple | None = None) -> ca.CoupledSweep:
+    """Projected, tracked K_c sweep of the baseline at ``ks_mn`` MN/m (cached per form).
+
+    ``kc_mn``: K_c values in MN/m (default the thesis's 50..600 step 50); the
+    model form is :func:`current_form`.
+    """
+    return _sweep(float(ks_mn), kc_mn, current_form())
+
+
+@lru_cache(maxsize=16)
+def _episodes(ks_mn, kc_mn, components) -> pd.DataFrame:
+    ep = ca.unstable_episodes(_sweep(ks_mn, kc_mn, components))
     for c in ("p_first", "p_last", "p_at_max"):
         ep[c] = ep[c] / 1e6
     return ep.rename(columns={"p_first": "kc_first", "p_last": "kc_last", "p_at_max": "kc_at_max"})
+
+
+def thesis_episodes(ks_mn: float = 24.0, kc_mn: tuple | None = None) -> pd.DataFrame:
+    """:func:`squeal.coupled_analysis.unstable_episodes` of :func:`thesis_sweep` (K_c in MN/m)."""
+    return _episodes(float(ks_mn), kc_mn, current_form())
 
 
 def _thesis_modes(ks_mn):
@@ -155,11 +197,15 @@ def label_episodes(ep: pd.DataFrame, ks_mn: float = 24.0) -> dict:
     return out
 
 
-@lru_cache(maxsize=8)
+@lru_cache(maxsize=16)
+def _matches(ks_mn, kc_mn, components) -> dict:
+    ep = _episodes(ks_mn, kc_mn, components)
+    return {m: (None if j is None else ep.iloc[j]) for m, j in label_episodes(ep, ks_mn).items()}
+
+
 def mode_matches(ks_mn: float = 24.0, kc_mn: tuple | None = None) -> dict:
     """Thesis mode letter -> our episode (a row of :func:`thesis_episodes`) or ``None``."""
-    ep = thesis_episodes(ks_mn, kc_mn)
-    return {m: (None if j is None else ep.iloc[j]) for m, j in label_episodes(ep, ks_mn).items()}
+    return _matches(float(ks_mn), kc_mn, current_form())
 
 
 def _eig_at(sw, branch, kc_mn):
@@ -650,7 +696,16 @@ def setup_table() -> ComparisonTable:
     return compare("Sec 7.2-7.3.1: set-up numbers", rows)
 
 
-def all_tables() -> dict[str, ComparisonTable]:
-    """Every Chapter 7 comparison table, by name."""
-    return {"setup": setup_table(), "splane": splane_table(), "table_7_1": table_7_1(),
-            "support": support_table(), "shapes": shapes_table(), "phase": phase_table()}
+def all_tables(components: str = "reduced") -> dict[str, ComparisonTable]:
+    """Every Chapter 7 comparison table, by name, on the ``components`` form of the model.
+
+    ``'reduced'`` (the as-run model, primary) titles the tables as they are;
+    ``'full'`` adds "(full model)" to each title.
+    """
+    with model_form(components):
+        out = {"setup": setup_table(), "splane": splane_table(), "table_7_1": table_7_1(),
+               "support": support_table(), "shapes": shapes_table(), "phase": phase_table()}
+    if components == "full":
+        for t in out.values():
+            t.title += " (full model)"
+    return out
