@@ -12,3 +12,4 @@ parts:
     chapters:
       - file: scorecard
       - file: deviations
+      - file: readings

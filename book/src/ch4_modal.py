@@ -248,7 +248,11 @@ plt.show()
 # modes; the rest pair in frequency order (`mt.pair_modes`). B1, B2, T1, B3 and B4 pair by
 # label. The thesis's T2, T2b, TE and T3 (9.6–11.8 kHz) have no one-to-one counterparts: in
 # that range we find two ear-dominated modes with twisted ears and two in-plane modes, and
-# pair them in order. The experiment is paired with the thesis FE by the thesis's own labels.
+# pair them in order. A thesis mode paired in this way with one of ours of another type has
+# no counterpart (`differs`); the comparison with our partner is shown as a stand-in row and
+# not counted. The experiment is paired with the thesis FE by the thesis's own labels. The
+# pad is the primary reading of its deck, with node 838 at 57° (see {doc}`readings`; the
+# printed 60° stiffens B2 by 3.8 % and B3 by 5.4 %).
 # Since the thesis solved the pad reduced onto the deck's masters, the like-for-like
 # comparison is with our Guyan reduction onto the same 247 master DOFs:
 
@@ -267,14 +271,18 @@ print(mt.pad_fe_table("full"))
 # **Full against reduced (§4.6).** The thesis compared its reduced solution with a full
 # subspace one for one mode only: T2a, reduced 9579 Hz in §4.4.2 (9479 Hz implied by the
 # differences quoted in §4.6), full 8389 Hz — reduction stiffened it by 13–14 %. Under the
-# deck's masters our transverse modes move by at most 1.7 %; only the two in-plane modes move
-# that much (8166 → 9120 Hz, +11.7 %, and 12 056 → 13 628 Hz, +13 %), because the masters hold
-# the in-plane motion only through the UY DOFs of the face and the ears. Our in-plane mode at
-# 8166 Hz is 2.7 % from the thesis's full 8389 Hz. This is the evidence that the thesis's
-# T2a is an in-plane mode seen through its transverse contours: its reduced shape still shows
-# a twisting pattern of w.
+# deck's masters our transverse modes move by at most 1 %; only the in-plane modes move that
+# much (7849 → 8645 Hz, +10.1 %, and 10 414 → 11 618 Hz), because the masters hold the in-plane
+# motion only through the UY DOFs of the face and the ears. That makes an in-plane mode the
+# only candidate of ours for the thesis's T2a, and with node 838 fixed it still needs that
+# partner: between B3 and the first ear mode we have no transverse mode. The match is looser
+# than with the printed 60° — our full in-plane mode is 6.4 % below the thesis's full 8389 Hz
+# and its reduction shift 10.1 % against 13–14 % — so the evidence that T2a is in-plane is
+# suggestive, not strong; its reduced shape still shows a twisting pattern of w. Above 10 kHz
+# the Guyan modes mix our full in-plane and ear modes (MAC about 0.5 each), so reduced and
+# full partners of TE and T3 need not be the same mode.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Transverse displacement of our in-plane mode in the full model (8166 Hz) and in the Guyan-reduced model (9120 Hz, expanded), beside the first ear mode (full, 9825 Hz). Seen through w alone, as in the thesis's contour plots, the in-plane mode looks like a twisting mode.", "name": "fig-ch4-pad-ip"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Transverse displacement of our in-plane mode in the full model and in the Guyan-reduced model (expanded), beside the first ear mode (full). Seen through w alone, as in the thesis's contour plots, the in-plane mode looks like a twisting mode.", "name": "fig-ch4-pad-ip"}}
 full_m = pad.modes(1000, 14000)
 red_m = pad.guyan_modes(pad.master_dofs(), 1000, 14000)
 fig, axes = plt.subplots(1, 3, figsize=(10, 2.6), constrained_layout=True)
@@ -381,12 +389,14 @@ else:
 # * **Disc against the experiment.** The thesis's offsets are reproduced order by order,
 #   including the 18 % of 2D; the pinned annulus without top hat is too soft at low orders
 #   (clamped is far too stiff), as the thesis says of its boundary model.
-# * **Pad.** B1, B2, T1, B4 and the in-band count are reproduced within 5 %; B3 (+6 %) and
-#   TE (+5 to +7 %) are close; the pairing of the thesis's T2/T2b/TE/T3 group is uncertain
-#   (two ear modes and two in-plane modes of ours in that range). The thesis's own reduced-vs-
-#   full gap for T2a (13–14 %) is matched only by our in-plane mode under the deck's masters
-#   (+11.7 %), which is our evidence that T2a is in-plane; its full frequency is then
-#   reproduced to 2.7 %. The thesis's pad numbers lie between two readings of the deck's
-#   "peg" elements; its §4.6 arithmetic implies an experimental T2a of 8950 Hz instead of
-#   Table 4.3's 8770 Hz, and Table 4.3 and §4.5.2 disagree on T2b (9667 / 10 595 Hz).
+# * **Pad.** With node 838 at 57° (the primary reading) B1, B2, T1, B3, B4 and, in the
+#   reduced model, TE are reproduced within 2 %; the printed 60° had B3 and TE 6–7 % high.
+#   The thesis's T2, T2b and T3 (and TE in the full model) have no partner of their type: in
+#   9.6–11.8 kHz we find two ear-dominated modes with twisted ears and two in-plane modes, so
+#   those rows differ and the frequency-order partners are stand-ins; our reduced model has
+#   one mode more than the thesis's nine in 1–14 kHz (T2 at 13.9 kHz). The thesis's own
+#   reduced-vs-full gap for T2a (13–14 %) is approached only by our in-plane mode under the
+#   deck's masters (+10.1 %). The thesis's §4.6 arithmetic implies an experimental T2a of
+#   8950 Hz instead of Table 4.3's 8770 Hz, and Table 4.3 and §4.5.2 disagree on T2b
+#   (9667 / 10 595 Hz).
 # * **Not rebuilt.** The full brick disc (Fig 4.1's top-hat geometry is lost with the figure).

@@ -34,10 +34,10 @@
 # exactly (`squeal.contact.solve_contact`: Schur complement on the face nodes and a linear
 # complementarity problem), on the pad built from the transcribed Appendix II deck
 # (`squeal.contact_thesis.thesis_pad_contact`). The comparison tables and statistics are built
-# in `squeal.contact_tables`, where each tolerance is justified: ±2 nodes for contact counts,
-# 5 % for forces, standard deviations and the friction shift, 5 % of the peak for the
-# node-by-node symmetry of the frictionless case, 1 percentage point for differences between
-# abutment cases, exact for the yes/no claims.
+# in `squeal.contact_tables` with the book's declared tolerances (`data/tolerances.csv`):
+# contact counts exact, 5 % for forces, standard deviations and the friction shift, 5 % of
+# the peak for the node-by-node symmetry of the frictionless case, 1 percentage point for
+# differences between abutment cases, exact for the yes/no claims.
 
 # %% tags=["remove-cell"]
 # %matplotlib inline
@@ -303,7 +303,7 @@ print(ct5.abutment_table())
 # %% [markdown]
 # Ours follows the thesis's ranking (trailing > both > leading for peak and spread), but it
 # is two to three times as sensitive to the arrangement and, with only the trailing ear held,
-# the leading corner lifts (33 nodes instead of 38–39). The sensitivity comes from *how* the
+# the leading corner lifts (33 nodes instead of 39–40). The sensitivity comes from *how* the
 # ears are held: our reconstruction holds them at the back-face nodes, so the abutment reaction
 # acts 2.4 mm off the backplate mid-plane and bends it. Holding the same ears through the
 # backplate thickness (a variant, section 7) brings the differences down to 1.1 % and 2.7 %,
@@ -378,23 +378,27 @@ ct5.penalty_convergence()
 # %% [markdown]
 # ## 8 What differs, and why
 #
-# * **Reproduced.** Peak force with friction (piston), the contact count with friction under
-#   the piston, symmetry without friction under the piston, the shift towards the leading edge
-#   and the lift of the trailing edge, exact linearity in pressure with a fixed contact set, the ranking of the
-#   abutment cases and two of the three Table 5.1 lines, and the whole modulus study (counts
-#   at 1500 and 10 000 MPa, and the trends of Fig 5.11).
-# * **Close.** The frictionless piston peak (−9 %), the paw peak and its contact count with
-#   friction, the symmetry of the frictionless paw case (the mesh ends are not mirror images), the size of the leading-edge shift (about −10 %), the leading-edge line of
-#   Table 5.1.
-# * **Differs.** The paw case without friction (38 nodes in contact, the thesis 50): with the
-#   load on the paw-finger nodes our inner edge lifts over the middle of the pad — the region
-#   that the thesis's own $\mu = 0.4$ forces also leave out. The node-by-node pattern
-#   (correlation 0.86 piston, 0.91 paw). The abutment sensitivity (twice to three times the
-#   thesis's). With friction our piston peak rises slightly instead of falling.
+# * **Reproduced.** Peak force with friction (piston, −4.8 %), symmetry without friction,
+#   the shift towards the leading edge and the lift of the trailing edge, exact linearity in
+#   pressure with a fixed contact set, the ranking of the abutment cases and two of the three
+#   Table 5.1 lines, the contact count with the leading-edge abutment and at 10 000 MPa, and
+#   the trends of the modulus study (Fig 5.11).
+# * **Close.** The frictionless piston peak (−9 %), the paw peak with friction (−8 %), the
+#   size of the leading-edge shift (−10 to −12 %), the leading-edge line of Table 5.1.
+# * **Differs.** Every contact count that is off by one node or more: piston with friction
+#   40 against 39, paw 38 / 35 against 50 / 38 without / with friction, trailing-edge
+#   abutment 33 against 39, 1500 MPa 41 against 43 (counts are compared exactly; edge nodes
+#   carry a few newtons, so one reconstructed detail moves one or two). In the paw case
+#   without friction our inner edge lifts over the middle of the pad — the region that the
+#   thesis's own $\mu = 0.4$ forces also leave out. The node-by-node pattern (correlation
+#   0.86 piston, 0.91 paw), the abutment sensitivity (twice to three times the thesis's), and
+#   node 4722, which friction does not bring into contact in ours.
 #   The likely causes, with the evidence above: the load nodes (Fig 5.3 is lost; the thesis's
 #   forces imply a different load centre by statics), the abutment nodes (not listed; their
 #   level through the backplate changes the spread of Table 5.1 by a factor of 4–6), and the
-#   thesis's piston-pad forces not balancing its own load (7.9 N short).
+#   thesis's piston-pad forces not balancing its own load (7.9 N short). With node 838 read
+#   at 57° (the primary pad reading, see {doc}`readings`) node 4838 has a mirror partner, so
+#   the frictionless cases can be checked for symmetry node by node.
 #
 # **For Chapter 7.** `contact_tables.ch5_force_distribution(side, mu=0.4, pressure_bar=10.0)`
 # returns our nodal forces indexed like the Appendix II forces (`deck.nodal_forces`), so

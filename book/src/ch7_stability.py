@@ -24,12 +24,16 @@
 # frequencies, $K_c$ ranges and growth rates (Table 7.1), their mode shapes and, for one of
 # them, the phase relations between disc and pads (Table 7.2).
 #
-# This page rebuilds that analysis with the deck read literally (Appendix II, see the
-# transcription note), solves it directly and by modal projection, and compares every
-# published number. What to expect: the *structure* (how many modes, in which bands, of which
-# diametral order, how they change with $K_s$) can be compared; digits cannot, because our
-# component models are full finite-element models rather than the thesis's Guyan-reduced
-# substructures and several parts of the deck were elided and had to be reconstructed.
+# This page rebuilds that analysis from the Appendix II decks (see the transcription note),
+# solves it directly and by modal projection, and compares every published number. The
+# primary model is the one the thesis ran: the disc and the two pads are Guyan-reduced onto
+# the decks' master DOFs (§7.2: the *substructured* models are coupled), with the readings
+# settled on the page {doc}`readings` (pad node 838 at 57°, the support stiffness $K_s$ per
+# pad). The same studies on the full finite-element model (every DOF of disc and pads) are
+# shown beside it (Section 9) as a check of which conclusions survive the reduction. What to
+# expect: the *structure* (how many modes, in which bands, of which diametral order, how they
+# change with $K_s$) can be compared; digits cannot, because several parts of the deck were
+# elided and had to be reconstructed and our elements are not ANSYS's.
 #
 # Conventions. $s$ is in 1/s and rad/s inside the package; the thesis prints ANSYS output
 # "real + j f" with f in Hz, whose real part is most likely $\sigma/2\pi$. Real parts are
@@ -69,17 +73,22 @@ def mn(x):
 # ground (24 MN/m), the abutments springs at the pad ears (1.2 MN/m per node); μ = 0.4;
 # $K_c$ = 350 MN/m in the printed deck; the damped eigensolver of ANSYS 5.0A over 2–11 kHz.
 #
-# `squeal.coupled.coupled_model()` builds the same system in one mesh: the disc (shells,
-# cylindrical nodal axes as NROTAT makes them, inner edge pinned), the two pads (bricks,
-# Cartesian nodal axes — the pad decks rotate only their ground nodes), the support springs
-# (each deck spring $K_s/20$, so the outboard pad with its 30 springs gets $1.5K_s$, as the
-# deck's real constant does), the reconstructed abutment springs, and the interface elements
-# with the Appendix II nodal forces. Every parameter is an argument.
+# `squeal.coupled.coupled_model()` builds the same system: the disc (shells, cylindrical
+# nodal axes as NROTAT makes them, inner edge pinned), the two pads (bricks, Cartesian nodal
+# axes — the pad decks rotate only their ground nodes), the support springs (each pad's
+# springs sum to $K_s$: the deck's spring constant set is never defined, so the text's
+# "24 MN/m for both" governs), the reconstructed abutment springs, and the interface elements
+# with the Appendix II nodal forces. By default (`components='reduced'`) each component is
+# Guyan-reduced onto the deck's master DOFs — disc UZ; pads back-face UZ, ear UX/UY and
+# friction-face UY/UZ — and the springs and interface elements act on those masters, as in the
+# thesis's run; `components='full'` keeps every DOF. Every parameter is an argument.
 
 # %%
 model = coupled_model()
 print(model)
-print("free DOFs per component:", {k: len(v) for k, v in model.component_dofs().items()})
+print("master DOFs per component:", {k: len(v) for k, v in model.component_dofs().items()})
+print("full model DOFs per component:",
+      {k: len(v) for k, v in coupled_model(components="full").component_dofs().items()})
 k_side = model.pairs.groupby("side")["k_n_per_m"].sum() / 1e6
 print("sum of nodal contact stiffness at Kc = 350 MN/m (MN/m):", k_side.round(2).to_dict())
 A = model.K - model.K.T
@@ -99,14 +108,15 @@ HTML(dev[["id", "item", "replication", "effect"]].to_html(index=False))
 # ## 2 Solving it: direct and projected
 #
 # The thesis needed 6–12 hours per complex eigenvalue solve (§7.2). Here a *direct* solve —
-# sparse shift-invert Arnoldi on all 2598 DOFs, shifts placed until the 2–11 kHz band is
-# covered — takes well under a second. A sweep goes faster still on a projection basis that
-# does not depend on $K_c$ or μ: the real modes of the three uncoupled components (disc on
-# its inner edge, pads on their springs) up to 33 kHz plus the residual-flexibility vectors
-# of the two force patterns of every loaded interface pair, which span every force the
-# interface can apply. Each sweep point is then a 270 × 270 dense eigenproblem. Projecting on
-# real modes alone would misplace the real parts; the table shows how the error falls as the
-# basis grows (largest differences from the direct solve over the whole thesis sweep).
+# sparse shift-invert Arnoldi on all master DOFs, shifts placed until the 2–11 kHz band is
+# covered — takes a fraction of a second (Section 11). A sweep goes faster still on a
+# projection basis that does not depend on $K_c$ or μ: the real modes of the three uncoupled
+# components (disc on its inner edge, pads on their springs) up to 33 kHz plus the
+# residual-flexibility vectors of the two force patterns of every loaded interface pair, which
+# span every force the interface can apply. Each sweep point is then a small dense
+# eigenproblem. Projecting on real modes alone would misplace the real parts; the table shows
+# how the error falls as the basis grows (largest differences from the direct solve over the
+# whole thesis sweep).
 
 # %%
 direct = {kc: model.complex_modes(kc=kc, vectors=False)[0] for kc in ca.THESIS_KC_N_PER_M}
@@ -161,11 +171,16 @@ plt.show()
 print(st.splane_table())
 
 # %% [markdown]
-# Our first instability on the 50 MN/m grid appears at 150 MN/m, not 100: mode A's
-# counterpart (a 7-diametral coupled mode near 9 kHz) coalesces between 110 and 120 MN/m (see the
-# fine sweep below). At 150 MN/m only A is unstable; our C counterpart sets in at 200 MN/m,
-# and nothing near 4.8 kHz becomes unstable on the grid (a brief instability at 5.1 kHz
-# appears at 70 MN/m on the fine grid, below the threshold we use for counting).
+# On the as-run model the picture at low $K_c$ is close to the thesis's but shifted by one
+# grid step. Our counterpart of A (a 7-diametral coupled mode near 9.1 kHz) coalesces at
+# 120 MN/m on the fine grid below, so on the thesis's grid it is first unstable at 150 MN/m,
+# not 100; at 100 MN/m its branch is still stable (the nearest-mode rows, shown but not
+# counted, give its frequency). Mode B is reproduced: at 150 MN/m a 4752 Hz pair coalesces
+# with a real part of 13.1 1/s (thesis 13 + 4799j) and separates again before 200 MN/m, as
+# the thesis says. Our C sets in at 160 MN/m, between the grid points, so it is stable at
+# 150 and strongly unstable at 200 MN/m (84.6 against the thesis's 100). A weak 3.4 kHz
+# instability at 50 MN/m (7.7 1/s, below the threshold for counting) makes our lowest
+# unstable $K_c$ 50 MN/m and the counts differ at every $K_c$ shown.
 
 # %% [markdown]
 # ## 4 Root loci and Table 7.1 (§7.3.1, Fig 7.7)
@@ -215,14 +230,19 @@ show[["episode", "letter", "kc_first", "kc_last", "f_first_hz", "f_last_hz", "ma
 print(st.table_7_1())
 
 # %% [markdown]
-# What holds: five significant unstable modes whose bands line up with A, C, D, E and F, each
-# a coalescence of two branches; on the fine grid A is unstable at 9.0–9.5 kHz from
-# 120 MN/m, D near 6 kHz at 300–380 MN/m, E near 6.8 kHz at 490–530 MN/m and F at
-# 10.3–10.4 kHz from 380 MN/m; C has the largest real part. What differs: our C starts 50 MN/m later and never restabilises within
-# 600 MN/m (the thesis's C ends at 350 MN/m), our F restabilises at 450 instead of beyond
-# 600 MN/m, the real parts differ by tens of per cent, and no counterpart of B exists.
-# Read as $\sigma$ rather than $\sigma/2\pi$ our maxima would be 2π times larger and far from
-# the thesis's; as $\sigma/2\pi$ they are of the same order, which supports the ANSYS reading.
+# What holds: four of the thesis's six modes are found, each a coalescence of two branches,
+# with the thesis's $K_c$ limits to within one grid step for A, B and C and its frequencies
+# to within 3 % (C's onset +3.2 %): A at 9.07–9.08 kHz (150–200 MN/m), B at 4.75 kHz
+# (150 MN/m), C at 8.0–8.26 kHz (200–300 MN/m) with the largest real part of the four
+# (84.6 against 107 as $\sigma/2\pi$), F at 10.2 kHz. What differs: the two 6-diametral modes
+# D and E have no counterpart — our branches at their frequencies (6.14–6.34 and
+# 6.66–6.76 kHz, stand-in rows) stay stable on the grid; on the fine grid a 5.9–6.0 kHz
+# pair is unstable at 300–320 MN/m with at most 19 1/s, too weak and too low to be D. Our F
+# is unstable only around 360–420 MN/m, not to the end of the sweep. Three further unstable
+# modes (9.1–9.3 kHz at 200–250 MN/m and 8.5 kHz at 570–600 MN/m) make seven significant
+# modes against five. Read as $\sigma$ rather than $\sigma/2\pi$ our maxima would be 2π times
+# larger and far from the thesis's; as $\sigma/2\pi$ they are of the same order, which
+# supports the ANSYS reading.
 
 # %% [markdown]
 # ## 5 Support stiffness (§7.3.2, Figs 7.8–7.9)
@@ -247,12 +267,14 @@ plt.show()
 print(st.support_table())
 
 # %% [markdown]
-# The $K_s$ trend holds: at 240 MN/m the largest real part falls to about a third and the
-# low-$K_c$ modes A and C vanish, leaving F (our 9.1–9.3 kHz against the thesis's
-# 9.3–9.5 kHz). G has no counterpart; we find instead a 7.2–7.4 kHz instability at
-# 400–500 MN/m and a brief one at 10.1 kHz near 100 MN/m. At 2.4 MN/m A, C and F are
-# found, with C persisting to 600 MN/m as in the thesis, plus a weak 6.8 kHz instability
-# (the E band) at 550 MN/m — hence four counted modes instead of three.
+# Half of the $K_s$ picture holds. At 240 MN/m the low-$K_c$ modes A, B and C vanish, as in
+# the thesis, and F remains (our 8.9–9.2 kHz at 350–600 MN/m against the thesis's
+# 9.3–9.5 kHz at 400–600). But the thesis's conclusion that stiffer supports stabilise does
+# not hold here: our F grows to 114 1/s at 240 MN/m (the largest real part at 24 MN/m is
+# 85), and a 10.4–10.7 kHz mode is unstable from 300 MN/m; G (3.5 kHz) has no counterpart.
+# At 2.4 MN/m A, C and F are found, but C and F restabilise (at 300 and 350 MN/m) instead of
+# persisting to the end of the sweep, and weaker extra modes make seven counted modes
+# against three.
 
 # %% [markdown]
 # ## 6 Mode shapes and diametral content (§7.3.3, §7.4)
@@ -327,13 +349,14 @@ plt.show()
 print(st.shapes_table())
 
 # %% [markdown]
-# The disc content agrees where it is sharpest: A is 7-diametral (92 % of the disc's motion),
-# D and E 6-diametral, and the stable mode nearest B is 5-diametral; our F, at the end of
-# its short unstable range, carries 54 % in the 8th and 19 % in the 7th harmonic. Mode C reproduces the thesis's central observation: outside the caliper arc
-# it looks like a diametral mode of 6.7–6.8 diameters with nodes about 27° apart — the same
-# spacing as the hologram — so it cannot be predicted from the free disc's 6- or 7-diametral
-# frequencies. The claim that the outboard pad always moves more than the inboard pad holds
-# for our A, C, D and F but not for E, where the inboard pad carries most of the energy.
+# The disc content agrees for every mode that has a counterpart: A and F are 7-diametral and
+# B 5-diametral, as the thesis says (the stable branches nearest D and E are 6-diametral, as
+# its D and E). Mode C reproduces the thesis's central observation: outside the caliper arc
+# it looks like a diametral mode of 6.68 diameters with nodes 26.9° apart — the hologram's
+# 27° — so it cannot be predicted from the free disc's 6- or 7-diametral frequencies; node
+# and antinode counts under and outside the arc differ by one or two. The claim that the
+# outboard pad always moves more than the inboard pad does not hold: in our A and F the
+# inboard pad carries more kinetic energy than the outboard pad.
 
 # %% [markdown]
 # ## 7 Phase between the pads and the disc (§7.3.4, Table 7.2, Fig 7.16)
@@ -366,12 +389,13 @@ plt.show()
 print(st.phase_table())
 
 # %% [markdown]
-# In our model too the pad–disc phase relations open up only while the mode is unstable, and
-# the two pads move about 40° apart across the unstable range, as the thesis says. Point by
-# point the folds differ, largely because our C becomes unstable later and is still unstable
-# at 425 MN/m. The thesis's statement that the real part peaks where the phase difference is
-# nearest 180° rests on its mixed quadrant convention; with consistent phases the stable
-# points sit at 0° *or* 180°.
+# In our model too the pad–disc phase relations open up only while the mode is unstable (the
+# folds are zero at 100, 150, 350 and 425 MN/m, where our C is stable), and the two pads move
+# out of phase across the unstable range — by 26.5° on average against the thesis's 43°.
+# Point by point the folds differ mainly because our C is unstable over 160–300 MN/m rather
+# than 150–350 MN/m. The thesis's statement that the real part peaks where the phase
+# difference is nearest 180° rests on its mixed quadrant convention; with consistent phases
+# the stable points sit at 0° *or* 180°.
 
 # %% [markdown]
 # ## 8 Line pressure and frequency (Fig 7.17)
@@ -404,38 +428,55 @@ for name, d in curves.items():
           f"{u.f_hz.min():.0f}-{u.f_hz.max():.0f} Hz")
 
 # %% [markdown]
-# Our mode C is unstable from about 4 bar to the top of the range at 8.1–8.6 kHz, 4–10 %
-# above the 7850 Hz of the low-pressure squeal (the thesis's C, 7.75–8.3 kHz, was closer);
-# with the thesis's pressure range of squeal it would also have to restabilise, which ours
-# does not. Our F is unstable at 10.3–10.4 kHz between about 8 and 9 bar.
+# Our mode C starts at 7.8 kHz near 3 bar, within 0.5 % of the 7850 Hz low-pressure squeal,
+# and rises to about 8.3 kHz; its branch is unstable again near 8.5 kHz at the top of the
+# pressure range (the printed range spans both). Our F is unstable at 10.1–10.2 kHz between
+# about 7 and 8.5 bar, above the high-pressure squeal as in the thesis.
 
 # %% [markdown]
-# ## 9 Two readings of the deck side by side
+# ## 9 The full model beside the as-run model
 #
-# Two literal readings were kept as the baseline and a tidier alternative is shown beside
-# each: the pad friction force along global Y (the pad nodes are not rotated) against the
-# tangent $e_\theta$, and the support stiffness per deck spring ($K_s/20$, outboard
-# $1.5K_s$) against $K_s$ per pad.
+# The thesis's eigenvalues are those of the reduced (Guyan) superelements, so the primary
+# model above is reduced too. Guyan reduction stiffens each component a little (by less than
+# 0.5 % for the first 30 modes of the coupled system at $K_c$ = 0, more for the pads' in-plane
+# modes), and mode coupling is sensitive to where two branches meet. The same sweeps on the
+# full finite-element model say which of the conclusions rest on the physics and which on
+# the reduction. The tables below are Table 7.1 and the §7.3.2 comparison on the full model;
+# the effect of every other open reading, one at a time, is on the page {doc}`readings`.
 
 # %% tags=["hide-input"]
-rows = []
-for name, kw in (("baseline (literal)", {}), ("tangential pad friction", dict(pad_friction_frame="tangential")),
-                 ("Ks per pad", dict(support_mode="total"))):
-    ep = ca.unstable_episodes(ca.sweep_kc(**kw))
-    ep = ep[ep["max_sigma_ansys"] >= st.SIGNIFICANT_SIGMA_ANSYS]
-    lab = st.label_episodes(ep.reset_index(drop=True), 24.0)
-    inv = {j: m for m, j in lab.items() if j is not None}
-    for j, (_, e) in enumerate(ep.iterrows()):
-        rows.append({"variant": name, "letter": inv.get(j, "-"),
-                     "Kc (MN/m)": f"{e.p_first / 1e6:.0f}-{e.p_last / 1e6:.0f}",
-                     "f (Hz)": f"{e.f_first_hz:.0f}-{e.f_last_hz:.0f}",
-                     "max sigma/2pi (1/s)": round(e.max_sigma_ansys, 1)})
-pd.DataFrame(rows).set_index(["variant", "letter"])
+def families(ks):
+    rows = []
+    for form in ("reduced", "full"):
+        with st.model_form(form):
+            ep = st.thesis_episodes(ks)
+            for m, e in st.mode_matches(ks).items():
+                rows.append({"model": form, "letter": m,
+                             "Kc (MN/m)": "-" if e is None else f"{e.kc_first:.0f}-{e.kc_last:.0f}",
+                             "f (Hz)": "-" if e is None else f"{e.f_first_hz:.0f}-{e.f_last_hz:.0f}",
+                             "max sigma/2pi (1/s)": None if e is None else round(e.max_sigma_ansys, 1)})
+            rows.append({"model": form, "letter": "significant",
+                         "Kc (MN/m)": str(int((ep.max_sigma_ansys >= st.SIGNIFICANT_SIGMA_ANSYS).sum()))})
+    return pd.DataFrame(rows).pivot(index="letter", columns="model").swaplevel(axis=1).sort_index(axis=1)
+
+
+families(24.0)
+
+# %%
+# NBVAL_CHECK_OUTPUT
+FULL = st.all_tables("full")
+print(FULL["table_7_1"])
+
+# %%
+# NBVAL_CHECK_OUTPUT
+print(FULL["support"])
 
 # %% [markdown]
-# Friction along the tangent raises the real parts of A, C, D and F (by roughly 10–65 %),
-# moves D to higher $K_c$ and removes E; $K_s$ per pad (a softer outboard support) delays C
-# by 50 MN/m and weakens D. Neither reading changes the picture of Section 4.
+# Both forms find the same four families A, B, C and F at 24 MN/m, and neither finds D, E or
+# G. The reduction moves their limits by about one grid step (the full model's C ends at
+# 350 MN/m, as the thesis's; its F starts at 350 instead of 400 MN/m) and its real parts by
+# 10–20 %; at 240 MN/m the full model, too, has a larger growth rate than at 24 MN/m. So the
+# verdicts of this page do not depend on the reduction.
 
 # %% [markdown]
 # ## 10 The complex modes in motion
@@ -468,18 +509,23 @@ fam = model.reduced_family()
 t0 = time.perf_counter()
 complex_modes(*fam(350e6), fmin_hz=1500, fmax_hz=12000)
 t_point = time.perf_counter() - t0
-print(f"direct solve (2598 DOFs, 2-11 kHz):   {t_direct:.2f} s")
+print(f"direct solve ({model.n_dof} DOFs, 2-11 kHz):   {t_direct:.2f} s")
 print(f"projected point (basis {model.basis().size}):        {t_point * 1e3:.0f} ms")
 print(f"three fine sweeps (3 x 56 points):    {t_fine:.1f} s")
 
 # %% [markdown]
 # ## Summary
 #
-# Rebuilt from the decks, the coupled model reproduces the *architecture* of the thesis's
-# results: instabilities arise only with friction, always as coalescences of two modes; at
-# $K_s$ = 24 MN/m five significant unstable modes sit in the thesis's bands for A, C, D, E
-# and F with the thesis's diametral content for A, D and E; mode C shows the non-integer
-# (≈ 6.7) diametral pattern outside the caliper that the thesis and the hologram report;
-# stiffer supports lower the growth rates and remove the low-$K_c$ modes. The $K_c$ limits of
-# the unstable ranges and the real parts differ, mode B and mode G have no counterpart, and
-# the phase-angle table can only be compared after recomputing its quadrants.
+# Rebuilt from the decks as the thesis ran them (Guyan superelements, node 838 at 57°, $K_s$
+# per pad), the coupled model reproduces part of the thesis's results and not the rest. What
+# holds: instabilities arise only with friction, always as coalescences of two modes; modes
+# A, B, C and F are found at the thesis's frequencies (within 3 %) and, for A, B and C, its
+# $K_c$ ranges (within one grid step), with its diametral orders (A and F 7D, B 5D) and
+# mode C's non-integer (6.7) diametral pattern outside the caliper, 27° between nodes, as in
+# the hologram; stiffer supports remove the low-$K_c$ modes. What does not: the two
+# 6-diametral modes D and E and the 3.5 kHz mode G have no unstable counterpart, extra
+# modes make the counts differ, stiffer supports do *not* lower the largest growth rate, and
+# the outboard pad does not dominate every mode. The full model (Section 9) finds the same
+# four families with slightly different ranges, so these conclusions do not rest on the
+# reduction; the page {doc}`readings` shows which readings they do rest on (above all node
+# 838: its printed 60° brings D and E back and lowers the smallest critical μ to 0.13).

@@ -32,9 +32,10 @@
 # output whose real part is most likely $\sigma/2\pi$, so real parts are plotted as
 # $\sigma/2\pi$ and every maximum real part is compared both as $\sigma/2\pi$ and as σ.
 # $K_c$ in MN/m. "Unstable modes" are *significant* unstable episodes (max $\sigma/2\pi \ge$
-# 10 1/s, as on the Chapter 7 page). Tolerances (stated in `squeal.parametric_tables`, fixed
-# before comparing): 50 MN/m for $K_c$, 0.05 for μ, 3 % for frequencies, 25 % (at least 5 1/s)
-# for real parts and frequency splits, 6° for angles, 0 for stated trends.
+# 10 1/s, as on the Chapter 7 page). Tolerances come from the book's one declared table
+# (`data/tolerances.csv`, fixed before comparing): one 50 MN/m grid step for $K_c$, 0.05 for
+# μ, 3 % for frequencies, 25 % (at least 5 1/s) for real parts and frequency splits, 6° for
+# angles; counts and stated trends must agree exactly.
 
 # %% tags=["remove-cell"]
 # %matplotlib inline
@@ -415,9 +416,32 @@ print(f"correlation of M and N over angle: {np.corrcoef(a['M'], a['N'])[0, 1]:+.
 # instabilities are modulated too, so "only the sixth diametral instability is affected"
 # does not carry over, and the angles at which each doublet member peaks are not the thesis's.
 #
-# ## 10 Summary
+# ## 10 The same studies on the full model
 #
-# Status counts of every Chapter 8 comparison on this page:
+# Every study above ran on the as-run model (Guyan superelements on the deck's masters, as
+# the thesis's Chapter 7 and 8 runs). Here all 23 cases run again on the full
+# finite-element model, as a check of which conclusions depend on the reduction. The
+# friction study in full, then the status counts of both forms side by side.
+
+# %%
+with ProcessPoolExecutor(max_workers=2) as ex:
+    res_full = pm.run_cases(pm.study_cases(components="full"), executor=ex)
+tables_full = pt.all_tables(res_full)
+
+# %%
+# NBVAL_CHECK_OUTPUT
+print(tables_full["mu"])
+
+# %%
+# NBVAL_CHECK_OUTPUT
+both = pd.concat({"reduced (primary)": pd.DataFrame({k: t.counts() for k, t in tables.items()}).T,
+                  "full": pd.DataFrame({k: t.counts() for k, t in tables_full.items()}).T}, axis=1)
+print(both.to_string())
+
+# %% [markdown]
+# ## 11 Summary
+#
+# Status counts of every Chapter 8 comparison on this page (the as-run model):
 
 # %%
 # NBVAL_CHECK_OUTPUT

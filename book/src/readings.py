@@ -93,3 +93,25 @@ print(study[cols].to_string(index=False))
 # 240 MN/m, a smallest critical $\mu$ of 0.35, and 6D splits of 197, 283 and 536 Hz for 4, 6
 # and 12 slots. A reading matters to a verdict when changing it alone moves a letter in or
 # out of those columns or moves a number across its tolerance.
+
+# %% [markdown]
+# ## 3 What the study shows
+#
+# * **Node 838 matters most.** With its printed 60° the model finds the thesis's two
+#   6-diametral modes D and E (at 350 and 500 MN/m) but loses B, keeps C unstable to the end
+#   of the sweep, and its smallest critical μ falls from 0.38 to 0.13. The primary reading
+#   (57°) was settled on the deck's geometry before this was seen; the verdicts of Chapters 7
+#   and 8 on D, E and the critical μ therefore rest on one coordinate of the deck.
+# * **The support reading is second.** Springs of $K_s/20$ each (outboard $1.5K_s$) bring D
+#   back, lose B and lower the critical μ to 0.24.
+# * **The friction direction** changes the families too (D and E found, F lost, μ 0.26): the
+#   deck's literal global-Y direction stays primary.
+# * **The reduction, the abutment nodes, the disc's membrane DOFs and the three small mirror
+#   offsets** change no family: limits move by at most one grid step and the critical μ by
+#   less than 0.1 (the full model: 0.30).
+# * **The slot extent** changes only the slotted-disc splits: slotting only the rings under
+#   the pad face brings them from 291 / 411 / 790 Hz to 201 / 288 / 524 Hz, within 6 % of the
+#   thesis's 197 / 283 / 536 Hz. That variant was examined after the primary splits were
+#   seen to be too large, so it is labelled so and is not evidence for the reading.
+# * **What no single reading gives back** is mode G at 240 MN/m: none of the variants finds
+#   it.

@@ -5,13 +5,18 @@
 # computed from the same comparison tables the chapter pages print (and the tests assert);
 # the README's results summary is this table. A status means:
 #
-# - **reproduced**: our value is within the stated tolerance of the thesis value;
-# - **close**: within three times the tolerance;
-# - **differs**: further away — each chapter page gives the reason we found;
+# - **reproduced**: our value is within the declared tolerance of the thesis value;
+# - **close**: within the kind's close factor (three times the tolerance; for counts, diametral
+#   orders and stated claims there is no "close": they agree or they differ);
+# - **differs**: further away, or the thesis's mode has no counterpart among ours — each
+#   chapter page gives the reason;
 # - **not reproducible**: the thesis does not give what is needed to recompute the number.
 #
-# Tolerances are set per item from the precision the thesis prints and the method it used
-# (e.g. reading values off graphs); they are never widened to make an item pass.
+# Rows that compare a thesis number with a *stand-in* (our nearest mode, where the thesis's
+# mode has no counterpart) are shown on the chapter pages for information but are not
+# counted. Tolerances come from one declared table, `data/tolerances.csv` (kind of quantity,
+# tolerance, close factor and why), set before comparing and shared by every chapter; no row
+# sets its own.
 
 # %%
 # NBVAL_CHECK_OUTPUT
@@ -24,3 +29,18 @@ print(card.to_string(index=False))
 # Where the departures from the thesis are deliberate (a reading of an ambiguous deck line,
 # a reconstructed elided part, an exact solver in place of the thesis's approximation), they
 # are listed with their measured effect on the page {doc}`deviations`.
+
+# %% [markdown]
+# ## The declared tolerances
+#
+# Every comparison row names the kind of quantity it compares and takes its tolerance from
+# this table (`data/tolerances.csv`); the tests check that each row's status follows from its
+# values by these rules.
+
+# %% tags=["remove-input"]
+import pandas as pd
+from IPython.display import HTML
+from squeal.data import load_table
+
+pd.set_option("display.max_colwidth", None)
+HTML(load_table("tolerances").fillna("").to_html(index=False))
