@@ -22,11 +22,15 @@
 # rotating the slotted disc against the pads (§8.8). From these it draws conclusions (ix)–(xv)
 # of Chapter 9 about which component "owns" which instability.
 #
-# This page reruns every study on our coupled model (the one of the Chapter 7 page), compares
-# each published number, and says for each study whether the thesis's *conclusion* survives
-# in the replication. Each section opens with the claim, shows root loci in the Chapter 7 style
-# (frequency and real part of each unstable branch and its coalescing partner against the swept
-# parameter), prints the comparison table and ends with a one-sentence verdict.
+# This page reruns every study on the primary coupled model of the Chapter 7 page: the as-run
+# model, in which disc and pads are Guyan-reduced onto the decks' master DOFs as in the
+# thesis's own runs, with the readings settled on the page {doc}`readings` (pad node 838 at
+# 57°, the support stiffness $K_s$ applied per pad). It compares each published number and
+# says for each study whether the thesis's *conclusion* survives in the replication. Each
+# section opens with the claim, shows root loci in the Chapter 7 style (frequency and real
+# part of each unstable branch and its coalescing partner against the swept parameter),
+# prints the comparison table and ends with a verdict. Section 10 repeats all the studies on
+# the full finite-element model, to show which verdicts depend on the reduction.
 #
 # Conventions. $s = \sigma + j\omega$ with σ in 1/s inside the package; the thesis prints ANSYS
 # output whose real part is most likely $\sigma/2\pi$, so real parts are plotted as
@@ -35,7 +39,10 @@
 # 10 1/s, as on the Chapter 7 page). Tolerances come from the book's one declared table
 # (`data/tolerances.csv`, fixed before comparing): one 50 MN/m grid step for $K_c$, 0.05 for
 # μ, 3 % for frequencies, 25 % (at least 5 1/s) for real parts and frequency splits, 6° for
-# angles; counts and stated trends must agree exactly.
+# angles; counts and stated trends must agree exactly. A thesis mode for which none of our
+# significant unstable modes lies within 8 % of its frequency has no counterpart, and every
+# row about it is counted as "differs"; rows that only show our nearest stable branch
+# ("stand-in") are for reading and are not counted.
 
 # %% tags=["remove-cell"]
 # %matplotlib inline
@@ -75,7 +82,9 @@ def episodes(name, cols=("p_first", "p_last", "f_first_hz", "f_last_hz", "max_si
 # ## 1 Running the studies
 #
 # Each study is a list of *cases* (`squeal.parametric.Case`: options of
-# `squeal.coupled.coupled_model`, the swept parameter and its values). A case builds its
+# `squeal.coupled.coupled_model`, the swept parameter and its values). Unless told otherwise
+# (Section 10 passes `components='full'`), every case is a variant of the primary as-run
+# model: Guyan-reduced disc and pads, pad node 838 at 57°, $K_s$ per pad. A case builds its
 # model, its projection basis (component modes plus interface residual-flexibility vectors,
 # independent of $K_c$ and μ, so the whole sweep reuses it) and sweeps it; what comes back is
 # tables only — the tracked eigenvalues, the unstable episodes and, for every unstable point,
@@ -111,8 +120,16 @@ tables = pt.all_tables(res)
 print(tables["setup"])
 
 # %% [markdown]
-# Our baseline is the Chapter 7 page's sweep; it too has five significant unstable modes (their
-# detailed comparison is Table 7.1 there).
+# Every input of the baseline matches the thesis; its outcome does not. On the 50 MN/m grid
+# used for all the studies here, our baseline sweep has six significant unstable modes, one
+# more than the thesis's five, so the count row differs. Four of them are thesis modes — B at
+# 4.75 kHz (150 MN/m), A at 9.1 kHz (150–250 MN/m on this grid), C at 8.0–8.26 kHz (200–300
+# MN/m, the largest real part, 84.6 as $\sigma/2\pi$) and F at 10.2 kHz (400 MN/m only, 38.9) —
+# and the other two, at 9.3 kHz (200 MN/m) and 8.5 kHz (600 MN/m), have no thesis counterpart;
+# the two 6-diametral modes D and E are not unstable at all. The Chapter 7 page, sweeping the
+# same model on a finer $K_c$ grid with its own tracker, counts seven; its Table 7.1 has the
+# mode-by-mode comparison. These six modes and the 84.6 maximum are the reference for every
+# "baseline" comparison below.
 #
 # ## 3 Friction coefficient (§8.3, §9.1 ix)
 #
@@ -145,17 +162,26 @@ print()
 print(tables["mu"])
 
 # %% [markdown]
-# Our 8.3 kHz mode is the thesis's C in every frequency (the pair before coalescence and the
-# common frequency within 2 %), but it coalesces at μ = 0.17, not 0.35; our 5.9 kHz mode sets in
-# at μ = 0.43, inside the thesis's 0.4–0.5 for A, but its lower member comes from 5584 Hz
-# (thesis 5970 Hz), its upper member has only just left another coalescence (so it has no
-# well-defined starting frequency), and its real part keeps growing to μ = 0.7 instead of
-# peaking at 0.6; nothing of ours coalesces near B's 6.55 kHz. Two modes the thesis does not list are also unstable (6.0 kHz
-# from μ = 0.16 and 9.9 kHz from 0.40).
+# At 300 MN/m we find three significant unstable modes, as the thesis does, but they are not
+# the same three. Our 8.26 kHz mode (7-diametral) is the thesis's C in every respect checked:
+# its pair starts at 8118 and 8314 Hz at μ = 0.1 (thesis 8120 and 8340), coalesces at
+# 8255 Hz (thesis 8231) at μ = 0.384 (thesis 0.35) and then grows monotonically, to 112 1/s
+# as $\sigma/2\pi$ at μ = 0.7. Our 5.9 kHz mode (6-diametral) stands for A: it sets in at
+# μ = 0.377 at 5923 Hz (thesis 5975 Hz, "between 0.4 and 0.5"), its real part is 18.3 at
+# μ = 0.5 (thesis 30, close as $\sigma/2\pi$; read as σ it would be 115) and peaks at
+# μ = 0.55 (thesis 0.6) at 20.1 before falling back, stable again by μ = 0.7 — the thesis's
+# rise-and-fall shape. Its two members, however, start together at 5935 Hz at μ = 0.1 rather
+# than 120 Hz apart. Nothing of ours is unstable within 8 % of B's 6551 Hz, so all five B
+# rows differ; the third mode is instead a 9.8 kHz (7-diametral) coalescence from μ = 0.603,
+# reaching 31.4 at μ = 0.7. At 250 MN/m, the value the conclusions quote, five significant
+# modes become unstable; the first, at 9.1 kHz, already at μ = 0.109, and C follows at about
+# μ = 0.3 (figure).
 #
-# **Verdict.** The thesis's qualitative conclusion holds — critical friction coefficients are
-# mode-specific and instability grows with μ — but its number does not: our smallest critical μ
-# is 0.16 at 300 MN/m and 0.22 at 250 MN/m, not 0.35.
+# **Verdict.** At 300 MN/m conclusion (ix) holds in full: the critical μ depends on the mode
+# (0.377, 0.384 and 0.603), the smallest of them (0.377) is within tolerance of the thesis's
+# 0.35, and the largest real part is higher at μ = 0.7 than at 0.4. At 250 MN/m, the case
+# the conclusion actually names, it does not: our smallest critical μ there is 0.11, far below
+# 0.35. Mode B has no counterpart. Status counts: 13 reproduced, 2 close, 7 differ.
 #
 # ## 4 Abutment stiffness (§8.4, §9.1 xi)
 #
@@ -181,11 +207,22 @@ print()
 print(tables["abutment"])
 
 # %% [markdown]
-# **Verdict.** Conclusion (xi) largely holds: softening the abutments a thousandfold changes
-# little (five unstable modes, all above 5 kHz), and stiffening them a thousandfold narrows the
-# unstable ranges and brings mode F in at 300 MN/m as the thesis found; but in our model the
-# stiff abutments do not raise the largest real part, and F is not more unstable with the
-# baseline abutments than with the soft ones.
+# With the abutments softened a thousandfold we find six significant modes (thesis five; our
+# own baseline also has six on this grid), and one of them, at 4.75 kHz and 150 MN/m
+# (12.4 1/s, the counterpart of the baseline's mode B), lies below 5 kHz, so both rows on the
+# soft case differ. Mode F is weaker than in the thesis in both cases — 31.5 at 0.0024 MN/m
+# and 38.9 at 2.4 MN/m as $\sigma/2\pi$, against 71 and 102 — but it does grow from the soft
+# to the baseline abutments, as stated. With the abutments stiffened a thousandfold, F's
+# onset moves from 400 to 300 MN/m (10.54 kHz), exactly as in the thesis, and the largest real
+# part rises to 151 (a 5.5–6.6 kHz mode unstable over 150–400 MN/m) against 84.6 at the
+# baseline. The unstable ranges, however, do not narrow: with eight significant modes their
+# mean $K_c$ range is 112 MN/m against the baseline's 83.
+#
+# **Verdict.** Conclusion (xi) holds only in part. Its two specific claims about very stiff
+# abutments split: larger real parts and F's earlier onset (300 instead of 400 MN/m) are
+# reproduced, narrower unstable ranges are not (they widen). Softening the abutments leaves
+# the mode count unchanged, in line with "not very sensitive", but does not remove every mode
+# below 5 kHz. Status counts: 4 reproduced, 2 close, 5 differ.
 #
 # ## 5 Contact-stiffness distribution (§8.5, §9.1 x)
 #
@@ -225,12 +262,26 @@ print()
 print(tables["distribution"])
 
 # %% [markdown]
-# **Verdict.** Conclusion (x) holds: the largest real part is highest for the uniform
-# distribution (332 against 150 for the leading-edge bias) and lowest for the trailing-edge
-# bias (55). The details do not: we find six and five unstable modes rather than three, our
-# mode C stays unstable to 600 MN/m in the uniform case, and an F-like mode (10.5 kHz at
-# 350 MN/m) survives the trailing-edge bias. Our own Chapter 5 forces, leading-edge biased like
-# the thesis's, give a largest real part (93) between the two extremes.
+# Uniform contact gives six significant modes against the thesis's three. Its D, C and F all
+# have counterparts: a 5.9 kHz mode at 150 MN/m only (71 1/s), an 8.09–8.40 kHz mode C at
+# 300–450 MN/m (thesis 250–400) with a largest real part of 115 (thesis 175) and a 9.8–10.6 kHz
+# mode F at 350–550 MN/m (thesis 300–450). The largest real part of the case, 337, belongs to
+# none of them: a 3.7–7.2 kHz branch unstable over the whole range 100–600 MN/m, in which the
+# disc carries only 0.5 % of the kinetic energy — a pad-dominated instability with no thesis
+# counterpart; two weak 9.1 kHz episodes make up the six. The trailing-edge bias leaves only
+# two significant modes (thesis three), at 10.16 kHz (300 MN/m, 26.6) and 4.84–4.88 kHz
+# (450–500 MN/m, 13.7): none of the thesis's D, E and C has a counterpart, and the 10.2 kHz
+# mode is F's frequency, so F does not disappear. Our own Chapter 5 forces, leading-edge biased
+# like the thesis's, give four modes with a largest real part of 45 (8.30–8.37 kHz at 550–600
+# MN/m), between the trailing-edge and the baseline values.
+#
+# **Verdict.** Conclusion (x) holds, and more strongly than in the thesis: the largest real
+# part is 337 for uniform contact, 84.6 for the leading-edge-biased baseline and 26.6 for the
+# trailing-edge bias (thesis, in its discussion, 145 / 100 / 73). Almost none of the detail
+# holds: the mode counts are six and two instead of three and three, the trailing-edge case
+# has no counterpart for any of its three thesis modes, F survives the trailing-edge bias,
+# and the uniform case's strongest instability is a mode the thesis does not report. Status
+# counts: 9 reproduced, 3 close, 20 differ.
 #
 # ## 6 Pad flexibility (§8.6, §9.1 xii)
 #
@@ -252,10 +303,12 @@ print()
 print(tables["rigid_pads"])
 
 # %% [markdown]
-# **Verdict.** Conclusion (xii) holds: with rigid pads every unstable mode is confined to one
-# or two $K_c$ steps and the largest real part drops from 150 to 46, and the thesis's two
-# frequencies are found (4216 and 6266 Hz); but we find five such modes, not two, and the real
-# parts of the two matched ones are swapped in size (14 and 46 against 42 and 26).
+# **Verdict.** Conclusion (xii) holds: with rigid pads no mode is unstable over more than one
+# 50 MN/m step, and the largest real part falls from 84.6 to 51.1. Both of the thesis's
+# frequencies are found — 4168 Hz (thesis 4227 Hz) with 33.9 1/s (thesis 42) and 6243 Hz
+# (thesis 6253–6387 Hz) with 44.5 (thesis 26, close) — but we have four such modes, not two:
+# the other two are at 2.80 kHz (50 MN/m, 34.5) and 4.62–4.82 kHz (250–300 MN/m, 51.1, the
+# strongest). Status counts: 8 reproduced, 1 close, 3 differ.
 #
 # ## 7 Disc material (§8.7, Tables 8.1–8.3, §9.1 xiii)
 #
@@ -291,12 +344,25 @@ print()
 print(tables["material"])
 
 # %% [markdown]
-# **Verdict.** Conclusion (xiii) holds: stiffening the disc changes the number of unstable
-# modes, the 8000 GPa disc has three, all below its 2nd diametral mode, the rigid disc is
-# still unstable (near the thesis's 5.7 and 7.0–7.4 kHz bands, with the disc carrying less
-# than 1 % of the kinetic energy) and every disc has an instability in 7–9 kHz. What does not
-# hold is the Al-MMC result: we find three unstable modes (from 300 MN/m), none starting at
-# 7 kHz at 100 MN/m.
+# The free-disc tables are reproduced to within 1.4 %. Coupled, the 8000 GPa disc has three
+# significant modes, as in the thesis, all below its 2nd diametral mode (9219 Hz): 6.78–7.42
+# kHz (400–600 MN/m, 164 1/s), 8.51–8.79 kHz (450–600 MN/m, 150) and 9.06–9.10 kHz (400–600
+# MN/m, 35); none of them lies in the 5.5–6.5 kHz band the thesis's summary names. The rigid
+# disc has five significant episodes, in every one of which the disc carries at most 0.15 % of
+# the kinetic energy: 5.61–5.88 kHz (250–300 MN/m, 114; thesis band 5680–6609 Hz, 179),
+# 6.78–7.37 kHz (400–600 MN/m, 224; thesis 6975–7370 Hz, 145), two at 9.03–9.13 kHz (450–500
+# and 500–550 MN/m, 87 and 103; thesis 8676–9419 Hz, 245) and a weak one at 8.48 kHz (350 MN/m,
+# 13). The Al-MMC disc has two modes, 7.80–7.85 kHz at 350–400 MN/m (26.7) and 8.35 kHz at 600
+# MN/m (76.7), and nothing that starts near 7 kHz at 100 MN/m, so the thesis's single mode has
+# no counterpart.
+#
+# **Verdict.** Conclusion (xiii) holds: the number of unstable modes changes with the disc
+# (two for Al-MMC, six for the baseline, three for 8000 GPa, five for the rigid disc), a
+# rigid disc is still unstable with the pads carrying essentially all the motion, and every
+# disc has an instability in 7–9 kHz. The Al-MMC result does not hold (two modes from
+# 350 MN/m instead of one from 100 MN/m at 7 kHz, though still fewer than the baseline's
+# six), nor does the 8000 GPa disc's 5.5–6.5 kHz mode. Status counts: 11 reproduced, 5 close,
+# 9 differ.
 #
 # ## 8 Disc symmetry: slotted discs (§8.8, Table 8.4, Fig 8.13)
 #
@@ -335,23 +401,31 @@ fig = pp.plot_slotted_modes(d6, f6, titles=[f"lower 6D, {f6[0]:.0f} Hz", f"upper
 plt.show()
 
 # %% [markdown]
-# Our separations follow the rule and the thesis's trends, but they are about 45 % larger than
-# printed; and with four slots our 8D pair splits by 750 Hz instead of 49 Hz, because in our
-# disc the 8D mode lies close to the axisymmetric mode with one nodal circle (10.7 kHz), which
-# under four-fold symmetry belongs to the same class as one 8D member and repels it. The thesis
-# does not say over which rings its slot elements ran. If only the rings under the pad's
-# friction face (r ≥ 89.5 mm) are thinned, the separations fall onto the printed ones — a
-# reading variant we looked at *after* seeing the discrepancy, so its agreement is a hint about
-# the thesis's model, not independent evidence. The coupled rotation study below keeps the
-# coupled model's slots (every ring of the rubbing annulus).
+# Our separations follow the rule and the thesis's trends, but they are 45–48 % larger than
+# printed (6D: 291, 411 and 790 Hz for 4, 6 and 12 slots); and with four slots our 8D pair
+# splits by 750 Hz instead of 49 Hz, because in our disc the 8D mode lies close to the
+# axisymmetric mode with one nodal circle (10.7 kHz), which under four-fold symmetry belongs to
+# the same class as one 8D member and repels it. The thesis does not say over which rings its
+# slot elements ran. If only the rings under the pad's friction face (r ≥ 89.5 mm) are thinned,
+# seven of the nine printed separations are matched within 25 % (the 6D ones by 201, 288 and
+# 524 Hz against 197, 283 and 536), while the four-slot 4D and 8D pairs still are not (21 and
+# 610 Hz against 8 and 49) — a reading variant we looked at *after* seeing the discrepancy, so
+# its agreement is a hint about the thesis's model, not independent evidence. The coupled
+# rotation study below keeps the coupled model's slots (every ring of the rubbing annulus).
 
 # %%
 # NBVAL_CHECK_OUTPUT
 print(tables["slots_variant"])
 
 # %% [markdown]
-# **Verdict.** The thesis's description of doublet splitting holds and is exactly the
-# symmetry rule; its split magnitudes are reproduced only by the friction-path slot reading.
+# **Verdict.** The thesis's description of doublet splitting holds and is exactly the symmetry
+# rule: for 4, 5, 6, 10 and 12 slots the orders that split are those the rule predicts, the 6D
+# split grows with the number of slots, and with six slots the lower 6D member (5690 Hz, thesis
+# 5979) has its antinodes over the slots. Our slotted-disc frequencies run up to 10 % below the
+# printed ones, more so the more slots (50 rows close, one — the twelve-slot lower 6D, 4919
+# against 5470 Hz — differs), and the split magnitudes are reproduced only by the friction-path
+# slot reading, and there not for the four-slot 4D and 8D pairs. These free disc results do not
+# depend on the coupled model and are the same in Section 10.
 #
 # ## 9 Rotating the slotted disc (§8.8, Figs 8.17–8.18)
 #
@@ -387,13 +461,16 @@ print()
 print(tables["rotation"])
 
 # %% [markdown]
-# The cyclic behaviour is there — the 6D instability is switched on and off as the slots pass
-# the pads, the lower- and upper-doublet modes take turns (their maxima are anticorrelated over
-# the cycle), the lower one is fully stable over part of it, and the 60° rotation reproduces
-# 0° exactly (a check of the re-pairing). The phases are not the thesis's, though: taking the
-# peak of the 30°-periodic part of each curve, our M (lower doublet) peaks near 22° and our N
-# near 8° (thesis convention), against 0° and 18°. Neither labelling puts both within one 6°
-# step: as defined, 8° and 10° off; with M and N swapped, 8° and 4° off.
+# At our 0° (thesis 3°) the lettered modes are all present but sit at lower $K_c$ than in the
+# thesis: M (lower 6D) is unstable at 225–250 MN/m (thesis 250–350), N (upper 6D) only at
+# 275 MN/m (thesis 375–450), O (7D) from 125 MN/m (thesis 200) and P (8D) from 375 MN/m
+# (thesis 500). Over the rotation the 6D instability is clearly cyclic: both members are
+# unstable at 0° and 30° (M 59 and 64, N 46 and 62 1/s as $\sigma/2\pi$) and at 36°, M also
+# at 54°, and both are fully stable at 6–24° and 42–48°; the 60° rotation reproduces 0°
+# exactly (a check of the re-pairing). Taking the peak of the 30°-periodic part of each curve,
+# our M peaks at 2.7° modulo 30 (thesis convention), within a step of the thesis's 0°, and our
+# N at 3.5°, not at the thesis's 18°: the two members rise and fall together (correlation
+# +0.85) instead of taking turns.
 
 # %%
 # NBVAL_CHECK_OUTPUT
@@ -405,16 +482,19 @@ print("thesis: M (lower 6D) peaks at 0 deg, N (upper 6D) at 18 deg, modulo 30")
 print(f"correlation of M and N over angle: {np.corrcoef(a['M'], a['N'])[0, 1]:+.2f}")
 
 # %% [markdown]
-# Our 6D modes also sit together at 200–425 MN/m rather than at separate low and high $K_c$;
-# at 550 MN/m, where the thesis compares O and P, we have no 7D or 8D instability at all, and over
-# the whole sweep the 7D mode O varies by ±22 over the cycle while P (near the 11 kHz band edge)
-# comes and goes.
+# Both doublet members drop to zero, so N does not keep the thesis's floor of 15. The 7D mode O
+# is unstable at every angle, its maximum over the sweep moving between 49 and 84 (±17.5,
+# thesis ±8); at 550 MN/m, where the thesis compares O and P, O is unstable only at 30° and 36°
+# (48 and 60) and P not at all. P's maximum over the sweep (at most 13.9) also switches on and
+# off with the angle, so relative to its size the 8D instability is modulated as fully as the
+# 6D one.
 #
 # **Verdict.** Conclusion (xiv) holds in part: breaking the disc's symmetry makes the 6D
-# instability cyclic with the rotation, as the thesis found, with the doublet members taking
-# turns and one of them stable over part of the cycle; but in our model the 7D and 8D
-# instabilities are modulated too, so "only the sixth diametral instability is affected"
-# does not carry over, and the angles at which each doublet member peaks are not the thesis's.
+# instability cyclic with the rotation, on near our 0° and 30° and off in between, with the
+# lower member peaking where the thesis's does. It does not hold that only the sixth
+# diametral instability is affected — the 7D and 8D instabilities are modulated too — and
+# the two 6D members peak together rather than alternately. Status counts: 5 reproduced,
+# 8 close, 4 differ.
 #
 # ## 10 The same studies on the full model
 #
@@ -439,6 +519,23 @@ both = pd.concat({"reduced (primary)": pd.DataFrame({k: t.counts() for k, t in t
 print(both.to_string())
 
 # %% [markdown]
+# The friction study is where the two forms part most (13 / 2 / 7 reproduced / close / differ
+# on the reduced model, 8 / 5 / 9 on the full one). On the full model the counterpart of A
+# sets in only at μ = 0.697, from a pair at 5328 and 5927 Hz meeting at 5729 Hz, and is
+# still stable at μ = 0.5, whereas C sets in earlier than on the reduced model, at μ = 0.297
+# (8115 and 8242 Hz meeting at 8214 Hz). Its smallest critical μ is 0.30 at 300 MN/m and 0.27 at 250 MN/m, both close to
+# the thesis's 0.35; the reduced model's 0.38 at 300 MN/m is nearer, but its 0.11 at
+# 250 MN/m is not, so the failure of conclusion (ix) at 250 MN/m is a property of the
+# reduced model. Elsewhere the counts move by only one to four rows: the abutment study
+# (3 / 2 / 6) and the material study (11 / 4 / 10) are one row worse on the full model, the
+# distribution study is better (11 / 5 / 16 against 9 / 3 / 20), the rotation study has one
+# more row differing (5 / 7 / 5), and the baseline setup, the rigid pads and the free-disc and
+# slot tables are identical. Over all tables the full model scores 117 / 74 / 53 against
+# the reduced model's 121 / 71 / 52. The tally is nearly the same, but the counts alone do not
+# say which rows moved; only the friction study is printed in full here, and the verdicts
+# below are those of the primary, reduced model.
+
+# %% [markdown]
 # ## 11 Summary
 #
 # Status counts of every Chapter 8 comparison on this page (the as-run model):
@@ -450,15 +547,19 @@ summary.loc["total"] = summary.sum()
 print(summary.to_string())
 
 # %% [markdown]
+# Of the 244 comparisons, 121 are reproduced, 71 close and 52 differ; 50 of the close ones
+# are in the slotted-disc table (46 frequencies 3–9 % below Table 8.4, four 6D splits 45–48 %
+# above it). Conclusion by conclusion:
+#
 # | thesis conclusion (§9.1) | in our replication |
 # |---|---|
-# | (ix) critical μ is mode-specific, 0.35 at baseline; instability grows with μ | trend holds; our smallest critical μ is 0.16–0.22 |
-# | (x) uniform contact most unstable, trailing-edge bias least | holds |
-# | (xi) insensitive to abutment stiffness unless an order above $K_c$, then narrower ranges and larger real parts | holds except the larger real parts |
-# | (xii) an inflexible pad reduces instability | holds |
-# | (xiii) disc modulus changes the number of unstable modes; a rigid disc is still unstable; 7–9 kHz instability for every disc | holds (the Al-MMC single mode does not) |
-# | (xiv) six slots affect only the 6D instability, which becomes cyclic with rotation | cyclic 6D instability holds; "only 6D" does not |
-# | (xv) doublet-mode instabilities respond to disc symmetry, others to pad changes | supported for the 6D and pad-dominated modes; our 7D mode also responds to the slots |
+# | (ix) critical μ is mode-specific, 0.35 at baseline; instability grows with μ | holds at 300 MN/m (onsets 0.38, 0.38, 0.60; smallest within tolerance of 0.35; growth with μ); does not hold at the 250 MN/m the conclusion names (smallest 0.11); mode B has no counterpart |
+# | (x) uniform contact most unstable, trailing-edge bias least | holds (largest real part 337 / 85 / 27 for uniform / leading / trailing); mode counts (six and two, not three and three) and the disappearance of F do not |
+# | (xi) insensitive to abutment stiffness unless an order above $K_c$, then narrower ranges and larger real parts | in part: stiff abutments raise the largest real part (151 against 85) and bring F in at 300 MN/m, but widen the unstable ranges (mean 112 against 83 MN/m); soft abutments keep a mode below 5 kHz |
+# | (xii) an inflexible pad reduces instability | holds (every mode within one 50 MN/m step, largest real part 51 against 85); four modes, not two |
+# | (xiii) disc modulus changes the number of unstable modes; a rigid disc is still unstable; 7–9 kHz instability for every disc | holds (2 / 6 / 3 / 5 modes for Al-MMC / baseline / 8000 GPa / rigid disc; rigid-disc modes with ≤ 0.15 % disc energy); the Al-MMC single mode from 100 MN/m and the 8000 GPa 5.5–6.5 kHz mode do not |
+# | (xiv) six slots affect only the 6D instability, which becomes cyclic with rotation | cyclic 6D instability holds (lower member peaks at the thesis's angle); "only 6D" does not (7D and 8D are modulated too), and the two 6D members peak together, not alternately |
+# | (xv) doublet-mode instabilities respond to disc symmetry, others to pad changes | in part: pad-dominated instabilities survive a rigid disc and respond strongly to the pads (rigid pads, contact distribution); but the slots modulate the 7D and 8D instabilities as well as the 6D one, so the division by component is not clean |
 #
 # The departures from the thesis that this chapter adds or relies on are declared:
 
