@@ -222,7 +222,7 @@ def setup_table(res=None) -> ComparisonTable:
     rows = [
         _r("exact", "friction coefficient of the baseline", "mu_baseline", o.mu, {"*": "squeal.coupled default"}, "-"),
         _r("exact", "support stiffness K_s", "ks_baseline", o.ks / 1e6,
-           {"*": "per deck spring K_s/20 (outboard 30 springs: 1.5 K_s, declared ch7-support-mode)"}, "MN/m"),
+           {"*": "K_s per pad: each pad's springs sum to K_s (primary reading, declared ch7-support-mode)"}, "MN/m"),
         _r("exact", "abutment stiffness per spring node", "ka_node_baseline", o.abutment_stiffness / 1e6,
            {"*": "UX and UY spring at two nodes per ear (deck-abutments)"}, "MN/m"),
         _r("exact", "abutment stiffness per pad end", "ka_ear_baseline", 2 * pm.BASELINE_ABUTMENT_N_PER_M / 1e6,
