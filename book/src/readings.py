@@ -110,7 +110,7 @@ print(study[cols].to_string(index=False))
 #   offsets** change no family: limits move by at most one grid step and the critical μ by
 #   less than 0.1 (the full model: 0.30).
 # * **The slot extent** changes only the slotted-disc splits: slotting only the rings under
-#   the pad face brings them from 291 / 411 / 790 Hz to 201 / 288 / 524 Hz, within 6 % of the
+#   the pad face brings them from 291 / 411 / 790 Hz to 201 / 288 / 524 Hz, within 3 % of the
 #   thesis's 197 / 283 / 536 Hz. That variant was examined after the primary splits were
 #   seen to be too large, so it is labelled so and is not evidence for the reading.
 # * **What no single reading gives back** is mode G at 240 MN/m: none of the variants finds
