@@ -16,8 +16,9 @@ with the Appendix II nodal forces :math:`F_i` and :math:`F_{TOT} = 1734.9` N
 (deck line 4259).
 
 Two forms of the structure (option ``components``)
-    ``'full'``: the disc shells and the full brick pads, every FE DOF.
-    ``'reduced'``: the model *as run* (§7.2: "the reduced (substructured)
+    ``'reduced'`` (the default, the book's primary model) and ``'full'`` (the
+    physics check: the disc shells and the full brick pads, every FE DOF).
+    ``'reduced'`` is the model *as run* (§7.2: "the reduced (substructured)
     models of the pads and the disc are coupled"): the disc and each pad
     (with its support springs, which belong to SUBPAD1/2) are Guyan
     superelements on the decks' master DOFs (thesis §4.2.2, eqs 4.5-4.11),
@@ -34,7 +35,7 @@ Two forms of the structure (option ``components``)
     1148 carry no element).  The friction-face node 4824 (14824 outboard) has
     no master in the deck; its deck force is 0, so with ``distribution='thesis'``
     it is not needed, but a distribution that loads it (``'uniform'``,
-    ``'trailing'``, ``'ch5'``, custom forces) adds its UY and UZ to the masters,
+    ``'trailing'``, custom forces) adds its UY and UZ to the masters,
     listed in :attr:`CoupledModel.added_masters`.  ``masters='all'`` makes every
     DOF a master (T = I: the reduced model is the full one; a verification).
     The support springs act on masters too (back-face UZ), so reducing a pad
