@@ -1,4 +1,4 @@
-"""Benchmark of the coupled pad-disc CEA on the thesis model (squeal.coupled, Ch 7).
+"""Benchmark of the coupled pad-disc CEA on the thesis model (squeal.thesis.coupled, Ch 7).
 
 Call :func:`bench_coupled` or run this file.  On the baseline model (K_c = 350 MN/m,
 K_s = 24 MN/m, mu = 0.4, 2598 free DOFs) it reports, as medians of repeated runs:
@@ -25,9 +25,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from squeal import coupled as cp
-from squeal import coupled_analysis as ca
-from squeal.stability import complex_modes, match_modes
+from squeal.thesis import coupled as cp
+from squeal.thesis import coupled_analysis as ca
+from squeal.solve.cea import complex_modes, match_modes
 
 from timing import median_time  # noqa: E402  (benchmarks/timing.py)
 

@@ -21,8 +21,8 @@ from __future__ import annotations
 
 import pandas as pd
 
-from squeal.modal_tables import REFINEMENTS, refined_radii
-from squeal.models import disc_model, pad_model
+from squeal.chapters.ch4.tables import REFINEMENTS, refined_radii
+from squeal.thesis.components import disc_model, pad_model
 
 from timing import median_time  # noqa: E402  (benchmarks/timing.py)
 

@@ -1,4 +1,4 @@
-"""Benchmark of the CEA solver on a synthetic disc-and-pads lattice (squeal.lumped).
+"""Benchmark of the CEA solver on a synthetic disc-and-pads lattice (squeal.physics.lumped).
 
 Call :func:`bench_stability` (e.g. from ``benchmarks/run.py``) or run this file.
 It reports, on the same friction-coupled system (thesis band 2–11 kHz):
@@ -7,7 +7,7 @@ It reports, on the same friction-coupled system (thesis band 2–11 kHz):
 * the one-off cost of the projection basis,
 * a projected point two ways: projecting the full matrices each time
   (``complex_modes(..., method='projected')``) and the sweep path that projects a
-  :class:`~squeal.stability.LinearFamily` once (``basis.reduce_family``), so a
+  :class:`~squeal.solve.cea.LinearFamily` once (``basis.reduce_family``), so a
   point is one small dense eigenproblem,
 * the direct/projected time ratio and the largest eigenvalue differences.
 
@@ -22,13 +22,9 @@ import time
 
 import numpy as np
 
-from squeal.lumped import plate_pad_model
-from squeal.stability import (
-    LinearFamily,
-    build_basis,
-    complex_modes,
-    match_modes,
-)
+from squeal.physics.lumped import plate_pad_model
+from squeal.solve.projection import LinearFamily, build_basis
+from squeal.solve.cea import complex_modes, match_modes
 
 from timing import median_time  # noqa: E402  (benchmarks/timing.py)
 

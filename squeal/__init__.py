@@ -30,9 +30,9 @@ The package is organised by responsibility (see ``DESIGN.md``):
 ``parametric``  the Ch 8 studies (mu, abutments, distribution, rigid pads, disc material, slots)
 ``parametric_tables`` the Ch 8 comparison tables
 ``scorecard``   status counts of every chapter's comparison tables (README summary)
-``contact_thesis`` the thesis pad contact analysis (``squeal.contact.thesis_pad_contact``)
+``contact_thesis`` the thesis pad contact analysis (``squeal.solve.lcp.thesis_pad_contact``)
 
-Modules are imported on demand: ``import squeal.modal`` etc.
+Modules are imported on demand: ``import squeal.solve.modal`` etc.
 """
 
 __version__ = "0.1.0"

@@ -5,7 +5,7 @@ import pytest
 import scipy.linalg as sla
 from numpy.polynomial import legendre as L
 
-from squeal import analytic as an
+from squeal.physics import analytic as an
 
 A, B, NU = 0.068, 0.120, 0.3          # thesis disc radii (Appendix II SUBDISC)
 E, RHO, T = 120e9, 7520.0, 0.0102

@@ -4,11 +4,11 @@ import numpy as np
 import pytest
 import scipy.sparse as sp
 
-from squeal.assembly import DOF_NAMES, assemble, constrain, cylindrical_frames
-from squeal.elements.brick import hex8_matrices
-from squeal.elements.shell import shell_matrices
-from squeal.mesh import Mesh, annulus_shell_mesh, box_brick_mesh
-from squeal.modal import solve_modes
+from squeal.fe.assembly import DOF_NAMES, assemble, constrain, cylindrical_frames
+from squeal.fe.elements.brick import hex8_matrices
+from squeal.fe.elements.shell import shell_matrices
+from squeal.fe.mesh import Mesh, annulus_shell_mesh, box_brick_mesh
+from squeal.solve.modal import solve_modes
 
 E, NU, RHO = 120e9, 0.3, 7520.0
 

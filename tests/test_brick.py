@@ -3,11 +3,11 @@
 import numpy as np
 import pytest
 
-from squeal import analytic as an
-from squeal.assembly import assemble
-from squeal.elements.brick import hex8_matrices, hex8_strain_operator
-from squeal.mesh import Mesh, box_brick_mesh
-from squeal.modal import solve_modes
+from squeal.physics import analytic as an
+from squeal.fe.assembly import assemble
+from squeal.fe.elements.brick import hex8_matrices, hex8_strain_operator
+from squeal.fe.mesh import Mesh, box_brick_mesh
+from squeal.solve.modal import solve_modes
 
 E, NU, RHO = 205e9, 0.3, 7750.0          # mild-steel backplate, thesis §4.4.1
 
@@ -169,7 +169,7 @@ def test_cantilever_converges_to_euler_bernoulli_and_beats_plain_brick():
 
 def _linear_wedge(X, E_, nu_, rho_):
     """Textbook 6-node linear wedge (triangle x line), 3-point triangle x 2-point Gauss."""
-    from squeal.elements.brick import isotropic_3d
+    from squeal.fe.elements.brick import isotropic_3d
     tri = np.array([[1 / 6, 1 / 6], [2 / 3, 1 / 6], [1 / 6, 2 / 3]])
     g = np.array([-1, 1]) / np.sqrt(3)
     C = isotropic_3d(E_, nu_)
@@ -216,7 +216,7 @@ def test_thesis_pad_decks_assemble_in_deck_node_order(side):
     symmetric matrices with exactly six rigid-body modes, identical to the
     face-swapped order.
     """
-    deck = pytest.importorskip("squeal.deck")
+    deck = pytest.importorskip("squeal.io.deck")
     try:
         d = deck.pad_deck(side)
     except (FileNotFoundError, OSError) as exc:      # transcription not present

@@ -1,4 +1,4 @@
-"""Verification of the frictional unilateral contact solver (squeal.contact, thesis Ch 5).
+"""Verification of the frictional unilateral contact solver (squeal.solve.lcp, thesis Ch 5).
 
 Every problem here has an answer derived by hand (beam theory, statics) or by
 an independent method (brute-force enumeration of contact sets, the penalty
@@ -11,13 +11,7 @@ import numpy as np
 import pytest
 import scipy.sparse as sp
 
-from squeal.contact import (
-    ContactError,
-    ContactResult,
-    solve_contact,
-    solve_contact_penalty,
-    solve_lcp,
-)
+from squeal.solve.lcp import ContactError, ContactResult, solve_contact, solve_contact_penalty, solve_lcp
 
 # ---------------------------------------------------------------------------
 # small structural models written here, independent of the package
@@ -481,7 +475,7 @@ def test_bad_matrix_and_load(column):
 def test_active_set_cycle_falls_back_to_lemke():
     """A non-symmetric P-matrix LCP on which the primal-dual active-set iteration cycles
     (found by random search); solve_lcp must still return the unique solution."""
-    from squeal.contact import _active_set
+    from squeal.solve.lcp import _active_set
 
     rng = np.random.default_rng(1732)
     n = 3
@@ -497,7 +491,7 @@ def test_active_set_cycle_falls_back_to_lemke():
 
 
 # ---------------------------------------------------------------------------
-# 3-D: brick block (squeal.assembly / hex8) dragged on the plane
+# 3-D: brick block (squeal.fe.assembly / hex8) dragged on the plane
 # ---------------------------------------------------------------------------
 
 
@@ -507,8 +501,8 @@ def test_brick_block_centre_of_pressure_shift(mu):
     abutment (ux, uy fixed) along its top leading edge, dragged in +x.  Moments about the
     y axis: sum x_i lam_i = sum x_i p_i - mu P H, so the centre of pressure moves from
     Lx/2 towards the leading edge by exactly mu H, whatever the elasticity."""
-    from squeal.assembly import assemble
-    from squeal.mesh import Mesh
+    from squeal.fe.assembly import assemble
+    from squeal.fe.mesh import Mesh
 
     nx, ny, nz, Lx, Ly, H = 6, 4, 2, 0.06, 0.04, 0.015
     xs, ys, zs = np.linspace(0, Lx, nx + 1), np.linspace(0, Ly, ny + 1), np.linspace(0, H, nz + 1)

@@ -1,4 +1,4 @@
-"""Chapter 5 comparison tables (squeal.contact_tables) and the statistics behind them.
+"""Chapter 5 comparison tables (squeal.chapters.ch5.tables) and the statistics behind them.
 
 Statuses are not pinned here (``tests/test_verdicts.py`` checks that each follows from the
 verdict rules; nbval pins the printed tables).  The statistics are checked on cases with
@@ -9,8 +9,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from squeal import contact_tables as T
-from squeal import deck
+from squeal.chapters.ch5 import tables as T
+from squeal.io import deck
+from squeal.thesis import pad_contact as _pad_contact
 
 @pytest.fixture(scope="module")
 def tables():
@@ -44,13 +45,13 @@ def test_published_numbers_are_the_thesis_values():
 
 
 def test_force_distribution_for_ch7():
-    f = T.ch5_force_distribution("inboard")
+    f = _pad_contact.ch5_force_distribution("inboard")
     assert f.name == "force_n" and f.index.name == "node"
     np.testing.assert_array_equal(f.index, deck.nodal_forces("inboard").index)
     assert f.sum() == pytest.approx(1734.9, rel=1e-9) and f.min() >= 0
     f[:] = -1.0  # a copy: the cached solution is untouched
-    assert T.ch5_force_distribution("inboard").min() >= 0
-    g = T.ch5_force_distribution("outboard", mu=0.0, pressure_bar=5.0)
+    assert _pad_contact.ch5_force_distribution("inboard").min() >= 0
+    g = _pad_contact.ch5_force_distribution("outboard", mu=0.0, pressure_bar=5.0)
     np.testing.assert_array_equal(g.index, deck.nodal_forces("outboard").index)
     assert g.sum() == pytest.approx(1734.9 / 2, rel=1e-9)
 
@@ -142,7 +143,7 @@ def test_plots_run():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from squeal import plots_contact as pc
+    from squeal.chapters.ch5 import plots as pc
 
     r = T.solve("inboard", 0.4)
     fig = plt.figure()

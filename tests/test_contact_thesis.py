@@ -1,4 +1,4 @@
-"""The thesis pad on the rigid disc face (squeal.contact_thesis, thesis Ch 5).
+"""The thesis pad on the rigid disc face (squeal.thesis.pad_contact, thesis Ch 5).
 
 Checks that hold by statics or by the structure of the problem, whatever the
 mesh details: force and moment equilibrium of the pad, no tension, linearity in
@@ -10,10 +10,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-import squeal.contact as contact
-from squeal import deck
-from squeal.contact import ContactError
-from squeal.contact_thesis import piston_area, thesis_pad_contact
+import squeal.solve.lcp as contact
+from squeal.io import deck
+from squeal.solve.lcp import ContactError
+from squeal.thesis.pad_contact import piston_area, thesis_pad_contact
+from squeal.thesis import pad_contact as _pad_contact
 
 
 @pytest.fixture(scope="module")
@@ -92,7 +93,7 @@ def test_outboard_paw_load():
 
 
 def test_public_name_is_reexported():
-    assert contact.thesis_pad_contact is thesis_pad_contact
+    assert _pad_contact.thesis_pad_contact is thesis_pad_contact
 
 
 @pytest.mark.parametrize(

@@ -1,11 +1,11 @@
-"""Labelled variants of the Chapter 5 pad contact model (squeal.contact_variants)."""
+"""Labelled variants of the Chapter 5 pad contact model (squeal.thesis.pad_contact_variants)."""
 
 import numpy as np
 import pytest
 
-from squeal import contact_tables as T
-from squeal.contact_thesis import thesis_pad_contact
-from squeal.contact_variants import pad_contact_variant
+from squeal.chapters.ch5 import tables as T
+from squeal.thesis.pad_contact import thesis_pad_contact
+from squeal.thesis.pad_contact_variants import pad_contact_variant
 
 
 @pytest.mark.parametrize("side, mu, abutment", [("inboard", 0.4, "both"), ("outboard", 0.0, "leading")])

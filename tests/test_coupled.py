@@ -1,15 +1,15 @@
-"""Tests of the coupled pad-disc model (squeal.coupled) and its analysis (squeal.coupled_analysis)."""
+"""Tests of the coupled pad-disc model (squeal.thesis.coupled) and its analysis (squeal.thesis.coupled_analysis)."""
 
 import numpy as np
 import pandas as pd
 import pytest
 import scipy.sparse as sp
 
-from squeal import coupled_analysis as ca
-from squeal import deck
-from squeal.coupled import FTOT_N, coupled_model, interface_forces
-from squeal.elements.interface import assemble_interface
-from squeal.stability import complex_modes, match_modes
+from squeal.thesis import coupled_analysis as ca
+from squeal.io import deck
+from squeal.thesis.coupled import ftot_n, coupled_model, interface_forces
+from squeal.fe.elements.interface import assemble_interface
+from squeal.solve.cea import complex_modes, match_modes
 
 BAND = dict(fmin_hz=2000.0, fmax_hz=11000.0)
 
@@ -45,13 +45,13 @@ def test_nodal_stiffness_is_eq_3_3(model):
     for side, total in (("inboard", 1727.028), ("outboard", 1735.102)):
         g = p[p["side"] == side]
         np.testing.assert_allclose(g["force_n"].sum(), total, atol=1e-3)
-        np.testing.assert_allclose(g["k_n_per_m"], g["force_n"] / FTOT_N * 350e6)
+        np.testing.assert_allclose(g["k_n_per_m"], g["force_n"] / ftot_n() * 350e6)
     # the normal part at unit Kc carries sum F_i / FTOT on its z-z diagonal terms
     d = model.interface_dofs
     diag = model.K_normal_unit.diagonal()
     has = d[:, 3] >= 0                 # all pairs (full); zero-force slave DOFs are -1 (reduced)
     assert np.all(has | (p["force_n"].to_numpy() == 0))
-    np.testing.assert_allclose(diag[d[has, 3]], p["force_n"][has] / FTOT_N)
+    np.testing.assert_allclose(diag[d[has, 3]], p["force_n"][has] / ftot_n())
 
 
 def test_phase_nodes_and_pairing():
@@ -149,7 +149,7 @@ def test_bad_input_raises():
 # ------------------------------------------------------------------ eigenvalues
 def test_mu_zero_gives_no_instability(model):
     # symmetric K: the eigenvalues are real; the solver's noise on sigma is far below the
-    # instability threshold 1e-6 |s| of squeal.stability (DEFAULT_REL_TOL)
+    # instability threshold 1e-6 |s| of squeal.solve.cea (DEFAULT_REL_TOL)
     s, _ = model.complex_modes(mu=0.0, **BAND)
     assert s.size > 20
     assert np.max(np.abs(s.real) / np.abs(s)) < 1e-9
@@ -199,7 +199,7 @@ def test_disc_side_friction_cannot_change_eigenvalues():
     K_with = m.K
     d = m.interface_dofs.copy()
     d[:, 0] = -1
-    unit = m.pairs["force_n"].to_numpy() / FTOT_N
+    unit = m.pairs["force_n"].to_numpy() / ftot_n()
     Kf_without = assemble_interface(d, unit, 1.0, m.pairs["side"].to_numpy(), m.n_dof, part="friction")
     K_without = m.K_struct + 350e6 * (m.K_normal_unit + 0.4 * Kf_without)
     assert _rel(K_with - K_without) > 1e5
@@ -293,7 +293,7 @@ def test_principal_real_maximises_the_real_part():
 
 
 def test_line_pressure_inverts_ch6():
-    from squeal.gw import thesis_contact_stiffness
+    from squeal.thesis.interface_stiffness import thesis_contact_stiffness
     p = ca.line_pressure_bar(300e6)
     assert float(thesis_contact_stiffness(p)) == pytest.approx(300e6, rel=1e-9)
     assert ca.line_pressure_bar(472.21e6, "eq6.49") == pytest.approx(10.0)

@@ -1,4 +1,4 @@
-"""Checks of the Appendix II transcription (squeal.deck and the data/ tables).
+"""Checks of the Appendix II transcription (squeal.io.deck and the data/ tables).
 
 The counts, numbers and totals below are derived by hand from the deck text
 (thesis OCR lines 3495-4554) and the thesis prose; see data/transcription_note.md.
@@ -13,8 +13,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from squeal import deck
-from squeal.data import DATA_DIR, load_table
+from squeal.io import deck
+from squeal.io.data import DATA_DIR, load_table
 
 THESIS = Path("/work/shared/thesis/000_95174b86c938f165.txt")
 STATIONS_MM = [68, 78.5, 89.5, 98.5, 107.5, 120]

@@ -1,9 +1,9 @@
-"""Tests of the Greenwood–Williamson contact stiffness (squeal.gw, squeal.gw_appendix, squeal.gw_tables).
+"""Tests of the Greenwood–Williamson contact stiffness (squeal.physics.gw, squeal.thesis.gw_appendix, squeal.chapters.ch6.tables).
 
 Independent references: closed forms of F_0 and F_1, adaptive quadrature of
 eq 6.20, the moment recurrence and derivative identities, the large-h
 asymptotic series, and the thesis's printed tables (tolerances as documented
-in squeal.gw_tables).
+in squeal.chapters.ch6.tables).
 """
 
 import math
@@ -12,10 +12,11 @@ import numpy as np
 import pytest
 from scipy import integrate, optimize, special
 
-from squeal import gw
-from squeal import gw_appendix as ap
-from squeal import gw_tables as gt
-from squeal.data import load_table
+from squeal.physics import gw
+from squeal.thesis import gw_appendix as ap
+from squeal.chapters.ch6 import tables as gt
+from squeal.io.data import load_table
+from squeal.thesis import interface_stiffness as _interface_stiffness
 
 
 def quad_F(n, h):
@@ -119,7 +120,7 @@ def test_stiffness_independent_pipeline():
     h = optimize.brentq(lambda x: quad_F(1.5, x) - load / c, 0, 10, xtol=1e-14)
     k = 1.5 / sigma * quad_F(0.5, h) / quad_F(1.5, h) * load
     # Table 6.2's beta, eta are rounded to 4 figures: c known to ~2e-4, K to ~1e-5
-    assert gw.thesis_contact_stiffness(10.0) == pytest.approx(k, rel=2e-4)
+    assert _interface_stiffness.thesis_contact_stiffness(10.0) == pytest.approx(k, rel=2e-4)
     assert gw.contact_stiffness(load, c, sigma) == pytest.approx(k, rel=1e-10)
 
 
@@ -144,7 +145,7 @@ def test_k_linearity_in_pressure():
     an exponential height distribution), by 17 % between 1 and 11 bar.
     """
     p = np.arange(1.0, 12.0)
-    k = gw.thesis_contact_stiffness(p)
+    k = _interface_stiffness.thesis_contact_stiffness(p)
     assert np.all(np.diff(k) > 0)
     kp = k / p
     assert np.all(np.diff(kp) < 0)  # sub-proportional
@@ -179,10 +180,10 @@ def test_effective_modulus_and_radius():
 
 def test_omega_reconstruction_and_literal_path():
     """The printed Omega follow from sigma_y/E unsquared with own moduli; eq 6.30 as printed does not give them."""
-    rec = gw.thesis_interface("reconstructed")
+    rec = _interface_stiffness.thesis_interface("reconstructed")
     assert rec.pad.omega == pytest.approx(24.148, abs=1e-3)
     assert rec.disc.omega == pytest.approx(1088.3, abs=0.1)
-    lit = gw.thesis_interface("eq6.30")
+    lit = _interface_stiffness.thesis_interface("eq6.30")
     assert lit.pad.omega == pytest.approx(0.5884, abs=1e-3)
     assert lit.disc.omega == pytest.approx(704.54, abs=0.01)
     # inputs that would reproduce the printed Omega with eq 6.30 as printed (E' = 8 GPa)
@@ -190,7 +191,7 @@ def test_omega_reconstruction_and_literal_path():
     assert need.loc["pad", "yield_needed_eq630_mpa"] == pytest.approx(400.0, rel=1e-4)
     assert need.loc["disc", "yield_needed_eq630_mpa"] == pytest.approx(428.95, rel=1e-4)
     # K at 10 bar drops by about 4.4 % on the literal path
-    k_t, k_l = gw.thesis_interface().stiffness(1734.9), lit.stiffness(1734.9)
+    k_t, k_l = _interface_stiffness.thesis_interface().stiffness(1734.9), lit.stiffness(1734.9)
     assert k_l / k_t - 1 == pytest.approx(-0.0436, abs=0.002)
 
 
@@ -203,12 +204,12 @@ def test_nodal_stiffness():
 
 
 def test_line_force_and_baseline():
-    assert gw.line_force(10.0) == pytest.approx(1734.9)
-    assert isinstance(gw.thesis_contact_stiffness(10.0), float)
-    k = gw.thesis_contact_stiffness(np.array([1.0, 10.0]))
+    assert _interface_stiffness.line_force(10.0) == pytest.approx(1734.9)
+    assert isinstance(_interface_stiffness.thesis_contact_stiffness(10.0), float)
+    k = _interface_stiffness.thesis_contact_stiffness(np.array([1.0, 10.0]))
     assert k.shape == (2,)
-    assert k[1] == pytest.approx(gw.thesis_interface().stiffness(1734.9))
-    assert 2000 < gw.max_pressure_bar() < 3000
+    assert k[1] == pytest.approx(_interface_stiffness.thesis_interface().stiffness(1734.9))
+    assert 2000 < _interface_stiffness.max_pressure_bar() < 3000
 
 
 # ----------------------------------------------------------------------------- Appendix I path
@@ -230,7 +231,7 @@ def test_appendix_program_reproduces_table_6_4_k():
 
 
 def test_appendix_close_to_exact_within_reading_uncertainty_at_low_load():
-    itf = gw.thesis_interface()
+    itf = _interface_stiffness.thesis_interface()
     run = ap.appendix_run(itf, 173.5 * np.arange(1, 12))
     dev = np.abs(run.k_graph_n_per_m / run.k_exact_n_per_m - 1)
     assert np.all(dev < 2 * run.reading_uncertainty)  # graph method within twice its reading error
@@ -259,12 +260,12 @@ def test_appendix_close_to_exact_within_reading_uncertainty_at_low_load():
         (lambda: gw.Surface.from_material(1e-5, 0.0, 20e6, 8e9), "decay must be > 0"),
         (lambda: gw.Surface.from_material(1e-5, 57.0, 0.0, 8e9), "yield_strength must be > 0"),
         (lambda: gw.effective_modulus(8e9, 0.6, 1e11, 0.25), "nu1"),
-        (lambda: gw.thesis_contact_stiffness(0.0), "pressure_bar must be > 0"),
-        (lambda: gw.thesis_contact_stiffness(-1.0), "pressure_bar must be > 0"),
-        (lambda: gw.thesis_contact_stiffness(np.nan), "pressure_bar must be finite"),
-        (lambda: gw.thesis_contact_stiffness(5000.0), "pressure_bar must be <"),
-        (lambda: gw.thesis_interface("guess"), "omega must be one of"),
-        (lambda: gw.thesis_interface(pad_colour=1), "unknown override"),
+        (lambda: _interface_stiffness.thesis_contact_stiffness(0.0), "pressure_bar must be > 0"),
+        (lambda: _interface_stiffness.thesis_contact_stiffness(-1.0), "pressure_bar must be > 0"),
+        (lambda: _interface_stiffness.thesis_contact_stiffness(np.nan), "pressure_bar must be finite"),
+        (lambda: _interface_stiffness.thesis_contact_stiffness(5000.0), "pressure_bar must be <"),
+        (lambda: _interface_stiffness.thesis_interface("guess"), "omega must be one of"),
+        (lambda: _interface_stiffness.thesis_interface(pad_colour=1), "unknown override"),
         (lambda: gw.nodal_stiffness([1.0, -2.0], 1e8), "forces must be >= 0"),
         (lambda: gw.nodal_stiffness([0.0, 0.0], 1e8), "total force must be > 0"),
         (lambda: gw.nodal_stiffness([1.0], 0.0), "total_stiffness must be > 0"),

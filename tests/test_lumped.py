@@ -1,4 +1,4 @@
-"""Verification of the lumped friction models (squeal.lumped) through the CEA solver."""
+"""Verification of the lumped friction models (squeal.physics.lumped) through the CEA solver."""
 
 import math
 
@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from squeal.lumped import HoffmannModel, plate_pad_model
-from squeal.stability import complex_modes, instability_threshold, is_unstable
+from squeal.physics.lumped import HoffmannModel, plate_pad_model
+from squeal.solve.cea import complex_modes, instability_threshold, is_unstable
 
 H = HoffmannModel()
 

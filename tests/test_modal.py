@@ -5,11 +5,11 @@ import pytest
 import scipy.linalg as sla
 import scipy.sparse as sp
 
-import squeal.modal as modal
-from squeal.assembly import assemble, cylindrical_frames
-from squeal.mesh import annulus_shell_mesh, box_brick_mesh
-from squeal.modal import (disc_mode_order, guyan, guyan_compare, mac, pad_mode_label,
-                          solve_modes)
+import squeal.solve.modal as modal
+from squeal.fe.assembly import assemble, cylindrical_frames
+from squeal.fe.mesh import annulus_shell_mesh, box_brick_mesh
+from squeal.solve.modal import disc_mode_order, guyan, guyan_compare, pad_mode_label, solve_modes
+from squeal.solve.tracking import mac_matrix
 
 
 def _brick_system(constrained=True):
@@ -48,7 +48,7 @@ def test_band_split_into_many_shifts_gives_the_same_modes():
     assert np.all(np.diff(many.freq_hz) >= 0)
     single = np.r_[True, np.diff(one.freq_hz) > 1e-6 * one.freq_hz[1:]] & \
         np.r_[np.diff(one.freq_hz) > 1e-6 * one.freq_hz[:-1], True]
-    C = mac(one.shapes, many.shapes, M)
+    C = mac_matrix(one.shapes, many.shapes, M)
     assert np.all(np.abs(np.diag(C)[single] - 1) < 1e-8)     # same shapes (non-repeated modes)
     # no duplicates: Gram matrix of the collected modes is the identity
     G = many.shapes.T @ (M @ many.shapes)
@@ -195,7 +195,7 @@ def _pad_grid(ns=41, nr=9):
 
 def _free_beam(j, s):
     """Free-free Euler-Bernoulli mode j on s in [-1, 1]."""
-    from squeal.analytic import beam_roots
+    from squeal.physics.analytic import beam_roots
     bl = beam_roots("free-free", j)[-1]
     x = (s + 1) / 2 * bl
     sig = (np.cosh(bl) - np.cos(bl)) / (np.sinh(bl) - np.sin(bl))

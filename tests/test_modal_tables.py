@@ -1,4 +1,4 @@
-"""Tests of the Chapter 4 replication (squeal.modal_tables) and of the pad mode-label rule.
+"""Tests of the Chapter 4 replication (squeal.chapters.ch4.tables) and of the pad mode-label rule.
 
 Statuses are not pinned here (``tests/test_verdicts.py`` checks that each follows from the
 verdict rules; nbval pins the printed tables).
@@ -8,9 +8,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from squeal import modal_tables as mt
-from squeal.analytic import annular_plate_frequencies
-from squeal.models import DISC_RADII_M, pad_model, pad_model_backplate
+from squeal.chapters.ch4 import tables as mt
+from squeal.physics.analytic import annular_plate_frequencies
+from squeal.thesis.components import disc_radii_m, pad_model, pad_model_backplate
 
 
 @pytest.fixture(scope="module")
@@ -197,7 +197,7 @@ def test_convergence_is_second_order_and_extrapolated():
 
 def test_refined_radii_keep_the_thickness_step():
     r = mt.refined_radii(3)
-    assert r.size == 16 and np.any(np.isclose(r, DISC_RADII_M[1]))
+    assert r.size == 16 and np.any(np.isclose(r, disc_radii_m()[1]))
     with pytest.raises(ValueError, match="q"):
         mt.refined_radii(0)
 
@@ -208,7 +208,7 @@ def test_kirchhoff_plate_is_matched_by_the_fine_mesh():
     assert np.all(k["err_6deg_pct"] > k["err_fine_pct"])
     assert np.all(k["rotary_inertia_pct"] < 0)
     # the analytical solution itself: clamped inner edge is stiffer than pinned
-    a, b = DISC_RADII_M[0], DISC_RADII_M[-1]
+    a, b = disc_radii_m()[0], disc_radii_m()[-1]
     fp = annular_plate_frequencies(a, b, 0.0102, 120e9, 0.3, 7520, 2, inner="pinned")[0]
     fc = annular_plate_frequencies(a, b, 0.0102, 120e9, 0.3, 7520, 2, inner="clamped")[0]
     assert fc > fp == pytest.approx(k.loc["2D", "kirchhoff_hz"])

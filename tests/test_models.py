@@ -1,10 +1,10 @@
-"""Tests of the thesis component-model builders (squeal.models)."""
+"""Tests of the thesis component-model builders (squeal.thesis.components)."""
 
 import numpy as np
 import pytest
 
-from squeal import deck
-from squeal.models import DISC_RADII_M, DISC_THICKNESS_M, disc_model, pad_model
+from squeal.io import deck
+from squeal.thesis.components import disc_radii_m, disc_thickness_m, disc_model, pad_model
 
 
 @pytest.fixture(scope="module")
@@ -22,8 +22,8 @@ def test_default_disc_is_the_deck(disc):
     assert b.n_el == 300 and np.array_equal(e[["n1", "n2", "n3", "n4"]].to_numpy(), b.conn)
     rc = d.real_constants.set_index("real")["value"]
     assert np.allclose(b.props["thickness"], rc.loc[e["real"]].to_numpy())
-    assert np.allclose(DISC_RADII_M * 1e3, [68, 78.5, 89.5, 98.5, 107.5, 120])
-    assert np.allclose(DISC_THICKNESS_M * 1e3, [8.3, 10.2, 10.2, 10.2, 10.2])
+    assert np.allclose(disc_radii_m() * 1e3, [68, 78.5, 89.5, 98.5, 107.5, 120])
+    assert np.allclose(disc_thickness_m() * 1e3, [8.3, 10.2, 10.2, 10.2, 10.2])
 
 
 def test_disc_pinned_inner_edge_dofs(disc):
@@ -48,8 +48,8 @@ def test_disc_doublets_and_orders(disc):
 
 
 def test_disc_mass_is_rho_volume(disc):
-    r = DISC_RADII_M
-    vol = np.sum(np.pi * (r[1:] ** 2 - r[:-1] ** 2) * DISC_THICKNESS_M)
+    r = disc_radii_m()
+    vol = np.sum(np.pi * (r[1:] ** 2 - r[:-1] ** 2) * disc_thickness_m())
     # the 60-gon inscribed annulus has area (60/2pi) sin(2pi/60) of the circle's
     poly = 60 / (2 * np.pi) * np.sin(2 * np.pi / 60)
     assert disc.assembly.mass((0, 0, 1)) == pytest.approx(7520 * vol * poly, rel=1e-9)

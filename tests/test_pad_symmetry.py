@@ -17,7 +17,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from squeal import deck, models
+from squeal.io import deck
+from squeal.thesis import components as models
 
 THESIS = Path("/work/shared/thesis/000_95174b86c938f165.txt")
 SIDES = {"inboard": 0, "outboard": 10000}
@@ -27,7 +28,7 @@ LITERAL = {**PRIMARY, 838: (16, 3.0, 0.0)}
 
 
 def _unpaired(nodes):
-    """Back-face nodes without a mirror partner (plain double loop, independent of squeal.deck)."""
+    """Back-face nodes without a mirror partner (plain double loop, independent of squeal.io.deck)."""
     back = nodes[nodes["layer"] == "back_face"]
     pts = list(zip(back.index, back["r_m"], back["theta_deg"]))
     out = set()

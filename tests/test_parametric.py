@@ -1,4 +1,4 @@
-"""Tests of squeal.parametric: slotted-disc doublets, the rotation re-pairing, exact onsets, the executor path."""
+"""Tests of squeal.chapters.ch8.studies: slotted-disc doublets, the rotation re-pairing, exact onsets, the executor path."""
 
 from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 
@@ -6,11 +6,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from squeal import coupled as cp
-from squeal import parametric as pm
-from squeal.coupled import coupled_model
-from squeal.models import DISC_THICKNESS_M
-from squeal.stability import complex_modes
+from squeal.thesis import coupled as cp
+from squeal.chapters.ch8 import studies as pm
+from squeal.thesis.coupled import coupled_model
+from squeal.thesis.components import disc_thickness_m
+from squeal.solve.cea import complex_modes
 
 ORDERS = range(2, 9)
 
@@ -57,9 +57,9 @@ def test_slotted_disc_is_the_coupled_models_disc():
         c = cp._disc_part(cp.CoupledOptions(slots=n)).blocks[0].props["thickness"]
         np.testing.assert_array_equal(a, b)
         np.testing.assert_array_equal(a, c)
-        assert np.sum(a < np.tile(DISC_THICKNESS_M, 60) - 1e-9) == n * 4   # four rubbing rings per slot
+        assert np.sum(a < np.tile(disc_thickness_m(), 60) - 1e-9) == n * 4   # four rubbing rings per slot
     v = pm.slotted_disc_model(6, slot_r_min_m=0.0895).mesh.blocks[0].props["thickness"]
-    assert np.sum(v < np.tile(DISC_THICKNESS_M, 60) - 1e-9) == 6 * 3
+    assert np.sum(v < np.tile(disc_thickness_m(), 60) - 1e-9) == 6 * 3
 
 
 def test_slotted_disc_rejects_bad_input():
@@ -117,7 +117,7 @@ def test_rotation_equals_an_independently_built_shifted_slot_pattern(monkeypatch
     def shifted(o):
         m = orig(cp.CoupledOptions(disc_E_pa=o.disc_E_pa, disc_rho=o.disc_rho))
         blk = m.blocks[0]
-        n_ring = DISC_THICKNESS_M.size
+        n_ring = disc_thickness_m().size
         seg, ring = np.arange(blk.n_el) // n_ring, np.arange(blk.n_el) % n_ring
         blk.props["thickness"][(seg % 10 == 1) & (ring >= 1)] -= o.slot_depth_m
         return m

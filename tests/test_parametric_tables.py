@@ -1,12 +1,12 @@
-"""Facts about the Chapter 8 comparison tables (squeal.parametric_tables).
+"""Facts about the Chapter 8 comparison tables (squeal.chapters.ch8.tables).
 
 Statuses are not pinned here: ``tests/test_verdicts.py`` runs all 23 study cases once (two
 worker processes, the notebook's path) and checks that every row's status follows from the
 verdict rules; nbval pins the printed tables.  This file checks the published data.
 """
 
-from squeal import parametric as pm
-from squeal import parametric_tables as pt
+from squeal.chapters.ch8 import studies as pm
+from squeal.chapters.ch8 import tables as pt
 
 
 def test_published_table():

@@ -2,8 +2,8 @@
 
 import pytest
 
-from squeal import readings as rd
-from squeal.coupled import CoupledOptions
+from squeal.chapters import readings as rd
+from squeal.thesis.coupled import CoupledOptions
 
 
 def test_reading_keys_unique_and_lookup():

@@ -1,12 +1,12 @@
-"""The README's results summary must be what the code computes (squeal.scorecard)."""
+"""The README's results summary must be what the code computes (squeal.chapters.scorecard)."""
 
 import re
 from pathlib import Path
 
 import pytest
 
-from squeal.scorecard import STAND_IN_COLUMN, markdown_summary, scorecard
-from squeal.validation import STATUSES
+from squeal.chapters.scorecard import STAND_IN_COLUMN, markdown_summary, scorecard
+from squeal.validation.table.table import STATUSES
 
 README = Path(__file__).resolve().parent.parent / "README.md"
 
@@ -22,7 +22,7 @@ def test_readme_results_summary_is_current(card):
     assert m, "README.md lacks the scorecard markers"
     assert m.group(1).strip() == markdown_summary(card).strip(), (
         "README results summary is stale; regenerate it with "
-        "`python -c 'from squeal.scorecard import markdown_summary; print(markdown_summary())'`")
+        "`python -c 'from squeal.chapters.scorecard import markdown_summary; print(markdown_summary())'`")
 
 
 def test_scorecard_counts_add_up(card):

@@ -3,12 +3,11 @@
 import numpy as np
 import pytest
 
-from squeal import analytic as an
-from squeal.assembly import assemble, cylindrical_frames
-from squeal.elements.shell import (dkq_curvature_operator, membrane_strain_operator,
-                                   shell_frames, shell_matrices)
-from squeal.mesh import Mesh, annulus_shell_mesh
-from squeal.modal import disc_mode_order, solve_modes
+from squeal.physics import analytic as an
+from squeal.fe.assembly import assemble, cylindrical_frames
+from squeal.fe.elements.shell import dkq_curvature_operator, membrane_strain_operator, shell_frames, shell_matrices
+from squeal.fe.mesh import Mesh, annulus_shell_mesh
+from squeal.solve.modal import disc_mode_order, solve_modes
 
 E, NU, RHO, T = 120e9, 0.3, 7520.0, 0.0102       # thesis disc (Appendix II SUBDISC, REAL 14)
 A_IN, B_OUT = 0.068, 0.120                        # disc radii (Appendix II SUBDISC)
@@ -254,7 +253,7 @@ def test_thesis_disc_deck_orders():
     tolerance: the comparison belongs to the Chapter 4 notebook); checks that
     orders 2..8 each appear as an exact doublet.
     """
-    deck = pytest.importorskip("squeal.deck")
+    deck = pytest.importorskip("squeal.io.deck")
     try:
         d = deck.disc_deck()
     except (FileNotFoundError, OSError) as exc:

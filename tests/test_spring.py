@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from squeal.assembly import assemble, cylindrical_frames
-from squeal.elements.spring import ground_spring_matrices, spring_matrices
-from squeal.mesh import Mesh, box_brick_mesh
-from squeal.modal import solve_modes
+from squeal.fe.assembly import assemble, cylindrical_frames
+from squeal.fe.elements.spring import ground_spring_matrices, spring_matrices
+from squeal.fe.mesh import Mesh, box_brick_mesh
+from squeal.solve.modal import solve_modes
 
 K_SUP = 1.2e6          # nodal support stiffness of the deck, R,4,1.2E6 (N/m)
 

@@ -1,4 +1,4 @@
-"""Verification of the complex eigenvalue solver (squeal.stability)."""
+"""Verification of the complex eigenvalue solver (squeal.solve.cea)."""
 
 import functools
 from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
@@ -7,25 +7,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from squeal.lumped import plate_pad_model
-from squeal.stability import (
-    DEFAULT_REL_TOL,
-    LinearFamily,
-    build_basis,
-    complex_modes,
-    convergence_study,
-    from_ansys,
-    instability_threshold,
-    interface_loads,
-    is_unstable,
-    mac_matrix,
-    match_modes,
-    project,
-    residuals,
-    sweep,
-    to_ansys,
-    to_sigma_f,
-)
+from squeal.physics.lumped import plate_pad_model
+from squeal.solve.cea import DEFAULT_REL_TOL, complex_modes, convergence_study, from_ansys, instability_threshold, is_unstable, match_modes, residuals, to_ansys, to_sigma_f
+from squeal.solve.projection import LinearFamily, build_basis, interface_loads, project
+from squeal.solve.tracking import mac_matrix
+from squeal.solve.sweeps import sweep
 
 FMIN, FMAX = 2000.0, 11000.0  # Hz, the thesis's CEA band (Appendix II STABILITY)
 

@@ -1,4 +1,4 @@
-"""Facts about the Chapter 7 comparison tables (squeal.stability_tables).
+"""Facts about the Chapter 7 comparison tables (squeal.chapters.ch7.tables).
 
 Statuses are not pinned here: ``tests/test_verdicts.py`` checks that every row's status
 follows from the verdict rules, and nbval pins the printed tables.  This file checks what
@@ -8,8 +8,8 @@ the tables are built from: sources, reasons, the thesis values, and the mode-mat
 import numpy as np
 import pytest
 
-from squeal import stability_tables as st
-from squeal.validation import STAND_IN, STATUSES
+from squeal.chapters.ch7 import tables as st
+from squeal.validation.table.table import STAND_IN, STATUSES
 
 
 @pytest.fixture(scope="module")

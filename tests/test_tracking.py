@@ -3,15 +3,11 @@
 import numpy as np
 import pytest
 
-from squeal.lumped import HoffmannModel
-from squeal.stability import (
-    LinearFamily,
-    branch_summary,
-    complex_modes,
-    mac_matrix,
-    sweep,
-    track_modes,
-)
+from squeal.physics.lumped import HoffmannModel
+from squeal.solve.projection import LinearFamily
+from squeal.solve.tracking import branch_summary, mac_matrix, track_modes
+from squeal.solve.cea import complex_modes
+from squeal.solve.sweeps import sweep
 
 
 def _sorted_point(omegas, vectors):

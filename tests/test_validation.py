@@ -1,11 +1,10 @@
-"""Tests of the comparison-table rules (squeal.validation) on synthetic rows."""
+"""Tests of the comparison-table rules (squeal.validation.table) on synthetic rows."""
 
 import math
 
 import pytest
 
-from squeal.validation import (NO_COUNTERPART, STAND_IN, STATUSES, Row, compare, declared_deviations,
-                               row, status_of, tolerance, tolerances)
+from squeal.validation.table.table import NO_COUNTERPART, STAND_IN, STATUSES, Row, compare, declared_deviations, row, status_of, tolerance, tolerances
 
 
 def test_status_thresholds():

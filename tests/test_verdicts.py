@@ -1,4 +1,4 @@
-"""Every comparison row of every chapter follows the verdict rules of squeal.validation.
+"""Every comparison row of every chapter follows the verdict rules of squeal.validation.table.
 
 No status is pinned here (a pinned ``differs`` would make an improvement fail; nbval pins the
 printed tables): for each row of each chapter's tables the status is recomputed from the
@@ -22,9 +22,11 @@ from concurrent.futures import ProcessPoolExecutor
 import numpy as np
 import pytest
 
-from squeal import modal_tables, parametric, parametric_tables
-from squeal.scorecard import chapter_tables
-from squeal.validation import NO_COUNTERPART, STAND_IN, STATUSES, tolerances
+from squeal.chapters.ch4 import tables as modal_tables
+from squeal.chapters.ch8 import studies as parametric
+from squeal.chapters.ch8 import tables as parametric_tables
+from squeal.chapters.scorecard import chapter_tables
+from squeal.validation.table.table import NO_COUNTERPART, STAND_IN, STATUSES, tolerances
 
 CHAPTERS = (4, 5, 6, 7, 8)
 _SLACK = 1e-6

@@ -31,9 +31,9 @@
 # 7. problem sizes and timings beside Table 4.1, and a CalculiX cross-check;
 # 8. what differs and why.
 #
-# The logic is in `squeal.modal_tables` (studies and comparison tables, with each tolerance
-# justified in its docstring) and `squeal.models` (the disc and pad builders, the pad label
-# rule, the Guyan modes); the figures come from `squeal.plots_modal`. Tolerances: 3 % for the
+# The logic is in `squeal.chapters.ch4.tables` (studies and comparison tables, with each tolerance
+# justified in its docstring) and `squeal.thesis.components` (the disc and pad builders, the pad label
+# rule, the Guyan modes); the figures come from `squeal.chapters.ch4.plots`. Tolerances: 3 % for the
 # disc on the thesis mesh, 5 % for the pad modes the thesis lists, 3 (disc) or 5 (pad)
 # percentage points on a relative difference from the experiment, exact for counts and
 # yes/no claims.
@@ -44,10 +44,10 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from squeal import modal_tables as mt
-from squeal import plots_modal as pm
-from squeal.export import ccx_available
-from squeal.validation import declared_deviations
+from squeal.chapters.ch4 import tables as mt
+from squeal.chapters.ch4 import plots as pm
+from squeal.io.export import ccx_available
+from squeal.validation.table.table import declared_deviations
 
 pd.set_option("display.precision", 1)
 pd.set_option("display.max_colwidth", None)
@@ -67,7 +67,7 @@ exp = mt._exp_series()
 # material, with its friction-face nodes on the disc's (r, θ) grid. Both are analysed
 # free-free with the reduced Householder method onto master DOFs.
 #
-# **Ours.** The decks as transcribed (`squeal.models.disc_model`, `pad_model`): disc
+# **Ours.** The decks as transcribed (`squeal.thesis.components.disc_model`, `pad_model`): disc
 # E = 120 GPa, ρ = 7520 kg/m³ (deck; the text of §8.7 says 7250), 8.3 mm inner ring and
 # 10.2 mm rubbing surface; pad backplate 207 GPa / 7725 kg/m³ / 4.75 mm (deck; the text says
 # 205 GPa / 7750 / 5 mm), friction material 8 GPa / 2500 kg/m³ (text 2250); ν = 0.3, the ANSYS
@@ -87,7 +87,7 @@ dev[["id", "item", "thesis", "replication", "effect"]]
 # Table 8.4 (printed as a second "Table 8.3") gives 6578 Hz for the same plain disc.
 #
 # **Ours.** The same mesh, classified by the circumferential Fourier content of the transverse
-# displacement ring by ring (`squeal.modal.disc_mode_order`): the frequency of nD is the
+# displacement ring by ring (`squeal.solve.modal.disc_mode_order`): the frequency of nD is the
 # lowest doublet with n nodal diameters and no nodal circle.
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Equal-displacement contours of the transverse displacement of the diametral modes 2D-8D on the thesis mesh (one mode of each doublet, scaled to a largest magnitude of 1). The heavy lines are the nodal lines (the thesis's lines marked E): 2n of them, equally spaced, as in Fig 4.7.", "name": "fig-ch4-disc-modes"}}
@@ -151,7 +151,7 @@ print(mt.angular_table())
 mt.convergence_study().round(1)
 
 # %% [markdown]
-# **Kirchhoff reference.** The analytical annular plate (`squeal.analytic`, simply supported at
+# **Kirchhoff reference.** The analytical annular plate (`squeal.physics.analytic`, simply supported at
 # 68 mm, free at 120 mm) has one thickness, the thesis disc two, so the check uses the uniform
 # 10.2 mm variant of the mesh, assembled without the shell's rotary inertia because Kirchhoff
 # theory has none. The fine mesh matches the plate to 0.3 % in every order; the rotary inertia
@@ -214,7 +214,7 @@ var.round(1)
 # B2 (4625), B3 (7147), B4 (11 693), twisting T1 (5813), T2 (9579), T2b (9992), T3 (11 765) and
 # "twisting ears" TE (10 723).
 #
-# **Ours: a stated rule** (`squeal.models.PadModel`, thresholds in `PAD_LABEL_RULE`). With w
+# **Ours: a stated rule** (`squeal.thesis.components.PadModel`, thresholds in `PAD_LABEL_RULE`). With w
 # the transverse displacement, s the position along the pad (the 60° sector maps to −1 … 1,
 # the ears lie beyond) and ρ the position across the friction face:
 #
@@ -359,7 +359,7 @@ mt.solve_timings(repeats=3).round(3)
 # ## CalculiX cross-check
 #
 # The thesis disc exported as CalculiX S4 shells and the pad as C3D8I bricks (C3D6 for the
-# wedges) through `squeal.export`, solved by `ccx` if it is installed (this cell is not
+# wedges) through `squeal.io.export`, solved by `ccx` if it is installed (this cell is not
 # checked: a build machine may lack CalculiX). CalculiX expands S4 into one layer of 3-D
 # incompatible-mode bricks, so its disc includes the transverse shear that our Kirchhoff
 # shell and STIF63 leave out. Its diametral frequencies come out 4–9 % below ours, the gap

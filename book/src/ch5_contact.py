@@ -31,10 +31,10 @@
 # 8. what differs and why, and the force distribution handed to Chapter 7.
 #
 # The thesis used ABAQUS gap elements; we solve the same unilateral frictional contact problem
-# exactly (`squeal.contact.solve_contact`: Schur complement on the face nodes and a linear
+# exactly (`squeal.solve.lcp.solve_contact`: Schur complement on the face nodes and a linear
 # complementarity problem), on the pad built from the transcribed Appendix II deck
-# (`squeal.contact_thesis.thesis_pad_contact`). The comparison tables and statistics are built
-# in `squeal.contact_tables` with the book's declared tolerances (`data/tolerances.csv`):
+# (`squeal.thesis.pad_contact.thesis_pad_contact`). The comparison tables and statistics are built
+# in `squeal.chapters.ch5.tables` with the book's declared tolerances (`data/tolerances.csv`):
 # contact counts exact, 5 % for forces, standard deviations and the friction shift, 5 % of
 # the peak for the node-by-node symmetry of the frictionless case, 1 percentage point for
 # differences between abutment cases, exact for the yes/no claims.
@@ -46,11 +46,12 @@ import numpy as np
 import pandas as pd
 from IPython.display import HTML
 
-from squeal import contact_tables as ct5
-from squeal import deck
-from squeal import plots_contact as pc
-from squeal.contact_thesis import piston_area
-from squeal.validation import declared_deviations
+from squeal.chapters.ch5 import tables as ct5
+from squeal.io import deck
+from squeal.chapters.ch5 import plots as pc
+from squeal.thesis.pad_contact import piston_area
+from squeal.validation.table.table import declared_deviations
+from squeal.thesis import pad_contact as _pad_contact
 
 pd.set_option("display.precision", 3)
 pd.set_option("display.max_colwidth", None)
@@ -350,7 +351,7 @@ print(ct5.modulus_table())
 # %% [markdown]
 # ## 7 Variants (labelled; not the faithful model)
 #
-# Each variant changes one choice the thesis leaves open (`squeal.contact_variants`):
+# Each variant changes one choice the thesis leaves open (`squeal.thesis.pad_contact_variants`):
 # Poisson's ratio 0.3 (the decks' ANSYS default); plain trilinear bricks (like a fully
 # integrated ABAQUS C3D8, stiffer in bending than the incompatible-mode brick); ABAQUS-style
 # gap elements with a finite stiffness $k$, in multiples of the axial stiffness of the friction
@@ -405,7 +406,7 @@ ct5.penalty_convergence()
 # Chapter 7 can run with the thesis's forces (faithful) or with ours (recomputed):
 
 # %%
-f7 = pd.DataFrame({side: ct5.ch5_force_distribution(side).to_numpy() for side in ("inboard", "outboard")},
+f7 = pd.DataFrame({side: _pad_contact.ch5_force_distribution(side).to_numpy() for side in ("inboard", "outboard")},
                   index=pd.RangeIndex(1, 54, name="pair"))
 print(f"sums: inboard {f7.inboard.sum():.2f} N, outboard {f7.outboard.sum():.2f} N; "
       f"nodes in contact {int((f7.inboard > 0).sum())} / {int((f7.outboard > 0).sum())}")

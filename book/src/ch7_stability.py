@@ -48,12 +48,12 @@ import numpy as np
 import pandas as pd
 from IPython.display import HTML
 
-from squeal import coupled_analysis as ca
-from squeal import plots_stability as ps
-from squeal import stability_tables as st
-from squeal.coupled import coupled_model
-from squeal.stability import complex_modes, match_modes
-from squeal.validation import declared_deviations
+from squeal.thesis import coupled_analysis as ca
+from squeal.chapters.ch7 import plots as ps
+from squeal.chapters.ch7 import tables as st
+from squeal.thesis.coupled import coupled_model
+from squeal.solve.cea import complex_modes, match_modes
+from squeal.validation.table.table import declared_deviations
 
 pd.set_option("display.precision", 1)
 pd.set_option("display.width", 140)
@@ -73,7 +73,7 @@ def mn(x):
 # ground (24 MN/m), the abutments springs at the pad ears (1.2 MN/m per node); μ = 0.4;
 # $K_c$ = 350 MN/m in the printed deck; the damped eigensolver of ANSYS 5.0A over 2–11 kHz.
 #
-# `squeal.coupled.coupled_model()` builds the same system: the disc (shells, cylindrical
+# `squeal.thesis.coupled.coupled_model()` builds the same system: the disc (shells, cylindrical
 # nodal axes as NROTAT makes them, inner edge pinned), the two pads (bricks, Cartesian nodal
 # axes — the pad decks rotate only their ground nodes), the support springs (each pad's
 # springs sum to $K_s$: the deck's spring constant set is never defined, so the text's
@@ -404,7 +404,7 @@ print(st.phase_table())
 # unstable range of mode C matches the experiment's low-pressure squeal (7850 Hz, §7.4.1) and
 # mode F lies somewhat above the high-pressure squeal. The experimental pressure ranges of
 # Fig 7.17 are not given in the text, so only the frequency can be shown. We convert with the
-# exact GW relation of Chapter 6 (`squeal.gw.thesis_contact_stiffness`, not proportional to
+# exact GW relation of Chapter 6 (`squeal.physics.gw.thesis_contact_stiffness`, not proportional to
 # pressure) and with the thesis's linear eq 6.49 for comparison.
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Line pressure against frequency of our modes C and F (Ks = 24 MN/m; thick: unstable), converted with the exact Chapter 6 relation (solid) and with eq 6.49 (dashed, thin); dashed vertical line: the experimental low-pressure squeal frequency (cf. thesis Fig 7.17).", "name": "fig-ch7-pressure"}}

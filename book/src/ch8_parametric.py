@@ -54,10 +54,10 @@ import numpy as np
 import pandas as pd
 from IPython.display import HTML
 
-from squeal import parametric as pm
-from squeal import parametric_tables as pt
-from squeal import plots_parametric as pp
-from squeal.validation import declared_deviations
+from squeal.chapters.ch8 import studies as pm
+from squeal.chapters.ch8 import tables as pt
+from squeal.chapters.ch8 import plots as pp
+from squeal.validation.table.table import declared_deviations
 
 pd.set_option("display.precision", 1)
 pd.set_option("display.width", 140)
@@ -81,8 +81,8 @@ def episodes(name, cols=("p_first", "p_last", "f_first_hz", "f_last_hz", "max_si
 # %% [markdown]
 # ## 1 Running the studies
 #
-# Each study is a list of *cases* (`squeal.parametric.Case`: options of
-# `squeal.coupled.coupled_model`, the swept parameter and its values). Unless told otherwise
+# Each study is a list of *cases* (`squeal.chapters.ch8.studies.Case`: options of
+# `squeal.thesis.coupled.coupled_model`, the swept parameter and its values). Unless told otherwise
 # (Section 10 passes `components='full'`), every case is a variant of the primary as-run
 # model: Guyan-reduced disc and pads, pad node 838 at 57°, $K_s$ per pad. A case builds its
 # model, its projection basis (component modes plus interface residual-flexibility vectors,
@@ -102,7 +102,7 @@ wall = time.perf_counter() - t0
 print(f"wall time {wall:.0f} s on 2 processes; CPU time of the cases {sum(r.seconds for r in res.values()):.0f} s")
 
 # %% [markdown]
-# The tables below recompute everything from `res`; `squeal.parametric_tables.all_tables(res)`
+# The tables below recompute everything from `res`; `squeal.chapters.ch8.tables.all_tables(res)`
 # is also what the tests assert.
 
 # %%

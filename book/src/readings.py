@@ -32,8 +32,8 @@ from concurrent.futures import ProcessPoolExecutor
 import pandas as pd
 from IPython.display import HTML
 
-from squeal import readings as rd
-from squeal import deck
+from squeal.chapters import readings as rd
+from squeal.io import deck
 
 pd.set_option("display.max_colwidth", None)
 

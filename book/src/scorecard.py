@@ -20,7 +20,7 @@
 
 # %%
 # NBVAL_CHECK_OUTPUT
-from squeal.scorecard import scorecard
+from squeal.chapters.scorecard import scorecard
 
 card = scorecard()
 print(card.to_string(index=False))
@@ -40,7 +40,7 @@ print(card.to_string(index=False))
 # %% tags=["remove-input"]
 import pandas as pd
 from IPython.display import HTML
-from squeal.data import load_table
+from squeal.io.data import load_table
 
 pd.set_option("display.max_colwidth", None)
 HTML(load_table("tolerances").fillna("").to_html(index=False))

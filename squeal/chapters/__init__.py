@@ -1,0 +1,1 @@
+"""One subpackage per thesis chapter (studies, tables, plots); readings and scorecard pages."""

@@ -1,0 +1,1 @@
+"""Chapter 4: its studies, comparison tables and plots."""

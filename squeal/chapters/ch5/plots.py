@@ -1,0 +1,200 @@
+"""Plots of the pad contact analysis (thesis Ch 5, Figs 5.5-5.11).
+
+All functions draw on a matplotlib axes given by the caller and return it (or
+the mappable), so the notebook decides the layout.  Forces are in N, positions
+on the friction face in (theta in deg, r in mm) as in the thesis's figures.
+"""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+from squeal.thesis import pad_contact as ct
+from squeal.io import deck
+from squeal.chapters.ch5.tables import face_coordinates, specific_reaction_force, trailing_edge_gaps
+from squeal.thesis.pad_contact import ThesisPadContact
+
+__all__ = [
+    "model_plan",
+    "force_bars",
+    "force_map",
+    "scatter_vs_thesis",
+    "displaced_shape",
+    "gap_profile",
+    "specific_force_curves",
+]
+
+_EDGES = ((0, 1), (1, 2), (2, 3), (3, 0), (4, 5), (5, 6), (6, 7), (7, 4), (0, 4), (1, 5), (2, 6), (3, 7))
+
+
+def _series(forces) -> pd.Series:
+    return forces.normal_forces if isinstance(forces, ThesisPadContact) else forces
+
+
+def _side(forces: pd.Series) -> str:
+    return "inboard" if int(forces.index[0]) < 10000 else "outboard"
+
+
+def model_plan(ax, side: str = "inboard"):
+    """Plan view (theta, r) of the pad model: back-face nodes, friction-face nodes, load and ear nodes.
+
+    The reconstruction of thesis Fig 5.3: the load nodes are the nodes of the
+    decks' support springs (piston ring / paw fingers), the ears the back-face
+    nodes held radially and circumferentially (declared deviations
+    ``ch5-load-area``, ``ch5-abutment-nodes``).
+    """
+    d = deck.pad_deck(side)
+    n = d.nodes
+    back = n[(n["layer"] == "back_face") & n["in_elements"]]
+    face = n.loc[deck.friction_face_nodes(side)]
+    load = n.loc[ct._load_nodes(d, side)]
+    ax.scatter(back["theta_deg"], 1e3 * back["r_m"], s=6, color="0.7", label="back-face nodes")
+    ax.scatter(face["theta_deg"], 1e3 * face["r_m"], s=22, facecolors="none", edgecolors="k", lw=0.7,
+               label="friction-face nodes (53)")
+    ax.scatter(load["theta_deg"], 1e3 * load["r_m"], s=30, marker="v", color="C3",
+               label=f"load nodes ({len(load)})")
+    for ab, col in (("leading", "C0"), ("trailing", "C2")):
+        e = n.loc[ct._ear_nodes(d, ab)]
+        ax.scatter(e["theta_deg"], 1e3 * e["r_m"], s=26, marker="s", color=col, label=f"{ab} ear ({len(e)})")
+    ax.set(xlabel="theta (deg)", ylabel="r (mm)")
+    return ax
+
+
+def force_bars(ax, forces, *, zmax: float | None = None, title: str | None = None, cmap: str = "viridis",
+               width_deg: float = 2.2, depth_mm: float = 3.0):
+    """3-D bar chart of nodal forces over (theta, r), like thesis Figs 5.5, 5.6, 5.9, 5.10.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.Axes3D
+    forces : ThesisPadContact or pandas.Series (N, by ANSYS face node)
+    zmax : float, optional
+        Upper force limit (N), to share a scale between panels.
+    """
+    f = _series(forces)
+    c = face_coordinates(_side(f)).loc[f.index]
+    th, r, F = c["theta_deg"].to_numpy(), 1e3 * c["r_m"].to_numpy(), f.to_numpy(float)
+    zmax = zmax or float(F.max()) * 1.05
+    colors = plt.get_cmap(cmap)(np.clip(F / zmax, 0, 1))
+    on = F > 0
+    ax.bar3d(th[on] - width_deg / 2, r[on] - depth_mm / 2, 0 * F[on], width_deg, depth_mm, F[on],
+             color=colors[on], shade=True, linewidth=0)
+    ax.scatter(th[~on], r[~on], 0 * F[~on], marker="x", color="0.4", s=12, depthshade=False)
+    ax.set(xlabel="theta (deg)", ylabel="r (mm)", zlabel="force (N)", zlim=(0, zmax), xlim=(-2, 62),
+           ylim=(78, 120))
+    ax.view_init(elev=28, azim=-62)
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):  # plain panes: lighter figures
+        axis.pane.fill = False
+        axis.pane.set_edgecolor("0.8")
+    if title:
+        ax.set_title(title, fontsize=9)
+    return ax
+
+
+def force_map(ax, forces, *, vmax: float | None = None, cmap: str = "viridis", title: str | None = None,
+              annotate: bool = True):
+    """Nodal forces as coloured discs on the friction face (theta, r); crosses out of contact.
+
+    Returns the scatter mappable (for a colour bar).
+    """
+    f = _series(forces)
+    c = face_coordinates(_side(f)).loc[f.index]
+    th, r, F = c["theta_deg"].to_numpy(), 1e3 * c["r_m"].to_numpy(), f.to_numpy(float)
+    vmax = vmax or float(F.max())
+    on = F > 0
+    sc = ax.scatter(th[on], r[on], c=F[on], s=40 + 260 * F[on] / vmax, cmap=cmap, vmin=0, vmax=vmax,
+                    edgecolors="k", linewidths=0.4)
+    ax.scatter(th[~on], r[~on], marker="x", color="0.4", s=18)
+    if annotate:
+        for t_, r_, F_ in zip(th[on], r[on], F[on]):
+            ax.annotate(f"{F_:.0f}", (t_, r_), textcoords="offset points", xytext=(0, 7), ha="center", fontsize=6)
+    ax.axvline(30, color="0.7", lw=0.6, ls=":")
+    ax.set(xlabel="theta (deg)", ylabel="r (mm)", xlim=(-2, 62), ylim=(77, 121))
+    if title:
+        ax.set_title(title, fontsize=9)
+    return sc
+
+
+def scatter_vs_thesis(ax, ours, thesis: pd.Series, *, label: str = "", color=None):
+    """Our nodal forces against the thesis's (Appendix II), node by node, with the 1:1 line."""
+    o = _series(ours)
+    t = thesis.loc[o.index]
+    ax.scatter(t, o, s=16, color=color, label=label, edgecolors="k", linewidths=0.3)
+    m = 1.05 * float(max(o.max(), t.max()))
+    ax.plot([0, m], [0, m], color="0.5", lw=0.8)
+    ax.set(xlabel="thesis force, Appendix II (N)", ylabel="our force (N)", xlim=(-3, m), ylim=(-3, m),
+           aspect="equal")
+    return ax
+
+
+def displaced_shape(ax, result: ThesisPadContact, *, scale: float | None = None, r_min_mm: float | None = None):
+    """Side view of the pad, undeformed and displaced (magnified), like thesis Fig 5.7.
+
+    The element edges are projected on (arc length at the mean face radius,
+    distance from the disc face); the disc face is the line at 0.  Displacement
+    magnification ``scale`` defaults to 0.4 x thickness / max |u|.  The disc
+    moves from left (leading edge) to right (trailing edge).
+    """
+    d = deck.pad_deck(result.side)
+    conn = d.connectivity
+    u = result.displacements
+    nodes = np.unique(conn)
+    X = d.xyz(nodes)
+    r = np.hypot(X[:, 0], X[:, 1])
+    th = np.arctan2(X[:, 1], X[:, 0])
+    z = deck.z_layout()
+    face = z[f"{result.side}_friction_face"]
+    towards = np.sign(face - z[f"{result.side}_back"])
+    U = u.loc[nodes].to_numpy()
+    ut = -np.sin(th) * U[:, 0] + np.cos(th) * U[:, 1]
+    rm = 1e3 * float(result.r_m.mean())
+    h = towards * (face - X[:, 2])  # height above the disc face, m
+    dh = -towards * U[:, 2]
+    scale = scale or 0.4 * abs(face - z[f"{result.side}_back"]) / float(np.abs(U).max())
+    s0 = rm * th
+    s1 = s0 + 1e3 * scale * ut
+    h0, h1 = 1e3 * h, 1e3 * (h + scale * dh)
+    pos = {n: i for i, n in enumerate(nodes)}
+    keep = np.ones(len(conn), bool)
+    if r_min_mm is not None:
+        keep = np.array([r[[pos[n] for n in e]].min() * 1e3 >= r_min_mm for e in conn])
+    for e in conn[keep]:
+        idx = [pos[n] for n in e]
+        for a, b in _EDGES:
+            i, j = idx[a], idx[b]
+            if i == j:
+                continue
+            ax.plot([s0[i], s0[j]], [h0[i], h0[j]], color="0.75", lw=0.5)
+            ax.plot([s1[i], s1[j]], [h1[i], h1[j]], color="C0", lw=0.6)
+    ax.axhline(0, color="k", lw=1.2)
+    ax.annotate("", xy=(0.62, 0.06), xytext=(0.38, 0.06), xycoords="axes fraction",
+                arrowprops=dict(arrowstyle="->", color="C3"))
+    ax.text(0.5, 0.09, "disc motion", color="C3", ha="center", transform=ax.transAxes, fontsize=8)
+    ax.set(xlabel=f"arc length at r = {rm:.0f} mm (mm)", ylabel="height above disc face (mm)")
+    ax.set_title(f"displacements x {scale:.0f}", fontsize=9)
+    return ax
+
+
+def gap_profile(ax, result: ThesisPadContact, *, label: str = ""):
+    """Gap (um) between the friction-face nodes and the disc against theta, coloured by radius."""
+    g = trailing_edge_gaps(result)
+    c = face_coordinates(result.side).loc[g.index]
+    sc = ax.scatter(c["theta_deg"], 1e6 * g, c=1e3 * c["r_m"], cmap="plasma", s=18, label=label)
+    ax.set(xlabel="theta (deg)", ylabel="gap to disc (um)")
+    return sc
+
+
+def specific_force_curves(ax, results, *, cmap: str = "viridis"):
+    """Specific reaction force along the outer arc for several line pressures (thesis Fig 5.8).
+
+    ``results`` maps line pressure (bar) to a result or force Series.
+    """
+    ps = sorted(results)
+    col = plt.get_cmap(cmap)(np.linspace(0.1, 0.9, len(ps)))
+    for p, c in zip(ps, col):
+        q = specific_reaction_force(results[p])
+        ax.plot(q["theta_mid_deg"], 1e-3 * q["specific_n_per_m"], "o-", ms=3, color=c, label=f"{p:g} bar")
+    ax.set(xlabel="theta of segment mid-point (deg)", ylabel="specific reaction force (N/mm)")
+    return ax

@@ -1,0 +1,1 @@
+"""Chapter 6: its studies, comparison tables and plots."""

@@ -1,0 +1,1 @@
+"""Chapter 7: its studies, comparison tables and plots."""

@@ -1,0 +1,333 @@
+"""Figures of the coupled stability analysis (thesis Ch 7): s-plane, root loci, mode shapes.
+
+All functions take results of :mod:`squeal.thesis.coupled_analysis` and return the
+matplotlib figure (or animation); they never save files.  Axes use the
+thesis's presentation: frequency in Hz, real part as ``sigma/2pi`` (1/s, the
+ANSYS form) unless stated, K_c in MN/m.
+"""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import matplotlib.tri as mtri
+import numpy as np
+from matplotlib import animation
+
+from squeal.thesis import coupled_analysis as ca
+from squeal.io import deck
+
+__all__ = [
+    "plot_splane",
+    "plot_root_locus",
+    "plot_contours",
+    "plot_mode_shape",
+    "animate_mode",
+    "plot_phase",
+    "plot_pressure_frequency",
+    "plot_participation",
+]
+
+_TWO_PI = 2 * np.pi
+_UNSTABLE = "#c0392b"
+_STABLE = "#2c3e50"
+
+
+def plot_splane(s, ax=None, title="", band_hz=ca.BAND_HZ, labels=None):
+    """Eigenvalues on the s-plane (Figs 7.5-7.6): real part sigma/2pi against frequency.
+
+    ``labels``: optional ``{text: s}`` annotations (e.g. the thesis letters).
+    """
+    s = np.asarray(s)
+    s = s[(s.imag / _TWO_PI >= band_hz[0]) & (s.imag / _TWO_PI <= band_hz[1])]
+    fig, ax = (ax.figure, ax) if ax is not None else plt.subplots(figsize=(5.0, 3.6))
+    un = s.real > 1e-6 * np.abs(s)
+    ax.axvline(0, color="0.6", lw=0.8)
+    ax.scatter(s.real[~un] / _TWO_PI, s.imag[~un] / _TWO_PI, s=14, color=_STABLE, label="stable")
+    ax.scatter(s.real[un] / _TWO_PI, s.imag[un] / _TWO_PI, s=30, color=_UNSTABLE, marker="D",
+               label="unstable")
+    for text, z in (labels or {}).items():
+        ax.annotate(text, (z.real / _TWO_PI, z.imag / _TWO_PI), xytext=(6, 2),
+                    textcoords="offset points", fontsize=9)
+    lim = max(10.0, 1.15 * np.abs(s.real).max() / _TWO_PI) if s.size else 10.0
+    ax.set_xlim(-lim, lim)
+    ax.set_xlabel(r"real part $\sigma/2\pi$ (1/s)")
+    ax.set_ylabel("frequency (Hz)")
+    ax.set_title(title, fontsize=10)
+    ax.legend(fontsize=8, loc="lower left")
+    return fig
+
+
+def plot_root_locus(sw, episodes=None, names=None, thesis_boxes=None, title="",
+                    min_sigma_ansys=0.0):
+    """Frequency and real part of each unstable branch and its partner against K_c (Figs 7.7-7.9).
+
+    Top: frequency of the branch (thick where unstable) and of its coalescing
+    partner (thin); ``thesis_boxes`` ``{name: (kc_lo, kc_hi, f_lo, f_hi)}``
+    (MN/m, Hz) are drawn as grey rectangles, the thesis's unstable ranges.
+    Bottom: real part sigma/2pi of both members of the pair.
+    """
+    ep = ca.unstable_episodes(sw) if episodes is None else episodes
+    ep = ep[ep["max_sigma_ansys"] >= min_sigma_ansys]
+    fig, (ax, ax2) = plt.subplots(2, 1, figsize=(7.0, 5.6), sharex=True,
+                                  gridspec_kw=dict(height_ratios=[1.6, 1]))
+    for name, (k0, k1, f0, f1) in (thesis_boxes or {}).items():
+        ax.add_patch(plt.Rectangle((k0 - 8, f0 - 40), k1 - k0 + 16, f1 - f0 + 80, color="0.85",
+                                   zorder=0, lw=0))
+        ax.text(k1 + 12, 0.5 * (f0 + f1), name, fontsize=8, color="0.4", va="center")
+    for i, (_, e) in enumerate(ep.iterrows()):
+        c = plt.cm.tab10(i % 10)
+        lab = names.get(int(e["episode"]), f"#{int(e['episode'])}") if names else f"#{int(e['episode'])}"
+        for b, lw in ((int(e["branch"]), 1.0), (int(e["partner"]), 0.6)):
+            if b < 0:
+                continue
+            g = sw.branch(b)
+            kc = g["param"].to_numpy() / 1e6
+            ax.plot(kc, g["f_hz"], color=c, lw=lw)
+            ax2.plot(kc, g["sigma_ansys"], color=c, lw=lw)
+        g = sw.branch(int(e["branch"]))
+        kc = g["param"].to_numpy() / 1e6
+        un = (g["unstable"].to_numpy() & (kc >= e["p_first"] / 1e6 - 1e-9)
+              & (kc <= e["p_last"] / 1e6 + 1e-9))
+        ax.plot(np.where(un, kc, np.nan), np.where(un, g["f_hz"], np.nan), color=c, lw=3.2, label=lab)
+    ax.set_ylabel("frequency (Hz)")
+    ax2.set_ylabel(r"$\sigma/2\pi$ (1/s)")
+    ax2.axhline(0, color="0.6", lw=0.6)
+    ax2.set_xlabel(r"contact stiffness $K_c$ (MN/m)")
+    ax.set_title(title, fontsize=10)
+    if len(ep):
+        ax.legend(fontsize=7, loc="upper left", ncol=4)
+    fig.tight_layout()
+    return fig
+
+
+# ----------------------------------------------------------------------------- shapes
+def _disc_tri(model):
+    blk = [b for b in model.mesh.blocks if b.kind == "shell4"][0]
+    pos = model.mesh.index_of(blk.conn)
+    tris = np.vstack([pos[:, [0, 1, 2]], pos[:, [0, 2, 3]]])
+    return pos, tris
+
+
+def _pad_back_face(side):
+    n = deck.pad_deck(side).nodes
+    return n[(n["layer"] == "back_face") & n["in_elements"]].index.to_numpy()
+
+
+def _field_w(model, x):
+    f = model.nodal_field(np.asarray(x), frame="global")
+    return np.nan_to_num(f[:, 2])
+
+
+def plot_contours(model, v, title="", levels=15, arc_deg=ca.CALIPER_ARC_DEG, axs=None):
+    """Equal-displacement contours of the real shape (Figs 7.19, 7.21): disc, outboard and inboard pad.
+
+    Transverse (z) displacement at the principal phase, each component on its
+    own colour scale; the disc panel marks the caliper arc (bold radial lines)
+    and the pads are drawn on their back faces (as seen by holography), x-y
+    coordinates of the decks.  ``axs``: three existing axes (disc, outboard, inboard).
+    """
+    x = ca.principal_real(v)
+    w = _field_w(model, x)
+    own = axs is None
+    if own:
+        fig, axs = plt.subplots(1, 3, figsize=(10.5, 3.6), gridspec_kw=dict(width_ratios=[1.25, 1, 1]))
+    fig = axs[0].figure
+    pos, tris = _disc_tri(model)
+    xy = model.mesh.coords
+    tri = mtri.Triangulation(xy[:, 0] * 1e3, xy[:, 1] * 1e3, tris)
+    lim = np.abs(w[np.unique(pos)]).max()
+    axs[0].tricontourf(tri, w, levels=np.linspace(-lim, lim, levels), cmap="RdBu_r")
+    axs[0].tricontour(tri, w, levels=[0.0], colors="k", linewidths=0.8)
+    for a in (30 - arc_deg / 2, 30 + arc_deg / 2):
+        t = np.radians(a)
+        axs[0].plot([68 * np.cos(t), 125 * np.cos(t)], [68 * np.sin(t), 125 * np.sin(t)], "k", lw=2.5)
+    axs[0].set_title("disc", fontsize=9)
+    r, th, _ = model.mesh.cylindrical()
+    for ax, side in zip(axs[1:], ("outboard", "inboard")):
+        p = model.mesh.index_of(_pad_back_face(side))
+        # developed view: arc length from the pad centreline at 100 mm (leading edge left), radius
+        u = 100.0 * (np.degrees(th[p]) - 30.0) * np.pi / 180.0
+        t = mtri.Triangulation(u, r[p] * 1e3)
+        lp = max(np.abs(w[p]).max(), 1e-30)
+        ax.tricontourf(t, w[p], levels=np.linspace(-lp, lp, levels), cmap="RdBu_r")
+        ax.tricontour(t, w[p], levels=levels, colors="k", linewidths=0.3)
+        ax.set_title(f"{side} pad (back face; leading edge left)", fontsize=9)
+    for ax in axs:
+        ax.set_aspect("equal")
+        ax.set_xticks([])
+        ax.set_yticks([])
+    if own:
+        fig.suptitle(title, fontsize=10)
+        fig.tight_layout()
+    else:
+        axs[0].set_ylabel(title, fontsize=9)
+    return fig
+
+
+def plot_mode_shape(model, v, title="", ax=None):
+    """Real part of a complex mode, developed around the disc (Figs 7.10-7.15).
+
+    Transverse displacement at the principal phase: the disc at its outer edge
+    (r = 120 mm) and at mid-radius (98.5 mm) against angle, and both pads'
+    friction-face rows at r = 116.5 mm and 98.5 mm at their angles; the grey
+    band is the caliper arc.  One scale for all components (normalised to the
+    largest displacement), so the relative motion of disc and pads shows.
+    """
+    x = ca.principal_real(v)
+    w = _field_w(model, x)
+    r, th, _ = model.mesh.cylindrical()
+    deg = np.degrees(th) % 360
+    fig, ax = (ax.figure, ax) if ax is not None else plt.subplots(figsize=(7.0, 3.0))
+    lo, hi = 30 - ca.CALIPER_ARC_DEG / 2, 30 + ca.CALIPER_ARC_DEG / 2
+    ax.axvspan(max(lo, 0), hi, color="0.92", zorder=0)
+    ax.axvspan(360 + min(lo, 0), 360, color="0.92", zorder=0)
+    dp = model.mesh.index_of(model.component_nodes()["disc"])
+    shown = np.r_[dp[r[dp] > 0.098], model.mesh.index_of(np.concatenate(
+        [deck.friction_face_nodes(sd) for sd in ("inboard", "outboard")]))]
+    amp = max(np.abs(w[shown]).max(), 1e-300)
+    for rad, ls in ((0.120, "-"), (0.0985, "--")):
+        ring = dp[np.isclose(r[dp], rad)]
+        o = ring[np.argsort(deg[ring])]
+        ax.plot(np.r_[deg[o], 360.0], np.r_[w[o], w[o[0]]] / amp, color=_STABLE, ls=ls, lw=1.2,
+                label=f"disc, r = {rad * 1e3:g} mm")
+    for side, col in (("inboard", "#2980b9"), ("outboard", "#e67e22")):
+        p = model.mesh.index_of(deck.friction_face_nodes(side))
+        for rad, mk in ((0.1165, "o"), (0.0985, "s")):
+            row = p[np.isclose(r[p], rad, atol=1e-4)]
+            o = row[np.argsort(deg[row])]
+            ax.plot(deg[o], w[o] / amp, mk + "-", color=col, ms=3, lw=0.8,
+                    label=f"{side} pad, r = {rad * 1e3:g} mm")
+    ax.axhline(0, color="0.6", lw=0.5)
+    ax.set_xlim(0, 360)
+    ax.set_xlabel("angle (deg)")
+    ax.set_ylabel("w / max |w| shown")
+    ax.legend(fontsize=6, ncol=3, loc="lower right")
+    ax.set_title(title, fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def animate_mode(model, s, v, frames=24, title="", dpi=60):
+    """One cycle of a complex mode (eq 7.6 without the growth), as a small FuncAnimation.
+
+    Left: disc transverse displacement ``Re(v e^{j omega t})`` (fixed colour
+    scale); right: the same on the outer edge against angle, with both pads'
+    friction-face outer rows.  Use ``anim.to_jshtml()`` in a notebook.
+    """
+    v = np.asarray(v, complex)
+    F = np.nan_to_num(model.nodal_field(v, frame="global")[:, 2])
+    pos, tris = _disc_tri(model)
+    xy = model.mesh.coords
+    tri = mtri.Triangulation(xy[:, 0], xy[:, 1], tris)
+    lim = np.abs(F).max()
+    r, th, _ = model.mesh.cylindrical()
+    dn = model.component_nodes()["disc"]
+    dp = model.mesh.index_of(dn)
+    outer = dp[np.isclose(r[dp], r[dp].max())]
+    o = outer[np.argsort(np.degrees(th[outer]) % 360)]
+    ang = np.degrees(th[o]) % 360
+    pads = {}
+    for side in ("inboard", "outboard"):
+        nodes = deck.friction_face_nodes(side)
+        p = model.mesh.index_of(nodes)
+        rr = r[p]
+        sel = p[np.isclose(rr, rr.max(), atol=1.5e-3)]
+        pads[side] = sel[np.argsort(th[sel])]
+    fig, (a0, a1) = plt.subplots(1, 2, figsize=(6.4, 2.9), dpi=dpi,
+                                 gridspec_kw=dict(width_ratios=[1, 1.4]))
+    a0.set_aspect("equal")
+    a0.set_axis_off()
+    line, = a1.plot(ang, np.real(F[o]), color=_STABLE, lw=1.2, label="disc, r = 120 mm")
+    pl = {sd: a1.plot(np.degrees(th[p]) % 360, np.real(F[p]), "o", ms=3, label=f"{sd} pad")[0]
+          for sd, p in pads.items()}
+    a1.set_ylim(-1.05 * lim, 1.05 * lim)
+    a1.set_xlim(0, 360)
+    a1.set_xlabel("angle (deg)")
+    a1.set_yticks([])
+    a1.legend(fontsize=6, loc="upper right")
+    a1.axvspan(30 - ca.CALIPER_ARC_DEG / 2, 30 + ca.CALIPER_ARC_DEG / 2, color="0.9", zorder=0)
+    fig.suptitle(title or f"{s.imag / _TWO_PI:.0f} Hz, sigma/2pi = {s.real / _TWO_PI:.1f} 1/s",
+                 fontsize=9)
+    holder = {}
+
+    def draw(k):
+        ph = np.exp(1j * 2 * np.pi * k / frames)
+        wk = np.real(F * ph)
+        if "c" in holder:
+            holder["c"].remove()
+        holder["c"] = a0.tripcolor(tri, wk, cmap="RdBu_r", vmin=-lim, vmax=lim, shading="gouraud")
+        line.set_ydata(wk[o])
+        for sd, p in pads.items():
+            pl[sd].set_ydata(wk[p])
+        return [line, holder["c"], *pl.values()]
+
+    draw(0)
+    anim = animation.FuncAnimation(fig, draw, frames=frames, interval=80, blit=False)
+    plt.close(fig)
+    return anim
+
+
+def plot_phase(ph, thesis=None, ax=None, title=""):
+    """Phase folds of the normal displacements and the real part against K_c (Fig 7.16).
+
+    ``ph``: :func:`squeal.thesis.coupled_analysis.phase_study`; ``thesis``: optional
+    DataFrame with the same ``fold_*`` columns indexed by K_c (MN/m).
+    """
+    fig, ax = (ax.figure, ax) if ax is not None else plt.subplots(figsize=(6.4, 3.8))
+    kc = ph["param"].to_numpy() / 1e6
+    cols = (("fold_inboard_disc_deg", "inboard - disc"), ("fold_outboard_disc_deg", "outboard - disc"),
+            ("fold_inboard_outboard_deg", "inboard - outboard"))
+    for (c, lab), col in zip(cols, ("C0", "C1", "C2")):
+        ax.plot(kc, ph[c], "-o", color=col, ms=4, label=f"ours: {lab}")
+        if thesis is not None:
+            ax.plot(thesis.index, thesis[c], "x--", color=col, ms=6, lw=0.8, label=f"thesis: {lab}")
+    ax.set_xlabel(r"$K_c$ (MN/m)")
+    ax.set_ylabel("phase fold (deg)")
+    ax.set_ylim(-2, 92)
+    ax2 = ax.twinx()
+    ax2.plot(kc, ph["sigma_ansys"], "k:", lw=1.5, label=r"ours: $\sigma/2\pi$")
+    ax2.set_ylabel(r"real part $\sigma/2\pi$ (1/s), dotted")
+    ax.legend(fontsize=7, loc="upper left", ncol=2)
+    ax.set_title(title, fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def plot_pressure_frequency(curves, experiment=None, ax=None, title=""):
+    """Line pressure against frequency of unstable modes (Fig 7.17).
+
+    ``curves``: ``{name: DataFrame with columns p_bar, f_hz, unstable}``;
+    ``experiment``: ``{label: f_hz}`` horizontal reference lines.
+    """
+    fig, ax = (ax.figure, ax) if ax is not None else plt.subplots(figsize=(6.0, 3.8))
+    for i, (name, df) in enumerate(curves.items()):
+        u = df[df["unstable"]]
+        ax.plot(df["f_hz"], df["p_bar"], color=f"C{i}", lw=0.8, alpha=0.5)
+        ax.plot(u["f_hz"], u["p_bar"], "o-", color=f"C{i}", ms=3, lw=2, label=f"{name} (unstable)")
+    for j, (lab, f) in enumerate((experiment or {}).items()):
+        ax.axvline(f, color="k", ls="--", lw=1)
+        ax.text(f, ax.get_ylim()[1] * 0.95, " " + lab, fontsize=7, va="top")
+    ax.set_xlabel("frequency (Hz)")
+    ax.set_ylabel("line pressure (bar)")
+    ax.legend(fontsize=7, loc="lower right")
+    ax.set_title(title, fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def plot_participation(shares, ax=None, title=""):
+    """Stacked bars of the kinetic-energy share of disc / inboard / outboard per mode.
+
+    ``shares``: DataFrame indexed by mode name with columns disc, inboard, outboard.
+    """
+    fig, ax = (ax.figure, ax) if ax is not None else plt.subplots(figsize=(5.5, 3.2))
+    bottom = np.zeros(len(shares))
+    for c, col in zip(("disc", "inboard", "outboard"), ("#7f8c8d", "#2980b9", "#e67e22")):
+        ax.bar(shares.index.astype(str), shares[c], bottom=bottom, color=col, label=c)
+        bottom += shares[c].to_numpy()
+    ax.set_ylabel("kinetic-energy share")
+    ax.set_ylim(0, 1)
+    ax.legend(fontsize=7, ncol=3, loc="upper center", bbox_to_anchor=(0.5, 1.18))
+    ax.set_title(title, fontsize=10, pad=22)
+    fig.tight_layout()
+    return fig

@@ -1,0 +1,210 @@
+"""Figures of the parametric studies (thesis Ch 8), in the style of the Chapter 7 root loci.
+
+Functions take :class:`squeal.chapters.ch8.studies.CaseResult` objects (or tables made
+from them) and return matplotlib figures; they never save files.  Real parts
+are plotted as ``sigma/2pi`` (1/s, the thesis's printed form), frequencies in
+Hz, K_c in MN/m.
+"""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import matplotlib.tri as mtri
+import numpy as np
+
+from squeal.thesis.components import disc_thickness_m
+
+__all__ = [
+    "plot_loci",
+    "plot_onsets",
+    "plot_slot_splits",
+    "plot_slotted_modes",
+    "plot_rotation",
+    "plot_max_real_parts",
+]
+
+_GREY = "0.85"
+
+
+def _scale(res):
+    return (1e-6, r"contact stiffness $K_c$ (MN/m)") if res.case.param == "kc" else (1.0, r"friction coefficient $\mu$")
+
+
+def _draw_locus(res, ax, ax2, boxes=None, names=None, min_sigma_ansys=10.0, onsets=True):
+    sc, xlabel = _scale(res)
+    ep = res.episodes[res.episodes["max_sigma_ansys"] >= min_sigma_ansys]
+    for name, (x0, x1, f0, f1) in (boxes or {}).items():
+        dx = 0.015 * (res.values.max() - res.values.min()) * sc
+        ax.add_patch(plt.Rectangle((x0 - dx, f0 - 40), x1 - x0 + 2 * dx, f1 - f0 + 80, color=_GREY,
+                                   zorder=0, lw=0))
+        ax.text(x0, f1 + 60, name, fontsize=7, color="0.35", va="bottom")
+    for i, (_, e) in enumerate(ep.iterrows()):
+        c = plt.cm.tab10(i % 10)
+        fmid = 0.5 * (e["f_first_hz"] + e["f_last_hz"]) / 1e3
+        lab = (names or {}).get(int(e["episode"]), f"{fmid:.1f} kHz")
+        for b, lw in ((int(e["branch"]), 1.0), (int(e["partner"]), 0.6)):
+            if b < 0:
+                continue
+            g = res.branch(b)
+            x = g["param"].to_numpy(float) * sc
+            ax.plot(x, g["f_hz"], color=c, lw=lw)
+            ax2.plot(x, g["sigma_ansys"], color=c, lw=lw)
+        q = res.points[res.points["track"] == e["track"]].sort_values("point")
+        ax.plot(q["param"].to_numpy(float) * sc, q["f_hz"], color=c, lw=3.0, marker="o", ms=2.5, label=lab)
+        ax2.plot(q["param"].to_numpy(float) * sc, q["sigma_ansys"], color=c, lw=2.0)
+        if onsets and "p_onset" in e and np.isfinite(e["p_onset"]):
+            ax2.plot([e["p_onset"] * sc], [0.0], "v", color=c, ms=6)
+    ax.set_ylabel("frequency (Hz)")
+    ax2.set_ylabel(r"$\sigma/2\pi$ (1/s)")
+    ax2.axhline(0, color="0.6", lw=0.6)
+    ax2.set_xlabel(xlabel)
+    if len(ep):
+        ax.legend(fontsize=6, loc="lower right", ncol=2, handlelength=1.2, framealpha=0.8)
+
+
+def plot_loci(results, titles=None, boxes=None, names=None, min_sigma_ansys=10.0, ylim=(2000, 11000)):
+    """Root loci of several cases side by side (Figs 8.1-8.12, 8.17 in the Fig 7.7 style).
+
+    Top row: each significant unstable episode (thick, dots at the grid
+    points) and, thin, the tracked branch it lies on and that branch's
+    coalescing partner; bottom row: their sigma/2pi.  ``boxes``: per case ``{name: (x0, x1, f0, f1)}`` grey
+    rectangles for the thesis's unstable ranges (x in MN/m or mu); ``names``:
+    per case ``{episode: label}``; exact onsets (mu sweeps) as triangles.
+    """
+    results = list(results)
+    n = len(results)
+    fig, axs = plt.subplots(2, n, figsize=(max(3.0 * n + 0.6, 4.6), 4.4), sharex="col", squeeze=False,
+                            gridspec_kw=dict(height_ratios=[1.6, 1]))
+    for j, res in enumerate(results):
+        _draw_locus(res, axs[0, j], axs[1, j], (boxes or [None] * n)[j], (names or [None] * n)[j],
+                    min_sigma_ansys)
+        axs[0, j].set_title((titles or [res.name] * n)[j], fontsize=9)
+        axs[0, j].set_ylim(*ylim)
+    fig.tight_layout()
+    return fig
+
+
+def plot_onsets(res, thesis=None, ax=None):
+    """sigma/2pi of the significant episodes against mu near their onsets (Figs 8.1-8.3).
+
+    ``thesis``: ``{label: mu}`` onsets drawn as dashed vertical lines.
+    """
+    fig, ax = (ax.figure, ax) if ax is not None else plt.subplots(figsize=(5.6, 2.8))
+    ep = res.significant()
+    for i, (_, e) in enumerate(ep.iterrows()):
+        c = plt.cm.tab10(i % 10)
+        g = res.branch(int(e["branch"]))
+        ax.plot(g["param"], g["sigma_ansys"], "o-", color=c, ms=3, lw=1,
+                label=f"{0.5 * (e['f_first_hz'] + e['f_last_hz']):.0f} Hz, onset {e['p_onset']:.3f}")
+        if np.isfinite(e["p_onset"]):
+            ax.axvline(e["p_onset"], color=c, lw=0.8)
+    for lab, mu in (thesis or {}).items():
+        ax.axvline(mu, color="0.4", ls="--", lw=0.8)
+        ax.text(mu, ax.get_ylim()[1] * 0.95, f" thesis {lab}", fontsize=7, color="0.3", va="top")
+    ax.axhline(0, color="0.6", lw=0.6)
+    ax.set_xlabel(r"friction coefficient $\mu$")
+    ax.set_ylabel(r"$\sigma/2\pi$ (1/s)")
+    ax.legend(fontsize=7, loc="upper left")
+    return fig
+
+
+def plot_slot_splits(ours: dict, thesis: dict, orders=range(2, 9), variant: dict | None = None):
+    """Doublet separation f2 - f1 against the number of slots for each order (Fig 8.13).
+
+    ``ours``, ``thesis``, ``variant``: ``{slots: DataFrame(order, split_hz)}``;
+    lines = ours, markers = thesis, dotted = the rubbing-path variant.
+    """
+    fig, ax = plt.subplots(figsize=(7.0, 3.4))
+    ns = sorted(ours)
+    for i, k in enumerate(orders):
+        c = plt.cm.tab10(i % 10)
+        y = [float(ours[n].set_index("order").loc[k, "split_hz"]) for n in ns]
+        yt = [float(thesis[n].set_index("order").loc[k, "split_hz"]) for n in ns]
+        ax.plot(ns, y, "-", color=c, lw=1.2, label=f"{k}D")
+        ax.plot(ns, yt, "o", color=c, ms=5, mfc="none")
+        if variant:
+            yv = [float(variant[n].set_index("order").loc[k, "split_hz"]) for n in ns]
+            ax.plot(ns, yv, ":", color=c, lw=1.0)
+    ax.set_xlabel("number of slots")
+    ax.set_ylabel("f2 - f1 (Hz)")
+    ax.set_xticks(ns)
+    ax.legend(fontsize=7, ncol=1, title="lines: ours\ncircles: thesis" + ("\ndotted: variant" if variant else ""),
+              title_fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    fig.tight_layout()
+    return fig
+
+
+def plot_slotted_modes(disc, freqs_hz, slots=6, titles=None, levels=15):
+    """Equal-displacement contours of free slotted-disc modes with the slots shaded (Figs 8.14-8.16)."""
+    n = len(freqs_hz)
+    fig, axs = plt.subplots(1, n, figsize=(2.9 * n, 2.9), squeeze=False)
+    md = disc.modes(0.0, 1.5 * max(freqs_hz))
+    blk = disc.mesh.blocks[0]
+    pos = disc.mesh.index_of(blk.conn)
+    tris = np.vstack([pos[:, [0, 1, 2]], pos[:, [0, 2, 3]]])
+    xy = disc.mesh.coords * 1e3
+    tri = mtri.Triangulation(xy[:, 0], xy[:, 1], tris)
+    nominal = np.tile(disc_thickness_m(), blk.n_el // disc_thickness_m().size)
+    thin = blk.props["thickness"] < nominal - 1e-6
+    for j, f in enumerate(freqs_hz):
+        ax = axs[0, j]
+        k = int(np.argmin(np.abs(md.freq_hz - f)))
+        w = np.nan_to_num(disc.system.nodal_field(md.shapes[:, k])[:, 2])
+        lim = np.abs(w).max()
+        ax.tricontourf(tri, w, levels=np.linspace(-lim, lim, levels), cmap="RdBu_r")
+        ax.tricontour(tri, w, levels=[0.0], colors="k", linewidths=0.8)
+        for q in pos[thin]:
+            ax.fill(xy[q, 0], xy[q, 1], facecolor="none", edgecolor="k", lw=0.4, hatch="///")
+        ax.set_aspect("equal")
+        ax.set_xticks([])
+        ax.set_yticks([])
+        ax.set_title((titles or [f"{md.freq_hz[k]:.0f} Hz"] * n)[j], fontsize=9)
+    fig.tight_layout()
+    return fig
+
+
+def plot_rotation(rs, thesis_peaks=None, offset_deg=3.0):
+    """Max real part of M, N (a) and O, P (b) against the rotation angle (Figs 8.18a/b).
+
+    ``rs``: :func:`squeal.chapters.ch8.studies.rotation_summary`.  The top axis of each
+    panel gives the thesis's angle (ours + ``offset_deg``);
+    ``thesis_peaks``: ``{label: [angles]}`` (thesis convention) as ticks.
+    """
+    fig, (a, b) = plt.subplots(1, 2, figsize=(8.4, 3.1))
+    x = rs["angle_deg"].to_numpy()
+    for lab, c in (("M", "#c0392b"), ("N", "#2c3e50")):
+        a.plot(x, rs[lab], "o-", color=c, ms=4, label=f"{lab} (max over $K_c$)")
+        for pk in (thesis_peaks or {}).get(lab, []):
+            a.axvline(pk - offset_deg, color=c, ls=":", lw=1)
+    for lab, c in (("O", "#27ae60"), ("P", "#8e44ad")):
+        b.plot(x, rs[lab], "o-", color=c, ms=4, label=f"{lab} (max over $K_c$)")
+        b.plot(x, rs[f"{lab}_at"], "s--", color=c, ms=3, lw=0.8, label=f"{lab} at 550 MN/m")
+    for ax, t in ((a, "(a) 6D modes M, N"), (b, "(b) 7D / 8D modes O, P")):
+        ax.set_xlabel("rotation of the disc, our angle (deg)")
+        ax.set_ylabel(r"max $\sigma/2\pi$ (1/s)")
+        ax.set_xticks(range(0, 61, 12))
+        ax.set_title(t, fontsize=9)
+        ax.legend(fontsize=7)
+        top = ax.secondary_xaxis("top", functions=(lambda v: v + offset_deg, lambda v: v - offset_deg))
+        top.set_xlabel("thesis angle (deg)", fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def plot_max_real_parts(rows, thesis=None):
+    """Bar chart of the largest real part of each case (sigma/2pi) with the thesis's values.
+
+    ``rows``: ``{label: ours}``; ``thesis``: ``{label: value}`` (missing = none printed).
+    """
+    labels = list(rows)
+    x = np.arange(len(labels))
+    fig, ax = plt.subplots(figsize=(max(5.0, 0.8 * len(labels) + 1.5), 3.0))
+    ax.bar(x - 0.18, [rows[k] for k in labels], 0.36, color="#2c3e50", label="ours")
+    th = [np.nan if (thesis or {}).get(k) is None else thesis[k] for k in labels]
+    ax.bar(x + 0.18, th, 0.36, color="#bdc3c7", label="thesis")
+    ax.set_xticks(x)
+    ax.set_xticklabels(labels, rotation=20, fontsize=8, ha="right")
+    ax.set_ylabel(r"largest $\sigma/2\pi$ (1/s)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    return fig

@@ -1,0 +1,79 @@
+"""The replication scorecard: status counts of every comparison table, per chapter.
+
+Each chapter's table module (``gw_tables`` for Ch 6, ``contact_tables`` for Ch 5,
+...) exposes ``all_tables() -> {name: ComparisonTable}``.  :func:`scorecard`
+gathers them, so the book's conclusions page and the README's results summary
+show numbers the code computes (``tests/test_scorecard.py`` checks the README).
+
+Stand-in rows (e.g. our nearest mode to a thesis mode we have no counterpart
+of) are shown in the chapter tables but never counted: ``items`` and the four
+status columns leave them out, the column ``stand-in (not counted)`` says how
+many there are.
+"""
+
+from __future__ import annotations
+
+from importlib import import_module
+
+import pandas as pd
+
+from squeal.validation.table.table import STATUSES
+
+__all__ = ["CHAPTERS", "STAND_IN_COLUMN", "chapter_tables", "chapter_counts", "scorecard", "markdown_summary"]
+
+#: Thesis chapter -> (title, table module); a chapter whose module does not exist yet is skipped.
+CHAPTERS = {
+    4: ("Modal analysis of disc and pad", "squeal.chapters.ch4.tables"),
+    5: ("Contact pressure analysis of the pad", "squeal.chapters.ch5.tables"),
+    6: ("Contact stiffness (Greenwood-Williamson)", "squeal.chapters.ch6.tables"),
+    7: ("Coupled stability analysis", "squeal.chapters.ch7.tables"),
+    8: ("Parametric studies", "squeal.chapters.ch8.tables"),
+}
+#: Scorecard column of the stand-in rows (shown, not counted).
+STAND_IN_COLUMN = "stand-in (not counted)"
+
+
+def chapter_tables(chapter: int) -> dict:
+    """``{name: ComparisonTable}`` of one chapter (empty if not replicated yet)."""
+    if chapter not in CHAPTERS:
+        raise ValueError(f"chapter must be one of {sorted(CHAPTERS)}, got {chapter!r}")
+    try:
+        mod = import_module(CHAPTERS[chapter][1])
+    except ModuleNotFoundError:
+        return {}
+    return mod.all_tables()
+
+
+def chapter_counts(tables: dict) -> dict:
+    """Counted rows per status over ``{name: ComparisonTable}``, and the stand-in rows."""
+    counts = {s: 0 for s in STATUSES}
+    for t in tables.values():
+        for k, v in t.counts().items():
+            counts[k] += v
+    counts[STAND_IN_COLUMN] = sum(t.stand_in_count() for t in tables.values())
+    return counts
+
+
+def scorecard() -> pd.DataFrame:
+    """One row per replicated chapter: number of published items per status, and the stand-ins."""
+    rows = []
+    for ch, (title, _) in CHAPTERS.items():
+        tables = chapter_tables(ch)
+        if not tables:
+            continue
+        counts = chapter_counts(tables)
+        rows.append({"chapter": ch, "title": title, "items": sum(counts[s] for s in STATUSES), **counts})
+    return pd.DataFrame(rows)
+
+
+def markdown_summary(card: pd.DataFrame | None = None) -> str:
+    """The scorecard as the Markdown table the README carries."""
+    card = scorecard() if card is None else card
+    cols = (*STATUSES, STAND_IN_COLUMN)
+    head = "| chapter | what | items | " + " | ".join(cols) + " |"
+    sep = "|---|---|---|" + "---|" * len(cols)
+    lines = [head, sep]
+    for _, r in card.iterrows():
+        lines.append(f"| {r.chapter} | {r.title} | {r['items']} | "
+                     + " | ".join(str(r[s]) for s in cols) + " |")
+    return "\n".join(lines)

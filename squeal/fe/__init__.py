@@ -1,0 +1,1 @@
+"""Finite elements: mesh (ANSYS node numbers kept), assembly, nodal frames, element matrices."""

@@ -1,0 +1,1 @@
+"""Data access (package resources), the Appendix II deck interpreter, export (meshio, CalculiX)."""

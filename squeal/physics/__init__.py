@@ -1,0 +1,1 @@
+"""Physics references: Greenwood-Williamson formulas, lumped models, analytic plate and beam solutions."""

@@ -1,0 +1,418 @@
+r"""Projection of friction-coupled systems onto a real basis (the Abaqus approach, DESIGN.md).
+
+The reduced problem ``Phi^T (s^2 M + s C + K) Phi q = 0`` is solved densely; the
+basis ``Phi`` = real modes of a symmetric reference stiffness up to a cut-off,
+enriched with residual-flexibility (static correction) vectors for the
+interface loads, M-orthonormalised.  A basis that does not depend on K_c or mu
+lets a whole sweep reuse it (:class:`LinearFamily`, :meth:`ModalBasis.reduce_family`).
+Projecting onto real modes alone misplaces real parts by tens of 1/s; the
+enrichment removes that (tests/test_stability.py, convergence_study).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import warnings
+from typing import Any
+
+import numpy as np
+import pandas as pd
+import scipy.linalg as sla
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+from scipy.optimize import linear_sum_assignment
+
+from squeal.solve.modal import start_vector
+from squeal.solve.modal import TWO_PI, _check_square, _dense
+from squeal.solve.cea import complex_modes
+from squeal.solve.tracking import mac_matrix
+
+__all__ = ["assemble_basis", "static_vectors", "ModalBasis", "interface_loads", "build_basis", "project", "LinearFamily", "match_modes", "convergence_study"]
+
+
+@dataclasses.dataclass
+class ModalBasis:
+    """Real, M-orthonormal projection basis ``Phi = [modes | interface vectors]``.
+
+    Attributes
+    ----------
+    Phi : (n, m) ndarray
+        Basis vectors; the first ``n_modes`` columns are real modes of the
+        symmetric reference stiffness, the remaining ``n_static`` are the
+        interface residual-flexibility vectors, M-orthonormalised.
+    omega : (n_modes,) ndarray
+        Natural frequencies (rad/s) of the reference modes.
+    n_modes, n_static : int
+    cutoff_hz : float
+        Highest reference-mode frequency kept.
+    Mr : (m, m) ndarray
+        ``Phi^T M Phi`` (identity to round-off).
+    M : matrix
+        The mass matrix the basis was built with (``project`` reuses ``Mr``
+        when it is given this same object).
+    """
+
+    Phi: np.ndarray
+    omega: np.ndarray
+    n_modes: int
+    n_static: int
+    cutoff_hz: float
+    Mr: np.ndarray
+    M: Any = dataclasses.field(default=None, repr=False, compare=False)
+
+    def __repr__(self):
+        return (f"ModalBasis(n_dof={self.n_dof}, size={self.size}, n_modes={self.n_modes}, "
+                f"n_static={self.n_static}, cutoff_hz={self.cutoff_hz:.6g})")
+
+    @property
+    def size(self) -> int:
+        return self.Phi.shape[1]
+
+    @property
+    def n_dof(self) -> int:
+        return self.Phi.shape[0]
+
+    def reduce(self, A):
+        """Dense ``Phi^T A Phi`` (``None`` stays ``None``)."""
+        if A is None:
+            return None
+        return self.Phi.T @ np.asarray(A @ self.Phi)
+
+    def expand(self, Y):
+        """Full-DOF vectors ``Phi Y``."""
+        return self.Phi @ Y
+
+    def reduce_family(self, family: "LinearFamily") -> "LinearFamily":
+        """The reduced family ``Phi^T K(p) Phi`` (each term projected once)."""
+        Mr = self.Mr if (family.M is self.M or family.M is None) else self.reduce(family.M)
+        return LinearFamily(self.reduce(family.K0), self.reduce(family.K1), Mr,
+                            self.reduce(family.C))
+
+
+def _sym_check(name, A):
+    d = A - A.T
+    dn = abs(d).max() if sp.issparse(d) else np.abs(d).max()
+    an = abs(A).max() if sp.issparse(A) else np.abs(A).max()
+    if dn > 1e-10 * an:
+        raise ValueError(f"{name} must be symmetric (the reference stiffness without the "
+                         f"friction part); max |A - A^T| / max |A| = {dn / an:.2e}")
+
+
+def _normal_modes(K, M, cutoff_hz, n_modes, dense_max):
+    """Lowest real modes of symmetric (K, M): all below cutoff_hz or the first n_modes."""
+    n = K.shape[0]
+    lam_cut = (TWO_PI * cutoff_hz) ** 2
+    if n <= dense_max or not (sp.issparse(K) or sp.issparse(M)):
+        lam, Phi = sla.eigh(_dense(K), _dense(M))
+    else:
+        Ks, Ms = sp.csc_matrix(K), sp.csc_matrix(M)
+        shift = -(TWO_PI * max(cutoff_hz, 1.0) * 1e-3) ** 2
+        k = n_modes if n_modes else 40
+        while True:
+            k = int(min(k, n - 2))
+            lam, Phi = spla.eigsh(Ks, k=k, M=Ms, sigma=shift, which="LM", v0=start_vector(n))
+            order = np.argsort(lam)
+            lam, Phi = lam[order], Phi[:, order]
+            if n_modes or lam[-1] > lam_cut or k >= n - 2:
+                break
+            # extrapolate the count as if it grew like lam (2-D); repeat if short
+            ratio = lam_cut / max(lam[-1], 1e-300)
+            k = int(1.15 * k * max(ratio, 1.2)) + 10
+    if n_modes:
+        lam, Phi = lam[:n_modes], Phi[:, :n_modes]
+    else:
+        keep = lam <= lam_cut
+        lam, Phi = lam[keep], Phi[:, keep]
+    return lam, Phi
+
+
+def interface_loads(n_dof, interface_dofs=None, pairs=None):
+    """Load patterns for the interface enrichment, as a dense (n_dof, p) array.
+
+    ``interface_dofs``: one unit load per listed DOF.  ``pairs`` ((n_pairs, 4)
+    global DOFs disc-y, disc-z, pad-y, pad-z): two self-equilibrated patterns
+    per pair, ``e_z1 - e_z2`` (normal spring force) and ``e_y1 - e_y2``
+    (friction force) -- the interface element's forces lie exactly in their
+    span (see :mod:`squeal.fe.elements.interface`), so they are all that is
+    needed, with half the vectors of unit loads on the four DOFs.  ``-1``
+    entries (absent DOFs) are skipped; empty patterns are dropped.
+    """
+    cols = []
+    if interface_dofs is not None:
+        d = np.unique(np.asarray(interface_dofs, dtype=int).ravel())
+        if d.size and (d.min() < 0 or d.max() >= n_dof):
+            raise ValueError(f"interface_dofs must lie in [0, {n_dof})")
+        E = np.zeros((n_dof, d.size))
+        E[d, np.arange(d.size)] = 1.0
+        cols.append(E)
+    if pairs is not None:
+        P = np.asarray(pairs, dtype=int).reshape(-1, 4)
+        if P.size and (P.min() < -1 or P.max() >= n_dof):
+            raise ValueError(f"pairs must lie in [0, {n_dof}) or be -1 (absent DOF)")
+        m = P.shape[0]
+        E = np.zeros((n_dof, 2 * m))
+        j = np.arange(m)
+        for col, dof, sign in ((2 * j, P[:, 1], 1.0), (2 * j, P[:, 3], -1.0),
+                               (2 * j + 1, P[:, 0], 1.0), (2 * j + 1, P[:, 2], -1.0)):
+            ok = dof >= 0
+            np.add.at(E, (dof[ok], col[ok]), sign)
+        cols.append(E[:, np.abs(E).sum(axis=0) > 0])
+    if not cols:
+        return np.zeros((n_dof, 0))
+    return np.hstack(cols)
+
+
+def _modal_loads(coupling, lam, Phi, enrich_hz, n):
+    """Interface forces ``K_c phi_j`` of the modes below ``enrich_hz`` for each K_c."""
+    if not coupling:
+        return np.zeros((n, 0))
+    sel = Phi[:, lam <= (TWO_PI * enrich_hz) ** 2]
+    out = []
+    for Kc in coupling:
+        _check_square("coupling matrix", Kc, n)
+        out.append(np.asarray(Kc @ sel))
+    return np.hstack(out)
+
+
+def static_vectors(K, M, L, shift_hz):
+    """``X = (K - a M)^-1 L`` for load patterns L, ``a = -(2pi shift_hz)^2``."""
+    a = -(TWO_PI * shift_hz) ** 2
+    msg = ("reference stiffness is singular: give static_shift_hz > 0 (e.g. 1% of fmax) "
+           "for the interface vectors")
+    if sp.issparse(K) or sp.issparse(M):
+        A = sp.csc_matrix(K - a * M) if a else sp.csc_matrix(K)
+        try:
+            X = spla.splu(A).solve(np.asarray(L, dtype=float))
+        except RuntimeError as e:
+            raise ValueError(msg) from e
+    else:
+        try:
+            X = sla.solve(_dense(K) - a * _dense(M), L, assume_a="sym")
+        except sla.LinAlgError as e:
+            raise ValueError(msg) from e
+    if not np.all(np.isfinite(X)):
+        raise ValueError(msg)
+    return X, a
+
+
+def assemble_basis(M, lam, Phi, X, L, a, n_static, rank_tol, cutoff_hz):
+    if X is None or X.shape[1] == 0 or n_static == 0:
+        R = np.zeros((Phi.shape[0], 0))
+    else:
+        # residual attachment modes G_res L = X - Phi (Lam - a)^-1 Phi^T L
+        PhiL = Phi.T @ L
+        Xr = X - Phi @ (PhiL / (lam - a)[:, None])
+        G = L.T @ Xr
+        G = 0.5 * (G + G.T)  # residual flexibility seen by the loads (p x p)
+        w, Q = np.linalg.eigh(G)
+        order = np.argsort(w)[::-1]
+        w, Q = w[order], Q[:, order]
+        good = w > rank_tol * max(w[0], 1e-300)
+        Q = Q[:, good]
+        if n_static is not None:
+            Q = Q[:, :n_static]
+        R = Xr @ Q
+        # M-orthogonalise against the modes (twice) and among themselves
+        for _ in range(2):
+            R = R - Phi @ (Phi.T @ (M @ R))
+        G2 = R.T @ (M @ R)
+        G2 = 0.5 * (G2 + G2.T)
+        w2, Q2 = np.linalg.eigh(G2)
+        good = w2 > rank_tol * max(w2.max() if w2.size else 0.0, 1e-300)
+        R = R @ (Q2[:, good] / np.sqrt(w2[good]))
+        R = R - Phi @ (Phi.T @ (M @ R))
+    B = np.hstack([Phi, R])
+    Mr = B.T @ (M @ B)
+    Mr = 0.5 * (Mr + Mr.T)
+    omega = np.sqrt(np.maximum(lam, 0.0))
+    return ModalBasis(B, omega, Phi.shape[1], R.shape[1], cutoff_hz, Mr, M)
+
+
+def build_basis(K_sym, M, fmax_hz, interface_dofs=None, *, pairs=None, coupling=None,
+                enrich_factor=1.0, n_modes=None, cutoff_factor=2.0, n_static=None,
+                static_shift_hz=0.0, rank_tol=1e-10, dense_max=800):
+    r"""Projection basis for CEA: reference modes + interface residual-flexibility vectors.
+
+    The basis is computed once from a *symmetric* reference stiffness
+    ``K_sym`` (e.g. the structure without the interface, or with its normal
+    springs at a reference ``Kc``) and reused for every point of a ``Kc`` or
+    ``mu`` sweep.
+
+    1. Real modes ``(K_sym - omega^2 M) phi = 0`` up to
+       ``cutoff_factor * fmax_hz`` (or the lowest ``n_modes``), ``phi^T M phi = 1``.
+    2. Residual attachment modes for the interface load patterns ``L``:
+       unit loads on ``interface_dofs`` and/or the two force patterns of each
+       pair in ``pairs`` (:func:`interface_loads`; together they span every
+       force the interface elements can apply), and/or the *modal interface
+       forces* ``K_c phi_j`` of each matrix ``K_c`` in ``coupling`` (e.g. the
+       unit normal and friction parts) for the modes up to
+       ``enrich_factor * fmax_hz`` (the first-order correction of those modes
+       under the coupling; far fewer vectors than one per pair):
+       ``G_res L = [(K_sym - a M)^{-1} - Phi (Lam - a)^{-1} Phi^T] L`` with
+       ``a = -(2 pi static_shift_hz)^2`` (``a = 0``: static correction).
+    3. These are ranked by the eigenvalues of the interface residual
+       flexibility ``L^T G_res L`` (largest first; ``n_static`` keeps the first
+       ones, ``None`` keeps all above ``rank_tol``), M-orthonormalised against
+       the modes and each other.
+
+    Parameters
+    ----------
+    K_sym, M : (n, n) symmetric arrays or sparse matrices
+    fmax_hz : float
+        Top of the band of interest (Hz).
+    interface_dofs : array_like of int, optional
+        DOFs loaded by the interface (one unit load each).
+    pairs : (n_pairs, 4) array_like of int, optional
+        Interface pairs (disc-y, disc-z, pad-y, pad-z): two patterns per pair.
+        Preferred over ``interface_dofs`` (same span for the element forces,
+        half the vectors).
+    coupling : sequence of (n, n) matrices, optional
+        Directions of the parameter family (e.g. ``[K_normal, K_friction]`` at
+        unit ``Kc`` and ``mu``): enrich with ``G_res K_c phi_j``.
+    enrich_factor : float
+        Modes up to ``enrich_factor * fmax_hz`` generate the ``coupling`` loads.
+    n_modes : int, optional
+        Number of modes (overrides ``cutoff_factor``).
+    cutoff_factor : float
+        Modes up to ``cutoff_factor * fmax_hz`` are kept.
+    n_static : int, optional
+        Number of interface vectors to keep (``None``: all independent ones).
+    static_shift_hz : float
+        Use ``K_sym + (2 pi f)^2 M`` for the attachment modes (needed if
+        ``K_sym`` is singular, e.g. free components).
+    rank_tol : float
+        Relative threshold for dropping dependent vectors.
+
+    Returns
+    -------
+    ModalBasis
+    """
+    n = _check_square("K_sym", K_sym)
+    _check_square("M", M, n)
+    if not (np.isfinite(fmax_hz) and fmax_hz > 0):
+        raise ValueError(f"fmax_hz must be finite and > 0, got {fmax_hz}")
+    if not cutoff_factor >= 1.0:
+        raise ValueError(f"cutoff_factor must be >= 1, got {cutoff_factor}")
+    if n_modes is not None and not (1 <= n_modes <= n):
+        raise ValueError(f"n_modes must be in [1, {n}], got {n_modes}")
+    if n_static is not None and n_static < 0:
+        raise ValueError(f"n_static must be >= 0 or None, got {n_static}")
+    _sym_check("K_sym", K_sym)
+    cutoff_hz = cutoff_factor * fmax_hz
+    lam, Phi = _normal_modes(K_sym, M, cutoff_hz, n_modes, dense_max)
+    L = np.hstack([interface_loads(n, interface_dofs, pairs),
+                   _modal_loads(coupling, lam, Phi, enrich_factor * fmax_hz, n)])
+    X, a = (None, 0.0)
+    if L.shape[1] and n_static != 0:
+        X, a = static_vectors(K_sym, M, L, static_shift_hz)
+    Mfull = M if sp.issparse(M) else np.asarray(M)
+    if n_modes is not None:
+        cutoff_hz = float(np.sqrt(max(lam[-1], 0.0)) / TWO_PI)
+    return assemble_basis(Mfull, lam, Phi, X, L, a, n_static, rank_tol, cutoff_hz)
+
+
+def project(basis: ModalBasis, K, M=None, C=None):
+    """Reduced matrices ``(Phi^T K Phi, Phi^T M Phi, Phi^T C Phi)`` (dense).
+
+    ``M=None`` (or the very matrix the basis was built with) uses ``basis.Mr``.
+    """
+    Kr = basis.reduce(K)
+    Mr = basis.Mr if (M is None or M is basis.M) else basis.reduce(M)
+    Cr = basis.reduce(C)
+    return Kr, Mr, Cr
+
+
+@dataclasses.dataclass(frozen=True)
+class LinearFamily:
+    """System family ``K(p) = K0 + p K1`` with fixed ``M`` (and ``C``).
+
+    A ``Kc`` sweep is ``K0 = K_struct``, ``K1 = interface at unit Kc``; a ``mu``
+    sweep is ``K0 = K_struct + normal part``, ``K1 = friction part at mu = 1``.
+    Instances are picklable, so they work with a ``ProcessPoolExecutor``.
+    Calling it returns ``(K, M)`` or ``(K, M, C)`` for :func:`sweep`.
+    """
+
+    K0: Any
+    K1: Any
+    M: Any
+    C: Any = None
+
+    def __call__(self, p):
+        K = self.K0 + p * self.K1
+        return (K, self.M) if self.C is None else (K, self.M, self.C)
+
+
+# ----------------------------------------------------------------------------
+# convergence of the projection
+# ----------------------------------------------------------------------------
+def match_modes(s_ref, s, V_ref=None, V=None, mac_weight=0.0):
+    """Pair eigenvalues of two solutions (Hungarian on ``|s_i - s_j|/|s_i|``).
+
+    Optionally adds ``mac_weight * (1 - MAC)``.  Returns index arrays
+    ``(i_ref, j)`` of matched pairs.
+    """
+    s_ref = np.asarray(s_ref)
+    s = np.asarray(s)
+    if s_ref.size == 0 or s.size == 0:
+        return np.zeros(0, int), np.zeros(0, int)
+    cost = np.abs(s_ref[:, None] - s[None, :]) / np.maximum(np.abs(s_ref[:, None]), 1e-300)
+    if mac_weight and V_ref is not None and V is not None:
+        cost = cost + mac_weight * (1.0 - mac_matrix(V_ref, V))
+    return linear_sum_assignment(cost)
+
+
+def convergence_study(K, M, C, fmin_hz, fmax_hz, K_sym, interface_dofs=None, *,
+                      pairs=None, coupling=None, enrich_factor=1.0,
+                      cutoff_factors=(1.2, 1.5, 2.0, 3.0), n_static=(0, None),
+                      static_shift_hz=0.0, reference=None, dense_max=800):
+    """Projected-versus-direct eigenvalue error as the basis grows.
+
+    For each ``cutoff_factor`` x ``n_static`` combination a basis is built as
+    in :func:`build_basis` (the reference modes and static solves are computed
+    once) and the projected eigenvalues in the band are matched to the direct
+    ones (``reference=(s, V)``, or computed by :func:`complex_modes`).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per basis: ``cutoff_factor, n_static_req (-1 = all), n_modes,
+        n_static, size, n_ref, n_found, max_abs_ds, max_rel_ds, max_dsigma,
+        max_df_hz`` (largest errors over the reference modes in the band;
+        ``ds`` and ``dsigma`` in 1/s).
+    """
+    if reference is None:
+        reference = complex_modes(K, M, C, fmin_hz, fmax_hz, vectors=False)
+    s_ref = np.asarray(reference[0])
+    n = _check_square("K", K)
+    _sym_check("K_sym", K_sym)
+    top = max(cutoff_factors) * fmax_hz
+    lam_all, Phi_all = _normal_modes(K_sym, M, top, None, dense_max)
+    L = np.hstack([interface_loads(n, interface_dofs, pairs),
+                   _modal_loads(coupling, lam_all, Phi_all, enrich_factor * fmax_hz, n)])
+    X, a = static_vectors(K_sym, M, L, static_shift_hz) if L.shape[1] else (None, 0.0)
+    Mfull = M if sp.issparse(M) else np.asarray(M)
+    rows = []
+    wide = (max(0.0, fmin_hz * 0.9), fmax_hz * 1.1)
+    for cf in cutoff_factors:
+        keep = lam_all <= (TWO_PI * cf * fmax_hz) ** 2
+        if enrich_factor > cf and coupling:
+            warnings.warn("enrich_factor > cutoff_factor: modal loads use modes outside "
+                          "the basis", RuntimeWarning, stacklevel=2)
+        for ns in n_static:
+            b = assemble_basis(Mfull, lam_all[keep], Phi_all[:, keep], X, L, a, ns,
+                                1e-10, cf * fmax_hz)
+            s, _ = complex_modes(K, M, C, wide[0], wide[1], method="projected", basis=b,
+                                 vectors=False)
+            i, j = match_modes(s_ref, s)
+            ds = np.full(s_ref.size, np.inf + 0j)
+            ds[i] = s[j] - s_ref[i]
+            rows.append(dict(
+                cutoff_factor=cf, n_static_req=-1 if ns is None else ns,
+                n_modes=b.n_modes, n_static=b.n_static, size=b.size, n_ref=s_ref.size,
+                n_found=int(np.sum(np.isfinite(ds))),
+                max_abs_ds=float(np.max(np.abs(ds))) if ds.size else 0.0,
+                max_rel_ds=float(np.max(np.abs(ds) / np.abs(s_ref))) if ds.size else 0.0,
+                max_dsigma=float(np.max(np.abs(ds.real))) if ds.size else 0.0,
+                max_df_hz=float(np.max(np.abs(ds.imag)) / TWO_PI) if ds.size else 0.0,
+            ))
+    return pd.DataFrame(rows)

@@ -1,0 +1,191 @@
+r"""Parameter sweeps of complex eigenvalue analyses over any ``concurrent.futures`` executor.
+
+:func:`sweep` maps a system builder (or an eigen-solver) over parameter values,
+keeps the order, reports (never drops) failing points, optionally shows
+progress, and tracks the branches (:mod:`squeal.solve.tracking`).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import sys
+import time
+import traceback
+import warnings
+from typing import Callable, Sequence
+
+import numpy as np
+import pandas as pd
+
+from squeal.solve.projection import LinearFamily, project
+from squeal.solve.modal import TWO_PI
+from squeal.solve.cea import complex_modes, instability_threshold
+from squeal.solve.tracking import branch_summary, track_modes
+
+__all__ = ["SweepResult", "sweep"]
+
+
+@dataclasses.dataclass
+class SweepResult:
+    """Result of :func:`sweep`.
+
+    Attributes
+    ----------
+    table : DataFrame
+        One row per (point, mode): ``param, point, mode, branch, sigma [1/s],
+        omega [rad/s], f_hz, sigma_ansys (= sigma/2pi), zeta (= -sigma/|s|),
+        sigma_thr, unstable``.
+    errors : DataFrame
+        ``point, param, error`` for every point whose solve raised.
+    modes : list
+        Per point ``(s, V)`` (``V`` only if ``keep_vectors``) or ``None`` if failed.
+    branches : DataFrame
+        :func:`branch_summary` of the tracked branches (empty if not tracked).
+    """
+
+    table: pd.DataFrame
+    errors: pd.DataFrame
+    modes: list
+    branches: pd.DataFrame
+
+    def unstable_branches(self):
+        """Rows of ``branches`` that are unstable somewhere in the sweep."""
+        b = self.branches
+        return b[b["unstable"]] if len(b) else b
+
+
+class _SweepPoint:
+    """Picklable worker: value -> ('ok', s, V) or ('error', text)."""
+
+    def __init__(self, fn, kind, solver_kwargs):
+        self.fn = fn
+        self.kind = kind
+        self.solver_kwargs = solver_kwargs
+
+    def __call__(self, value):
+        try:
+            out = self.fn(value)
+            if self.kind == "modes":
+                s, V = out
+                return ("ok", np.asarray(s), V)
+            if not isinstance(out, (tuple, list)) or len(out) not in (2, 3):
+                raise ValueError("build_system must return (K, M) or (K, M, C)")
+            K, M = out[0], out[1]
+            C = out[2] if len(out) == 3 else None
+            s, V = complex_modes(K, M, C, **self.solver_kwargs)
+            return ("ok", s, V)
+        except Exception as e:  # reported, never dropped
+            return ("error", f"{type(e).__name__}: {e}\n{traceback.format_exc(limit=3)}")
+
+
+def sweep(build_system: Callable, values: Sequence, *, kind="system", fmin_hz=0.0,
+          fmax_hz=None, method="direct", basis=None, executor=None, progress=False,
+          keep_vectors=False, track=True, tracking=None, threshold=None, **solver_options):
+    """Complex modes over a list of parameter values, tracked into branches.
+
+    Parameters
+    ----------
+    build_system : callable
+        ``kind='system'``: ``build_system(value) -> (K, M)`` or ``(K, M, C)``,
+        solved by :func:`complex_modes`.  ``kind='modes'``: returns ``(s, V)``
+        directly (any eigen-solver).  Must be picklable for a process pool
+        (a module-level function, ``functools.partial`` or :class:`LinearFamily`).
+    values : sequence
+        Parameter values (kept in order).
+    fmin_hz, fmax_hz, method, basis, **solver_options
+        Passed to :func:`complex_modes`.
+    executor : concurrent.futures.Executor, optional
+        ``ThreadPoolExecutor``, ``ProcessPoolExecutor`` or any object with
+        ``submit`` returning futures (e.g. ``dask.distributed.Client.get_executor()``).
+        ``None`` runs serially.  Results are in the order of ``values``.
+    progress : bool
+        Print ``sweep: i/n points`` to stderr as points finish.
+    keep_vectors : bool
+        Keep eigenvectors in ``result.modes`` (they are always used for tracking).
+    track : bool
+        Track branches (:func:`track_modes`) and summarise them.
+    tracking : dict, optional
+        Keyword arguments of :func:`track_modes`.
+    threshold : dict, optional
+        Keyword arguments of :func:`instability_threshold`.
+
+    Returns
+    -------
+    SweepResult
+        A point whose build or solve raised appears in ``result.errors`` with
+        the exception text, and is skipped by the tracking; a warning is issued.
+
+    Notes
+    -----
+    Fast projected sweeps: build one basis, project the family once and sweep
+    the small dense family, e.g. ``sweep(basis.reduce_family(LinearFamily(K_s,
+    K_int_unit, M)), kc_values, ...)``; eigenvectors are then in basis
+    coordinates (``basis.expand(V)`` gives the DOFs; the MAC used for tracking
+    is the mass-weighted one since the basis is M-orthonormal).
+    ``method='projected', basis=...`` instead projects the full matrices at
+    every point.  With a process pool, limit BLAS threads per worker (e.g.
+    ``OPENBLAS_NUM_THREADS=1``) to avoid oversubscription.
+    """
+    values = list(values)
+    if kind not in ("system", "modes"):
+        raise ValueError(f"kind must be 'system' or 'modes', got {kind!r}")
+    solver_kwargs = dict(fmin_hz=fmin_hz, fmax_hz=fmax_hz, method=method, **solver_options)
+    if basis is not None:
+        solver_kwargs["basis"] = basis
+    worker = _SweepPoint(build_system, kind, solver_kwargs)
+    n = len(values)
+    t0 = time.perf_counter()
+
+    def _report(i):
+        if progress:
+            print(f"sweep: {i}/{n} points ({time.perf_counter() - t0:.1f} s)",
+                  file=sys.stderr, flush=True)
+
+    if executor is None:
+        raw = []
+        for i, v in enumerate(values):
+            raw.append(worker(v))
+            _report(i + 1)
+    else:
+        futures = [executor.submit(worker, v) for v in values]
+        raw = []
+        for i, f in enumerate(futures):
+            try:
+                raw.append(f.result())
+            except Exception as e:  # e.g. the worker process died or could not pickle
+                raw.append(("error", f"{type(e).__name__}: {e}"))
+            _report(i + 1)
+
+    modes, err_rows = [], []
+    for i, (v, r) in enumerate(zip(values, raw)):
+        if r[0] == "ok":
+            modes.append((r[1], r[2]))
+        else:
+            modes.append(None)
+            err_rows.append(dict(point=i, param=v, error=r[1]))
+    errors = pd.DataFrame(err_rows, columns=["point", "param", "error"])
+    if len(errors):
+        warnings.warn(f"sweep: {len(errors)} of {n} points failed (see result.errors)",
+                      RuntimeWarning, stacklevel=2)
+    labels = track_modes(modes, **(tracking or {})) if track else [
+        None if m is None else np.full(m[0].size, -1) for m in modes]
+    thr_kw = threshold or {}
+    parts = []
+    for i, (v, m, lab) in enumerate(zip(values, modes, labels)):
+        if m is None:
+            continue
+        s = m[0]
+        thr = instability_threshold(s, **thr_kw)
+        parts.append(pd.DataFrame(dict(
+            param=np.full(s.size, v, dtype=object if not np.isscalar(v) else None),
+            point=i, mode=np.arange(s.size), branch=lab, sigma=s.real, omega=s.imag,
+            f_hz=s.imag / TWO_PI, sigma_ansys=s.real / TWO_PI,
+            zeta=-s.real / np.maximum(np.abs(s), 1e-300), sigma_thr=thr,
+            unstable=s.real > thr)))
+    cols = ["param", "point", "mode", "branch", "sigma", "omega", "f_hz", "sigma_ansys",
+            "zeta", "sigma_thr", "unstable"]
+    table = pd.concat(parts, ignore_index=True) if parts else pd.DataFrame(columns=cols)
+    branches = branch_summary(table) if (track and len(table)) else pd.DataFrame()
+    if not keep_vectors:
+        modes = [None if m is None else (m[0], None) for m in modes]
+    return SweepResult(table, errors, modes, branches)

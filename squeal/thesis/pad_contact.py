@@ -1,0 +1,247 @@
+"""Static contact analysis of the thesis brake pad on the rigid disc face (thesis Ch 5).
+
+Builds the Chapter 4 brick model of one pad from the transcribed deck
+(:func:`squeal.io.deck.pad_deck`) with the Chapter 5 materials, loads it with the
+piston (inboard) or paw (outboard) forces, restrains it at the abutment ears
+and solves the frictional unilateral contact against a rigid flat disc face
+with :func:`squeal.solve.lcp.solve_contact`.
+
+Model (thesis §5.2.3, lines 1879-1881, and the SUBPAD decks of Appendix II)
+--------------------------------------------------------------------------
+* Bricks: the 144 STIF45 elements of the deck (incompatible modes, wedges as
+  degenerate bricks), backplate (MAT 2) E = 207 GPa, friction material (MAT 3)
+  E = ``friction_modulus_pa`` (8 GPa baseline, §5.4.4), nu = 0.25 for both (§5.2.3).
+  Elements whose deck node order gives a negative Jacobian have their two
+  faces swapped (same element, positive orientation).
+* Contact candidates: the 53 friction-face nodes (``deck.friction_face_nodes``);
+  the disc face is rigid, flat and initially touching (zero gaps), normal to z.
+  The disc lies beyond the friction face (+z for the inboard pad, -z outboard).
+* Friction: continuous sliding, ``mu N`` along the disc's motion at each node,
+  e_theta = (-sin theta, cos theta): the disc moves from the leading edge
+  (theta < 6 deg) to the trailing edge (theta > 54 deg) (§5.4.1).  The pad nodes
+  are Cartesian in the decks (no NROTAT), so the tangential DOFs are (ux, uy).
+* Loads: equal point forces on the backplate nodes that carry the caliper
+  support springs in the decks -- the 20-node piston ring (SUBPAD1) for the
+  inboard pad, the 30 paw-finger nodes (SUBPAD2) for the outboard pad (§5.2.3,
+  Fig 5.3) -- totalling ``p A``.  The thesis gives no piston diameter; A is
+  FTOT / 10 bar with FTOT = 1734.9 N the total force of the STABILITY deck
+  (line 4255), i.e. a 47.0 mm piston.
+* Abutments: ux = uy = 0 (radial and circumferential, the nodes being
+  Cartesian) at the ear nodes of the back face that the decks keep as UX/UY
+  masters for the abutment interaction (SUBPAD1 lines 3892-3893: leading ear
+  nodes 1-10, trailing ear 940-1046).  Normal to the disc the pad is
+  restrained by contact alone (§5.4.3, line 1972).
+
+The load area, the abutment nodes and the exact (instead of gap-element)
+solution are declared deviations ``ch5-load-area``, ``ch5-abutment-nodes`` and
+``ch5-exact-contact`` (``data/declared_deviations.csv``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+import pandas as pd
+
+from squeal.io import deck
+from squeal.fe.assembly import assemble
+from squeal.thesis import components as models
+from squeal.solve.lcp import ContactResult, solve_contact, solve_contact_penalty
+
+__all__ = ["ABUTMENTS", "ThesisPadContact", "thesis_pad_contact", "piston_area"]
+
+#: Abutment arrangements of §5.4.3.
+ABUTMENTS = ("leading", "trailing", "both")
+
+#: Poisson's ratio of both pad materials in Ch 5 (§5.2.3, line 1879).
+NU_CH5 = 0.25
+#: Backplate (mild steel) modulus in Ch 5, Pa (§5.2.3, line 1879).
+E_BACKPLATE = 207e9
+_BAR = 1e5
+
+
+def piston_area() -> float:
+    """Effective piston area A = FTOT / (10 bar), m^2 (STABILITY deck line 4255)."""
+    return float(deck.stability_parameters()["FTOT"]) / (10 * _BAR)
+
+
+@dataclass(frozen=True)
+class ThesisPadContact:
+    """Contact solution of a thesis pad.
+
+    Attributes
+    ----------
+    normal_forces : pandas.Series
+        Nodal normal contact force (N) on the 53 friction-face nodes, indexed by
+        ANSYS node number, zero where out of contact.
+    in_contact : pandas.Series of bool
+        Contact set, same index.
+    displacements : pandas.DataFrame
+        Nodal displacements (m), index ANSYS node number, columns ux, uy, uz
+        (global Cartesian, as the deck's nodal axes).
+    theta_deg, r_m : pandas.Series
+        Cylindrical coordinates of the friction-face nodes.
+    applied_load : float
+        Total applied normal load p A, N.
+    result : ContactResult
+        The generic solver's result (iterations, residuals, gaps, ...).
+    side, mu, pressure_bar, abutment, friction_modulus_pa : parameters used.
+    """
+
+    normal_forces: pd.Series
+    in_contact: pd.Series
+    displacements: pd.DataFrame
+    theta_deg: pd.Series
+    r_m: pd.Series
+    applied_load: float
+    result: ContactResult
+    side: str
+    mu: float
+    pressure_bar: float
+    abutment: str
+    friction_modulus_pa: float
+
+    @property
+    def n_contact(self) -> int:
+        return int(self.in_contact.sum())
+
+    @property
+    def equilibrium_error(self) -> float:
+        """(sum of contact forces - p A) / (p A)."""
+        return float((self.normal_forces.sum() - self.applied_load) / self.applied_load)
+
+
+ABUTMENT_LEVELS = ("back", "through")
+#: node-number offset of the backplate top face (SUBPAD decks, NGEN by 2000)
+_TOP_OFFSET = 2000
+
+
+@lru_cache(maxsize=16)
+def _pad_system(side: str, friction_modulus_pa: float, abutment: str, nu: float = NU_CH5,
+                extra_shapes: str | None = "taylor", abutment_levels: str = "back"):
+    """Assemble the Ch 4 pad mesh with Ch 5 materials, restrain the ears (cached, pure)."""
+    d = deck.pad_deck(side)
+    mesh = models.pad_mesh(side, E_backplate_pa=E_BACKPLATE, E_friction_pa=friction_modulus_pa, nu=nu)
+    asm = assemble(mesh, brick_options={"extra_shapes": extra_shapes})
+    ears = _ear_nodes(d, abutment)
+    if abutment_levels == "through":
+        ears = np.concatenate([ears, ears + _TOP_OFFSET])  # outboard ears are +10000 already
+    con = asm.constrain([(ears, ("ux", "uy"))])
+    return mesh, con, d
+
+
+def _solve(system, side, mu, pressure_bar, abutment, friction_modulus_pa, *, penalty=None, gap=0.0,
+           tol=1e-10, max_iter=100) -> "ThesisPadContact":
+    """Load the assembled pad with p A on the load nodes and solve the contact (shared path)."""
+    mesh, con, d = system
+    layout = deck.z_layout()
+    towards_disc = float(np.sign(layout[f"{side}_friction_face"] - layout[f"{side}_back"]))
+
+    face = deck.friction_face_nodes(side)
+    r, theta, _ = mesh.cylindrical(face)
+    normal = con.index(face, "uz")
+    tangent = np.column_stack([con.index(face, "ux"), con.index(face, "uy")])
+    e_theta = np.column_stack([-np.sin(theta), np.cos(theta)])
+
+    P = pressure_bar * _BAR * piston_area()
+    load_nodes = _load_nodes(d, side)
+    f = np.zeros(con.K.shape[0])
+    f[con.index(load_nodes, "uz")] = towards_disc * P / load_nodes.size
+
+    if penalty is None:
+        res = solve_contact(con.K, f, normal, tangent, mu=mu, normal_sign=towards_disc,
+                            tangent_direction=e_theta, tol=tol, max_iter=max_iter,
+                            applied_normal_load=P)
+    else:
+        res = solve_contact_penalty(con.K, f, normal, tangent, mu=mu, gap=np.full(face.size, gap),
+                                    normal_sign=towards_disc, tangent_direction=e_theta,
+                                    penalty=float(penalty), max_iter=max_iter)
+    idx = pd.Index(face, name="node")
+    u = con.nodal_field(res.displacements)[:, :3]
+    disp = pd.DataFrame(u, index=pd.Index(mesh.node_ids, name="node"), columns=["ux", "uy", "uz"])
+    return ThesisPadContact(
+        normal_forces=pd.Series(res.normal_forces, index=idx, name="force_n"),
+        in_contact=pd.Series(res.in_contact, index=idx, name="in_contact"),
+        displacements=disp,
+        theta_deg=pd.Series(np.degrees(theta), index=idx, name="theta_deg"),
+        r_m=pd.Series(r, index=idx, name="r_m"),
+        applied_load=P,
+        result=res,
+        side=side,
+        mu=float(mu),
+        pressure_bar=float(pressure_bar),
+        abutment=abutment,
+        friction_modulus_pa=float(friction_modulus_pa),
+    )
+
+
+def _check_common(side, mu, pressure_bar, abutment, friction_modulus_pa):
+    if side not in deck.SIDES:
+        raise ValueError(f"side must be one of {sorted(deck.SIDES)}, got {side!r}")
+    if abutment not in ABUTMENTS:
+        raise ValueError(f"abutment must be one of {ABUTMENTS}, got {abutment!r}")
+    if not (np.isscalar(pressure_bar) and np.isfinite(pressure_bar) and pressure_bar > 0):
+        raise ValueError(f"pressure_bar (line pressure, bar) must be a finite number > 0, got {pressure_bar!r}")
+    if not (np.isscalar(mu) and np.isfinite(mu) and 0 <= mu < 1):
+        raise ValueError(f"mu (friction coefficient) must be in [0, 1), got {mu!r}")
+    if not (np.isscalar(friction_modulus_pa) and np.isfinite(friction_modulus_pa) and friction_modulus_pa > 0):
+        raise ValueError(f"friction_modulus_pa must be a finite modulus > 0 (Pa), got {friction_modulus_pa!r}")
+
+
+def _ear_nodes(d: deck.DeckModel, abutment: str) -> np.ndarray:
+    m = d.master_dofs
+    nodes = np.unique(m.loc[m["dof"] == "UX", "node"].to_numpy())
+    theta = d.nodes.loc[nodes, "theta_deg"].to_numpy()
+    lead, trail = nodes[theta < 30.0], nodes[theta > 30.0]
+    return {"leading": lead, "trailing": trail, "both": nodes}[abutment]
+
+
+def _load_nodes(d: deck.DeckModel, side: str) -> np.ndarray:
+    sp_ = d.springs
+    role = "support (piston)" if side == "inboard" else "support (paw)"
+    return np.sort(sp_.loc[sp_["role"] == role, "pad_node"].to_numpy())
+
+
+def thesis_pad_contact(
+    side: str = "inboard",
+    mu: float = 0.4,
+    pressure_bar: float = 10.0,
+    abutment: str = "both",
+    friction_modulus_pa: float = 8e9,
+    *,
+    tol: float = 1e-10,
+    max_iter: int = 100,
+) -> ThesisPadContact:
+    """Nodal contact forces of a thesis pad pressed on the rigid disc face (thesis Ch 5).
+
+    Parameters
+    ----------
+    side : {"inboard", "outboard"}
+        Inboard pad loaded by the piston, outboard pad by the paw (§5.2.3).
+    mu : float
+        Sliding friction coefficient, 0 <= mu < 1 (thesis: 0 and 0.4).
+    pressure_bar : float
+        Line pressure p, bar (> 0; thesis 1 to 10 bar); total load p A.
+    abutment : {"leading", "trailing", "both"}
+        Ears restrained radially and circumferentially (§5.4.3, line 1972).
+    friction_modulus_pa : float
+        Young's modulus of the friction material, Pa (> 0; 8 GPa baseline, §5.4.4).
+
+    Returns
+    -------
+    ThesisPadContact
+
+    Raises
+    ------
+    ValueError
+        Unknown side or abutment, negative or non-finite pressure, mu outside
+        [0, 1), non-positive modulus.
+    ContactError
+        No contact, load not carried, non-convergence, equilibrium violated.
+    """
+    _check_common(side, mu, pressure_bar, abutment, friction_modulus_pa)
+    system = _pad_system(side, float(friction_modulus_pa), abutment)
+    return _solve(system, side, mu, pressure_bar, abutment, friction_modulus_pa, tol=tol,
+                  max_iter=max_iter)

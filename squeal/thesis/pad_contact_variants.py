@@ -1,0 +1,109 @@
+"""Variants of the thesis pad contact analysis (thesis Ch 5), labelled as such.
+
+:func:`squeal.thesis.pad_contact.thesis_pad_contact` is the faithful Chapter 5
+model: STIF45-like bricks with incompatible modes, nu = 0.25 (§5.2.3), exact
+unilateral contact with zero initial gaps.  This module rebuilds the same pad
+(same deck, loads, abutments, friction directions) with one modelling choice
+changed, to show how sensitive the nodal forces are to choices the thesis
+leaves open:
+
+``nu``
+    Poisson's ratio of both materials (0.25 in the Ch 5 text, 0.3 = the ANSYS
+    default the Ch 4 decks run with; declared deviation ``deck-poisson``).
+``extra_shapes``
+    ``'taylor'`` (incompatible modes, as ANSYS STIF45 and ABAQUS C3D8I) or
+    ``None`` (plain trilinear, fully integrated brick like ABAQUS C3D8, which
+    is stiffer in bending).  The thesis does not say which ABAQUS brick it used.
+``penalty`` and ``gap``
+    ABAQUS-style gap elements (§5.2, Fig 5.1): the normal force is
+    ``k max(0, -(g0 - s u_n))`` (:func:`squeal.solve.lcp.solve_contact_penalty`)
+    with gap stiffness ``k`` (N/m) and a uniform initial gap ``g0`` (m),
+    instead of the exact Signorini conditions.  Because nothing but the
+    contact holds the pad normal to the disc, a *uniform* initial gap only
+    translates the pad and changes no force; a finite ``k`` lets loaded nodes
+    penetrate by ``lam / k`` and spreads the contact.
+``abutment_levels``
+    ``'back'`` (faithful reconstruction, declared deviation
+    ``ch5-abutment-nodes``): the ear nodes of the back face are held radially
+    and circumferentially; ``'through'``: the same ear nodes on the back face
+    *and* on the backplate top face (+2000), i.e. the whole ear thickness is
+    held, so the ears also resist rotation about the radial axis.
+
+With the defaults the result equals :func:`thesis_pad_contact` (tested).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from squeal.thesis import pad_contact as ct
+from squeal.thesis.pad_contact import ABUTMENT_LEVELS as _LEVELS
+from squeal.thesis.pad_contact import ThesisPadContact
+
+__all__ = ["pad_contact_variant"]
+
+_EXTRA = ("taylor", None)
+
+
+def pad_contact_variant(
+    side: str = "inboard",
+    mu: float = 0.4,
+    pressure_bar: float = 10.0,
+    abutment: str = "both",
+    friction_modulus_pa: float = 8e9,
+    *,
+    nu: float = ct.NU_CH5,
+    extra_shapes: str | None = "taylor",
+    penalty: float | None = None,
+    gap: float = 0.0,
+    abutment_levels: str = "back",
+) -> ThesisPadContact:
+    """Thesis pad contact (Ch 5) with one modelling choice changed.
+
+    Parameters
+    ----------
+    side, mu, pressure_bar, abutment, friction_modulus_pa
+        As in :func:`squeal.thesis.pad_contact.thesis_pad_contact`.
+    nu : float
+        Poisson's ratio of backplate and friction material, 0 <= nu < 0.5
+        (faithful: 0.25, §5.2.3).
+    extra_shapes : {'taylor', None}
+        Brick formulation: incompatible modes (faithful) or plain trilinear.
+    penalty : float, optional
+        Gap-element stiffness k, N/m (> 0).  ``None`` (faithful): exact contact.
+    gap : float
+        Uniform initial gap of the gap elements, m (>= 0; penalty only).
+    abutment_levels : {'back', 'through'}
+        Ear nodes held on the back face only (faithful) or through the
+        backplate thickness (back face and backplate top).
+
+    Returns
+    -------
+    ThesisPadContact
+        As the faithful function; for the penalty solution ``in_contact``
+        marks closed gap elements.
+
+    Raises
+    ------
+    ValueError
+        Bad parameter (named in the message), in addition to those of
+        :func:`thesis_pad_contact`.
+    """
+    ct._check_common(side, mu, pressure_bar, abutment, friction_modulus_pa)
+    if not (np.isscalar(nu) and 0 <= nu < 0.5):
+        raise ValueError(f"nu (Poisson's ratio) must be in [0, 0.5), got {nu!r}")
+    if extra_shapes not in _EXTRA:
+        raise ValueError(f"extra_shapes must be one of {_EXTRA}, got {extra_shapes!r}")
+    if penalty is not None and not (np.isscalar(penalty) and np.isfinite(penalty) and penalty > 0):
+        raise ValueError(f"penalty (gap stiffness, N/m) must be a finite number > 0 or None, got {penalty!r}")
+    if not (np.isscalar(gap) and np.isfinite(gap) and gap >= 0):
+        raise ValueError(f"gap (initial gap, m) must be a finite number >= 0, got {gap!r}")
+    if abutment_levels not in _LEVELS:
+        raise ValueError(f"abutment_levels must be one of {_LEVELS}, got {abutment_levels!r}")
+    if gap and penalty is None:
+        raise ValueError("gap: an initial gap needs the gap-element (penalty) solution; give penalty")
+
+    system = ct._pad_system(side, float(friction_modulus_pa), abutment, float(nu), extra_shapes,
+                            abutment_levels)
+    return ct._solve(system, side, mu, pressure_bar, abutment, friction_modulus_pa,
+                     penalty=penalty, gap=gap)

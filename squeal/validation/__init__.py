@@ -1,0 +1,1 @@
+"""Comparison rows and tables, the published values (one accessor), the declared tolerances."""
