@@ -34,12 +34,11 @@ from squeal.fe.elements.brick import hex8_matrices
 from squeal.fe.elements.shell import shell_matrices
 from squeal.fe.elements.spring import dof_spring_matrices, ground_spring_matrices, spring_direction, spring_matrices
 from squeal.fe.mesh import Mesh
+from squeal.io.deck import DOF_NAMES
 
 __all__ = ["DOF_NAMES", "DofMap", "Assembly", "Constrained", "assemble",
            "cylindrical_frames", "constrain"]
 
-#: Nodal DOF names in their order within a node.
-DOF_NAMES = ("ux", "uy", "uz", "rx", "ry", "rz")
 _DOF_POS = {d: i for i, d in enumerate(DOF_NAMES)}
 
 

@@ -33,6 +33,7 @@ from scipy.optimize import linear_sum_assignment
 from squeal.io.data import load_table
 
 __all__ = [
+    "DOF_NAMES",
     "SIDES",
     "DeckModel",
     "disc_deck",
@@ -50,6 +51,9 @@ __all__ = [
     "stability_parameters",
     "z_layout",
 ]
+
+#: Nodal DOF names in their order within a node (the ANSYS labels UX ... ROTZ, lower case).
+DOF_NAMES = ("ux", "uy", "uz", "rx", "ry", "rz")
 
 #: Pad sides and the deck that defines each (Appendix II).
 SIDES = {"inboard": "SUBPAD1", "outboard": "SUBPAD2"}

@@ -31,10 +31,10 @@ import subprocess
 import tempfile
 from dataclasses import dataclass
 
+import meshio
 import numpy as np
 
-from squeal.fe.assembly import DOF_NAMES
-from squeal.fe.mesh import Mesh
+from squeal.io.deck import DOF_NAMES
 
 __all__ = ["write_inp", "inp_text", "write_vtu", "mode_point_data", "ccx_available",
            "run_calculix", "CalculixResult", "parse_dat_frequencies", "parse_frd"]
@@ -64,7 +64,7 @@ def _lines(ids, rows):
     return out
 
 
-def inp_text(mesh: Mesh, fixed=(), *, frames=None, n_modes=20, band_hz=None,
+def inp_text(mesh, fixed=(), *, frames=None, n_modes=20, band_hz=None,
              title="squeal export", shell_type="S4", brick_type="C3D8I"):
     """Abaqus/CalculiX input deck (string) for a frequency analysis.
 
@@ -194,7 +194,7 @@ def inp_text(mesh: Mesh, fixed=(), *, frames=None, n_modes=20, band_hz=None,
     return "\n".join(out) + "\n"
 
 
-def write_inp(path, mesh: Mesh, fixed=(), **kwargs):
+def write_inp(path, mesh, fixed=(), **kwargs):
     """Write :func:`inp_text` to ``path``; returns the path."""
     with open(path, "w") as f:
         f.write(inp_text(mesh, fixed, **kwargs))
@@ -211,10 +211,8 @@ def mode_point_data(assembly, shapes, prefix="mode"):
     return {f"{prefix}_{i + 1}": np.nan_to_num(f[:, :3, i]) for i in range(f.shape[2])}
 
 
-def write_vtu(path, mesh: Mesh, point_data=None):
+def write_vtu(path, mesh, point_data=None):
     """Write the mesh (and optional point data) as VTK unstructured grid via meshio."""
-    import meshio
-
     cells, eids = [], []
     for b in mesh.blocks:
         pos = mesh.index_of(b.conn)

@@ -31,11 +31,11 @@ Contents
                              shift-invert, or projection on a real basis)
 ``instability_threshold``, ``to_ansys``, ``to_sigma_f``  conventions
 
-Re-exported from their own modules (``from squeal.solve.cea import ...`` works):
-:mod:`squeal.solve.projection` (``build_basis``/``ModalBasis``, ``project``,
-``LinearFamily``, ``convergence_study``, ``match_modes``), :mod:`squeal.solve.tracking`
-(``mac_matrix``, ``track_modes``, ``branch_summary``) and :mod:`squeal.solve.sweeps`
-(``sweep``/``SweepResult``, any ``concurrent.futures`` executor).
+``match_modes``, ``convergence_study``  projected versus direct eigenvalues
+
+The projection bases live in :mod:`squeal.solve.projection` (``build_basis``/``ModalBasis``,
+``project``, ``LinearFamily``), the MAC and the mode tracker in :mod:`squeal.solve.tracking`,
+the sweeps over any ``concurrent.futures`` executor in :mod:`squeal.solve.sweeps`.
 """
 
 from __future__ import annotations
@@ -43,6 +43,7 @@ from __future__ import annotations
 import math
 import sys
 import time
+import warnings
 
 import numpy as np
 import pandas as pd
@@ -50,8 +51,12 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from scipy.sparse.csgraph import connected_components
+from scipy.optimize import linear_sum_assignment
 
-from squeal.solve.modal import start_vector
+from squeal.solve.modal import TWO_PI, _check_square, _dense, start_vector
+from squeal.solve.projection import (ModalBasis, _modal_loads, _normal_modes, _sym_check, assemble_basis,
+                                     interface_loads, project, static_vectors)
+from squeal.solve.tracking import mac_matrix
 
 __all__ = [
     "DEFAULT_REL_TOL",
@@ -62,21 +67,10 @@ __all__ = [
     "to_ansys",
     "to_sigma_f",
     "from_ansys",
-    "ModalBasis",
-    "build_basis",
-    "interface_loads",
-    "project",
-    "LinearFamily",
     "convergence_study",
-    "mac_matrix",
     "match_modes",
-    "track_modes",
-    "branch_summary",
-    "sweep",
-    "SweepResult",
 ]
 
-TWO_PI = 2.0 * math.pi
 
 #: Default relative instability threshold: ``sigma > 1e-6 |s|`` is an instability.
 #: Solver noise on ``mu = 0`` (symmetric) systems is below 1e-10 |s| (tests); the
@@ -136,23 +130,6 @@ def is_unstable(s, **kwargs):
 # ----------------------------------------------------------------------------
 # helpers
 # ----------------------------------------------------------------------------
-def _check_square(name, A, n=None):
-    if A is None:
-        return None
-    shape = A.shape
-    if len(shape) != 2 or shape[0] != shape[1]:
-        raise ValueError(f"{name} must be a square matrix, got shape {shape}")
-    if n is not None and shape[0] != n:
-        raise ValueError(f"{name} must have shape ({n}, {n}) like K, got {shape}")
-    return shape[0]
-
-
-def _dense(A):
-    if A is None:
-        return None
-    return A.toarray() if sp.issparse(A) else np.asarray(A)
-
-
 def _norm1(A):
     if A is None:
         return 0.0
@@ -536,28 +513,76 @@ def residuals(K, M, C, s, V):
 
 
 # ----------------------------------------------------------------------------
-# the rest of the CEA toolkit lives in its own modules; re-exported here
+# convergence of the projection
 # ----------------------------------------------------------------------------
-_MOVED = {
-    "ModalBasis": "projection",
-    "interface_loads": "projection",
-    "build_basis": "projection",
-    "project": "projection",
-    "LinearFamily": "projection",
-    "match_modes": "projection",
-    "convergence_study": "projection",
-    "mac_matrix": "tracking",
-    "track_modes": "tracking",
-    "branch_summary": "tracking",
-    "SweepResult": "sweeps",
-    "sweep": "sweeps",
-}
+def match_modes(s_ref, s, V_ref=None, V=None, mac_weight=0.0):
+    """Pair eigenvalues of two solutions (Hungarian on ``|s_i - s_j|/|s_i|``).
+
+    Optionally adds ``mac_weight * (1 - MAC)``.  Returns index arrays
+    ``(i_ref, j)`` of matched pairs.
+    """
+    s_ref = np.asarray(s_ref)
+    s = np.asarray(s)
+    if s_ref.size == 0 or s.size == 0:
+        return np.zeros(0, int), np.zeros(0, int)
+    cost = np.abs(s_ref[:, None] - s[None, :]) / np.maximum(np.abs(s_ref[:, None]), 1e-300)
+    if mac_weight and V_ref is not None and V is not None:
+        cost = cost + mac_weight * (1.0 - mac_matrix(V_ref, V))
+    return linear_sum_assignment(cost)
 
 
-def __getattr__(name):
-    """Lazy re-export of :mod:`squeal.solve.projection`, :mod:`squeal.solve.tracking`, :mod:`squeal.solve.sweeps`."""
-    if name in _MOVED:
-        from importlib import import_module
+def convergence_study(K, M, C, fmin_hz, fmax_hz, K_sym, interface_dofs=None, *,
+                      pairs=None, coupling=None, enrich_factor=1.0,
+                      cutoff_factors=(1.2, 1.5, 2.0, 3.0), n_static=(0, None),
+                      static_shift_hz=0.0, reference=None, dense_max=800):
+    """Projected-versus-direct eigenvalue error as the basis grows.
 
-        return getattr(import_module(f".{_MOVED[name]}", __package__), name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    For each ``cutoff_factor`` x ``n_static`` combination a basis is built as
+    in :func:`build_basis` (the reference modes and static solves are computed
+    once) and the projected eigenvalues in the band are matched to the direct
+    ones (``reference=(s, V)``, or computed by :func:`complex_modes`).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per basis: ``cutoff_factor, n_static_req (-1 = all), n_modes,
+        n_static, size, n_ref, n_found, max_abs_ds, max_rel_ds, max_dsigma,
+        max_df_hz`` (largest errors over the reference modes in the band;
+        ``ds`` and ``dsigma`` in 1/s).
+    """
+    if reference is None:
+        reference = complex_modes(K, M, C, fmin_hz, fmax_hz, vectors=False)
+    s_ref = np.asarray(reference[0])
+    n = _check_square("K", K)
+    _sym_check("K_sym", K_sym)
+    top = max(cutoff_factors) * fmax_hz
+    lam_all, Phi_all = _normal_modes(K_sym, M, top, None, dense_max)
+    L = np.hstack([interface_loads(n, interface_dofs, pairs),
+                   _modal_loads(coupling, lam_all, Phi_all, enrich_factor * fmax_hz, n)])
+    X, a = static_vectors(K_sym, M, L, static_shift_hz) if L.shape[1] else (None, 0.0)
+    Mfull = M if sp.issparse(M) else np.asarray(M)
+    rows = []
+    wide = (max(0.0, fmin_hz * 0.9), fmax_hz * 1.1)
+    for cf in cutoff_factors:
+        keep = lam_all <= (TWO_PI * cf * fmax_hz) ** 2
+        if enrich_factor > cf and coupling:
+            warnings.warn("enrich_factor > cutoff_factor: modal loads use modes outside "
+                          "the basis", RuntimeWarning, stacklevel=2)
+        for ns in n_static:
+            b = assemble_basis(Mfull, lam_all[keep], Phi_all[:, keep], X, L, a, ns,
+                                1e-10, cf * fmax_hz)
+            s, _ = complex_modes(K, M, C, wide[0], wide[1], method="projected", basis=b,
+                                 vectors=False)
+            i, j = match_modes(s_ref, s)
+            ds = np.full(s_ref.size, np.inf + 0j)
+            ds[i] = s[j] - s_ref[i]
+            rows.append(dict(
+                cutoff_factor=cf, n_static_req=-1 if ns is None else ns,
+                n_modes=b.n_modes, n_static=b.n_static, size=b.size, n_ref=s_ref.size,
+                n_found=int(np.sum(np.isfinite(ds))),
+                max_abs_ds=float(np.max(np.abs(ds))) if ds.size else 0.0,
+                max_rel_ds=float(np.max(np.abs(ds) / np.abs(s_ref))) if ds.size else 0.0,
+                max_dsigma=float(np.max(np.abs(ds.real))) if ds.size else 0.0,
+                max_df_hz=float(np.max(np.abs(ds.imag)) / TWO_PI) if ds.size else 0.0,
+            ))
+    return pd.DataFrame(rows)

@@ -89,7 +89,6 @@ __all__ = [
     "solve_contact",
     "solve_contact_penalty",
     "solve_lcp",
-    "thesis_pad_contact",
 ]
 
 # Eigenvalues of the condensed stiffness below this fraction of its largest
@@ -832,12 +831,3 @@ def solve_contact_penalty(
         method="penalty",
     )
 
-
-def __getattr__(name: str):
-    # thesis_pad_contact lives in squeal.thesis.pad_contact (it needs the pad model);
-    # imported lazily to avoid an import cycle.
-    if name == "thesis_pad_contact":
-        from squeal.thesis.pad_contact import thesis_pad_contact
-
-        return thesis_pad_contact
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

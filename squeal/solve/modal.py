@@ -63,11 +63,13 @@ import numpy as np
 import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
+from numpy.polynomial import legendre as L
+
+from squeal.solve.tracking import mac_matrix
 
 __all__ = [
     "Modes",
     "solve_modes",
-    "mac",
     "GuyanReduction",
     "guyan",
     "GuyanComparison",
@@ -78,6 +80,23 @@ __all__ = [
 ]
 
 TWO_PI = 2.0 * np.pi
+
+
+def _check_square(name, A, n=None):
+    if A is None:
+        return None
+    shape = A.shape
+    if len(shape) != 2 or shape[0] != shape[1]:
+        raise ValueError(f"{name} must be a square matrix, got shape {shape}")
+    if n is not None and shape[0] != n:
+        raise ValueError(f"{name} must have shape ({n}, {n}) like K, got {shape}")
+    return shape[0]
+
+
+def _dense(A):
+    if A is None:
+        return None
+    return A.toarray() if sp.issparse(A) else np.asarray(A)
 
 
 @dataclass
@@ -316,21 +335,6 @@ def _scale(K, M):
     return float(np.median(kd[ok] / md[ok])) if np.any(ok) else 1.0
 
 
-def mac(A, B, M=None):
-    """Modal assurance criterion matrix MAC_ij = |a_i^T W b_j|^2 / (a^T W a)(b^T W b).
-
-    W = M if given, else the identity.
-    """
-    A = np.atleast_2d(np.asarray(A).T).T
-    B = np.atleast_2d(np.asarray(B).T).T
-    WB = B if M is None else M @ B
-    WA = A if M is None else M @ A
-    num = np.abs(A.T @ WB) ** 2
-    da = np.einsum("ij,ij->j", A, WA)
-    db = np.einsum("ij,ij->j", B, WB)
-    return num / np.outer(da, db)
-
-
 @dataclass
 class GuyanReduction:
     """Guyan (static) condensation onto master DOFs (thesis eqs 4.5-4.11).
@@ -439,7 +443,7 @@ def guyan_compare(K, M, masters, band_hz=None, n_modes=None, *, min_mac=0.5,
     lam, Y = lam[:keep], Y[:, :keep]
     Phi_r = red.T @ Y
     Ms = sp.csr_matrix(M)
-    C = mac(full.shapes, Phi_r, Ms)                   # (q, keep)
+    C = mac_matrix(full.shapes, Phi_r, Ms)                   # (q, keep)
     fr = _freq(lam)
     # clusters of (near-)degenerate reduced modes
     cl = np.concatenate([[0], np.cumsum(np.diff(lam) > cluster_rtol * np.abs(lam[1:]))])
@@ -601,7 +605,6 @@ def _inplane_sq(inplane, n_nodes, m):
 
 def _even_odd_fit(w, s, rho, deg):
     """Fit w ~ sum_ij c_ij P_i(s) P_j(rho), j <= 2; return C (deg+1, 3), even and odd norms."""
-    from numpy.polynomial import legendre as L
 
     deg = int(min(deg, max(w.size // 3 - 1, 0)))
     Ps = L.legvander(s, deg)
@@ -639,7 +642,6 @@ def pad_mode_label(w, s, rho, *, ear=None, inplane=None, ear_min=0.6, transverse
     list of str
         'B<k>', 'T<k>', 'BE', 'TE' or 'IP' per mode.
     """
-    from numpy.polynomial import legendre as L
 
     W = np.asarray(w, float)
     W = W[:, None] if W.ndim == 1 else W

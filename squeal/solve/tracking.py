@@ -4,6 +4,11 @@ Eigenpairs at consecutive sweep points are matched by complex MAC with the
 Hungarian algorithm and an extrapolated-eigenvalue tie-break, so each physical
 branch keeps one label; :func:`branch_summary` finds unstable branches, their
 onset and the coalescing partner (the mirror image -sigma + j omega).
+
+:func:`mac_matrix` is the package's one modal assurance criterion (real modes of
+Ch 4, complex modes of Ch 7 and Ch 8).  :func:`link_unstable` is the Chapter 8
+mode of the tracker: it links only the unstable eigenvalues between consecutive
+grid points (see its docstring for why it is not folded into :func:`track_modes`).
 """
 
 from __future__ import annotations
@@ -12,9 +17,8 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import linear_sum_assignment
 
-
-
-__all__ = ["mac_matrix", "track_modes", "branch_summary"]
+__all__ = ["mac_matrix", "track_modes", "branch_summary", "TRACK_MAC_MIN", "TRACK_FREQ_GATE",
+           "link_unstable"]
 
 
 def mac_matrix(A, B, M=None):
@@ -22,8 +26,8 @@ def mac_matrix(A, B, M=None):
 
     ``W = M`` if given, else the identity.  Values in [0, 1].
     """
-    A = np.asarray(A)
-    B = np.asarray(B)
+    A = np.atleast_2d(np.asarray(A).T).T
+    B = np.atleast_2d(np.asarray(B).T).T
     WB = B if M is None else M @ B
     WA = A if M is None else M @ A
     num = np.abs(np.conj(A).T @ WB) ** 2
@@ -167,3 +171,57 @@ def branch_summary(table: pd.DataFrame, *, partner_rel_tol=0.05):
             f_hz_at_max_sigma=g.loc[imax, "f_hz"], unstable=unstable,
             onset_param=onset, partner=partner))
     return pd.DataFrame(rows)
+
+
+#: Linking of unstable eigenvalues between consecutive grid points (:func:`link_unstable`).
+#: Over all Chapter 8 sweeps the MAC between consecutive unstable points that the general
+#: tracker puts on one branch is >= 0.36 (a 50 MN/m step changes a mode's shape a lot near a
+#: coalescence) and between points it puts on different branches <= 0.33; the threshold
+#: lies in that gap.
+TRACK_MAC_MIN = 0.35
+TRACK_FREQ_GATE = 0.2
+
+
+def link_unstable(points, reduced, M=None, mac_min=TRACK_MAC_MIN, f_gate=TRACK_FREQ_GATE):
+    """Track id of every unstable point, linking consecutive grid points by mode shape.
+
+    The Chapter 8 mode of this module (the Ch 7 tables use :func:`track_modes`).
+    It is kept beside :func:`track_modes` rather than merged into it because it links
+    only the unstable eigenvalues of each grid point: :func:`track_modes` labels every
+    eigenpair, and at a coalescence it may swap the two members of the pair, which would
+    split or merge a Ch 8 episode (and change the published-value tables).
+
+    Only the unstable eigenvalues are linked, so the label swaps that a
+    general tracker makes between the two members of a coalesced pair (whose
+    eigenvectors become parallel at the coalescence) cannot split or merge an
+    episode.  Between grid points ``i - 1`` and ``i`` the unstable sets are
+    paired one-to-one (Hungarian) on ``1 - MAC + 0.5 |df|/f``, a link allowed if
+    ``MAC >= mac_min`` (:data:`TRACK_MAC_MIN`) and ``|df|/f <= f_gate``; MAC of
+    the reduced vectors (the basis is M-orthonormal).  Unlinked points start a
+    new track.
+    """
+    track = np.full(len(points), -1)
+    if not len(points):
+        return track
+    nxt = 0
+    prev_idx, prev_pt = np.zeros(0, int), None
+    for pt in sorted(points["point"].unique()):
+        idx = np.flatnonzero(points["point"].to_numpy() == pt)
+        Y = reduced[int(pt)]
+        if prev_pt is not None and pt == prev_pt + 1 and prev_idx.size:
+            Yp = reduced[int(prev_pt)]
+            mac = mac_matrix(Yp, Y, M)
+            fp = points["f_hz"].to_numpy()[prev_idx][:, None]
+            fc = points["f_hz"].to_numpy()[idx][None, :]
+            df = np.abs(fc - fp) / fp
+            cost = np.where((mac >= mac_min) & (df <= f_gate), 1 - mac + 0.5 * df, 1e6)
+            r, c = linear_sum_assignment(cost)
+            for i, j in zip(r, c):
+                if cost[i, j] < 1e6:
+                    track[idx[j]] = track[prev_idx[i]]
+        for j in idx:
+            if track[j] < 0:
+                track[j] = nxt
+                nxt += 1
+        prev_idx, prev_pt = idx, pt
+    return track

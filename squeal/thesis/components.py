@@ -28,6 +28,7 @@ Each model solves its real eigenproblem once per band and caches it.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
 import pandas as pd
@@ -40,8 +41,8 @@ from squeal.fe.mesh import Mesh, cylindrical_to_cartesian
 from squeal.solve.modal import DiscModes, Modes, disc_mode_order, guyan, guyan_compare, solve_modes
 
 __all__ = [
-    "DISC_RADII_M",
-    "DISC_THICKNESS_M",
+    "disc_radii_m",
+    "disc_thickness_m",
     "ComponentModel",
     "DiscModel",
     "PAD_LABEL_RULE",
@@ -52,16 +53,42 @@ __all__ = [
     "pad_mesh",
     "pad_model_backplate",
     "pad_reading_moves",
-    "coupled_model",
 ]
 
-_DISC = deck.disc_deck()
-#: Radial node stations of the thesis disc (deck lines 3523-3528), m.
-DISC_RADII_M = np.sort(_DISC.nodes["r_m"].unique())
-_RC = _DISC.real_constants.set_index("real")["value"]
-#: Shell thickness per radial ring of elements (real sets 13, 14, 14, 14, 14), m.
-DISC_THICKNESS_M = np.array([_RC.loc[13]] + [_RC.loc[14]] * (DISC_RADII_M.size - 2))
-_DISC_MAT = _DISC.materials.loc[1]
+
+
+@lru_cache(maxsize=1)
+def _disc() -> deck.DeckModel:
+    """The SUBDISC deck, read on first use (nothing is read at import time)."""
+    return deck.disc_deck()
+
+
+def disc_radii_m() -> np.ndarray:
+    """Radial node stations of the thesis disc (deck lines 3523-3528), m (a new array).
+
+    Examples
+    --------
+    >>> disc_radii_m() * 1e3
+    array([ 68. ,  78.5,  89.5,  98.5, 107.5, 120. ])
+    """
+    return np.sort(_disc().nodes["r_m"].unique())
+
+
+def disc_thickness_m() -> np.ndarray:
+    """Shell thickness per radial ring of elements (real sets 13, 14, 14, 14, 14), m (a new array).
+
+    Examples
+    --------
+    >>> disc_thickness_m() * 1e3
+    array([ 8.3, 10.2, 10.2, 10.2, 10.2])
+    """
+    rc = _disc().real_constants.set_index("real")["value"]
+    return np.array([rc.loc[13]] + [rc.loc[14]] * (disc_radii_m().size - 2))
+
+
+def _disc_mat():
+    return _disc().materials.loc[1]
+
 _DISC_FIRST_NODE = 20010
 _INNER_EDGES = {"pinned": ("ux", "uy", "uz"), "clamped": ("ux", "uy", "uz", "rx", "ry", "rz")}
 
@@ -180,7 +207,7 @@ class DiscModel(ComponentModel):
 
     def master_dofs(self):
         """The SUBDISC masters (UZ of every node outside the inner ring, deck lines 3566-3570)."""
-        md = _DISC.master_dofs
+        md = _disc().master_dofs
         return [(md.loc[md["dof"] == "UZ", "node"].to_numpy(), "uz")]
 
 
@@ -386,18 +413,18 @@ def disc_mesh(radii_m=None, thickness_m=None, n_segments: int = 60, E_pa=None, n
     segment k (angle 360 k / n_segments degrees) and radial station j; element
     ids 1001 + 5 k + j as the deck's EGEN produces them for 5 stations.
     """
-    radii = DISC_RADII_M if radii_m is None else np.sort(_positive("radii_m", radii_m, "m"))
+    radii = disc_radii_m() if radii_m is None else np.sort(_positive("radii_m", radii_m, "m"))
     if radii.size < 2 or np.any(np.diff(radii) <= 0):
         raise ValueError("radii_m must hold at least two distinct radial stations")
     if radii.size > 50:
         raise ValueError("radii_m: at most 50 radial stations (node numbering 20010 + 100 k + 2 j)")
     n_ring = radii.size - 1
     if thickness_m is None:
-        if radii_m is not None and radii.size != DISC_RADII_M.size:
-            thickness = np.where(0.5 * (radii[:-1] + radii[1:]) < DISC_RADII_M[1],
-                                 DISC_THICKNESS_M[0], DISC_THICKNESS_M[1])
+        if radii_m is not None and radii.size != disc_radii_m().size:
+            thickness = np.where(0.5 * (radii[:-1] + radii[1:]) < disc_radii_m()[1],
+                                 disc_thickness_m()[0], disc_thickness_m()[1])
         else:
-            thickness = DISC_THICKNESS_M.copy()
+            thickness = disc_thickness_m().copy()
     else:
         thickness = np.broadcast_to(_positive("thickness_m", thickness_m, "m"), (n_ring,)).copy() \
             if np.ndim(thickness_m) == 0 else _positive("thickness_m", thickness_m, "m")
@@ -406,16 +433,16 @@ def disc_mesh(radii_m=None, thickness_m=None, n_segments: int = 60, E_pa=None, n
                              f"got {thickness.size}")
     if not (isinstance(n_segments, (int, np.integer)) and n_segments >= 8):
         raise ValueError(f"n_segments must be an integer >= 8, got {n_segments!r}")
-    E = float(_positive("E_pa", _DISC_MAT.E_pa if E_pa is None else E_pa, "Pa"))
-    dens = float(_positive("rho", _DISC_MAT.rho_kg_m3 if rho is None else rho, "kg/m^3"))
-    nu = _poisson(_DISC_MAT.nu_ansys_default if nu is None else nu)
+    E = float(_positive("E_pa", _disc_mat().E_pa if E_pa is None else E_pa, "Pa"))
+    dens = float(_positive("rho", _disc_mat().rho_kg_m3 if rho is None else rho, "kg/m^3"))
+    nu = _poisson(_disc_mat().nu_ansys_default if nu is None else nu)
 
     k = np.arange(n_segments)
     j = np.arange(radii.size)
     ids = _DISC_FIRST_NODE + 100 * k[:, None] + 2 * j[None, :]
     theta = 2 * np.pi * k / n_segments
     R, T = np.meshgrid(radii, theta)
-    z = float(_DISC.nodes["z_m"].iloc[0])
+    z = float(_disc().nodes["z_m"].iloc[0])
     mesh = Mesh(ids.ravel(), cylindrical_to_cartesian(R.ravel(), T.ravel(), z))
     nxt = np.roll(ids, -1, axis=0)
     conn = np.stack([ids[:, :-1], ids[:, 1:], nxt[:, 1:], nxt[:, :-1]], axis=-1).reshape(-1, 4)
@@ -610,29 +637,3 @@ def pad_model_backplate(backplate_m: float, side: str = "inboard", node_reading:
     mesh.coords[:, 2] = z_back + sgn * d_new
     asm = assemble(mesh)
     return PadModel(f"pad_{side}", mesh, asm, asm.constrain([]), side=side, node_reading=node_reading)
-
-
-# ----------------------------------------------------------------------------- coupled
-def coupled_model(kc=350e6, ks=24e6, mu=0.4, **options):
-    """The coupled disc + two pads system of thesis Ch 7 (see :func:`squeal.thesis.coupled.coupled_model`).
-
-    Parameters
-    ----------
-    kc : float
-        Total contact stiffness K_c, N/m (distributed over the interface pairs
-        in proportion to the Appendix II nodal forces, eq 3.3).
-    ks : float
-        Support stiffness K_s, N/m.
-    mu : float
-        Friction coefficient, 0 <= mu < 1.
-    **options
-        Every other parameter of :func:`squeal.thesis.coupled.coupled_model`.
-
-    Returns
-    -------
-    squeal.thesis.coupled.CoupledModel
-        With ``complex_modes(fmin_hz, fmax_hz, method='direct' | 'projected')``.
-    """
-    from squeal.thesis.coupled import coupled_model as _build
-
-    return _build(kc=kc, ks=ks, mu=mu, **options)

@@ -92,7 +92,7 @@ from squeal.solve.projection import assemble_basis, interface_loads, static_vect
 from squeal.solve.cea import complex_modes
 
 __all__ = [
-    "FTOT_N",
+    "ftot_n",
     "SUPPORT_NODES_REFERENCE",
     "DISTRIBUTIONS",
     "COMPONENTS",
@@ -104,9 +104,27 @@ __all__ = [
     "ABUTMENT_NODES",
 ]
 
-_PAR = deck.stability_parameters()
-#: Total force F_TOT of eq 3.3 in the STABILITY deck (line 4259), N.
-FTOT_N = float(_PAR["FTOT"])
+
+
+@lru_cache(maxsize=1)
+def _par():
+    """The STABILITY deck parameters (read on first use, not at import)."""
+    return deck.stability_parameters()
+
+
+def ftot_n() -> float:
+    """Total force F_TOT of eq 3.3 in the STABILITY deck (line 4259), N.
+
+    Examples
+    --------
+    >>> ftot_n()
+    1734.9
+    """
+    return float(_par()["FTOT"])
+
+
+#: Options whose default (None) is the STABILITY deck's value, read on first use.
+_DECK_DEFAULTS = {"kc": "KC", "mu": "MU", "abutment_stiffness": "KA", "ftot": "FTOT"}
 #: Number of inboard support springs: the deck ratio behind ``support_mode='per_node'``.
 SUPPORT_NODES_REFERENCE = 20
 #: Named contact-stiffness distributions (Ch 7 baseline and the Ch 8.5 variants).
@@ -174,14 +192,14 @@ class CoupledOptions:
     ``'per_node'`` (labelled variant): every spring ks/20, outboard total 1.5 ks.
     """
 
-    kc: float = float(_PAR["KC"])
+    kc: float = None                    # deck KC (350 MN/m)
     ks: float = 24e6
-    mu: float = float(_PAR["MU"])
+    mu: float = None                    # deck MU (0.4)
     support_mode: str = "total"
-    abutment_stiffness: float = float(_PAR["KA"])
+    abutment_stiffness: float = None    # deck KA (1.2 MN/m)
     abutments: str = "both"
     distribution: object = "thesis"
-    ftot: float = FTOT_N
+    ftot: float = None                  # deck FTOT (1734.9 N)
     rigid_pads: object = False
     disc_E_pa: float | None = None
     disc_rho: float | None = None
@@ -194,6 +212,11 @@ class CoupledOptions:
     abutment_nodes: str = "ear_end"
     components: str = "reduced"         # primary: the as-run substructured model (§7.2)
     masters: str = "deck"
+
+    def __post_init__(self):
+        for name, key in _DECK_DEFAULTS.items():
+            if getattr(self, name) is None:
+                object.__setattr__(self, name, float(_par()[key]))
 
     def full_key(self):
         """The options that define the full structure's K_s and M (key of the structure cache)."""

@@ -50,7 +50,8 @@ from squeal.fe.assembly import assemble
 from squeal.thesis import components as models
 from squeal.solve.lcp import ContactResult, solve_contact, solve_contact_penalty
 
-__all__ = ["ABUTMENTS", "ThesisPadContact", "thesis_pad_contact", "piston_area"]
+__all__ = ["ABUTMENTS", "ThesisPadContact", "thesis_pad_contact", "piston_area", "pad_contact_cached",
+           "ch5_force_distribution"]
 
 #: Abutment arrangements of §5.4.3.
 ABUTMENTS = ("leading", "trailing", "both")
@@ -245,3 +246,33 @@ def thesis_pad_contact(
     system = _pad_system(side, float(friction_modulus_pa), abutment)
     return _solve(system, side, mu, pressure_bar, abutment, friction_modulus_pa, tol=tol,
                   max_iter=max_iter)
+
+
+@lru_cache(maxsize=64)
+def pad_contact_cached(side: str = "inboard", mu: float = 0.4, pressure_bar: float = 10.0,
+                       abutment: str = "both", friction_modulus_pa: float = 8e9) -> ThesisPadContact:
+    """Cached :func:`thesis_pad_contact` (same arguments); do not mutate the result."""
+    return thesis_pad_contact(side, mu=float(mu), pressure_bar=float(pressure_bar), abutment=abutment,
+                              friction_modulus_pa=float(friction_modulus_pa))
+
+
+def ch5_force_distribution(side: str = "inboard", mu: float = 0.4, pressure_bar: float = 10.0,
+                           abutment: str = "both", friction_modulus_pa: float = 8e9) -> pd.Series:
+    """Our Chapter 5 nodal contact forces of one pad, N, indexed by ANSYS friction-face node.
+
+    The replication's counterpart of the Appendix II forces F(201..253) /
+    F(301..353) (:func:`squeal.io.deck.nodal_forces`, same index and order), for
+    Chapter 7's nodal contact stiffness ``k_i = F_i K / F`` (eq 3.3).  Sums to
+    the applied load ``p A`` (1734.9 N at 10 bar).
+
+    Parameters
+    ----------
+    side, mu, pressure_bar, abutment, friction_modulus_pa
+        As in :func:`thesis_pad_contact`.
+
+    Returns
+    -------
+    pandas.Series
+        Name ``force_n``, index ``node`` (53 nodes, zeros out of contact); a copy.
+    """
+    return pad_contact_cached(side, mu, pressure_bar, abutment, friction_modulus_pa).normal_forces.copy()

@@ -52,7 +52,8 @@ import pandas as pd
 
 from squeal.thesis import pad_contact as ct
 from squeal.io import deck
-from squeal.thesis.pad_contact import ThesisPadContact, thesis_pad_contact
+from squeal.thesis.pad_contact import ThesisPadContact, ch5_force_distribution, thesis_pad_contact
+from squeal.thesis.pad_contact import pad_contact_cached as solve
 from squeal.thesis.pad_contact_variants import pad_contact_variant
 from squeal.io.data import data_path, load_table
 from squeal.validation.table.table import ComparisonTable, Row, compare, round_sig, row
@@ -105,36 +106,6 @@ def published() -> pd.DataFrame:
 def _pub(key: str) -> tuple[float, str]:
     p = published().loc[key]
     return float(p["value"]), str(p["provenance"])
-
-
-@lru_cache(maxsize=64)
-def solve(side: str = "inboard", mu: float = 0.4, pressure_bar: float = 10.0, abutment: str = "both",
-          friction_modulus_pa: float = 8e9) -> ThesisPadContact:
-    """Cached :func:`thesis_pad_contact` (same arguments); do not mutate the result."""
-    return thesis_pad_contact(side, mu=float(mu), pressure_bar=float(pressure_bar), abutment=abutment,
-                              friction_modulus_pa=float(friction_modulus_pa))
-
-
-def ch5_force_distribution(side: str = "inboard", mu: float = 0.4, pressure_bar: float = 10.0,
-                           abutment: str = "both", friction_modulus_pa: float = 8e9) -> pd.Series:
-    """Our Chapter 5 nodal contact forces of one pad, N, indexed by ANSYS friction-face node.
-
-    The replication's counterpart of the Appendix II forces F(201..253) /
-    F(301..353) (:func:`squeal.io.deck.nodal_forces`, same index and order), for
-    Chapter 7's nodal contact stiffness ``k_i = F_i K / F`` (eq 3.3).  Sums to
-    the applied load ``p A`` (1734.9 N at 10 bar).
-
-    Parameters
-    ----------
-    side, mu, pressure_bar, abutment, friction_modulus_pa
-        As in :func:`squeal.thesis.pad_contact.thesis_pad_contact`.
-
-    Returns
-    -------
-    pandas.Series
-        Name ``force_n``, index ``node`` (53 nodes, zeros out of contact); a copy.
-    """
-    return solve(side, mu, pressure_bar, abutment, friction_modulus_pa).normal_forces.copy()
 
 
 def thesis_forces(side: str) -> pd.Series:

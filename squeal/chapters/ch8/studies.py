@@ -61,6 +61,7 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import brentq
 
+from squeal.solve.tracking import link_unstable
 from squeal.thesis import coupled as _coupled
 from squeal.thesis import coupled_analysis as ca
 from squeal.fe.assembly import assemble, cylindrical_frames
@@ -77,8 +78,6 @@ __all__ = [
     "ROTATION_KC_N_PER_M",
     "DISC_MATERIALS",
     "SIGNIFICANT_SIGMA_ANSYS",
-    "TRACK_MAC_MIN",
-    "TRACK_FREQ_GATE",
     "Case",
     "CaseResult",
     "run_case",
@@ -187,7 +186,7 @@ class CaseResult:
         The tracked sweep (:attr:`squeal.solve.cea.SweepResult.table`, no vectors).
     episodes : DataFrame
         One row per unstable *track* (unstable points linked between
-        consecutive grid points by mode shape, :func:`_link_tracks`), in the
+        consecutive grid points by mode shape, :func:`squeal.solve.tracking.link_unstable`), in the
         columns of :func:`squeal.thesis.coupled_analysis.unstable_episodes`, plus,
         for the point of largest sigma, the descriptors of :attr:`points` (``disc_order``,
         ``disc_share``, ``e_disc``, ``e_inboard``, ``e_outboard``,
@@ -304,60 +303,6 @@ _DESC = ["disc_order", "disc_share", "e_disc", "e_inboard", "e_outboard", "disc_
          "disc_mode_order", "disc_mode_share"]
 
 
-#: Linking of unstable eigenvalues between consecutive grid points (:func:`_link_tracks`).
-#: Over all Chapter 8 sweeps the MAC between consecutive unstable points that the general
-#: tracker puts on one branch is >= 0.36 (a 50 MN/m step changes a mode's shape a lot near a
-#: coalescence) and between points it puts on different branches <= 0.33; the threshold
-#: lies in that gap.
-TRACK_MAC_MIN = 0.35
-TRACK_FREQ_GATE = 0.2
-
-
-def _link_tracks(points, reduced, M=None, mac_min=TRACK_MAC_MIN, f_gate=TRACK_FREQ_GATE):
-    """Track id of every unstable point, linking consecutive grid points by mode shape.
-
-    Only the unstable eigenvalues are linked, so the label swaps that a
-    general tracker makes between the two members of a coalesced pair (whose
-    eigenvectors become parallel at the coalescence) cannot split or merge an
-    episode.  Between grid points ``i - 1`` and ``i`` the unstable sets are
-    paired one-to-one (Hungarian) on ``1 - MAC + 0.5 |df|/f``, a link allowed if
-    ``MAC >= mac_min`` (:data:`TRACK_MAC_MIN`) and ``|df|/f <= f_gate``; MAC of
-    the reduced vectors (the basis is M-orthonormal).  Unlinked points start a
-    new track.
-    """
-    from scipy.optimize import linear_sum_assignment
-
-    track = np.full(len(points), -1)
-    if not len(points):
-        return track
-    nxt = 0
-    prev_idx, prev_pt = np.zeros(0, int), None
-    for pt in sorted(points["point"].unique()):
-        idx = np.flatnonzero(points["point"].to_numpy() == pt)
-        Y = reduced[int(pt)]
-        if prev_pt is not None and pt == prev_pt + 1 and prev_idx.size:
-            Yp = reduced[int(prev_pt)]
-            g = lambda A, B: A.conj().T @ (B if M is None else M @ B)
-            num = np.abs(g(Yp, Y)) ** 2
-            den = np.outer(np.real(np.sum(np.conj(Yp) * (Yp if M is None else M @ Yp), axis=0)),
-                           np.real(np.sum(np.conj(Y) * (Y if M is None else M @ Y), axis=0)))
-            mac = num / den
-            fp = points["f_hz"].to_numpy()[prev_idx][:, None]
-            fc = points["f_hz"].to_numpy()[idx][None, :]
-            df = np.abs(fc - fp) / fp
-            cost = np.where((mac >= mac_min) & (df <= f_gate), 1 - mac + 0.5 * df, 1e6)
-            r, c = linear_sum_assignment(cost)
-            for i, j in zip(r, c):
-                if cost[i, j] < 1e6:
-                    track[idx[j]] = track[prev_idx[i]]
-        for j in idx:
-            if track[j] < 0:
-                track[j] = nxt
-                nxt += 1
-        prev_idx, prev_pt = idx, pt
-    return track
-
-
 _EP_COLS = ["episode", "track", "branch", "p_first", "p_last", "n_points", "f_first_hz", "f_last_hz",
             "f_min_hz", "f_max_hz", "max_sigma", "max_sigma_ansys", "p_at_max", "f_at_max_hz",
             "partner", "significant"] + _DESC
@@ -425,7 +370,7 @@ def run_case(case: Case) -> CaseResult:
     cols = ["param", "point", "mode", "branch", "f_hz", "sigma", "sigma_ansys"] + _DESC
     points = (pd.concat(rows).sort_values(["point", "mode"]).reset_index(drop=True)
               if rows else pd.DataFrame(columns=cols))
-    points["track"] = _link_tracks(points, reduced, None if sw.basis is not None else model.M)
+    points["track"] = link_unstable(points, reduced, None if sw.basis is not None else model.M)
     ep = _track_episodes(points, t)
     if case.onsets:
         ep["p_onset"], ep["f_onset_hz"] = np.nan, np.nan

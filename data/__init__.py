@@ -1,0 +1,1 @@
+"""The thesis tables as package data (the checkout's ``data/``, read by :mod:`squeal.io.data`)."""
