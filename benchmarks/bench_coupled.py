@@ -24,12 +24,11 @@ Set ``OPENBLAS_NUM_THREADS=1`` before starting Python on a shared machine.
 from __future__ import annotations
 
 import numpy as np
+from timing import median_time  # noqa: E402  (benchmarks/timing.py)
 
+from squeal.solve.cea import complex_modes, match_modes
 from squeal.thesis import coupled as cp
 from squeal.thesis import coupled_analysis as ca
-from squeal.solve.cea import complex_modes, match_modes
-
-from timing import median_time  # noqa: E402  (benchmarks/timing.py)
 
 __all__ = ["bench_coupled", "bench_coupled_reduced"]
 

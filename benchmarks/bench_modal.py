@@ -18,13 +18,11 @@ shared machine (the Makefile does).
 
 from __future__ import annotations
 
-
 import pandas as pd
+from timing import median_time  # noqa: E402  (benchmarks/timing.py)
 
 from squeal.chapters.ch4.tables import REFINEMENTS, refined_radii
 from squeal.thesis.components import disc_model, pad_model
-
-from timing import median_time  # noqa: E402  (benchmarks/timing.py)
 
 __all__ = ["bench_modal"]
 

@@ -21,12 +21,11 @@ from __future__ import annotations
 import time
 
 import numpy as np
+from timing import median_time  # noqa: E402  (benchmarks/timing.py)
 
 from squeal.physics.lumped import plate_pad_model
-from squeal.solve.projection import LinearFamily, build_basis
 from squeal.solve.cea import complex_modes, match_modes
-
-from timing import median_time  # noqa: E402  (benchmarks/timing.py)
+from squeal.solve.projection import LinearFamily, build_basis
 
 __all__ = ["bench_stability"]
 

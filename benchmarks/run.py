@@ -13,7 +13,6 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import pandas as pd  # noqa: E402
-
 from bench_coupled import bench_coupled  # noqa: E402
 from bench_modal import bench_modal  # noqa: E402
 from bench_stability import bench_stability  # noqa: E402

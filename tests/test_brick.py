@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from squeal.physics import analytic as an
 from squeal.fe.assembly import assemble
 from squeal.fe.elements.brick import hex8_matrices, hex8_strain_operator
 from squeal.fe.mesh import Mesh, box_brick_mesh
+from squeal.physics import analytic as an
 from squeal.solve.modal import solve_modes
 
 E, NU, RHO = 205e9, 0.3, 7750.0          # mild-steel backplate, thesis §4.4.1

@@ -13,6 +13,7 @@ from squeal.chapters.ch5 import tables as T
 from squeal.io import deck
 from squeal.thesis import pad_contact as _pad_contact
 
+
 @pytest.fixture(scope="module")
 def tables():
     return T.all_tables()

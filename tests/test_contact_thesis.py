@@ -10,11 +10,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-import squeal.solve.lcp as contact
 from squeal.io import deck
 from squeal.solve.lcp import ContactError
-from squeal.thesis.pad_contact import piston_area, thesis_pad_contact
 from squeal.thesis import pad_contact as _pad_contact
+from squeal.thesis.pad_contact import piston_area, thesis_pad_contact
 
 
 @pytest.fixture(scope="module")

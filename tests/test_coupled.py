@@ -5,11 +5,11 @@ import pandas as pd
 import pytest
 import scipy.sparse as sp
 
-from squeal.thesis import coupled_analysis as ca
-from squeal.io import deck
-from squeal.thesis.coupled import ftot_n, coupled_model, interface_forces
 from squeal.fe.elements.interface import assemble_interface
+from squeal.io import deck
 from squeal.solve.cea import complex_modes, match_modes
+from squeal.thesis import coupled_analysis as ca
+from squeal.thesis.coupled import coupled_model, ftot_n, interface_forces
 
 BAND = dict(fmin_hz=2000.0, fmax_hz=11000.0)
 

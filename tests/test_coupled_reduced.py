@@ -16,12 +16,12 @@ import pytest
 import scipy.linalg as sla
 import scipy.sparse as sp
 
-from squeal.thesis import coupled_analysis as ca
 from squeal.chapters.ch8 import studies as pm
-from squeal.thesis.coupled import coupled_model
-from squeal.solve.modal import solve_modes
-from squeal.thesis.components import disc_model, pad_model
 from squeal.solve.cea import match_modes
+from squeal.solve.modal import solve_modes
+from squeal.thesis import coupled_analysis as ca
+from squeal.thesis.components import disc_model, pad_model
+from squeal.thesis.coupled import coupled_model
 
 BAND = dict(fmin_hz=2000.0, fmax_hz=11000.0)
 TWO_PI = 2 * np.pi

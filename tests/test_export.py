@@ -28,10 +28,18 @@ Tolerances of the CalculiX comparison
 import numpy as np
 import pytest
 
-from squeal.physics import analytic as an
 from squeal.fe.assembly import assemble, cylindrical_frames
-from squeal.io.export import ccx_available, inp_text, mode_point_data, parse_dat_frequencies, run_calculix, write_inp, write_vtu
 from squeal.fe.mesh import Mesh, annulus_shell_mesh, box_brick_mesh, cartesian_to_cylindrical
+from squeal.io.export import (
+    ccx_available,
+    inp_text,
+    mode_point_data,
+    parse_dat_frequencies,
+    run_calculix,
+    write_inp,
+    write_vtu,
+)
+from squeal.physics import analytic as an
 from squeal.solve.modal import disc_mode_order, solve_modes
 
 A, B, E, NU, RHO = 0.068, 0.120, 120e9, 0.3, 7520.0     # thesis disc (Appendix II)

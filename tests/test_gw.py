@@ -12,10 +12,10 @@ import numpy as np
 import pytest
 from scipy import integrate, optimize, special
 
-from squeal.physics import gw
-from squeal.thesis import gw_appendix as ap
 from squeal.chapters.ch6 import tables as gt
 from squeal.io.data import load_table
+from squeal.physics import gw
+from squeal.thesis import gw_appendix as ap
 from squeal.thesis import interface_stiffness as _interface_stiffness
 
 

@@ -4,7 +4,14 @@ import numpy as np
 import pytest
 import scipy.sparse as sp
 
-from squeal.fe.elements.interface import assemble_interface, friction_part, interface_stiffness, normal_part, side_sign, thesis_force_matrix
+from squeal.fe.elements.interface import (
+    assemble_interface,
+    friction_part,
+    interface_stiffness,
+    normal_part,
+    side_sign,
+    thesis_force_matrix,
+)
 
 K = 3.5e8  # N/m, the deck's KC = 350 MN/m (Appendix II, STABILITY)
 MU = 0.4  # thesis baseline friction coefficient (§7.2)

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from squeal.io import deck
-from squeal.thesis.components import disc_radii_m, disc_thickness_m, disc_model, pad_model
+from squeal.thesis.components import disc_model, disc_radii_m, disc_thickness_m, pad_model
 
 
 @pytest.fixture(scope="module")

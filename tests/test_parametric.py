@@ -6,11 +6,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from squeal.thesis import coupled as cp
 from squeal.chapters.ch8 import studies as pm
-from squeal.thesis.coupled import coupled_model
-from squeal.thesis.components import disc_thickness_m
 from squeal.solve.cea import complex_modes
+from squeal.thesis import coupled as cp
+from squeal.thesis.components import disc_thickness_m
+from squeal.thesis.coupled import coupled_model
 
 ORDERS = range(2, 9)
 

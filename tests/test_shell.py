@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from squeal.physics import analytic as an
 from squeal.fe.assembly import assemble, cylindrical_frames
 from squeal.fe.elements.shell import dkq_curvature_operator, membrane_strain_operator, shell_frames, shell_matrices
 from squeal.fe.mesh import Mesh, annulus_shell_mesh
+from squeal.physics import analytic as an
 from squeal.solve.modal import disc_mode_order, solve_modes
 
 E, NU, RHO, T = 120e9, 0.3, 7520.0, 0.0102       # thesis disc (Appendix II SUBDISC, REAL 14)

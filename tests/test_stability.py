@@ -8,10 +8,21 @@ import pandas as pd
 import pytest
 
 from squeal.physics.lumped import plate_pad_model
-from squeal.solve.cea import DEFAULT_REL_TOL, complex_modes, convergence_study, from_ansys, instability_threshold, is_unstable, match_modes, residuals, to_ansys, to_sigma_f
+from squeal.solve.cea import (
+    DEFAULT_REL_TOL,
+    complex_modes,
+    convergence_study,
+    from_ansys,
+    instability_threshold,
+    is_unstable,
+    match_modes,
+    residuals,
+    to_ansys,
+    to_sigma_f,
+)
 from squeal.solve.projection import LinearFamily, build_basis, interface_loads, project
-from squeal.solve.tracking import mac_matrix
 from squeal.solve.sweeps import sweep
+from squeal.solve.tracking import mac_matrix
 
 FMIN, FMAX = 2000.0, 11000.0  # Hz, the thesis's CEA band (Appendix II STABILITY)
 

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from squeal.chapters.ch7 import tables as st
-from squeal.validation.table.table import STAND_IN, STATUSES
+from squeal.validation.table import STAND_IN, STATUSES
 
 
 @pytest.fixture(scope="module")

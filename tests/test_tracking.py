@@ -4,10 +4,10 @@ import numpy as np
 import pytest
 
 from squeal.physics.lumped import HoffmannModel
-from squeal.solve.projection import LinearFamily
-from squeal.solve.tracking import branch_summary, mac_matrix, track_modes
 from squeal.solve.cea import complex_modes
+from squeal.solve.projection import LinearFamily
 from squeal.solve.sweeps import sweep
+from squeal.solve.tracking import branch_summary, mac_matrix, track_modes
 
 
 def _sorted_point(omegas, vectors):

@@ -4,7 +4,18 @@ import math
 
 import pytest
 
-from squeal.validation.table.table import NO_COUNTERPART, STAND_IN, STATUSES, Row, compare, declared_deviations, row, status_of, tolerance, tolerances
+from squeal.validation.table import (
+    NO_COUNTERPART,
+    STAND_IN,
+    STATUSES,
+    Row,
+    compare,
+    declared_deviations,
+    row,
+    status_of,
+    tolerance,
+    tolerances,
+)
 
 
 def test_status_thresholds():

@@ -872,7 +872,6 @@ def node_role(n):
 def write_all(interp: Interpreter, log: list[dict], raw: dict[int, str]):
     D = interp.decks
     disc, pin, pout, stab = D["SUBDISC"], D["SUBPAD1"], D["SUBPAD2"], D["STABILITY"]
-    recon_lines = {r["line"] for r in log if r["kind"] == "reconstruction"}
 
     # ---------------------------------------------------------------- fixes
     log.sort(key=lambda r: r["line"])
@@ -892,7 +891,6 @@ def write_all(interp: Interpreter, log: list[dict], raw: dict[int, str]):
                "'alternative' gives the other reading."])
 
     # ---------------------------------------------------------------- disc
-    used_disc = {n for e in disc.elems.values() for n in e["nodes"]}
     rows = []
     for n in sorted(disc.nodes):
         r, t, z, prov, rc = disc.nodes[n]

@@ -47,7 +47,7 @@ import pandas as pd
 from squeal.chapters.ch4 import tables as mt
 from squeal.chapters.ch4 import plots as pm
 from squeal.io.export import ccx_available
-from squeal.validation.table.table import declared_deviations
+from squeal.validation.table import declared_deviations
 
 pd.set_option("display.precision", 1)
 pd.set_option("display.max_colwidth", None)

@@ -50,7 +50,7 @@ from squeal.chapters.ch5 import tables as ct5
 from squeal.io import deck
 from squeal.chapters.ch5 import plots as pc
 from squeal.thesis.pad_contact import piston_area
-from squeal.validation.table.table import declared_deviations
+from squeal.validation.table import declared_deviations
 from squeal.thesis import pad_contact as _pad_contact
 
 pd.set_option("display.precision", 3)

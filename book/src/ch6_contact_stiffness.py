@@ -47,7 +47,7 @@ from squeal.physics import gw
 from squeal.thesis import gw_appendix as ap
 from squeal.chapters.ch6 import tables as gt
 from squeal.io.data import load_table
-from squeal.validation.table.table import declared_deviations
+from squeal.validation.table import declared_deviations
 from squeal.thesis import interface_stiffness as _interface_stiffness
 
 pd.set_option("display.precision", 4)

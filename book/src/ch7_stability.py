@@ -53,7 +53,7 @@ from squeal.chapters.ch7 import plots as ps
 from squeal.chapters.ch7 import tables as st
 from squeal.thesis.coupled import coupled_model
 from squeal.solve.cea import complex_modes, match_modes
-from squeal.validation.table.table import declared_deviations
+from squeal.validation.table import declared_deviations
 
 pd.set_option("display.precision", 1)
 pd.set_option("display.width", 140)

@@ -57,7 +57,7 @@ from IPython.display import HTML
 from squeal.chapters.ch8 import studies as pm
 from squeal.chapters.ch8 import tables as pt
 from squeal.chapters.ch8 import plots as pp
-from squeal.validation.table.table import declared_deviations
+from squeal.validation.table import declared_deviations
 
 pd.set_option("display.precision", 1)
 pd.set_option("display.width", 140)

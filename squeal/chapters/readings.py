@@ -32,10 +32,10 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
-from squeal.thesis import coupled_analysis as ca
+from squeal.chapters.ch7.tables import label_episodes
 from squeal.chapters.ch8 import studies as pm
 from squeal.io.data import load_table
-from squeal.chapters.ch7.tables import label_episodes
+from squeal.thesis import coupled_analysis as ca
 
 __all__ = [
     "Reading",

@@ -13,35 +13,41 @@ many there are.
 
 from __future__ import annotations
 
-from importlib import import_module
-
 import pandas as pd
 
-from squeal.validation.table.table import STATUSES
+from squeal.chapters.ch4 import tables as ch4_tables
+from squeal.chapters.ch5 import tables as ch5_tables
+from squeal.chapters.ch6 import tables as ch6_tables
+from squeal.chapters.ch7 import tables as ch7_tables
+from squeal.chapters.ch8 import tables as ch8_tables
+from squeal.validation.table import STATUSES
 
 __all__ = ["CHAPTERS", "STAND_IN_COLUMN", "chapter_tables", "chapter_counts", "scorecard", "markdown_summary"]
 
-#: Thesis chapter -> (title, table module); a chapter whose module does not exist yet is skipped.
+#: Thesis chapter -> (title, table module).
 CHAPTERS = {
-    4: ("Modal analysis of disc and pad", "squeal.chapters.ch4.tables"),
-    5: ("Contact pressure analysis of the pad", "squeal.chapters.ch5.tables"),
-    6: ("Contact stiffness (Greenwood-Williamson)", "squeal.chapters.ch6.tables"),
-    7: ("Coupled stability analysis", "squeal.chapters.ch7.tables"),
-    8: ("Parametric studies", "squeal.chapters.ch8.tables"),
+    4: ("Modal analysis of disc and pad", ch4_tables),
+    5: ("Contact pressure analysis of the pad", ch5_tables),
+    6: ("Contact stiffness (Greenwood-Williamson)", ch6_tables),
+    7: ("Coupled stability analysis", ch7_tables),
+    8: ("Parametric studies", ch8_tables),
 }
 #: Scorecard column of the stand-in rows (shown, not counted).
 STAND_IN_COLUMN = "stand-in (not counted)"
 
 
 def chapter_tables(chapter: int) -> dict:
-    """``{name: ComparisonTable}`` of one chapter (empty if not replicated yet)."""
+    """``{name: ComparisonTable}`` of one chapter (4 to 8), each with ``.frame()``.
+
+    Examples
+    --------
+    >>> tables = chapter_tables(6)
+    >>> all(hasattr(t, "frame") for t in tables.values())
+    True
+    """
     if chapter not in CHAPTERS:
         raise ValueError(f"chapter must be one of {sorted(CHAPTERS)}, got {chapter!r}")
-    try:
-        mod = import_module(CHAPTERS[chapter][1])
-    except ModuleNotFoundError:
-        return {}
-    return mod.all_tables()
+    return CHAPTERS[chapter][1].all_tables()
 
 
 def chapter_counts(tables: dict) -> dict:

@@ -47,7 +47,6 @@ from functools import lru_cache
 import numpy as np
 from scipy import optimize, special
 
-
 __all__ = [
     "NAYAK_FACTOR",
     "gw_integral",
@@ -119,7 +118,7 @@ def _gl_sum(n: float, h: np.ndarray) -> np.ndarray:
 
 
 def gw_integral(n, h):
-    """Greenwood–Williamson integral ``F_n(h)`` for Gaussian summit heights.
+    r"""Greenwood–Williamson integral ``F_n(h)`` for Gaussian summit heights.
 
     .. math:: F_n(h) = \\frac{1}{\\sqrt{2\\pi}} \\int_h^\\infty (s-h)^n e^{-s^2/2}\\,ds
               = \\frac{\\Gamma(n+1)}{\\sqrt{2\\pi}} e^{-h^2/4} D_{-n-1}(h)
@@ -501,6 +500,7 @@ class Interface:
         return effective_radius(self.pad.summit_radius, self.disc.summit_radius)
 
     def surface(self, which: str = "disc") -> Surface:
+        """The disc or the pad surface."""
         if which not in ("disc", "pad"):
             raise ValueError(f"which must be 'disc' or 'pad', got {which!r}")
         return self.disc if which == "disc" else self.pad

@@ -40,8 +40,6 @@ the sweeps over any ``concurrent.futures`` executor in :mod:`squeal.solve.sweeps
 
 from __future__ import annotations
 
-import math
-import sys
 import time
 import warnings
 
@@ -50,12 +48,20 @@ import pandas as pd
 import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
-from scipy.sparse.csgraph import connected_components
 from scipy.optimize import linear_sum_assignment
+from scipy.sparse.csgraph import connected_components
 
 from squeal.solve.modal import TWO_PI, _check_square, _dense, start_vector
-from squeal.solve.projection import (ModalBasis, _modal_loads, _normal_modes, _sym_check, assemble_basis,
-                                     interface_loads, project, static_vectors)
+from squeal.solve.projection import (
+    ModalBasis,
+    _modal_loads,
+    _normal_modes,
+    _sym_check,
+    assemble_basis,
+    interface_loads,
+    project,
+    static_vectors,
+)
 from squeal.solve.tracking import mac_matrix
 
 __all__ = [
@@ -462,8 +468,6 @@ def complex_modes(K, M, C=None, fmin_hz=0.0, fmax_hz=None, method="direct", *,
         raise ValueError(f"method must be 'direct' or 'projected', got {method!r}")
     info = {"method": method, "n": n}
     if method == "projected":
-        from squeal.solve.projection import ModalBasis, project
-
         if not isinstance(basis, ModalBasis):
             raise ValueError("method='projected' needs basis=ModalBasis (see build_basis)")
         if basis.n_dof != n:

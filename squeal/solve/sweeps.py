@@ -17,9 +17,8 @@ from typing import Callable, Sequence
 import numpy as np
 import pandas as pd
 
-from squeal.solve.projection import LinearFamily, project
-from squeal.solve.modal import TWO_PI
 from squeal.solve.cea import complex_modes, instability_threshold
+from squeal.solve.modal import TWO_PI
 from squeal.solve.tracking import branch_summary, track_modes
 
 __all__ = ["SweepResult", "sweep"]

@@ -35,9 +35,9 @@ import pandas as pd
 import scipy.linalg as sla
 from numpy.polynomial import legendre as _leg
 
-from squeal.io import deck
 from squeal.fe.assembly import Assembly, Constrained, assemble, cylindrical_frames
 from squeal.fe.mesh import Mesh, cylindrical_to_cartesian
+from squeal.io import deck
 from squeal.solve.modal import DiscModes, Modes, disc_mode_order, guyan, guyan_compare, solve_modes
 
 __all__ = [

@@ -81,15 +81,15 @@ import numpy as np
 import pandas as pd
 import scipy.sparse as sp
 
-from squeal.io import deck
 from squeal.fe.assembly import assemble, cylindrical_frames
-from squeal.thesis.pad_contact import ch5_force_distribution
 from squeal.fe.elements.interface import assemble_interface
 from squeal.fe.mesh import Mesh
-from squeal.solve.modal import guyan, solve_modes
-from squeal.thesis.components import disc_thickness_m, disc_mesh, pad_mesh
-from squeal.solve.projection import assemble_basis, interface_loads, static_vectors, LinearFamily
+from squeal.io import deck
 from squeal.solve.cea import complex_modes
+from squeal.solve.modal import guyan, solve_modes
+from squeal.solve.projection import LinearFamily, assemble_basis, interface_loads, static_vectors
+from squeal.thesis.components import disc_mesh, disc_thickness_m, pad_mesh
+from squeal.thesis.pad_contact import ch5_force_distribution
 
 __all__ = [
     "ftot_n",
@@ -695,14 +695,17 @@ class CoupledModel:
 
     @property
     def n_dof(self) -> int:
+        """Number of DOFs of the model (the reduced ones for ``components='reduced'``)."""
         return self.K_struct.shape[0]
 
     @property
     def reduction(self):
+        """The Guyan reduction (None for the full model)."""
         return None if self.options.components == "full" else self._st
 
     @property
     def added_masters(self) -> pd.DataFrame:
+        """Masters added beyond the deck's (a copy)."""
         return self._st.added.copy()
 
     def with_(self, **changes) -> "CoupledModel":

@@ -38,12 +38,12 @@ import pandas as pd
 import scipy.linalg as sla
 from scipy.optimize import brentq
 
-from squeal.thesis.coupled import CoupledModel, coupled_model
 from squeal.io.data import load_table
-from squeal.thesis.interface_stiffness import thesis_contact_stiffness
 from squeal.solve.modal import guyan, solve_modes
-from squeal.thesis.components import pad_model
 from squeal.solve.sweeps import SweepResult, sweep
+from squeal.thesis.components import pad_model
+from squeal.thesis.coupled import CoupledModel, coupled_model
+from squeal.thesis.interface_stiffness import thesis_contact_stiffness
 
 __all__ = [
     "THESIS_KC_N_PER_M",

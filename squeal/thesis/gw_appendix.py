@@ -31,8 +31,8 @@ from functools import lru_cache
 import numpy as np
 import pandas as pd
 
-from squeal.physics import gw
 from squeal.io.data import load_table
+from squeal.physics import gw
 
 __all__ = [
     "H_MM_PER_UNIT",

@@ -45,10 +45,10 @@ from functools import lru_cache
 import numpy as np
 import pandas as pd
 
-from squeal.io import deck
 from squeal.fe.assembly import assemble
-from squeal.thesis import components as models
+from squeal.io import deck
 from squeal.solve.lcp import ContactResult, solve_contact, solve_contact_penalty
+from squeal.thesis import components as models
 
 __all__ = ["ABUTMENTS", "ThesisPadContact", "thesis_pad_contact", "piston_area", "pad_contact_cached",
            "ch5_force_distribution"]
@@ -106,6 +106,7 @@ class ThesisPadContact:
 
     @property
     def n_contact(self) -> int:
+        """Number of friction-face nodes in contact."""
         return int(self.in_contact.sum())
 
     @property

@@ -56,22 +56,34 @@ from __future__ import annotations
 
 import statistics
 import time
-from functools import lru_cache
+from functools import lru_cache, partial
 
 import numpy as np
 import pandas as pd
 
+from squeal.fe.assembly import assemble, cylindrical_frames
 from squeal.io import deck
+from squeal.io.export import ccx_available, inp_text, run_calculix
 from squeal.physics.analytic import annular_plate_frequencies
-from squeal.io.data import load_table
-from squeal.thesis.components import disc_radii_m, DiscModel, PadModel, disc_model, pad_model, pad_model_backplate
-from squeal.validation.table.table import NO_COUNTERPART, ComparisonTable, Row, compare, round_sig, row
+from squeal.solve.modal import disc_mode_order
+from squeal.solve.tracking import mac_matrix
+from squeal.thesis.components import (
+    DiscModel,
+    PadModel,
+    disc_mesh,
+    disc_model,
+    disc_radii_m,
+    pad_mesh,
+    pad_model,
+    pad_model_backplate,
+)
+from squeal.validation.published import published, published_value
+from squeal.validation.table import NO_COUNTERPART, ComparisonTable, Row, compare, round_sig, row
 
 __all__ = [
     "ANGLES_DEG",
     "REFINEMENTS",
     "ORDERS",
-    "published",
     "thesis_disc",
     "thesis_pad",
     "diametral_frequencies",
@@ -114,18 +126,11 @@ _YES = "yes=1"
 
 
 # --------------------------------------------------------------------------- data
-def published() -> pd.DataFrame:
-    """``data/ch4_published.csv`` indexed by id (group, label, quantity, value, unit, provenance)."""
-    return load_table("ch4_published").set_index("id")
-
-
-def _pub(key: str) -> tuple[float, str]:
-    p = published().loc[key]
-    return float(p["value"]), str(p["provenance"])
+_pub = partial(published_value, 4)
 
 
 def _group(group: str) -> pd.DataFrame:
-    p = published()
+    p = published(4)
     return p[p["group"] == group]
 
 
@@ -220,7 +225,7 @@ def diametral_frequencies(model: DiscModel, band_hz=(1000.0, 15500.0), orders=OR
 
 def disc_frequency_frame() -> pd.DataFrame:
     """2D-8D: thesis FE (Fig 4.7, Table 8.4), ours on the thesis mesh (full, Guyan), experiment."""
-    p = published()
+    p = published(4)
     full = diametral_frequencies(thesis_disc(), _BAND)
     red = disc_guyan()["guyan_hz"]
     rows = []
@@ -331,7 +336,7 @@ def angular_study() -> pd.DataFrame:
 
 
 def _exp_series():
-    p = published()
+    p = published(4)
     return pd.Series({f"{n}D": float(p.loc[_exp_key(n), "value"]) for n in ORDERS})
 
 
@@ -453,8 +458,6 @@ def kirchhoff_reference() -> pd.DataFrame:
 @lru_cache(maxsize=8)
 def _disc_no_rotary(n_segments: int, refine: int, thickness_m=None, **kw) -> DiscModel:
     """The thesis disc assembled without the shells' rotary inertia (Kirchhoff mass)."""
-    from squeal.fe.assembly import assemble, cylindrical_frames
-    from squeal.thesis.components import disc_mesh
     radii = None if refine == 1 else refined_radii(refine)
     mesh = disc_mesh(radii, thickness_m, n_segments, **kw)
     asm = assemble(mesh, frames=cylindrical_frames(mesh), shell_options={"rotary_inertia": False})
@@ -477,7 +480,7 @@ _DISC_VARIANTS = {
 @lru_cache(maxsize=1)
 def disc_variants() -> pd.DataFrame:
     """2D-8D of labelled disc variants on the thesis mesh, with the deviation from Fig 4.7 (%)."""
-    p = published()
+    p = published(4)
     th = pd.Series({f"{n}D": float(p.loc[f"disc_fe_{n}d", "value"]) for n in ORDERS})
     exp = _exp_series()
     rows = []
@@ -631,7 +634,7 @@ def pad_reduction_table() -> ComparisonTable:
                          {"*": f"our partner of T2a is the {t2['full_label']} mode; the thesis's "
                                "full solution shows T2a 12-14 % below its reduced value, and only our "
                                "in-plane modes move that much under the deck's masters"}, "Hz")
-    red_t2 = float(published().loc["pad_fe_t2", "value"])
+    red_t2 = float(published(4).loc["pad_fe_t2", "value"])
     for key, red, what in (("pad_fe_t2", red_t2, "§4.4.2 value 9579"),
                            ("derived_t2a_reduced", _pub("derived_t2a_reduced")[0], "§4.6 implied 9479")):
         rows += _paired_rows(f"T2a: reduced / full - 1 ({what})", "T2", [t2["full_label"], t2["guyan_label"]],
@@ -698,8 +701,6 @@ def pad_experiment_table() -> ComparisonTable:
 
 def _peg_variant():
     """SUBPAD1 with the re-created backplate elements 315-318 as friction material (deck-peg-material)."""
-    from squeal.fe.assembly import assemble
-    from squeal.thesis.components import pad_mesh
     mesh = pad_mesh("inboard")
     mats = deck.pad_deck("inboard").materials
     b = mesh.blocks[0]
@@ -891,11 +892,6 @@ def calculix_crosscheck(n_modes_disc: int = 30, n_modes_pad: int = 18) -> dict:
     modes paired with ours by the largest MAC of the nodal translations.
     Raises ``RuntimeError`` if ccx is missing.
     """
-    from squeal.fe.assembly import cylindrical_frames
-    from squeal.io.export import ccx_available, inp_text, run_calculix
-    from squeal.solve.modal import disc_mode_order
-    from squeal.solve.tracking import mac_matrix
-
     if ccx_available() is None:
         raise RuntimeError("ccx (CalculiX) is not on PATH")
     d = thesis_disc()

@@ -11,9 +11,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from squeal.thesis import pad_contact as ct
-from squeal.io import deck
 from squeal.chapters.ch5.tables import face_coordinates, specific_reaction_force, trailing_edge_gaps
+from squeal.io import deck
+from squeal.thesis import pad_contact as ct
 from squeal.thesis.pad_contact import ThesisPadContact
 
 __all__ = [

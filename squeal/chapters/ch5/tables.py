@@ -45,23 +45,23 @@ II sums: the half-units of their printed digits), ``claim`` (``yes=1`` rows).
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import lru_cache, partial
 
 import numpy as np
 import pandas as pd
 
-from squeal.thesis import pad_contact as ct
 from squeal.io import deck
-from squeal.thesis.pad_contact import ThesisPadContact, ch5_force_distribution, thesis_pad_contact
+from squeal.io.data import data_path, load_table
+from squeal.thesis import pad_contact as ct
+from squeal.thesis.pad_contact import ThesisPadContact, ch5_force_distribution
 from squeal.thesis.pad_contact import pad_contact_cached as solve
 from squeal.thesis.pad_contact_variants import pad_contact_variant
-from squeal.io.data import data_path, load_table
-from squeal.validation.table.table import ComparisonTable, Row, compare, round_sig, row
+from squeal.validation.published import published_value
+from squeal.validation.table import ComparisonTable, Row, compare, round_sig, row
 
 __all__ = [
     "MODULI_PA",
     "PRESSURES_BAR",
-    "published",
     "solve",
     "ch5_force_distribution",
     "thesis_forces",
@@ -98,14 +98,7 @@ _YES = "yes=1"
 
 
 # --------------------------------------------------------------------------- data and solves
-def published() -> pd.DataFrame:
-    """``data/ch5_published.csv`` indexed by id (columns quantity, value, unit, provenance)."""
-    return load_table("ch5_published").set_index("id")
-
-
-def _pub(key: str) -> tuple[float, str]:
-    p = published().loc[key]
-    return float(p["value"]), str(p["provenance"])
+_pub = partial(published_value, 5)
 
 
 def thesis_forces(side: str) -> pd.Series:

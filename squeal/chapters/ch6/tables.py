@@ -17,19 +17,20 @@ graph-reading uncertainty, :func:`squeal.thesis.gw_appendix.reading_uncertainty`
 
 from __future__ import annotations
 
+from functools import partial
+
 import numpy as np
 import pandas as pd
 
+from squeal.io.data import load_table
 from squeal.physics import gw
 from squeal.thesis import gw_appendix as ap
-from squeal.io.data import data_path, load_table
-from squeal.validation.table.table import ComparisonTable, Row, compare, round_sig, row
 from squeal.thesis import interface_stiffness as _interface_stiffness
+from squeal.validation.published import printed_unit, published_value, raw_table
+from squeal.validation.table import ComparisonTable, Row, compare, round_sig, row
 
 __all__ = [
     "PROGRAM_PRESSURES_BAR",
-    "published",
-    "printed_unit",
     "inputs_table",
     "omega_paths",
     "omega_yield_needed",
@@ -51,29 +52,8 @@ PROGRAM_PRESSURES_BAR = np.arange(1, 12, dtype=float)
 
 
 # --------------------------------------------------------------------------- helpers
-def _raw(name: str) -> pd.DataFrame:
-    return pd.read_csv(data_path(name), comment="#", dtype=str, skipinitialspace=True)
-
-
-def printed_unit(text: str) -> float:
-    """One unit of the last printed digit of a number as printed (``'0.4220'`` -> 1e-4)."""
-    t = str(text).strip().lower()
-    mant, _, exp = t.partition("e")
-    dec = len(mant.split(".")[1]) if "." in mant else 0
-    return 10.0 ** (-dec + (int(exp) if exp else 0))
-
-
-def published() -> pd.DataFrame:
-    """``data/ch6_published.csv`` indexed by id, with the printed precision ``unit_of_digit``."""
-    df = load_table("ch6_published").set_index("id")
-    raw = _raw("ch6_published").set_index("id")
-    df["unit_of_digit"] = [printed_unit(v) for v in raw["value"]]
-    return df
-
-
-def _pub(key: str):
-    p = published().loc[key]
-    return float(p["value"]), float(p["unit_of_digit"]), str(p["provenance"])
+_raw = raw_table
+_pub = partial(published_value, 6, digit=True)
 
 
 def _program_load(pressure_bar):

@@ -13,8 +13,8 @@ import matplotlib.tri as mtri
 import numpy as np
 from matplotlib import animation
 
-from squeal.thesis import coupled_analysis as ca
 from squeal.io import deck
+from squeal.thesis import coupled_analysis as ca
 
 __all__ = [
     "plot_splane",

@@ -37,21 +37,20 @@ maximum real part is compared both as ``sigma / 2 pi`` and as ``sigma``.
 from __future__ import annotations
 
 from contextlib import contextmanager
-from functools import lru_cache
+from functools import lru_cache, partial
 
 import numpy as np
 import pandas as pd
 from scipy.optimize import linear_sum_assignment
 
 from squeal.thesis import coupled_analysis as ca
-from squeal.io.data import load_table
 from squeal.thesis.components import disc_model
-from squeal.validation.table.table import NO_COUNTERPART, ComparisonTable, Row, compare, round_sig, row
+from squeal.validation.published import published, published_value
+from squeal.validation.table import NO_COUNTERPART, ComparisonTable, Row, compare, round_sig, row
 
 __all__ = [
     "MATCH_FREQ_GATE",
     "SIGNIFICANT_SIGMA_ANSYS",
-    "published",
     "thesis_sweep",
     "thesis_episodes",
     "label_episodes",
@@ -83,14 +82,7 @@ def _sig(x, digits: int = 6):
     return round_sig(x, digits)
 
 
-def published() -> pd.DataFrame:
-    """``data/ch7_published.csv`` indexed by id."""
-    return load_table("ch7_published").set_index("id")
-
-
-def _pv(key):
-    p = published().loc[key]
-    return float(p["value"]), str(p["provenance"])
+_pv = partial(published_value, 7)
 
 
 # ----------------------------------------------------------------------------- sweeps
@@ -154,7 +146,7 @@ def thesis_episodes(ks_mn: float = 24.0, kc_mn: tuple | None = None) -> pd.DataF
 
 def _thesis_modes(ks_mn):
     """Reference K_c and frequency (mid-points of what is printed) per thesis mode."""
-    p = published()
+    p = published(7)
     out = {}
     for m in _MODES_AT[ks_mn]:
         sel = p[(p["mode"] == m) & np.isclose(p["ks_mn_per_m"], ks_mn)
@@ -316,7 +308,7 @@ def _splane_values(sw, e, kc, items):
 
 def _splane_stand_ins(sw, kc, key):
     """Our nearest-frequency eigenvalues to the thesis mode and its partner at ``kc``."""
-    p = published().index
+    p = published(7).index
     s = _nearest_eig(sw, kc, _pv(f"{key}_f")[0])
     sp = _nearest_eig(sw, kc, _pv(f"{key}_pair_f")[0] if f"{key}_pair_f" in p else _pv(f"{key}_f")[0])
     return {"f": s.imag / _TWO_PI, "re": s.real / _TWO_PI, "pair_re": sp.real / _TWO_PI,
@@ -331,7 +323,7 @@ _SPLANE_ITEMS = (("f", "frequency", _r_freq, _WHY_F), ("re", "real part", _r_rea
 def _splane_mode_rows(sw, m, kc, e):
     """Rows of thesis mode ``m`` at ``kc``: matched values, or no-counterpart and stand-in rows."""
     key = f"{m}{kc}"
-    items = [it for it in _SPLANE_ITEMS if f"{key}_{it[0]}" in published().index]
+    items = [it for it in _SPLANE_ITEMS if f"{key}_{it[0]}" in published(7).index]
     ours = _splane_values(sw, e, kc, [it[0] for it in items])
     stand = _splane_stand_ins(sw, kc, key)
     rows = []
@@ -361,7 +353,7 @@ def splane_table() -> ComparisonTable:
         rows.append(_r_count(f"number of unstable modes at {kc} MN/m", f"n_unstable_kc{kc}",
                              _n_unstable(24.0, kc), {"*": "count of unstable eigenvalues in 2-11 kHz on our sweep"}))
         for m in "ABC":
-            if f"{m}{kc}_f" in published().index:
+            if f"{m}{kc}_f" in published(7).index:
                 rows += _splane_mode_rows(sw, m, kc, mm.get(m))
     return compare("Sec 7.3.1, Figs 7.5-7.6: eigenvalues at Kc = 100, 150, 200 MN/m (Ks = 24 MN/m; "
                    "real parts as sigma/2pi)", rows)
@@ -402,7 +394,7 @@ def _range_rows(ks_mn, letter, prefix, label):
     thesis's K_c (first unstable K_c for the onset and the maximum, last for
     the end) for its frequencies and real parts (not counted).
     """
-    p = published()
+    p = published(7)
     e = mode_matches(ks_mn).get(letter)
     keys = {k: prefix + k for k in ("kc_lo", "kc_hi", "f_lo", "f_hi", "re_max", "kc_at_max")}
     have = {k: v in p.index for k, v in keys.items()}
@@ -419,7 +411,7 @@ def _range_rows(ks_mn, letter, prefix, label):
 
 def _exists_row(ks_mn, letter, label):
     e = mode_matches(ks_mn).get(letter)
-    p = published()
+    p = published(7)
     src = p[(p["mode"] == letter) & np.isclose(p["ks_mn_per_m"], ks_mn)]["provenance"].iloc[0]
     return Row(f"{label} {letter}: has an unstable counterpart (1 = yes)", 1.0,
                0.0 if e is None else 1.0, kind="claim", source=src,
@@ -496,7 +488,7 @@ def _nearest_vector(sw, kc, f_t):
 
 def _order_rows(m):
     """Dominant diametral order of thesis mode ``m``: ours, or no counterpart and our nearest mode."""
-    p = published()
+    p = published(7)
     key = f"{m}_order"
     sw, b, kc = unstable_point(24.0, m, float(p.loc[key, "kc_mn_per_m"]))
     q = f"mode {m}: dominant disc diametral order"
@@ -533,7 +525,7 @@ def _pattern_rows(m, kc_ref):
     rows = []
     for k, col, kind in _PATTERN_ITEMS:
         key = f"{m}_{k}"
-        if key not in published().index:
+        if key not in published(7).index:
             continue
         q = f"mode {m}: {k.replace('_', ' ')} (outer edge, 93 deg arc)"
         unit = "deg" if kind == "node_spacing" else "-"
@@ -609,7 +601,7 @@ PHASE_GRID_MN = tuple(sorted(set(np.arange(50.0, 601.0, 50.0)) | {425.0}))
 
 def thesis_phase_folds(kc):
     """Phase folds (deg) of Table 7.2 at ``kc`` (MN/m), recomputed with atan2 from the printed components."""
-    p = published()
+    p = published(7)
     z = {}
     for n in ("in", "d", "out"):
         z[n] = complex(p.loc[f"p{kc:g}_{n}_re", "value"], p.loc[f"p{kc:g}_{n}_im", "value"])
@@ -657,7 +649,7 @@ def phase_table() -> ComparisonTable:
     rows = []
     for kc in PHASE_KC_MN:
         th = thesis_phase_folds(kc)
-        src = str(published().loc[f"p{kc:g}_in_re", "provenance"])
+        src = str(published(7).loc[f"p{kc:g}_in_re", "provenance"])
         for k, col, lab in _FOLDS:
             rows.append(_phase_row(f"{kc:g} MN/m: phase fold {lab}", th[k],
                                    None if ph is None else ph.loc[kc * 1e6, col], src, why))

@@ -59,16 +59,16 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
-from scipy.optimize import brentq
+from scipy.optimize import brentq, linear_sum_assignment
 
+from squeal.fe.assembly import assemble, cylindrical_frames
+from squeal.solve.cea import complex_modes, instability_threshold
+from squeal.solve.modal import solve_modes
 from squeal.solve.tracking import link_unstable
 from squeal.thesis import coupled as _coupled
 from squeal.thesis import coupled_analysis as ca
-from squeal.fe.assembly import assemble, cylindrical_frames
+from squeal.thesis.components import DiscModel, disc_mesh, disc_radii_m, disc_thickness_m
 from squeal.thesis.coupled import CoupledOptions, coupled_model
-from squeal.solve.modal import solve_modes
-from squeal.thesis.components import disc_radii_m, disc_thickness_m, DiscModel, disc_mesh
-from squeal.solve.cea import complex_modes, instability_threshold
 
 __all__ = [
     "BASELINE_ABUTMENT_N_PER_M",
@@ -720,8 +720,6 @@ def assign(episodes: pd.DataFrame, refs: dict, gate=0.08, kc_weight=0.5, kc_span
     :func:`squeal.chapters.ch7.tables.label_episodes`).  For a mu sweep pass
     ``kc_span=0.6``.
     """
-    from scipy.optimize import linear_sum_assignment
-
     labels = list(refs)
     ep = episodes[episodes["significant"]] if significant_only else episodes
     out = {m: None for m in labels}

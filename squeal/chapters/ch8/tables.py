@@ -45,21 +45,20 @@ that before comparing.
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import lru_cache, partial
 
 import numpy as np
-import pandas as pd
 
+from squeal.chapters.ch7.tables import mode_matches
 from squeal.chapters.ch8 import studies as pm
-from squeal.thesis.coupled import CoupledOptions
-from squeal.io.data import load_table
 from squeal.thesis.components import disc_model
-from squeal.validation.table.table import NO_COUNTERPART, ComparisonTable, Row, compare, round_sig, row
+from squeal.thesis.coupled import CoupledOptions
+from squeal.validation.published import published, published_value
+from squeal.validation.table import NO_COUNTERPART, ComparisonTable, Row, compare, round_sig, row
 
 __all__ = [
     "THESIS_ANGLE_OFFSET_DEG",
     "SLOT_COUNTS",
-    "published",
     "results",
     "matches",
     "setup_table",
@@ -89,19 +88,7 @@ def _sig(x, digits=6):
     return round_sig(x, digits)
 
 
-@lru_cache(maxsize=1)
-def _published():
-    return load_table("ch8_published").set_index("id")
-
-
-def published() -> pd.DataFrame:
-    """``data/ch8_published.csv`` indexed by id (a copy)."""
-    return _published().copy()
-
-
-def _pv(key):
-    p = _published().loc[key]
-    return float(p["value"]), str(p["provenance"])
+_pv = partial(published_value, 8)
 
 
 @lru_cache(maxsize=1)
@@ -115,8 +102,7 @@ def results(res=None) -> dict:
 
 
 def _ch7_mid_f(letter):
-    from squeal.chapters.ch7.tables import published as p7
-    p = p7()
+    p = published(7)
     return 0.5 * (float(p.loc[f"{letter}_f_lo", "value"]) + float(p.loc[f"{letter}_f_hi", "value"]))
 
 
@@ -429,7 +415,6 @@ def distribution_table(res=None) -> ComparisonTable:
     rows.append(_row_holds("trailing: mode F absent (1 = holds)", "trl_no_F", mt["F"] is None,
                            "no significant mode of ours near F's 10.2-10.4 kHz",
                            "we still find a significant mode at F's frequency"))
-    from squeal.chapters.ch7.tables import mode_matches
     c_base = mode_matches(24.0).get("C")
     rows += _rows_real("leading (baseline): mode C max real part", "lead_re_max",
                        None if c_base is None else float(c_base["max_sigma"]),
@@ -507,7 +492,7 @@ def free_disc_table() -> ComparisonTable:
     second row of Table 8.2 is that same one-diameter mode, as the frequency
     ratios of Tables 8.1 and 8.2 show, though it is labelled circumferential).
     """
-    p = _published()
+    p = published(8)
     rows = []
     for grp, case in (("table8_1", "almmc"), ("table8_2", "e8000"), ("table8_3", "rigid_disc")):
         sel = p[p["group"] == grp]
@@ -591,7 +576,7 @@ def slots_table() -> ComparisonTable:
     modes of each diametral order.  Separations compared with the 25 %
     tolerance of second-order quantities.
     """
-    p = _published()
+    p = published(8)
     rows = []
     for n in SLOT_COUNTS:
         d = _doublets(n).set_index("order")
@@ -641,7 +626,7 @@ def slots_variant_table() -> ComparisonTable:
     reading, not used elsewhere (the coupled rotation study keeps the
     coupled model's slots).
     """
-    p = _published()
+    p = published(8)
     rows = []
     for n in SLOT_COUNTS[1:]:
         d = _doublets(n, RUBBING_R_MIN_M).set_index("order")

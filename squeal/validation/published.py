@@ -1,0 +1,90 @@
+"""The thesis's published values: one accessor for every chapter's ``data/chN_published.csv``.
+
+Each chapter's table is indexed by ``id`` and carries ``value``, ``unit`` and
+``provenance`` columns (plus chapter-specific ones such as ``group``); the
+accessor adds ``unit_of_digit``, one unit of the last digit as printed
+(:func:`printed_unit`), which the Ch 6 rows use as their tolerance scale.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+import pandas as pd
+
+from squeal.io.data import data_path, load_table
+
+__all__ = ["CHAPTERS", "published", "published_value", "printed_unit", "raw_table"]
+
+#: The chapters with a table of published values.
+CHAPTERS = (4, 5, 6, 7, 8)
+
+
+def raw_table(name: str) -> pd.DataFrame:
+    """Table ``name`` with every cell as printed (strings), for the printed precision.
+
+    Examples
+    --------
+    >>> raw_table("ch6_published").set_index("id").loc["eq649_slope", "value"]
+    '47.221'
+    """
+    with data_path(name).open("r", encoding="utf-8") as f:
+        return pd.read_csv(f, comment="#", dtype=str, skipinitialspace=True)
+
+
+def printed_unit(text: str) -> float:
+    """One unit of the last printed digit of a number as printed (``'0.4220'`` -> 1e-4).
+
+    Examples
+    --------
+    >>> printed_unit("0.4220"), printed_unit("1.59e-2")
+    (0.0001, 0.0001)
+    """
+    t = str(text).strip().lower()
+    mant, _, exp = t.partition("e")
+    dec = len(mant.split(".")[1]) if "." in mant else 0
+    return 10.0 ** (-dec + (int(exp) if exp else 0))
+
+
+def _unit_or_nan(text) -> float:
+    try:
+        return printed_unit(text)
+    except ValueError:
+        return np.nan
+
+
+@lru_cache(maxsize=None)
+def _table(chapter: int) -> pd.DataFrame:
+    if chapter not in CHAPTERS:
+        raise ValueError(f"chapter must be one of {CHAPTERS}, got {chapter!r}")
+    df = load_table(f"ch{chapter}_published").set_index("id")
+    raw = raw_table(f"ch{chapter}_published").set_index("id")
+    df["unit_of_digit"] = [_unit_or_nan(v) for v in raw["value"]]
+    return df
+
+
+def published(chapter: int) -> pd.DataFrame:
+    """``data/ch{chapter}_published.csv`` indexed by id, with ``unit_of_digit`` (a copy).
+
+    Examples
+    --------
+    >>> published(6).loc["eq649_slope", ["value", "unit_of_digit"]].tolist()
+    [47.221, 0.001]
+    """
+    return _table(int(chapter)).copy()
+
+
+def published_value(chapter: int, key: str, digit: bool = False) -> tuple:
+    """``(value, provenance)`` of one published number, or ``(value, unit_of_digit, provenance)``.
+
+    Examples
+    --------
+    >>> value, where = published_value(7, "A_f_lo")
+    >>> value
+    8917.0
+    """
+    p = _table(int(chapter)).loc[key]
+    if digit:
+        return float(p["value"]), float(p["unit_of_digit"]), str(p["provenance"])
+    return float(p["value"]), str(p["provenance"])
