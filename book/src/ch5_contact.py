@@ -330,7 +330,7 @@ plt.show()
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Standard deviation of the nodal forces (population, 53 nodes) and nodes in contact against the friction-material modulus (thesis Fig 5.11; the thesis's two printed counts as open squares). The thesis's std at 8000 MPa (Table 5.1, both abutments) is the open circle.", "name": "fig-ch5-fig511"}}
 E = np.array(ct5.MODULI_PA)
 sums = [ct5.summary(ct5.solve("inboard", 0.4, 10.0, "both", e)) for e in E]
-pub = ct5.published()["value"]
+pub = published(5)["value"]
 fig, ax = plt.subplots(1, 2, figsize=(9, 3.2))
 ax[0].plot(E / 1e6, [s["std_n"] for s in sums], "o-", label="ours")
 ax[0].plot([8000], [pub["t51_std_both"]], "o", mfc="none", color="C3", label="thesis, Table 5.1")

@@ -238,7 +238,7 @@ fits = pd.concat(
 fits.round(2).set_index(["path", "fit"])
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 6.12 recomputed. Left: K against line pressure (program path: points; exact functions: line), with eq 6.49, the least-squares line through the origin, and the three single values the thesis quotes. Right: K/P, which falls by 17 % from 1 to 11 bar: K is not proportional to P.", "name": "fig-ch6-fig612"}}
-pub = gt.published()
+pub = published(6)
 p = np.linspace(0.5, 11.5, 200)
 fig, ax = plt.subplots(1, 2, figsize=(10.5, 3.6))
 ax[0].plot(p, _interface_stiffness.thesis_contact_stiffness(p) * 1e-6, "k-", label="exact functions")

@@ -384,7 +384,7 @@ print(tables["material"])
 print(tables["slots"])
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Doublet separation f2 - f1 against the number of slots for orders 2-8: our slotted discs (lines), the thesis's Table 8.4 (circles) and the variant with slots only under the friction face (dotted). Cf. thesis Fig 8.13.", "name": "fig-ch8-splits"}}
-pub = pt.published()
+pub = published(8)
 th_split = {}
 for n in pt.SLOT_COUNTS:
     rows = [(k, pub.loc[f"t84_s{n}_o{k}_f2", "value"] - pub.loc[f"t84_s{n}_o{k}_f1", "value"]) for k in range(2, 9)]

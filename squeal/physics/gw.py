@@ -120,8 +120,8 @@ def _gl_sum(n: float, h: np.ndarray) -> np.ndarray:
 def gw_integral(n, h):
     r"""Greenwood–Williamson integral ``F_n(h)`` for Gaussian summit heights.
 
-    .. math:: F_n(h) = \\frac{1}{\\sqrt{2\\pi}} \\int_h^\\infty (s-h)^n e^{-s^2/2}\\,ds
-              = \\frac{\\Gamma(n+1)}{\\sqrt{2\\pi}} e^{-h^2/4} D_{-n-1}(h)
+    .. math:: F_n(h) = \frac{1}{\sqrt{2\pi}} \int_h^\infty (s-h)^n e^{-s^2/2}\,ds
+              = \frac{\Gamma(n+1)}{\sqrt{2\pi}} e^{-h^2/4} D_{-n-1}(h)
 
     (thesis eqs 6.18–6.20, §6.2.3.1), with ``D`` the parabolic cylinder
     function.  Evaluation, all to about 1e-14 relative:

@@ -7,6 +7,7 @@ The counts, numbers and totals below are derived by hand from the deck text
 from __future__ import annotations
 
 import math
+import os
 import sys
 from pathlib import Path
 
@@ -14,9 +15,11 @@ import numpy as np
 import pytest
 
 from squeal.io import deck
-from squeal.io.data import DATA_DIR, load_table
+from squeal.io.data import load_table
 
-THESIS = Path("/work/shared/thesis/000_95174b86c938f165.txt")
+REPO = Path(__file__).resolve().parents[2]
+#: The OCR text of the thesis (not part of the repository): set SQUEAL_THESIS_TEXT to its path.
+THESIS = Path(os.environ.get("SQUEAL_THESIS_TEXT", "thesis-text-not-given"))
 STATIONS_MM = [68, 78.5, 89.5, 98.5, 107.5, 120]
 
 
@@ -428,13 +431,13 @@ def test_tables_have_provenance_and_units():
         assert "provenance" in t.columns and t["provenance"].notna().all(), name
 
 
-@pytest.mark.skipif(not THESIS.is_file(), reason="thesis text not available")
+@pytest.mark.skipif(not THESIS.is_file(), reason="SQUEAL_THESIS_TEXT (the thesis OCR text) not set")
 def test_transcription_is_reproducible(tmp_path):
-    sys.path.insert(0, str(DATA_DIR.parent / "tools"))
+    sys.path.insert(0, str(REPO / "tools"))
     try:
         import transcribe_decks
     finally:
         sys.path.pop(0)
     transcribe_decks.main(THESIS, tmp_path)
     for f in sorted(tmp_path.glob("*.csv")):
-        assert f.read_bytes() == (DATA_DIR / f.name).read_bytes(), f.name
+        assert f.read_bytes() == (REPO / "data" / f.name).read_bytes(), f.name

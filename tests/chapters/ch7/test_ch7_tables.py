@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from squeal.chapters.ch7 import tables as st
+from squeal.validation.published import published
 from squeal.validation.table import STAND_IN, STATUSES
 
 
@@ -18,7 +19,7 @@ def tables():
 
 
 def test_rows_are_complete(tables):
-    pub = st.published()
+    pub = published(7)
     for name, t in tables.items():
         for r in t.rows:
             assert r.status in (*STATUSES, STAND_IN)
@@ -69,7 +70,7 @@ def test_unmatched_modes_have_no_counterpart_rows(tables):
 
 
 def test_published_table_is_complete():
-    p = st.published()
+    p = published(7)
     assert p.index.is_unique
     assert {"A_kc_lo", "F_re_max", "ks240_G_f_lo", "p425_out_im", "C_implied_order"} <= set(p.index)
     assert p["provenance"].str.len().min() > 5

@@ -12,6 +12,7 @@ variants of ``data/pad_node_readings.csv``.
 from __future__ import annotations
 
 import math
+import os
 from pathlib import Path
 
 import numpy as np
@@ -20,7 +21,8 @@ import pytest
 from squeal.io import deck
 from squeal.thesis import components as models
 
-THESIS = Path("/work/shared/thesis/000_95174b86c938f165.txt")
+#: The OCR text of the thesis (not part of the repository): set SQUEAL_THESIS_TEXT to its path.
+THESIS = Path(os.environ.get("SQUEAL_THESIS_TEXT", "thesis-text-not-given"))
 SIDES = {"inboard": 0, "outboard": 10000}
 # trailing node -> (leading partner, dtheta deg, dr m) of the printed defects
 PRIMARY = {842: (19, -1.0, 0.0), 1042: (2, 0.0, 0.5e-3), 1048: (5, -1.33, 0.0)}
@@ -138,7 +140,7 @@ def test_readings_table_is_consistent():
             assert row["theta_deg"] == pytest.approx(60.0 - n.loc[p, "theta_deg"], abs=1e-9)
 
 
-@pytest.mark.skipif(not THESIS.is_file(), reason="thesis text not available")
+@pytest.mark.skipif(not THESIS.is_file(), reason="SQUEAL_THESIS_TEXT (the thesis OCR text) not set")
 def test_literal_row_is_the_printed_line():
     lines = THESIS.read_text(encoding="utf-8").split("\n")
     assert lines[3659 - 1].strip() == "N,838,107.5E-3,60"

@@ -6,11 +6,11 @@ verdict rules; nbval pins the printed tables.  This file checks the published da
 """
 
 from squeal.chapters.ch8 import studies as pm
-from squeal.chapters.ch8 import tables as pt
+from squeal.validation.published import published
 
 
 def test_published_table():
-    p = pt.published()
+    p = published(8)
     assert p.index.is_unique
     assert p["provenance"].str.len().min() > 0
     assert p["unit"].notna().all()

@@ -11,6 +11,7 @@ import pytest
 from squeal.chapters.ch4 import tables as mt
 from squeal.physics.analytic import annular_plate_frequencies
 from squeal.thesis.components import disc_radii_m, pad_model, pad_model_backplate
+from squeal.validation.published import published
 
 
 @pytest.fixture(scope="module")
@@ -39,7 +40,7 @@ def test_pad_modes_of_another_type_are_stand_ins(tables):
 
 
 def test_published_rows_have_provenance():
-    p = mt.published()
+    p = published(4)
     assert p.index.is_unique
     assert p["provenance"].str.len().min() > 5
     assert set(p["group"]) == {"disc_fe", "disc_exp", "disc_claim", "table41", "pad_fe", "pad_exp",

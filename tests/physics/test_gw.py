@@ -278,23 +278,3 @@ def test_appendix_close_to_exact_within_reading_uncertainty_at_low_load():
 def test_bad_input_raises(call, match):
     with pytest.raises(ValueError, match=match):
         call()
-
-
-# ----------------------------------------------------------------------------- comparison tables
-# (statuses are not pinned: tests/test_verdicts.py checks that each follows from the verdict rules)
-@pytest.fixture(scope="module")
-def tables():
-    return gt.all_tables()
-
-
-def test_tables_text_is_deterministic(tables):
-    again = gt.all_tables()
-    for k, t in tables.items():
-        assert t.to_text() == again[k].to_text()
-
-
-def test_printed_unit():
-    assert gt.printed_unit("0.4220") == pytest.approx(1e-4)
-    assert gt.printed_unit("1063627") == 1.0
-    assert gt.printed_unit("2e-4") == pytest.approx(1e-4)
-    assert gt.printed_unit("1.59e-2") == pytest.approx(1e-4)

@@ -12,6 +12,7 @@ import pytest
 from squeal.chapters.ch5 import tables as T
 from squeal.io import deck
 from squeal.thesis import pad_contact as _pad_contact
+from squeal.validation.published import published
 
 
 @pytest.fixture(scope="module")
@@ -35,7 +36,7 @@ def test_tables_print_deterministically(tables):
 
 
 def test_published_numbers_are_the_thesis_values():
-    p = T.published()["value"]
+    p = published(5)["value"]
     assert p["t51_max_both"] == 109.5 and p["t51_std_both"] == 33.902
     assert p["max_inboard_mu0"] == 114.9 and p["n_outboard_mu0"] == 50 and p["n_outboard_mu04"] == 38
     # the counts read off the Appendix II forces are what the data say

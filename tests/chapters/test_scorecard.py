@@ -8,7 +8,7 @@ import pytest
 from squeal.chapters.scorecard import STAND_IN_COLUMN, markdown_summary, scorecard
 from squeal.validation.table import STATUSES
 
-README = Path(__file__).resolve().parent.parent / "README.md"
+README = Path(__file__).resolve().parents[2] / "README.md"
 
 
 @pytest.fixture(scope="module")
