@@ -44,10 +44,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from squeal.chapters.ch4 import tables as mt
+from squeal import ccx_available, declared_deviations
 from squeal.chapters.ch4 import plots as pm
-from squeal.io.export import ccx_available
-from squeal.validation.table import declared_deviations
+from squeal.chapters.ch4 import tables as mt
 
 pd.set_option("display.precision", 1)
 pd.set_option("display.max_colwidth", None)

@@ -46,12 +46,9 @@ import numpy as np
 import pandas as pd
 from IPython.display import HTML
 
-from squeal.chapters.ch5 import tables as ct5
-from squeal.io import deck
+from squeal import declared_deviations, piston_area, published
 from squeal.chapters.ch5 import plots as pc
-from squeal.thesis.pad_contact import piston_area
-from squeal.validation.table import declared_deviations
-from squeal.thesis import pad_contact as _pad_contact
+from squeal.chapters.ch5 import tables as ct5
 
 pd.set_option("display.precision", 3)
 pd.set_option("display.max_colwidth", None)
@@ -406,7 +403,7 @@ ct5.penalty_convergence()
 # Chapter 7 can run with the thesis's forces (faithful) or with ours (recomputed):
 
 # %%
-f7 = pd.DataFrame({side: _pad_contact.ch5_force_distribution(side).to_numpy() for side in ("inboard", "outboard")},
+f7 = pd.DataFrame({side: ct5.ch5_force_distribution(side).to_numpy() for side in ("inboard", "outboard")},
                   index=pd.RangeIndex(1, 54, name="pair"))
 print(f"sums: inboard {f7.inboard.sum():.2f} N, outboard {f7.outboard.sum():.2f} N; "
       f"nodes in contact {int((f7.inboard > 0).sum())} / {int((f7.outboard > 0).sum())}")

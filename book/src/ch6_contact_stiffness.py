@@ -43,12 +43,10 @@ import numpy as np
 import pandas as pd
 from IPython.display import HTML
 
-from squeal.physics import gw
-from squeal.thesis import gw_appendix as ap
+from squeal import declared_deviations, load_table, published
+from squeal.chapters.ch6 import appendix as ap
+from squeal.chapters.ch6 import gw, interface_stiffness
 from squeal.chapters.ch6 import tables as gt
-from squeal.io.data import load_table
-from squeal.validation.table import declared_deviations
-from squeal.thesis import interface_stiffness as _interface_stiffness
 
 pd.set_option("display.precision", 4)
 plt.rcParams.update({"figure.dpi": 90, "savefig.dpi": 90, "font.size": 9})
@@ -178,7 +176,7 @@ gt.omega_yield_needed().round(2)
 fig, ax = plt.subplots(1, 2, figsize=(10, 3.4))
 t2 = load_table("ch6_table6_2").set_index("surface")
 sf = load_table("ch6_surfaces").set_index("surface")
-base = _interface_stiffness.thesis_interface()
+base = interface_stiffness.thesis_interface()
 for a_, w in zip(ax, ("pad", "disc")):
     srf = base.surface(w)
     ys = np.logspace(0, 3.3, 120) * 1e6
@@ -241,7 +239,7 @@ fits.round(2).set_index(["path", "fit"])
 pub = published(6)
 p = np.linspace(0.5, 11.5, 200)
 fig, ax = plt.subplots(1, 2, figsize=(10.5, 3.6))
-ax[0].plot(p, _interface_stiffness.thesis_contact_stiffness(p) * 1e-6, "k-", label="exact functions")
+ax[0].plot(p, interface_stiffness.thesis_contact_stiffness(p) * 1e-6, "k-", label="exact functions")
 ax[0].plot(run.pressure_bar, run.k_graph_n_per_m * 1e-6, "o", color="C3", ms=4, label="program path (Appendix I)")
 ax[0].plot(p, pub.loc["eq649_slope", "value"] * p, "C0--", label="eq 6.49: 47.221 P")
 s0 = fits[(fits.path == "program")].slope_mn_per_m_per_bar.iloc[0]
@@ -251,7 +249,7 @@ ax[0].plot(pub.loc["p_similar_load", "value"], pub.loc["k_similar_load", "value"
 ax[0].plot(10, load_table("ch6_table6_4").set_index("case").loc["measured pad", "k_10bar_mn_per_m"], "x", color="k", ms=7, label="481.4 at 10 bar (Table 6.4)")
 ax[0].set(xlabel="line pressure (bar)", ylabel="K (MN/m)", xlim=(0, 11.5), ylim=(0, 580))
 ax[0].legend(fontsize=7)
-ax[1].plot(p, _interface_stiffness.thesis_contact_stiffness(p) * 1e-6 / p, "k-", label="exact functions")
+ax[1].plot(p, interface_stiffness.thesis_contact_stiffness(p) * 1e-6 / p, "k-", label="exact functions")
 ax[1].plot(run.pressure_bar, run.k_graph_n_per_m * 1e-6 / run.pressure_bar, "o", color="C3", ms=4, label="program path")
 ax[1].axhline(pub.loc["eq649_slope", "value"], color="C0", ls="--", label="eq 6.49")
 ax[1].set(xlabel="line pressure (bar)", ylabel="K / P (MN/m per bar)", xlim=(0, 11.5))
@@ -277,13 +275,13 @@ print(gt.load_stiffness_table())
 # 57.6 to 47.8 MN/m per bar over 1–11 bar, so a single proportional law is a rough summary.
 #
 # The positive-separation limit is far away: with the disc constant $c = 1.06$ MN it is
-# reached only at about 2 600 bar (`_interface_stiffness.max_pressure_bar()`); beyond it the functions raise a
+# reached only at about 2 600 bar (`interface_stiffness.max_pressure_bar()`); beyond it the functions raise a
 # `ValueError`.
 
 # %%
-print(f"largest line pressure with h > 0: {_interface_stiffness.max_pressure_bar():.0f} bar")
+print(f"largest line pressure with h > 0: {interface_stiffness.max_pressure_bar():.0f} bar")
 try:
-    _interface_stiffness.thesis_contact_stiffness(3000.0)
+    interface_stiffness.thesis_contact_stiffness(3000.0)
 except ValueError as err:
     print("ValueError:", err)
 
@@ -372,7 +370,7 @@ print(gt.sensitivity_table("eq6.30").to_text(reasons=False))
 # **Finding.** $\pi/4\times46.84^2$ mm² × 1 MPa is 1723.2 N, not 1735 N. The force the thesis
 # actually used everywhere — 173.5 N per bar in Appendix I, 1734.9 N in the Ch 7 stability
 # deck — is $\pi/4\times(47.0\ \text{mm})^2\times1$ MPa. We use 1734.9 N at 10 bar
-# (`_interface_stiffness.line_force`, declared deviation `ch6-piston-force`); with 1723.2 N the stiffness at
+# (`interface_stiffness.line_force`, declared deviation `ch6-piston-force`); with 1723.2 N the stiffness at
 # 10 bar would be 0.6 % lower.
 
 # %% tags=["hide-input"]

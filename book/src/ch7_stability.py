@@ -48,12 +48,10 @@ import numpy as np
 import pandas as pd
 from IPython.display import HTML
 
-from squeal.thesis import coupled_analysis as ca
+from squeal import complex_modes, coupled_model, declared_deviations, match_modes
+from squeal.chapters.ch7 import analysis as ca
 from squeal.chapters.ch7 import plots as ps
 from squeal.chapters.ch7 import tables as st
-from squeal.thesis.coupled import coupled_model
-from squeal.solve.cea import complex_modes, match_modes
-from squeal.validation.table import declared_deviations
 
 pd.set_option("display.precision", 1)
 pd.set_option("display.width", 140)

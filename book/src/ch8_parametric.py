@@ -54,10 +54,10 @@ import numpy as np
 import pandas as pd
 from IPython.display import HTML
 
+from squeal import declared_deviations, published
+from squeal.chapters.ch8 import plots as pp
 from squeal.chapters.ch8 import studies as pm
 from squeal.chapters.ch8 import tables as pt
-from squeal.chapters.ch8 import plots as pp
-from squeal.validation.table import declared_deviations
 
 pd.set_option("display.precision", 1)
 pd.set_option("display.width", 140)

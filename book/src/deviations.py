@@ -8,7 +8,7 @@
 # %% tags=["remove-input"]
 import pandas as pd
 from IPython.display import HTML
-from squeal.validation.table import declared_deviations
+from squeal import declared_deviations
 
 pd.set_option("display.max_colwidth", None)
 dev = declared_deviations()

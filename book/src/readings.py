@@ -33,7 +33,6 @@ import pandas as pd
 from IPython.display import HTML
 
 from squeal.chapters import readings as rd
-from squeal.io import deck
 
 pd.set_option("display.max_colwidth", None)
 
@@ -62,7 +61,7 @@ HTML(tab.to_html(index=False))
 # %%
 # NBVAL_CHECK_OUTPUT
 for reading in ("literal", "primary", "mirror"):
-    un = deck.unpaired_back_face_nodes("inboard", node_reading=reading)
+    un = rd.unpaired_back_face_nodes("inboard", node_reading=reading)
     print(f"{reading:8s}: " + ("none" if un.empty else ", ".join(
         f"{int(n)} (dtheta {r.dtheta_deg:+.2f} deg, dr {1e3 * r.dr_m:+.2f} mm)"
         for n, r in un.iterrows())))

@@ -40,7 +40,7 @@ print(card.to_string(index=False))
 # %% tags=["remove-input"]
 import pandas as pd
 from IPython.display import HTML
-from squeal.io.data import load_table
+from squeal import load_table
 
 pd.set_option("display.max_colwidth", None)
 HTML(load_table("tolerances").fillna("").to_html(index=False))

@@ -35,9 +35,11 @@ import pandas as pd
 from squeal.chapters.ch7.tables import label_episodes
 from squeal.chapters.ch8 import studies as pm
 from squeal.io.data import load_table
+from squeal.io.deck import unpaired_back_face_nodes
 from squeal.thesis import coupled_analysis as ca
 
 __all__ = [
+    "unpaired_back_face_nodes",
     "Reading",
     "READINGS",
     "reading",
