@@ -30,7 +30,7 @@ book: $(STAMP)
 	@echo "book written to book/_build/html/index.html"
 
 test: $(STAMP)
-	$(BIN)/python -m pytest --nbval-lax tests book
+	$(BIN)/python -m pytest --doctest-modules squeal --nbval-lax tests book
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/run.py

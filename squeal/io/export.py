@@ -242,7 +242,14 @@ def write_vtu(path, mesh, point_data=None):
 
 
 def ccx_available():
-    """Path of the ``ccx`` executable, or None."""
+    """Path of the ``ccx`` executable, or None.
+
+    Examples
+    --------
+    >>> path = ccx_available()
+    >>> path is None or path.endswith("ccx")
+    True
+    """
     return shutil.which("ccx")
 
 

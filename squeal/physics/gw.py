@@ -146,6 +146,11 @@ def gw_integral(n, h):
     -------
     float or ndarray
         ``F_n(h)``; a float when both inputs are scalars.
+
+    Examples
+    --------
+    >>> round(gw_integral(1.5, 2.0), 6)
+    0.006648
     """
     n_a = _finite("n", n)
     if np.any(n_a < 0):
@@ -430,6 +435,11 @@ def contact_stiffness(load, c, rms):
     ValueError
         For non-positive or non-finite input, or a load beyond the
         positive-separation limit ``P < 0.430 c``.
+
+    Examples
+    --------
+    >>> round(contact_stiffness(100.0, 1e6, 1e-6) / 1e6, 1)
+    387.1
     """
     p = _positive("load", load, "N")
     c_ = float(_positive("c", c, "N"))

@@ -455,6 +455,16 @@ def complex_modes(K, M, C=None, fmin_hz=0.0, fmax_hz=None, method="direct", *,
         Eigenvectors (original DOFs), ``v^H M v = 1``, largest entry real > 0.
     info : dict
         Only with ``return_info=True``.
+
+    Examples
+    --------
+    A two-DOF system with a non-symmetric (friction-like) stiffness flutters:
+
+    >>> import numpy as np
+    >>> K = np.array([[2.0, 1.5], [-1.0, 2.0]]) * 1e6
+    >>> s, V = complex_modes(K, np.eye(2))
+    >>> np.round(s / (2 * np.pi), 1)
+    array([-66.1+234.6j,  66.1+234.6j])
     """
     t0 = time.perf_counter()
     n = _check_square("K", K)
@@ -524,6 +534,13 @@ def match_modes(s_ref, s, V_ref=None, V=None, mac_weight=0.0):
 
     Optionally adds ``mac_weight * (1 - MAC)``.  Returns index arrays
     ``(i_ref, j)`` of matched pairs.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> i, j = match_modes(np.array([1.0 + 10j, 2.0 + 20j]), np.array([2.1 + 20j, 1.1 + 10j]))
+    >>> j.tolist()
+    [1, 0]
     """
     s_ref = np.asarray(s_ref)
     s = np.asarray(s)

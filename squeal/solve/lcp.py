@@ -642,6 +642,16 @@ def solve_contact(
     ContactError
         No node comes into contact; the load cannot be carried; the body is
         unrestrained; the iteration does not converge; equilibrium is violated.
+
+    Examples
+    --------
+    A spring of 1 MN/m pushed by 100 N onto the floor through its lower node:
+
+    >>> import numpy as np
+    >>> K = np.array([[1.0, -1.0], [-1.0, 1.0]]) * 1e6
+    >>> r = solve_contact(K, np.array([0.0, -100.0]), normal_dofs=[0])
+    >>> r.normal_forces, r.displacements
+    (array([100.]), array([ 0.    , -0.0001]))
     """
     p = _validate(K, f, normal_dofs, tangent_dofs, mu, gap, normal_sign, tangent_direction)
     _check_tol(tol, max_iter)

@@ -124,6 +124,13 @@ def sweep(build_system: Callable, values: Sequence, *, kind="system", fmin_hz=0.
     ``method='projected', basis=...`` instead projects the full matrices at
     every point.  With a process pool, limit BLAS threads per worker (e.g.
     ``OPENBLAS_NUM_THREADS=1``) to avoid oversubscription.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> res = sweep(lambda p: (np.array([[2.0, p], [-1.0, 2.0]]) * 1e6, np.eye(2)), [0.0, 0.5, 1.5])
+    >>> res.table.query("unstable")[["param", "branch"]].values.tolist()
+    [[0.5, 1.0], [1.5, 1.0]]
     """
     values = list(values)
     if kind not in ("system", "modes"):

@@ -25,6 +25,13 @@ def mac_matrix(A, B, M=None):
     r"""Complex modal assurance criterion ``|a_i^H W b_j|^2 / ((a_i^H W a_i)(b_j^H W b_j))``.
 
     ``W = M`` if given, else the identity.  Values in [0, 1].
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> mac_matrix(np.eye(2), np.array([[1.0, 1.0], [0.0, 1.0]])).round(2)
+    array([[1. , 0.5],
+           [0. , 0.5]])
     """
     A = np.atleast_2d(np.asarray(A).T).T
     B = np.atleast_2d(np.asarray(B).T).T
@@ -67,6 +74,14 @@ def track_modes(modes, *, mac_min=0.3, mac_sure=0.9, max_rel_jump=0.2, tie_weigh
     Returns
     -------
     list of int ndarrays (``None`` for skipped points)
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from squeal.solve.cea import complex_modes
+    >>> modes = [complex_modes(np.array([[2.0, p], [-1.0, 2.0]]) * 1e6, np.eye(2)) for p in (0.0, 0.5)]
+    >>> [labels.tolist() for labels in track_modes(modes)]
+    [[0, 1], [0, 1]]
     """
     labels: list = []
     next_label = 0

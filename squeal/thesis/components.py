@@ -475,6 +475,12 @@ def disc_model(radii_m=None, thickness_m=None, n_segments: int = 60, E_pa=None, 
     Returns
     -------
     DiscModel
+
+    Examples
+    --------
+    >>> disc = disc_model()
+    >>> disc.natural_frequencies(1000.0, 3000.0).round(0)
+    array([1129., 1129., 1939., 1939.])
     """
     if inner_edge not in _INNER_EDGES:
         raise ValueError(f"inner_edge must be one of {sorted(_INNER_EDGES)}, got {inner_edge!r}")
@@ -570,6 +576,11 @@ def pad_model(side: str = "inboard", E_backplate_pa=None, E_friction_pa=None, nu
     ValueError
         If ``side`` or ``node_reading`` is not valid, or a material value is
         not positive.
+
+    Examples
+    --------
+    >>> pad_model("inboard").natural_frequencies(1000.0, 6000.0).round(0)
+    array([2619., 4613., 5757.])
     """
     mesh = pad_mesh(side, E_backplate_pa, E_friction_pa, nu, rho_backplate, rho_friction, supports,
                     node_reading)

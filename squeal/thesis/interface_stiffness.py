@@ -129,6 +129,11 @@ def thesis_contact_stiffness(pressure_bar):
     -------
     float or ndarray
         ``K`` in N/m (float for scalar input).
+
+    Examples
+    --------
+    >>> round(thesis_contact_stiffness(10.0) / 1e6, 1)  # MN/m at 10 bar
+    487.2
     """
     p = _finite("pressure_bar", pressure_bar)
     if np.any(p <= 0):

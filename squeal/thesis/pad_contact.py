@@ -64,7 +64,13 @@ _BAR = 1e5
 
 
 def piston_area() -> float:
-    """Effective piston area A = FTOT / (10 bar), m^2 (STABILITY deck line 4255)."""
+    """Effective piston area A = FTOT / (10 bar), m^2 (STABILITY deck line 4255).
+
+    Examples
+    --------
+    >>> round(piston_area() * 10e5, 1)  # load at 10 bar, N
+    1734.9
+    """
     return float(deck.stability_parameters()["FTOT"]) / (10 * _BAR)
 
 
@@ -242,6 +248,12 @@ def thesis_pad_contact(
         [0, 1), non-positive modulus.
     ContactError
         No contact, load not carried, non-convergence, equilibrium violated.
+
+    Examples
+    --------
+    >>> r = thesis_pad_contact("inboard", mu=0.4, pressure_bar=10.0)
+    >>> r.n_contact
+    40
     """
     _check_common(side, mu, pressure_bar, abutment, friction_modulus_pa)
     system = _pad_system(side, float(friction_modulus_pa), abutment)

@@ -451,6 +451,11 @@ def declared_deviations(chapter: str | None = None) -> pd.DataFrame:
 
     Read from ``data/declared_deviations.csv``; ``chapter`` (e.g. ``"6"``)
     filters to one chapter.
+
+    Examples
+    --------
+    >>> declared_deviations("4")["id"].iloc[0]
+    'deck-node-838'
     """
     df = load_table("declared_deviations")
     if chapter is not None:
