@@ -93,8 +93,8 @@ dev[["id", "item", "thesis", "replication", "effect"]]
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Equal-displacement contours of the transverse displacement of the diametral modes 2D-8D on the thesis mesh (one mode of each doublet, scaled to a largest magnitude of 1). The heavy lines are the nodal lines (the thesis's lines marked E): 2n of them, equally spaced, as in Fig 4.7.", "name": "fig-ch4-disc-modes"}}
 fig, axes = plt.subplots(2, 4, figsize=(9, 4.6))
-cs = pm.disc_mode_shapes(axes, disc)
-fig.colorbar(cs, ax=axes, shrink=0.6, label="w / max |w|")
+pm.disc_mode_shapes(disc, axes=axes)
+fig.colorbar(axes.flat[0].collections[0], ax=axes, shrink=0.6, label="w / max |w|")
 plt.show()
 
 # %%
@@ -127,8 +127,8 @@ print(mt.disc_reduced_table())
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Left: difference of each diametral frequency from the experiment (Table 4.2) against the angular definition, four elements across the rubbing surface (the study of Fig 4.3); crosses: the thesis's 6 degree values. Right: difference from the extrapolated frequency against the number of DOFs when both directions are refined (q = 1, 2, 4); the dashed line is the O(h^2) rate.", "name": "fig-ch4-angular"}}
 fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.2))
 thesis_fe = mt.disc_frequency_frame()["thesis_fe_hz"]
-pm.angular_study_plot(a1, mt.angular_study()[exp.index], exp, thesis_fe)
-pm.convergence_plot(a2, mt.convergence_study())
+pm.angular_study_plot(mt.angular_study()[exp.index], exp, thesis_fe, ax=a1)
+pm.convergence_plot(mt.convergence_study(), ax=a2)
 fig.tight_layout()
 plt.show()
 
@@ -180,12 +180,12 @@ print(mt.convergence_table())
 var = mt.disc_variants()
 conv = mt.convergence_study().loc["extrapolated", exp.index]
 fig, ax = plt.subplots(figsize=(6, 3.2))
-pm.frequency_comparison(ax, list(exp.index), {
+pm.frequency_comparison(list(exp.index), {
     "thesis FE (6 deg)": thesis_fe.to_numpy(),
     "ours, 6 deg": var.iloc[0][exp.index].to_numpy(),
     "ours, converged": conv.to_numpy(),
     "ours, clamped inner edge": var.loc["clamped inner edge", exp.index].to_numpy(),
-}, reference=exp.to_numpy())
+}, reference=exp.to_numpy(), ax=ax)
 ax.set_ylim(-30, 60)
 plt.show()
 
@@ -239,7 +239,7 @@ mt.pad_modes("full").round(2)
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Equal-displacement contours of the transverse displacement of our pad modes in 1-14 kHz (full model), over the back face unrolled along the pad (the ears at both upper corners), scaled to 1 on the central part of the pad so that the ears saturate; heavy lines: nodal lines. Labels by the rule above.", "name": "fig-ch4-pad-modes"}}
 fig, axes = plt.subplots(4, 3, figsize=(9, 7.5), constrained_layout=True)
-cs = pm.pad_mode_shapes(axes, pad)
+pm.pad_mode_shapes(pad, axes=axes)
 plt.show()
 
 # %% [markdown]
@@ -287,9 +287,9 @@ print(mt.pad_fe_table("full"))
 full_m = pad.modes(1000, 14000)
 red_m = pad.guyan_modes(pad.master_dofs(), 1000, 14000)
 fig, axes = plt.subplots(1, 3, figsize=(10, 2.6), constrained_layout=True)
-pm.pad_mode_contour(axes[0], pad, full_m.shapes[:, 4], f"IP, full  {full_m.freq_hz[4]:.0f} Hz")
-pm.pad_mode_contour(axes[1], pad, red_m.shapes[:, 4], f"IP, Guyan  {red_m.freq_hz[4]:.0f} Hz")
-pm.pad_mode_contour(axes[2], pad, full_m.shapes[:, 5], f"TE, full  {full_m.freq_hz[5]:.0f} Hz")
+pm.pad_mode_contour(pad, full_m.shapes[:, 4], f"IP, full  {full_m.freq_hz[4]:.0f} Hz", ax=axes[0])
+pm.pad_mode_contour(pad, red_m.shapes[:, 4], f"IP, Guyan  {red_m.freq_hz[4]:.0f} Hz", ax=axes[1])
+pm.pad_mode_contour(pad, full_m.shapes[:, 5], f"TE, full  {full_m.freq_hz[5]:.0f} Hz", ax=axes[2])
 plt.show()
 
 # %%
@@ -309,11 +309,11 @@ mt.pad_master_variants()
 pp = mt.pad_pairing()
 pe = pp[pp["exp_label"].notna()]
 fig, ax = plt.subplots(figsize=(6, 3.2))
-pm.frequency_comparison(ax, pe["thesis_label"].tolist(), {
+pm.frequency_comparison(pe["thesis_label"].tolist(), {
     "thesis FE (reduced)": pe["thesis_hz"].to_numpy(),
     "ours, Guyan (deck masters)": pe["guyan_hz"].to_numpy(),
     "ours, full": pe["full_hz"].to_numpy(),
-}, reference=pe["exp_hz"].to_numpy())
+}, reference=pe["exp_hz"].to_numpy(), ax=ax)
 plt.show()
 
 # %%

@@ -86,7 +86,7 @@ plt.rcParams.update({"figure.dpi": 64, "savefig.dpi": 64, "font.size": 8})
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "The reconstructed load and support of the two pads (thesis Fig 5.3, figure lost), in the deck's cylindrical coordinates. Red: load nodes (support-spring nodes of SUBPAD1 / SUBPAD2); squares: ear nodes held in the leading- and trailing-edge abutment cases; circles: the 53 friction-face nodes that may touch the disc.", "name": "fig-ch5-model"}}
 fig, ax = plt.subplots(1, 2, figsize=(10, 3.6), sharey=True)
 for a, side, load in zip(ax, ("inboard", "outboard"), ("piston", "paw")):
-    pc.model_plan(a, side)
+    pc.model_plan(side, ax=a)
     a.set_title(f"{side} pad ({load} load)", fontsize=9)
 ax[0].legend(fontsize=6.5, loc="lower left")
 fig.tight_layout()
@@ -119,7 +119,7 @@ for side, load in (("inboard", "piston"), ("outboard", "paw")):
               (ct5.thesis_forces(side), "thesis (App. II), mu = 0.4")]
     for f, title in panels:
         ax = fig.add_subplot(2, 3, k, projection="3d")
-        pc.force_bars(ax, f, zmax=125, title=f"{load}: {title}")
+        pc.force_bars(f, zmax=125, title=f"{load}: {title}", ax=ax)
         k += 1
 fig.tight_layout()
 plt.show()
@@ -127,9 +127,9 @@ plt.show()
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "The same forces as a map of the face (N, size and colour), ours at mu = 0.4 beside the thesis's. Under the piston, ours loads the inner and outer edge rows (r = 80.5 and 116.5 mm) much more than the thesis, and the 98.5 and 107.5 mm rows less; under the paw, ours peaks at the trailing finger where the thesis peaks at the leading one.", "name": "fig-ch5-maps"}}
 fig, ax = plt.subplots(2, 2, figsize=(10, 6.4), sharex=True, sharey=True)
 for i, side in enumerate(("inboard", "outboard")):
-    sc = pc.force_map(ax[i, 0], ct5.solve(side, 0.4), vmax=125, title=f"{side}: ours, mu = 0.4")
-    pc.force_map(ax[i, 1], ct5.thesis_forces(side), vmax=125, title=f"{side}: thesis (App. II)")
-fig.colorbar(sc, ax=ax, shrink=0.6, label="nodal force (N)")
+    pc.force_map(ct5.solve(side, 0.4), vmax=125, title=f"{side}: ours, mu = 0.4", ax=ax[i, 0])
+    pc.force_map(ct5.thesis_forces(side), vmax=125, title=f"{side}: thesis (App. II)", ax=ax[i, 1])
+fig.colorbar(ax[-1, 0].collections[0], ax=ax, shrink=0.6, label="nodal force (N)")
 plt.show()
 
 # %% [markdown]
@@ -197,7 +197,7 @@ print(ct5.friction_table())
 fig, ax = plt.subplots(1, 2, figsize=(8.4, 4))
 for a, side, load in zip(ax, ("inboard", "outboard"), ("piston", "paw")):
     st = ct5.nodewise_stats(side)
-    pc.scatter_vs_thesis(a, ct5.solve(side, 0.4), ct5.thesis_forces(side))
+    pc.scatter_vs_thesis(ct5.solve(side, 0.4), ct5.thesis_forces(side), ax=a)
     a.set_title(f"{side} ({load}): r = {st['correlation']:.3f}, rms {st['rms_diff_n']:.1f} N", fontsize=9)
 fig.tight_layout()
 plt.show()
@@ -226,12 +226,12 @@ fig = plt.figure(figsize=(11, 6))
 for i, mu in enumerate((0.0, 0.4)):
     res = ct5.solve("inboard", mu)
     ax = fig.add_subplot(2, 2, i + 1)
-    pc.displaced_shape(ax, res, scale=500, r_min_mm=104)
+    pc.displaced_shape(res, scale=500, r_min_mm=104, ax=ax)
     ax.set_title(f"mu = {mu:g}, displacements x 500", fontsize=9)
     ax = fig.add_subplot(2, 2, i + 3)
-    sc = pc.gap_profile(ax, res)
+    pc.gap_profile(res, ax=ax)
     ax.set_ylim(-0.3, 7)
-fig.colorbar(sc, ax=fig.axes[-1], label="r (mm)")
+fig.colorbar(ax.collections[-1], ax=fig.axes[-1], label="r (mm)")
 fig.tight_layout()
 plt.show()
 
@@ -261,7 +261,7 @@ plt.show()
 fig, ax = plt.subplots(1, 2, figsize=(10, 3.6), sharey=True)
 for a, mu in zip(ax, (0.0, 0.4)):
     res = {p: ct5.solve("inboard", mu, p) for p in (1.0, 5.0, 10.0)}
-    pc.specific_force_curves(a, res)
+    pc.specific_force_curves(res, ax=a)
     areas = [float((q.specific_n_per_m * q.distance_m).sum())
              for q in (ct5.specific_reaction_force(res[p]) for p in (1.0, 5.0, 10.0))]
     a.set_title(f"mu = {mu:g}; areas " + ", ".join(f"{v:.0f}" for v in areas) + " N", fontsize=9)
@@ -292,7 +292,7 @@ print(ct5.pressure_table())
 fig = plt.figure(figsize=(11, 3.5))
 for i, ab in enumerate(("leading", "trailing", "both")):
     ax = fig.add_subplot(1, 3, i + 1, projection="3d")
-    pc.force_bars(ax, ct5.solve("inboard", 0.4, 10.0, ab), zmax=125, title=f"{ab} abutment")
+    pc.force_bars(ct5.solve("inboard", 0.4, 10.0, ab), zmax=125, title=f"{ab} abutment", ax=ax)
 fig.tight_layout()
 plt.show()
 
@@ -322,7 +322,7 @@ print(ct5.abutment_table())
 fig = plt.figure(figsize=(11.5, 3.2))
 for i, E in enumerate(ct5.MODULI_PA):
     ax = fig.add_subplot(1, 4, i + 1, projection="3d")
-    pc.force_bars(ax, ct5.solve("inboard", 0.4, 10.0, "both", E), zmax=125, title=f"E = {E / 1e6:.0f} MPa")
+    pc.force_bars(ct5.solve("inboard", 0.4, 10.0, "both", E), zmax=125, title=f"E = {E / 1e6:.0f} MPa", ax=ax)
 fig.tight_layout()
 plt.show()
 

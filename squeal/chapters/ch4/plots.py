@@ -5,12 +5,15 @@ a largest magnitude of 1, as filled equal-displacement bands with contour
 lines; the zero contour (the nodal lines, marked E in the thesis's plots) is
 drawn heavier.  The disc is drawn over the annulus in the x-y plane
 (Fig 4.7), the pad over its back face unrolled to (arc length along the pad
-at 30 degrees, radius) so both ears show (Fig 4.10).  Functions draw on axes
-given by the caller and return them, so the notebook decides the layout.
+at 30 degrees, radius) so both ears show (Fig 4.10).  Every function takes its
+data first and the axes as the keyword ``ax`` (``axes`` for a grid of panels),
+a new figure's if None; a single panel returns its axes, a grid its figure, so
+the notebook decides the layout (a colorbar's mappable is ``ax.collections[0]``).
 """
 
 from __future__ import annotations
 
+import matplotlib.pyplot as plt
 import matplotlib.ticker as mticker
 import matplotlib.tri as mtri
 import numpy as np
@@ -32,6 +35,20 @@ __all__ = [
 ]
 
 _CMAP = "RdBu_r"
+
+
+
+def _axes(ax, projection=None):
+    """``ax``, or the axes of a new figure if None (the convention of every plot function)."""
+    return plt.figure().add_subplot(projection=projection) if ax is None else ax
+
+
+def _figure(axes, shape=(2, 4)):
+    """``(figure, axes)`` of the given axes, or of a new ``shape`` grid if None."""
+    if axes is None:
+        fig, axes = plt.subplots(*shape, figsize=(11, 5))
+        return fig, axes
+    return np.ravel(axes)[0].figure, axes
 
 
 def _levels(n=11):
@@ -67,29 +84,30 @@ def _contour(ax, tri, w, title, levels):
     return cs
 
 
-def disc_mode_contour(ax, model: DiscModel, shape, title="", levels=None):
+def disc_mode_contour(model: DiscModel, shape, title="", levels=None, ax=None):
     """Equal-displacement contours of one disc mode (free-set vector) over the annulus."""
+    ax = _axes(ax)
     f = model.system.nodal_field(np.asarray(shape, float)[:, None])[:, 2, 0]
-    cs = _contour(ax, disc_triangulation(model), _unit(f), title, _levels() if levels is None else levels)
+    _contour(ax, disc_triangulation(model), _unit(f), title, _levels() if levels is None else levels)
     ax.set_axis_off()
-    return cs
+    return ax
 
 
-def disc_mode_shapes(axes, model: DiscModel, orders=(2, 3, 4, 5, 6, 7, 8), band_hz=(1000.0, 14000.0)):
+def disc_mode_shapes(model: DiscModel, orders=(2, 3, 4, 5, 6, 7, 8), band_hz=(1000.0, 14000.0), axes=None):
     """Fig 4.7: one contour plot per diametral order (the first mode of each doublet)."""
+    fig, axes = _figure(axes)
     m = model.modes(*band_hz)
     cl = model.classify_shapes(m.shapes)
-    cs = None
     for ax, n in zip(np.ravel(axes), orders):
         sel = np.nonzero((cl.order == n) & (cl.nodal_circles == 0))[0]
         if sel.size == 0:
             ax.set_axis_off()
             continue
         j = sel[np.argmin(m.freq_hz[sel])]
-        cs = disc_mode_contour(ax, model, m.shapes[:, j], f"{n}D  {m.freq_hz[j]:.0f} Hz")
+        disc_mode_contour(model, m.shapes[:, j], f"{n}D  {m.freq_hz[j]:.0f} Hz", ax=ax)
     for ax in np.ravel(axes)[len(orders):]:
         ax.set_axis_off()
-    return cs
+    return fig
 
 
 def _pad_back_face(model: PadModel):
@@ -112,7 +130,7 @@ def pad_triangulation(model: PadModel) -> mtri.Triangulation:
     return mtri.Triangulation(x, 1e3 * r, _split_quads(model.mesh.index_of(_pad_back_face(model))))
 
 
-def pad_mode_contour(ax, model: PadModel, shape, title="", levels=None, scale="body"):
+def pad_mode_contour(model: PadModel, shape, title="", levels=None, scale="body", ax=None):
     """Equal-displacement contours of one pad mode (free-set vector) over the back face.
 
     ``scale='body'`` scales w to a largest magnitude of 1 on the central part
@@ -120,6 +138,7 @@ def pad_mode_contour(ax, model: PadModel, shape, title="", levels=None, scale="b
     which often move several times more, saturate and the nodal lines of the
     body stay readable; ``'all'`` scales over the whole face.
     """
+    ax = _axes(ax)
     if scale not in ("body", "all"):
         raise ValueError(f"scale must be 'body' or 'all', got {scale!r}")
     f = np.nan_to_num(model.system.nodal_field(np.asarray(shape, float)[:, None])[:, 2, 0])
@@ -129,34 +148,35 @@ def pad_mode_contour(ax, model: PadModel, shape, title="", levels=None, scale="b
     m = np.abs(f[ref]).max()
     w = np.zeros_like(f)
     w[used] = f[used] / (m if m > 0 else 1.0)
-    cs = _contour(ax, tri, w, title, _levels() if levels is None else levels)
+    _contour(ax, tri, w, title, _levels() if levels is None else levels)
     ax.set_xlabel("along the pad (mm)", fontsize=7)
     ax.set_ylabel("r (mm)", fontsize=7)
     ax.tick_params(labelsize=6)
-    return cs
+    return ax
 
 
-def pad_mode_shapes(axes, model: PadModel, modes=None, band_hz=(1000.0, 14000.0), titles=None):
+def pad_mode_shapes(model: PadModel, modes=None, band_hz=(1000.0, 14000.0), titles=None, axes=None):
     """Fig 4.10: contour plots of the pad modes in the band (or of ``modes``), with their labels."""
+    fig, axes = _figure(axes)
     m = model.modes(*band_hz) if modes is None else modes
     order = np.argsort(m.freq_hz, kind="stable")
     feat = model.shape_features(m.shapes[:, order])
-    cs = None
     for k, ax in enumerate(np.ravel(axes)):
         if k >= order.size:
             ax.set_axis_off()
             continue
         j = order[k]
         t = titles[k] if titles is not None else f"{feat.loc[k, 'label']}  {m.freq_hz[j]:.0f} Hz"
-        cs = pad_mode_contour(ax, model, m.shapes[:, j], t)
-    return cs
+        pad_mode_contour(model, m.shapes[:, j], t, ax=ax)
+    return fig
 
 
-def angular_study_plot(ax, study: pd.DataFrame, experiment: pd.Series, thesis: pd.Series | None = None):
+def angular_study_plot(study: pd.DataFrame, experiment: pd.Series, thesis: pd.Series | None = None, ax=None):
     """Fig 4.3: frequency of each diametral mode against the angular definition, with the experiment.
 
     Plotted as the difference from the experiment (%), one line per order.
     """
+    ax = _axes(ax)
     cols = list(experiment.index)
     for k, c in enumerate(cols):
         ax.plot(study.index, 100 * (study[c] / experiment[c] - 1), "o-", ms=3, color=f"C{k}", label=c)
@@ -170,8 +190,9 @@ def angular_study_plot(ax, study: pd.DataFrame, experiment: pd.Series, thesis: p
     return ax
 
 
-def convergence_plot(ax, study: pd.DataFrame):
+def convergence_plot(study: pd.DataFrame, ax=None):
     """Difference of each diametral frequency from the extrapolated value against the DOF count."""
+    ax = _axes(ax)
     ref = study.loc["extrapolated"]
     s = study.drop(index="extrapolated")
     for k, c in enumerate([c for c in s.columns if c.endswith("D")]):
@@ -186,13 +207,14 @@ def convergence_plot(ax, study: pd.DataFrame):
     return ax
 
 
-def frequency_comparison(ax, labels, series: dict, styles: dict | None = None, reference=None):
+def frequency_comparison(labels, series: dict, styles: dict | None = None, reference=None, ax=None):
     """Figs 4.6 / 4.13: frequencies of several models against the mode (categorical x axis).
 
     ``series`` maps a legend name to frequencies (Hz, NaN = missing), one per
     label.  With ``reference`` (Hz per label, e.g. the experiment) the plot
     shows 100 (f / reference - 1) in % instead of f in kHz.
     """
+    ax = _axes(ax)
     x = np.arange(len(labels))
     styles = styles or {}
     ref = None if reference is None else np.asarray(reference, float)

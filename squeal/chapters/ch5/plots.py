@@ -1,7 +1,8 @@
 """Plots of the pad contact analysis (thesis Ch 5, Figs 5.5-5.11).
 
-All functions draw on a matplotlib axes given by the caller and return it (or
-the mappable), so the notebook decides the layout.  Forces are in N, positions
+Every function takes its data first and the matplotlib axes as the keyword
+``ax`` (a new figure's if None) and returns the axes, so the notebook decides
+the layout (a colorbar's mappable is ``ax.collections[0]``).  Forces are in N, positions
 on the friction face in (theta in deg, r in mm) as in the thesis's figures.
 """
 
@@ -29,6 +30,11 @@ __all__ = [
 _EDGES = ((0, 1), (1, 2), (2, 3), (3, 0), (4, 5), (5, 6), (6, 7), (7, 4), (0, 4), (1, 5), (2, 6), (3, 7))
 
 
+
+def _axes(ax, projection=None):
+    """``ax``, or the axes of a new figure if None (the convention of every plot function)."""
+    return plt.figure().add_subplot(projection=projection) if ax is None else ax
+
 def _series(forces) -> pd.Series:
     return forces.normal_forces if isinstance(forces, ThesisPadContact) else forces
 
@@ -37,7 +43,7 @@ def _side(forces: pd.Series) -> str:
     return "inboard" if int(forces.index[0]) < 10000 else "outboard"
 
 
-def model_plan(ax, side: str = "inboard"):
+def model_plan(side: str = "inboard", ax=None):
     """Plan view (theta, r) of the pad model: back-face nodes, friction-face nodes, load and ear nodes.
 
     The reconstruction of thesis Fig 5.3: the load nodes are the nodes of the
@@ -45,6 +51,7 @@ def model_plan(ax, side: str = "inboard"):
     nodes held radially and circumferentially (declared deviations
     ``ch5-load-area``, ``ch5-abutment-nodes``).
     """
+    ax = _axes(ax)
     d = deck.pad_deck(side)
     n = d.nodes
     back = n[(n["layer"] == "back_face") & n["in_elements"]]
@@ -62,8 +69,8 @@ def model_plan(ax, side: str = "inboard"):
     return ax
 
 
-def force_bars(ax, forces, *, zmax: float | None = None, title: str | None = None, cmap: str = "viridis",
-               width_deg: float = 2.2, depth_mm: float = 3.0):
+def force_bars(forces, *, zmax: float | None = None, title: str | None = None, cmap: str = "viridis",
+               width_deg: float = 2.2, depth_mm: float = 3.0, ax=None):
     """3-D bar chart of nodal forces over (theta, r), like thesis Figs 5.5, 5.6, 5.9, 5.10.
 
     Parameters
@@ -73,6 +80,7 @@ def force_bars(ax, forces, *, zmax: float | None = None, title: str | None = Non
     zmax : float, optional
         Upper force limit (N), to share a scale between panels.
     """
+    ax = _axes(ax, projection="3d")
     f = _series(forces)
     c = face_coordinates(_side(f)).loc[f.index]
     th, r, F = c["theta_deg"].to_numpy(), 1e3 * c["r_m"].to_numpy(), f.to_numpy(float)
@@ -93,18 +101,19 @@ def force_bars(ax, forces, *, zmax: float | None = None, title: str | None = Non
     return ax
 
 
-def force_map(ax, forces, *, vmax: float | None = None, cmap: str = "viridis", title: str | None = None,
-              annotate: bool = True):
+def force_map(forces, *, vmax: float | None = None, cmap: str = "viridis", title: str | None = None,
+              annotate: bool = True, ax=None):
     """Nodal forces as coloured discs on the friction face (theta, r); crosses out of contact.
 
-    Returns the scatter mappable (for a colour bar).
+    Returns the axes (the colour bar's mappable is ``ax.collections[0]``).
     """
+    ax = _axes(ax)
     f = _series(forces)
     c = face_coordinates(_side(f)).loc[f.index]
     th, r, F = c["theta_deg"].to_numpy(), 1e3 * c["r_m"].to_numpy(), f.to_numpy(float)
     vmax = vmax or float(F.max())
     on = F > 0
-    sc = ax.scatter(th[on], r[on], c=F[on], s=40 + 260 * F[on] / vmax, cmap=cmap, vmin=0, vmax=vmax,
+    ax.scatter(th[on], r[on], c=F[on], s=40 + 260 * F[on] / vmax, cmap=cmap, vmin=0, vmax=vmax,
                     edgecolors="k", linewidths=0.4)
     ax.scatter(th[~on], r[~on], marker="x", color="0.4", s=18)
     if annotate:
@@ -114,11 +123,12 @@ def force_map(ax, forces, *, vmax: float | None = None, cmap: str = "viridis", t
     ax.set(xlabel="theta (deg)", ylabel="r (mm)", xlim=(-2, 62), ylim=(77, 121))
     if title:
         ax.set_title(title, fontsize=9)
-    return sc
+    return ax
 
 
-def scatter_vs_thesis(ax, ours, thesis: pd.Series, *, label: str = "", color=None):
+def scatter_vs_thesis(ours, thesis: pd.Series, *, label: str = "", color=None, ax=None):
     """Our nodal forces against the thesis's (Appendix II), node by node, with the 1:1 line."""
+    ax = _axes(ax)
     o = _series(ours)
     t = thesis.loc[o.index]
     ax.scatter(t, o, s=16, color=color, label=label, edgecolors="k", linewidths=0.3)
@@ -129,7 +139,7 @@ def scatter_vs_thesis(ax, ours, thesis: pd.Series, *, label: str = "", color=Non
     return ax
 
 
-def displaced_shape(ax, result: ThesisPadContact, *, scale: float | None = None, r_min_mm: float | None = None):
+def displaced_shape(result: ThesisPadContact, *, scale: float | None = None, r_min_mm: float | None = None, ax=None):
     """Side view of the pad, undeformed and displaced (magnified), like thesis Fig 5.7.
 
     The element edges are projected on (arc length at the mean face radius,
@@ -137,6 +147,7 @@ def displaced_shape(ax, result: ThesisPadContact, *, scale: float | None = None,
     magnification ``scale`` defaults to 0.4 x thickness / max |u|.  The disc
     moves from left (leading edge) to right (trailing edge).
     """
+    ax = _axes(ax)
     d = deck.pad_deck(result.side)
     conn = d.connectivity
     u = result.displacements
@@ -177,20 +188,22 @@ def displaced_shape(ax, result: ThesisPadContact, *, scale: float | None = None,
     return ax
 
 
-def gap_profile(ax, result: ThesisPadContact, *, label: str = ""):
+def gap_profile(result: ThesisPadContact, *, label: str = "", ax=None):
     """Gap (um) between the friction-face nodes and the disc against theta, coloured by radius."""
+    ax = _axes(ax)
     g = trailing_edge_gaps(result)
     c = face_coordinates(result.side).loc[g.index]
-    sc = ax.scatter(c["theta_deg"], 1e6 * g, c=1e3 * c["r_m"], cmap="plasma", s=18, label=label)
+    ax.scatter(c["theta_deg"], 1e6 * g, c=1e3 * c["r_m"], cmap="plasma", s=18, label=label)
     ax.set(xlabel="theta (deg)", ylabel="gap to disc (um)")
-    return sc
+    return ax
 
 
-def specific_force_curves(ax, results, *, cmap: str = "viridis"):
+def specific_force_curves(results, *, cmap: str = "viridis", ax=None):
     """Specific reaction force along the outer arc for several line pressures (thesis Fig 5.8).
 
     ``results`` maps line pressure (bar) to a result or force Series.
     """
+    ax = _axes(ax)
     ps = sorted(results)
     col = plt.get_cmap(cmap)(np.linspace(0.1, 0.9, len(ps)))
     for p, c in zip(ps, col):

@@ -149,11 +149,14 @@ def test_plots_run():
 
     r = T.solve("inboard", 0.4)
     fig = plt.figure()
-    pc.force_bars(fig.add_subplot(2, 3, 1, projection="3d"), r, zmax=120)
-    pc.force_map(fig.add_subplot(2, 3, 2), T.thesis_forces("inboard"))
-    pc.scatter_vs_thesis(fig.add_subplot(2, 3, 3), r, T.thesis_forces("inboard"))
-    pc.displaced_shape(fig.add_subplot(2, 3, 4), r, scale=400, r_min_mm=104)
-    pc.gap_profile(fig.add_subplot(2, 3, 5), r)
-    ax = pc.specific_force_curves(fig.add_subplot(2, 3, 6), {1.0: T.solve("inboard", 0.4, 1.0), 10.0: r})
+    pc.force_bars(r, zmax=120, ax=fig.add_subplot(2, 3, 1, projection="3d"))
+    pc.force_map(T.thesis_forces("inboard"), ax=fig.add_subplot(2, 3, 2))
+    pc.scatter_vs_thesis(r, T.thesis_forces("inboard"), ax=fig.add_subplot(2, 3, 3))
+    pc.displaced_shape(r, scale=400, r_min_mm=104, ax=fig.add_subplot(2, 3, 4))
+    pc.gap_profile(r, ax=fig.add_subplot(2, 3, 5))
+    ax = pc.specific_force_curves({1.0: T.solve("inboard", 0.4, 1.0), 10.0: r}, ax=fig.add_subplot(2, 3, 6))
     assert len(ax.lines) == 2
     plt.close(fig)
+    own = pc.model_plan("inboard")            # no ax: the function makes its own figure
+    assert own.figure is not fig
+    plt.close(own.figure)
