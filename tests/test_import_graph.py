@@ -1,6 +1,6 @@
 """The package's import graph, parsed with ``ast``: layers import downward only.
 
-Layers, top to bottom (DESIGN.md, "The solver package, by layer")::
+Layers, top to bottom (README, "The package by layer")::
 
     chapters -> validation -> thesis -> solve, physics -> fe -> io
 

@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import csv
 import math
+import os
 import re
 import sys
 from dataclasses import dataclass, field
@@ -37,7 +38,8 @@ from pathlib import Path
 
 import numpy as np
 
-THESIS = Path("/work/shared/thesis/000_95174b86c938f165.txt")
+#: The thesis OCR text is not part of the repository: pass its path, or set SQUEAL_THESIS_TEXT.
+THESIS = Path(os.environ.get("SQUEAL_THESIS_TEXT", "thesis.txt"))
 REPO = Path(__file__).resolve().parent.parent
 DATA = REPO / "data"
 FIRST, LAST = 3495, 4554

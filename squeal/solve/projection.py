@@ -1,4 +1,4 @@
-r"""Projection of friction-coupled systems onto a real basis (the Abaqus approach, DESIGN.md).
+r"""Projection of friction-coupled systems onto a real basis (the Abaqus approach).
 
 The reduced problem ``Phi^T (s^2 M + s C + K) Phi q = 0`` is solved densely; the
 basis ``Phi`` = real modes of a symmetric reference stiffness up to a cut-off,

@@ -3,7 +3,7 @@
 No status is pinned here (a pinned ``differs`` would make an improvement fail; nbval pins the
 printed tables): for each row of each chapter's tables the status is recomputed from the
 thesis value, our value, the tolerance its kind declares in ``data/tolerances.csv`` and the
-row's flags, and the rules of DESIGN.md's "Replication honesty" are checked:
+row's flags, and the replication's verdict rules are checked:
 
 - every row names a kind that ``data/tolerances.csv`` declares, and its tolerance is that kind's;
 - a count or diametral order off by one or more is ``differs`` (nothing is ``close`` for them);
