@@ -75,8 +75,8 @@ class Reading:
     evidence : str
         What decides the primary reading (thesis section, deck line).
     decided : str
-        ``'on thesis evidence'`` (before its effect was seen) or
-        ``'after seeing its effect'``.
+        ``'on thesis evidence'`` (before its effect was seen), or a
+        statement of what was chosen after seeing an effect.
     context : dict
         Other options the comparison needs (e.g. the full components for a
         reading that only exists in the full model).
@@ -126,7 +126,7 @@ READINGS = (
     Reading("slot_extent", "radial extent of the slots (Table 8.4)", "slot_r_min_m", None, 0.0895,
             "every ring of the rubbing annulus (r >= 78.5 mm)", "only the rings under the pad face "
             "(r >= 89.5 mm)", "§8.8: slots 'in the disc surface', rings not stated",
-            decided="after seeing its effect"),
+            decided="primary on evidence; variant examined after seeing its effect"),
 )
 
 

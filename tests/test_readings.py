@@ -32,8 +32,8 @@ def test_variant_changes_only_its_reading(r):
 
 
 def test_decided_after_effect_is_labelled():
-    assert rd.reading("slot_extent").decided == "after seeing its effect"
-    assert all(r.decided in ("on thesis evidence", "after seeing its effect") for r in rd.READINGS)
+    assert "after seeing its effect" in rd.reading("slot_extent").decided
+    assert all(r.decided == "on thesis evidence" or "after seeing" in r.decided for r in rd.READINGS)
 
 
 def test_failing_variant_is_reported_not_dropped():

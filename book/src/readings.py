@@ -64,7 +64,7 @@ HTML(tab.to_html(index=False))
 for reading in ("literal", "primary", "mirror"):
     un = deck.unpaired_back_face_nodes("inboard", node_reading=reading)
     print(f"{reading:8s}: " + ("none" if un.empty else ", ".join(
-        f"{int(n)} (dtheta {r.dtheta_deg:+.2f} deg, dr {1e3 * r.dr_m:+.2f} mm)"
+        f"{int(n)} ({r.dtheta_deg:+.2f} deg)" if abs(r.dtheta_deg) > 1e-9 else f"{int(n)} ({1e3 * r.dr_m:+.2f} mm)"
         for n, r in un.iterrows())))
 
 # %% [markdown]
@@ -75,13 +75,23 @@ for reading in ("literal", "primary", "mirror"):
 # `context` row). All sweeps are those of the chapters: $K_c$ = 50–600 MN/m in the thesis's
 # 50 MN/m steps, $\mu$ = 0–0.7 in steps of 0.025 at $K_c$ = 300 MN/m with exact onsets. A
 # family letter is listed when one of our significant unstable modes matches it by the
-# Chapter 7 rule. Real parts do not enter; $K_c$ in MN/m, splits in Hz.
+# Chapter 7 rule. Real parts do not enter; $K_c$ in MN/m, splits in Hz. A non-empty `error`
+# column would name a variant whose sweeps failed (none did).
 
 # %% tags=["hide-input"]
 with ProcessPoolExecutor(2) as pool:
     study = rd.readings_study(executor=pool)
 
-# %%
+# %% tags=["hide-input"]
+view = study.rename(columns={"families_ks24": "Ks 24: families", "n_significant_ks24": "Ks 24: significant",
+                             "families_ks2.4": "Ks 2.4: families", "families_ks240": "Ks 240: families",
+                             "mu_crit_min_kc300": "min critical mu (300 MN/m)",
+                             "split_6d_4slots_hz": "6D split, 4 slots", "split_6d_6slots_hz": "6D split, 6 slots",
+                             "split_6d_12slots_hz": "6D split, 12 slots"})
+view.columns = [c.replace("_kc_mn", ": Kc range") for c in view.columns]
+HTML(view.drop(columns=["error"] if not study["error"].any() else []).to_html(index=False))
+
+# %% tags=["remove-cell"]
 # NBVAL_CHECK_OUTPUT
 cols = ["reading", "role", "families_ks24", "n_significant_ks24", "A_kc_mn", "B_kc_mn", "C_kc_mn",
         "D_kc_mn", "E_kc_mn", "F_kc_mn", "families_ks2.4", "families_ks240", "mu_crit_min_kc300",
