@@ -1,0 +1,46 @@
+"""The curated top-level API (``squeal.<name>``): the names and keywords outside checks call."""
+
+import inspect
+
+import numpy as np
+
+import squeal
+
+CURATED = ["disc_model", "pad_model", "coupled_model", "CoupledOptions", "complex_modes", "match_modes",
+           "solve_contact", "thesis_pad_contact", "piston_area", "contact_stiffness", "gw_integral",
+           "thesis_contact_stiffness", "sweep", "track_modes", "mac_matrix", "chapter_tables",
+           "published", "declared_deviations", "load_table", "ccx_available"]
+
+
+def test_all_lists_the_curated_names():
+    assert sorted(squeal.__all__) == sorted(["__version__", *CURATED])
+    for name in CURATED:
+        assert callable(getattr(squeal, name)), name
+
+
+def test_every_curated_function_has_a_runnable_example():
+    for name in CURATED:
+        obj = getattr(squeal, name)
+        if inspect.isfunction(obj):
+            doc = inspect.getdoc(obj)
+            assert "\nExamples\n--------\n" in doc and ">>> " in doc.split("\nExamples\n")[1], name
+
+
+def test_keywords_of_the_model_builders():
+    assert list(inspect.signature(squeal.coupled_model).parameters)[:3] == ["kc", "ks", "mu"]
+    assert "fmin_hz" in inspect.signature(squeal.complex_modes).parameters
+    assert "pressure_bar" in inspect.signature(squeal.thesis_pad_contact).parameters
+
+
+def test_coupled_model_surface():
+    m = squeal.coupled_model(kc=350e6, ks=24e6, mu=0.4)
+    assert m.n_dof == 794
+    s, V = m.complex_modes(2000.0, 11000.0, method="projected")
+    assert s.size and V.shape == (m.n_dof, s.size)
+    xyz = m.mesh.coords_of([20010])
+    np.testing.assert_allclose(np.hypot(*xyz[0, :2]), 0.068)
+
+
+def test_chapter_tables_have_frames():
+    tables = squeal.chapter_tables(6)
+    assert tables and all(hasattr(t.frame(), "columns") for t in tables.values())
