@@ -7,7 +7,7 @@ It reports, on the same friction-coupled system (thesis band 2–11 kHz):
 * the one-off cost of the projection basis,
 * a projected point two ways: projecting the full matrices each time
   (``complex_modes(..., method='projected')``) and the sweep path that projects a
-  :class:`~squeal.solve.cea.LinearFamily` once (``basis.reduce_family``), so a
+  :class:`~squeal.solve.projection.LinearFamily` once (``basis.reduce_family``), so a
   point is one small dense eigenproblem,
 * the direct/projected time ratio and the largest eigenvalue differences.
 

@@ -305,7 +305,7 @@ def interface_forces(side, distribution="thesis") -> pd.Series:
         ``'trailing'``: the thesis forces mirrored about the pad centreline
         (theta = 30 deg, grid rows k <-> 10 - k; §8.5);
         ``'ch5'``: our Chapter 5 contact solution (mu = 0.4, 10 bar, both
-        abutments, :func:`squeal.chapters.ch5.tables.ch5_force_distribution`);
+        abutments, :func:`squeal.thesis.pad_contact.ch5_force_distribution`);
         a Series indexed by pad node (covering this pad's 53 nodes), or a dict
         ``{side: Series}``.
 
@@ -746,8 +746,8 @@ class CoupledModel:
         ``[K_s^-1 - Phi Lambda^-1 Phi^T] L`` of the two force patterns of every
         loaded interface pair (normal ``e_z1 - e_z2``, friction ``e_y1 - e_y2``;
         they span every force the interface elements can apply,
-        :func:`squeal.solve.cea.interface_loads`), M-orthonormalised
-        (:class:`squeal.solve.cea.ModalBasis`).  Pairs with zero contact force
+        :func:`squeal.solve.projection.interface_loads`), M-orthonormalised
+        (:class:`squeal.solve.projection.ModalBasis`).  Pairs with zero contact force
         (``k_i = 0`` for every K_c) are left out, so the basis depends on which
         pairs are in contact but not on kc, mu or the force values.
         Default cutoff 3 x 11 kHz: projected eigenvalues within 0.1 1/s of the

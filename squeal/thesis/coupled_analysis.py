@@ -3,7 +3,7 @@ r"""Sweeps and post-processing of the coupled pad–disc CEA (thesis Ch 7).
 * :func:`sweep_kc` / :func:`sweep_mu` -- complex modes over K_c (or mu) on the
   projection basis of :meth:`squeal.thesis.coupled.CoupledModel.basis` (one small
   dense eigenproblem per point) or by the direct sparse solver, tracked into
-  branches (:func:`squeal.solve.cea.sweep`).
+  branches (:func:`squeal.solve.sweeps.sweep`).
 * :func:`unstable_episodes` -- each contiguous run of unstable points of a
   branch in the band: K_c range, frequency range, maximum real part and the
   coalescing partner (Table 7.1, Figs 7.7-7.9).
@@ -496,7 +496,7 @@ def participation(model: CoupledModel, v, n_top=3, fmax_hz=20000.0) -> pd.DataFr
 def line_pressure_bar(kc, relation="gw"):
     """Line pressure (bar) at which the Ch 6 contact stiffness equals ``kc`` (N/m).
 
-    ``relation='gw'``: the inverse of :func:`squeal.physics.gw.thesis_contact_stiffness`
+    ``relation='gw'``: the inverse of :func:`squeal.thesis.interface_stiffness.thesis_contact_stiffness`
     (exact Greenwood–Williamson functions, not proportional to P), by
     Brent's method; ``'eq6.49'``: the thesis's linear fit K = 47.221 MN/m per
     bar (eq 6.49, as read in ``data/ch6_published.csv``), which the thesis used

@@ -152,7 +152,7 @@ def appendix_run(interface: gw.Interface, loads, which: str = "disc") -> pd.Data
     Parameters
     ----------
     interface : squeal.physics.gw.Interface
-        Surfaces, modulus and area (e.g. :func:`squeal.physics.gw.thesis_interface`).
+        Surfaces, modulus and area (e.g. :func:`squeal.thesis.interface_stiffness.thesis_interface`).
     loads : array_like
         Loads (N); the program uses ``173.5 i`` N for ``i = 1..11`` bar.
     which : {'disc', 'pad'}

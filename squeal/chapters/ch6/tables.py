@@ -372,7 +372,7 @@ def _study_interface(row, rule: str) -> gw.Interface:
 def sensitivity_curves(rule: str = "reconstructed") -> pd.DataFrame:
     """K(P) for every case of Figs 6.13–6.15 (``data/ch6_sensitivity.csv``), 1–11 bar.
 
-    ``rule`` is the Omega rule of :func:`squeal.physics.gw.thesis_interface`
+    ``rule`` is the Omega rule of :func:`squeal.thesis.interface_stiffness.thesis_interface`
     (``'reconstructed'``, the one that reproduces the thesis's Omega, or
     ``'eq6.30'``).
     """

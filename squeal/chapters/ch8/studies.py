@@ -22,7 +22,7 @@ Cases and the executor
     cheap to send between processes.  :func:`run_cases` maps a list of cases
     over any ``concurrent.futures.Executor`` (``ProcessPoolExecutor``,
     ``ThreadPoolExecutor``, ``dask.distributed.Client.get_executor()``) -- the
-    interface of :func:`squeal.solve.cea.sweep` -- with results in case order,
+    interface of :func:`squeal.solve.sweeps.sweep` -- with results in case order,
     identical to a serial run.
 
 Exact onsets (§8.3)
@@ -183,7 +183,7 @@ class CaseResult:
     ----------
     case : Case
     table : DataFrame
-        The tracked sweep (:attr:`squeal.solve.cea.SweepResult.table`, no vectors).
+        The tracked sweep (:attr:`squeal.solve.sweeps.SweepResult.table`, no vectors).
     episodes : DataFrame
         One row per unstable *track* (unstable points linked between
         consecutive grid points by mode shape, :func:`squeal.solve.tracking.link_unstable`), in the
