@@ -20,7 +20,7 @@ from squeal.chapters.ch5 import tables as ch5_tables
 from squeal.chapters.ch6 import tables as ch6_tables
 from squeal.chapters.ch7 import tables as ch7_tables
 from squeal.chapters.ch8 import tables as ch8_tables
-from squeal.validation.table import STATUSES
+from squeal.validation.tolerances import STATUSES
 
 __all__ = ["CHAPTERS", "STAND_IN_COLUMN", "chapter_tables", "chapter_counts", "scorecard", "markdown_summary"]
 

@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 
 from squeal.chapters.scorecard import STAND_IN_COLUMN, markdown_summary, scorecard
-from squeal.validation.table import STATUSES
+from squeal.validation.tolerances import STATUSES
 
 README = Path(__file__).resolve().parents[2] / "README.md"
 

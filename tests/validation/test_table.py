@@ -4,18 +4,8 @@ import math
 
 import pytest
 
-from squeal.validation.table import (
-    NO_COUNTERPART,
-    STAND_IN,
-    STATUSES,
-    Row,
-    compare,
-    declared_deviations,
-    row,
-    status_of,
-    tolerance,
-    tolerances,
-)
+from squeal.validation.table import NO_COUNTERPART, STAND_IN, Row, compare, declared_deviations, row
+from squeal.validation.tolerances import STATUSES, status_of, tolerance, tolerances
 
 
 def test_status_thresholds():

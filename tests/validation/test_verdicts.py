@@ -26,7 +26,8 @@ from squeal.chapters.ch4 import tables as modal_tables
 from squeal.chapters.ch8 import studies as parametric
 from squeal.chapters.ch8 import tables as parametric_tables
 from squeal.chapters.scorecard import chapter_tables
-from squeal.validation.table import NO_COUNTERPART, STAND_IN, STATUSES, tolerances
+from squeal.validation.table import NO_COUNTERPART, STAND_IN
+from squeal.validation.tolerances import STATUSES, tolerances
 
 CHAPTERS = (4, 5, 6, 7, 8)
 _SLACK = 1e-6

@@ -78,7 +78,8 @@ from squeal.thesis.components import (
     pad_model_backplate,
 )
 from squeal.validation.published import published, published_value
-from squeal.validation.table import NO_COUNTERPART, ComparisonTable, Row, compare, round_sig, row
+from squeal.validation.table import NO_COUNTERPART, ComparisonTable, Row, compare, row
+from squeal.validation.tolerances import round_sig
 
 __all__ = [
     "ANGLES_DEG",

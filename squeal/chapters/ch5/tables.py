@@ -57,7 +57,8 @@ from squeal.thesis.pad_contact import ThesisPadContact, ch5_force_distribution
 from squeal.thesis.pad_contact import pad_contact_cached as solve
 from squeal.thesis.pad_contact_variants import pad_contact_variant
 from squeal.validation.published import published_value
-from squeal.validation.table import ComparisonTable, Row, compare, round_sig, row
+from squeal.validation.table import ComparisonTable, Row, compare, row
+from squeal.validation.tolerances import round_sig
 
 __all__ = [
     "MODULI_PA",

@@ -27,7 +27,8 @@ from squeal.physics import gw
 from squeal.thesis import gw_appendix as ap
 from squeal.thesis import interface_stiffness as _interface_stiffness
 from squeal.validation.published import printed_unit, published_value, raw_table
-from squeal.validation.table import ComparisonTable, Row, compare, round_sig, row
+from squeal.validation.table import ComparisonTable, Row, compare, row
+from squeal.validation.tolerances import round_sig
 
 __all__ = [
     "PROGRAM_PRESSURES_BAR",

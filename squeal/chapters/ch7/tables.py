@@ -46,7 +46,8 @@ from scipy.optimize import linear_sum_assignment
 from squeal.thesis import coupled_analysis as ca
 from squeal.thesis.components import disc_model
 from squeal.validation.published import published, published_value
-from squeal.validation.table import NO_COUNTERPART, ComparisonTable, Row, compare, round_sig, row
+from squeal.validation.table import NO_COUNTERPART, ComparisonTable, Row, compare, row
+from squeal.validation.tolerances import round_sig
 
 __all__ = [
     "MATCH_FREQ_GATE",

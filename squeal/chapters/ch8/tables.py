@@ -54,7 +54,8 @@ from squeal.chapters.ch8 import studies as pm
 from squeal.thesis.components import disc_model
 from squeal.thesis.coupled import CoupledOptions
 from squeal.validation.published import published, published_value
-from squeal.validation.table import NO_COUNTERPART, ComparisonTable, Row, compare, round_sig, row
+from squeal.validation.table import NO_COUNTERPART, ComparisonTable, Row, compare, row
+from squeal.validation.tolerances import round_sig
 
 __all__ = [
     "THESIS_ANGLE_OFFSET_DEG",

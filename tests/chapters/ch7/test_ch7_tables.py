@@ -10,7 +10,8 @@ import pytest
 
 from squeal.chapters.ch7 import tables as st
 from squeal.validation.published import published
-from squeal.validation.table import STAND_IN, STATUSES
+from squeal.validation.table import STAND_IN
+from squeal.validation.tolerances import STATUSES
 
 
 @pytest.fixture(scope="module")
