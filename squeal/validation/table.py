@@ -148,7 +148,7 @@ class Row:
 
     @property
     def tol(self) -> float:
-        """This row's tolerance (fraction for 'rel', unit for 'abs'), from its kind."""
+        """The row's tolerance (fraction for 'rel', unit for 'abs'), from its kind."""
         return self.tolerance.value(self.thesis, self.scale)
 
     @property
