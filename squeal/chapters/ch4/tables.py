@@ -36,7 +36,7 @@ Reduction (thesis §4.2, §4.6)
     (the thesis's full subspace method).
 
 Tolerances
-    the kinds of ``data/tolerances.csv`` (:func:`squeal.validation.table.tolerances`,
+    the kinds of ``data/tolerances.csv`` (:func:`squeal.validation.tolerances`,
     where each is justified): ``freq_component`` (3 %, the disc on the
     thesis's mesh), ``freq_pad`` (5 %), ``error_vs_exp_pp`` /
     ``error_vs_exp_pp_pad`` (3 / 5 points on (FE - exp) / exp) and their Hz

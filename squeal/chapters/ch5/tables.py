@@ -32,7 +32,7 @@ the shift is set by statics, not by the mesh (:func:`implied_moment_arm`).
 
 Tolerances
 ----------
-The kinds of ``data/tolerances.csv`` (:func:`squeal.validation.table.tolerances`,
+The kinds of ``data/tolerances.csv`` (:func:`squeal.validation.tolerances`,
 where each is justified): ``contact_force``, ``contact_std``,
 ``contact_shift`` (5 %), ``mirror_asymmetry`` (5 % of the peak force),
 ``abutment_diff_pp`` (1 point), ``count`` (any count off by one or more

@@ -7,7 +7,7 @@ Each function recomputes one group of published Chapter 6 numbers with
 numbers).  The notebook ``book/ch6_contact_stiffness.ipynb`` prints them and
 ``tests/test_gw.py`` asserts their statuses.
 
-Tolerances: the kinds of ``data/tolerances.csv`` (:func:`squeal.validation.table.tolerances`):
+Tolerances: the kinds of ``data/tolerances.csv`` (:func:`squeal.validation.tolerances`):
 ``printed_digit`` (one unit of the last printed digit: the thesis's tables
 truncate), ``gw_reading`` (exact functions vs the digitised-graph program: the
 graph-reading uncertainty, :func:`squeal.thesis.gw_appendix.reading_uncertainty`),

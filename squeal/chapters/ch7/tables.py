@@ -23,7 +23,7 @@ Which of our unstable modes is thesis mode A, B, ...?
     nearest-frequency eigenvalue at the thesis's K_c is shown beside it as a
     stand-in row, not counted.
 
-Tolerances: the kinds of ``data/tolerances.csv`` (:func:`squeal.validation.table.tolerances`,
+Tolerances: the kinds of ``data/tolerances.csv`` (:func:`squeal.validation.tolerances`,
 where each is justified): ``kc_grid`` (one 50 MN/m step of the thesis's grid;
 ours on the same grid), ``freq_coupled`` (3 %), ``real_part`` (25 %, at least
 5 1/s), ``count`` and ``diametral_order`` (any other count or order differs),

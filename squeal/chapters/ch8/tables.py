@@ -24,7 +24,7 @@ Which of our unstable modes is the thesis's mode X?
 A thesis mode without a counterpart among ours gets ``differs`` (no
 counterpart) rows for its numbers, and so does a stated trend of such a mode.
 
-Tolerances: the kinds of ``data/tolerances.csv`` (:func:`squeal.validation.table.tolerances`,
+Tolerances: the kinds of ``data/tolerances.csv`` (:func:`squeal.validation.tolerances`,
 where each is justified, shared with Chapter 7): ``kc_grid`` (one step of the
 thesis's 50 MN/m grid), ``critical_mu`` (0.05), ``freq_coupled`` (3 %),
 ``freq_component`` (free and slotted discs, 3 %), ``real_part`` (25 %, at least
