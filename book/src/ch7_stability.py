@@ -404,7 +404,7 @@ print(st.phase_table())
 # unstable range of mode C matches the experiment's low-pressure squeal (7850 Hz, §7.4.1) and
 # mode F lies somewhat above the high-pressure squeal. The experimental pressure ranges of
 # Fig 7.17 are not given in the text, so only the frequency can be shown. We convert with the
-# exact GW relation of Chapter 6 (`squeal.physics.gw.thesis_contact_stiffness`, not proportional to
+# exact GW relation of Chapter 6 (`squeal.thesis_contact_stiffness`, not proportional to
 # pressure) and with the thesis's linear eq 6.49 for comparison.
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Line pressure against frequency of our modes C and F (Ks = 24 MN/m; thick: unstable), converted with the exact Chapter 6 relation (solid) and with eq 6.49 (dashed, thin); dashed vertical line: the experimental low-pressure squeal frequency (cf. thesis Fig 7.17).", "name": "fig-ch7-pressure"}}
