@@ -673,7 +673,7 @@ def setup_table() -> ComparisonTable:
     rows = []
     for key, kc in (("p_at_kc_first", 50e6), ("p_at_kc_last", 600e6)):
         v, src = _pv(key)
-        for how, q, why in (("gw", "exact GW, Ch 6", "inverse of squeal.gw.thesis_contact_stiffness"),
+        for how, q, why in (("gw", "exact GW, Ch 6", "inverse of squeal.thesis_contact_stiffness"),
                             ("eq6.49", "eq 6.49 line", "K_c / 47.221 MN/m per bar")):
             rows.append(row("printed_half_digit", f"line pressure at {kc / 1e6:g} MN/m ({q})", v,
                             _sig(ca.line_pressure_bar(kc, how), 4), source=src, unit="bar",

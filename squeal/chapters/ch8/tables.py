@@ -207,7 +207,7 @@ def setup_table(res=None) -> ComparisonTable:
     res = results(res)
     o = CoupledOptions()
     rows = [
-        _r("exact", "friction coefficient of the baseline", "mu_baseline", o.mu, {"*": "squeal.coupled default"}, "-"),
+        _r("exact", "friction coefficient of the baseline", "mu_baseline", o.mu, {"*": "squeal.thesis.coupled default"}, "-"),
         _r("exact", "support stiffness K_s", "ks_baseline", o.ks / 1e6,
            {"*": "K_s per pad: each pad's springs sum to K_s (primary reading, declared ch7-support-mode)"}, "MN/m"),
         _r("exact", "abutment stiffness per spring node", "ka_node_baseline", o.abutment_stiffness / 1e6,
@@ -419,7 +419,7 @@ def distribution_table(res=None) -> ComparisonTable:
     c_base = mode_matches(24.0).get("C")
     rows += _rows_real("leading (baseline): mode C max real part", "lead_re_max",
                        None if c_base is None else float(c_base["max_sigma"]),
-                       {"*": "our Ch 7 mode C (squeal.stability_tables)"})
+                       {"*": "our Ch 7 mode C (squeal.chapters.ch7.tables)"})
     rows += _rows_real("leading (baseline): largest real part (discussion)", "disc_re_lead",
                        _max_sigma(res, "baseline"), {"*": "largest among our significant modes"})
     order = _max_sigma(res, "uniform") > _max_sigma(res, "baseline") > _max_sigma(res, "trailing")
