@@ -62,6 +62,7 @@ from squeal.solve.projection import (
     project,
     static_vectors,
 )
+from squeal.solve.threads import dense_blas_limit
 from squeal.solve.tracking import mac_matrix
 
 __all__ = [
@@ -194,7 +195,15 @@ def _select(s, V, fmin_hz, fmax_hz):
 # dense solvers
 # ----------------------------------------------------------------------------
 def _dense_eig(K, M, C, vectors):
-    """All roots of ``(s^2 M + s C + K) v = 0`` by LAPACK; returns (s, V) unfiltered."""
+    """All roots of ``(s^2 M + s C + K) v = 0`` by LAPACK; returns (s, V) unfiltered.
+
+    Small problems run on one BLAS thread (:func:`squeal.solve.threads.dense_blas_limit`).
+    """
+    with dense_blas_limit(np.shape(K)[0]):
+        return _dense_eig_lapack(K, M, C, vectors)
+
+
+def _dense_eig_lapack(K, M, C, vectors):
     K = np.asarray(K)
     M = np.asarray(M)
     n = K.shape[0]

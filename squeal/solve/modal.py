@@ -65,6 +65,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from numpy.polynomial import legendre as L
 
+from squeal.solve.threads import dense_blas_limit
 from squeal.solve.tracking import mac_matrix
 
 __all__ = [
@@ -138,7 +139,8 @@ def _ritz(K, M, V):
     Kr = V.T @ (K @ V)
     Mr = V.T @ (M @ V)
     Kr, Mr = 0.5 * (Kr + Kr.T), 0.5 * (Mr + Mr.T)
-    lam, Y = sla.eigh(Kr, Mr)
+    with dense_blas_limit(Kr.shape[0]):
+        lam, Y = sla.eigh(Kr, Mr)
     Phi = V @ Y
     # deterministic sign: largest-magnitude component positive
     j = np.argmax(np.abs(Phi), axis=0)
