@@ -2,13 +2,14 @@
 #   make book   build the HTML book (executes every notebook) -> book/_build/html/index.html
 #   make test   unit + verification tests, and nbval re-executing every notebook
 # Both create the virtual environment .venv from environment.txt first if needed.
+#   make lab    open the chapter notebooks in JupyterLab (interactive use)
 
 PYTHON ?= python3.11
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: book test venv bench clean
+.PHONY: book test venv bench lab clean
 
 # One BLAS thread per process: the dense eigen-solves are small and a 2-core machine
 # runs the kernels of several notebooks/tests at once (oversubscription costs 10x).
@@ -34,6 +35,10 @@ test: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/run.py
+
+# JupyterLab on the book's notebooks (LAB_ARGS, e.g. --no-browser --port 8890, passed through).
+lab: $(STAMP)
+	$(BIN)/jupyter lab --notebook-dir=book $(LAB_ARGS)
 
 clean:
 	rm -rf book/_build .pytest_cache
