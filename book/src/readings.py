@@ -90,7 +90,12 @@ view = study.rename(columns={"families_ks24": "Ks 24: families", "n_significant_
                              "split_6d_4slots_hz": "6D split, 4 slots", "split_6d_6slots_hz": "6D split, 6 slots",
                              "split_6d_12slots_hz": "6D split, 12 slots"})
 view.columns = [c.replace("_kc_mn", ": Kc range") for c in view.columns]
-HTML(view.drop(columns=["error"] if not study["error"].any() else []).to_html(index=False))
+first = ["reading", "role", "Ks 24: families", "Ks 24: significant"] + [f"{x}: Kc range" for x in "ABCDEF"]
+second = ["reading", "role", "Ks 2.4: families", "Ks 240: families", "min critical mu (300 MN/m)",
+          "6D split, 4 slots", "6D split, 6 slots", "6D split, 12 slots"] + (["error"] if study["error"].any() else [])
+HTML("<p><b>Table 7.1 families at Ks = 24 MN/m (Kc in MN/m)</b></p>" + view[first].to_html(index=False)
+     + "<p><b>Sec 7.3.2 families, Sec 8.3 critical mu, Table 8.4 6D splits (Hz)</b></p>"
+     + view[second].to_html(index=False))
 
 # %% tags=["remove-cell"]
 # NBVAL_CHECK_OUTPUT
