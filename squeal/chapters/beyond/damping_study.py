@@ -132,12 +132,15 @@ class ThesisDamping:
                            mu_range, n_scan, tol, margin=shift_invert_margin())
 
 
-def damping_study(kc=KC_STUDY, zetas=ZETAS, cases=CASES, modes=None) -> pd.DataFrame:
+def damping_study(kc=KC_STUDY, zetas=ZETAS, cases=CASES, modes=None, n_scan=17,
+                  tol=1e-3) -> pd.DataFrame:
     """Critical mu of the main unstable modes against the damping ratio, per case.
 
     Returns one row per (mode, case, zeta): ``f_lo_hz, f_hi_hz, case, zeta,
     mu_crit`` (NaN: stable up to mu = 0.8), ``f_hz`` at the onset, ``status``,
-    ``shift`` (mu_crit minus the undamped value).
+    ``shift`` (mu_crit minus the undamped value).  ``n_scan`` values of mu in
+    [0, 0.8] are scanned (an instability window narrower than the step can
+    be missed), then the onset is bisected to ``tol``.
     """
     model = coupled_model(kc=kc)
     td = ThesisDamping(model)
@@ -145,10 +148,10 @@ def damping_study(kc=KC_STUDY, zetas=ZETAS, cases=CASES, modes=None) -> pd.DataF
     rows = []
     for j, m in modes.iterrows():
         band = (float(m["f_lo_hz"]), float(m["f_hi_hz"]))
-        r0 = td.critical_mu(0.0, 0.0, band)
+        r0 = td.critical_mu(0.0, 0.0, band, n_scan=n_scan, tol=tol)
         for case, (fd, fp) in cases.items():
             for z in zetas:
-                r = r0 if z == 0 else td.critical_mu(fd * z, fp * z, band)
+                r = r0 if z == 0 else td.critical_mu(fd * z, fp * z, band, n_scan=n_scan, tol=tol)
                 rows.append(dict(mode=j, f_lo_hz=band[0], f_hi_hz=band[1], case=case, zeta=z,
                                  mu_crit=r.mu, f_hz=r.f_hz, status=r.status,
                                  shift=r.mu - r0.mu))
