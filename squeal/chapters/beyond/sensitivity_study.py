@@ -201,18 +201,19 @@ def pad_modulus_derivatives(model):
     return sp.csr_matrix(0.5 * (dK + dK.T)), sp.csr_matrix(0.5 * (dM + dM.T))
 
 
-def pad_modulus_structure(model, factor):
+def pad_modulus_structure(model, factor, dK_full=None):
     """``(K_struct, M)`` of ``model`` with the pad friction-material modulus times ``factor``.
 
     The full structure is ``K_s + (factor - 1) E_f dK/dE_f`` exactly (linear
     bricks); the reduced model re-does each pad's Guyan reduction on the same
-    masters (the disc superelement is unchanged).
+    masters (the disc superelement is unchanged).  ``dK_full``: a precomputed
+    :func:`friction_material_stiffness` (computed if None).
     """
     factor = float(factor)
     if not (np.isfinite(factor) and factor > 0):
         raise ValueError(f"factor (pad friction-material modulus factor) must be > 0, got {factor!r}")
     E0 = float(deck.pad_deck("inboard").materials.loc[3, "E_pa"])
-    D = friction_material_stiffness(model)
+    D = friction_material_stiffness(model) if dK_full is None else dK_full
     Kf = (model.system.K + (factor - 1.0) * E0 * D).tocsr()
     if model.reduction is None:
         return Kf, model.M
