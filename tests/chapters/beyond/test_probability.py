@@ -12,7 +12,7 @@ from squeal.thesis.coupled import coupled_model
 
 def test_wilson_interval_and_forces():
     lo, hi = pr.wilson_interval(0, 100)
-    assert lo == 0 and hi == pytest.approx(0.0370, abs=1e-4)      # 3.84 / 103.84
+    assert lo == pytest.approx(0.0, abs=1e-15) and hi == pytest.approx(0.0370, abs=1e-4)  # 3.84 / 103.84
     lo, hi = pr.wilson_interval(50, 100)
     assert lo == pytest.approx(0.4038, abs=1e-4) and hi == pytest.approx(0.5962, abs=1e-4)
     m = coupled_model()
