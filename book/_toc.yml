@@ -8,6 +8,9 @@ parts:
       - file: ch6_contact_stiffness
       - file: ch7_stability
       - file: ch8_parametric
+  - caption: Beyond the thesis
+    chapters:
+      - file: beyond
   - caption: Record
     chapters:
       - file: scorecard

@@ -37,12 +37,13 @@ import numpy as np
 import pandas as pd
 
 from squeal.physics.lumped import HoffmannModel
+from squeal.solve.cea import complex_modes
 from squeal.solve.damping import component_damping, critical_mu, shift_invert_margin
 from squeal.thesis import coupled_analysis as ca
 from squeal.thesis.coupled import coupled_model
 
 __all__ = ["hoffmann_damped_mu_crit", "hoffmann_paradox", "KC_STUDY", "ZETAS", "CASES",
-           "main_modes", "ThesisDamping", "damping_study", "plot_damping"]
+           "main_modes", "ThesisDamping", "damping_study", "plot_damping", "hoffmann_damped_check"]
 
 #: K_c of the thesis-model study (the §8.3 mu study), N/m.
 KC_STUDY = 300e6
@@ -187,3 +188,22 @@ def plot_damping(table: pd.DataFrame, paradox: pd.DataFrame | None = None):
         ax.legend(fontsize=7)
     fig.tight_layout()
     return fig
+
+
+def hoffmann_damped_check(cases=((0.02, 0.0), (0.0, 0.02), (0.01, 0.03), (0.02, 0.02)), mu=0.4):
+    """Damped 2-DOF model: solver roots vs the quartic's, critical_mu vs Routh-Hurwitz."""
+    rows = []
+    for c1, c2 in cases:
+        h = HoffmannModel(c1=c1, c2=c2)
+        k11, k12, k22 = h.k_struct
+        K22 = k22 + h.k3
+        coeffs = [h.m**2, h.m * (c1 + c2), h.m * (k11 + K22) + c1 * c2, c1 * K22 + c2 * k11,
+                  k11 * K22 - k12 * (k12 + mu * h.k3)]
+        r = np.roots(coeffs)
+        r = np.sort_complex(r[r.imag > 0])
+        s, _ = complex_modes(h.K(mu), h.M, h.C)
+        K1 = np.array([[0.0, h.k3], [0.0, 0.0]])
+        res = critical_mu(h.K(0.0), K1, h.M, h.C, tol=1e-9)
+        rows.append(dict(c1=c1, c2=c2, roots_agree=bool(np.allclose(np.sort_complex(s), r, rtol=1e-10)),
+                         mu_crit_solver=res.mu, mu_crit_hurwitz=hoffmann_damped_mu_crit(h)))
+    return pd.DataFrame(rows)

@@ -48,6 +48,7 @@ from squeal.chapters.beyond.sensitivity_study import (
     pad_modulus_structure,
     support_derivative,
 )
+from squeal.fe.elements.interface import assemble_interface
 from squeal.solve.cea import complex_modes, instability_threshold
 from squeal.solve.projection import build_basis
 from squeal.solve.sweeps import sweep
@@ -55,7 +56,7 @@ from squeal.thesis.coupled import coupled_model
 
 __all__ = ["INPUTS", "N_LEVELS", "FORCE_SIGMA_LN", "BANDS_HZ", "sample_inputs",
            "perturbed_forces", "ProbabilityModel", "run_samples", "wilson_interval",
-           "band_probabilities"]
+           "band_probabilities", "direct_check"]
 
 #: Input distributions (see module docstring): name -> (kind, lo, hi).
 INPUTS = {"mu": ("uniform", 0.3, 0.5), "kc": ("uniform", 50e6, 600e6),
@@ -227,3 +228,22 @@ def band_probabilities(samples: pd.DataFrame, table: pd.DataFrame, bands=BANDS_H
         rows.append(dict(band_khz=f"{lo / 1e3:.0f}-{hi / 1e3:.0f}", n_unstable=k, p=k / n,
                          ci_lo=float(wl), ci_hi=float(wh), top_input=top, spearman=rho[top]))
     return pd.DataFrame(rows)
+
+
+def direct_check(pm: ProbabilityModel, sample) -> dict:
+    """One sample projected (``pm``) and by a direct solve of the 794-DOF model, same inputs.
+
+    Returns counts of modes in the band, unstable count (direct) and max |d sigma| (1/s)
+    between each direct eigenvalue and its nearest projected one.
+    """
+    m = coupled_model()
+    Ks, M = pad_modulus_structure(m, sample["pad_E"])
+    f = perturbed_forces(pm.forces, pm.sides, int(sample["seed"]))
+    K = (Ks + (sample["ks"] - m.options.ks) * support_derivative(m)
+         + assemble_interface(m.interface_dofs, f / m.options.ftot * sample["kc"], sample["mu"],
+                              m.pairs["side"].to_numpy(), m.n_dof))
+    sd, _ = complex_modes(K, M, None, *pm.band, vectors=False)
+    sp_, _ = pm((sample["mu"], sample["kc"], sample["ks"], int(sample["level"]), int(sample["seed"])))
+    dsig = max(abs(sp_[np.argmin(np.abs(sp_ - x))].real - x.real) for x in sd)
+    return dict(n_direct=int(sd.size), n_projected=int(sp_.size),
+                n_unstable=int(np.sum(sd.real > instability_threshold(sd))), max_dsigma=float(dsig))

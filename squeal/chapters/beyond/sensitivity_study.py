@@ -36,6 +36,7 @@ from squeal.chapters.ch7 import tables as t7
 from squeal.fe.elements.brick import hex8_matrices
 from squeal.fe.elements.interface import assemble_interface
 from squeal.io import deck
+from squeal.physics.lumped import HoffmannModel
 from squeal.solve.cea import complex_modes
 from squeal.solve.modal import guyan
 from squeal.solve.sensitivity import (
@@ -43,6 +44,7 @@ from squeal.solve.sensitivity import (
     eigenvalue_derivative,
     interface_pair_derivatives,
     left_eigenvectors,
+    modes_with_left,
 )
 from squeal.thesis.coupled import COMPONENTS, coupled_model
 
@@ -62,6 +64,8 @@ __all__ = [
     "edge_bias",
     "sensitivity_study",
     "plot_node_maps",
+    "hoffmann_check",
+    "hoffmann_coalescence",
 ]
 
 #: Band of the thesis's CEA (STABILITY deck MODOPT), Hz.
@@ -412,3 +416,39 @@ def plot_node_maps(nodes: dict, axs=None):
             plt.colorbar(sc, ax=ax, label="dsigma/dk_i (1/s per MN/m)")
     plt.tight_layout()
     return axs
+
+
+# ----------------------------------------------------------------------------- 2-DOF verification
+_H = HoffmannModel()
+_DK_DMU = np.array([[0.0, _H.k3], [0.0, 0.0]])
+
+
+def hoffmann_check(mus=(0.1, 0.35, 0.6), h=1e-5) -> pd.DataFrame:
+    """Adjoint ds/dmu of the 2-DOF model against central differences (rel. agreement)."""
+    rows = []
+    for mu in mus:
+        s, Phi, Psi = modes_with_left(_H.K(mu), _H.M)
+        d = eigenvalue_derivative(s, Phi, Psi, _H.M, dK=_DK_DMU)
+        for i in range(s.size):
+            fd = central_difference(lambda p: complex_modes(_H.K(p), _H.M, vectors=False)[0],
+                                    mu, h, s[i])
+            rows.append(dict(mu=mu, s=s[i], ds_dmu=d[i], fd=fd, rel_err=abs(fd - d[i]) / abs(d[i])))
+    return pd.DataFrame(rows)
+
+
+def hoffmann_coalescence(eps=(1e-2, 1e-4, 1e-6)) -> pd.DataFrame:
+    """Growth-rate derivative d sigma/d mu just past the 2-DOF coalescence and ``dsigma/dmu sqrt(mu - mu_c)``.
+
+    ``attrs['limit']``: the analytical limit ``sqrt(-4 k12 k3) / (8 m omega_c)``.
+    """
+    k11, k12, k22 = _H.k_struct
+    rows = []
+    for e in eps:
+        s, Phi, Psi = modes_with_left(_H.K(_H.mu_crit + e), _H.M)
+        d = eigenvalue_derivative(s, Phi, Psi, _H.M, dK=_DK_DMU)
+        i = int(np.argmax(s.real))
+        rows.append(dict(mu_minus_mu_c=e, dsigma_dmu=d[i].real, scaled=d[i].real * np.sqrt(e)))
+    out = pd.DataFrame(rows)
+    out.attrs["limit"] = float(np.sqrt(-4 * k12 * _H.k3) / (8 * _H.m * _H.omega_crit))
+    out.attrs["mu_c"] = _H.mu_crit
+    return out
