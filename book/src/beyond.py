@@ -197,8 +197,8 @@ ds.plot_damping(damp, par2);
 # Equal damping of disc and pads raises every critical μ, and 2 % of critical damping removes
 # the 8 kHz and 9.8 kHz instabilities from the range altogether. Damping on one component only
 # is a different matter: damping the disc alone drops the onset of the 5.9 kHz mode from 0.38 to
-# about 0.11, and damping the pads alone (or the disc alone) lowers the onsets of the 8.3 and
-# 9.8 kHz modes at small ratios before raising them — the destabilisation paradox on the thesis
+# about 0.11, and damping the pads alone (or the disc alone) lowers the onset of the 9.8 kHz
+# mode at small ratios before raising it (for the 8.3 kHz mode the dip is below 0.01) — the destabilisation paradox on the thesis
 # model. Adding damping to a brake model is therefore not a safe simplification in either
 # direction: the thesis's undamped onsets are neither upper nor lower bounds.
 #
@@ -240,8 +240,8 @@ print(f"P(any unstable mode in 2-11 kHz) = {np.mean(tab.groupby('point')['unstab
 # upper bands (8–11 kHz, the 7D/8D families A, C, F) are the most likely to squeal; the
 # intervals are Wilson 95 % intervals for the page's 256 samples. The input most correlated
 # (Spearman) with a band's largest growth rate is mostly $K_c$ (the pressure) — the thesis's
-# central parameter — while the friction-material modulus and the leading-edge share of the
-# contact forces lead in some bands. The probabilities depend on the stated input
+# central parameter — and the friction-material modulus in the others; the perturbation of the
+# contact distribution leads in none. The probabilities depend on the stated input
 # distributions, which are ours, not the thesis's: they show what the model makes of plausible
 # scatter, not a prediction for a real brake.
 
