@@ -1,12 +1,22 @@
-r"""Parameter sweeps of complex eigenvalue analyses over any ``concurrent.futures`` executor.
+r"""Parameter sweeps of complex eigenvalue analyses, serial, on an executor or a dask cluster.
 
 :func:`sweep` maps a system builder (or an eigen-solver) over parameter values,
 keeps the order, reports (never drops) failing points, optionally shows
 progress, and tracks the branches (:mod:`squeal.solve.tracking`).
+
+Where the points run (``executor``): serially, on any ``concurrent.futures``
+executor (thread or process pool, ``distributed.Client.get_executor()``), or on a
+dask distributed cluster given as a ``distributed.Client`` or a scheduler address
+(``'tcp://host:8786'``).  On a cluster a worker that dies mid-sweep loses nothing:
+the scheduler re-runs its points on the other workers, and a point it gives up on
+(``distributed.scheduler.allowed-failures``) or one still unfinished at ``timeout``
+appears in :attr:`SweepResult.errors` with the reason -- every point is either in
+the table or in the errors.
 """
 
 from __future__ import annotations
 
+import concurrent.futures as cf
 import dataclasses
 import sys
 import time
@@ -16,6 +26,11 @@ from typing import Callable, Sequence
 
 import numpy as np
 import pandas as pd
+
+try:  # optional: dask distributed clusters (a Client or a scheduler address as executor)
+    import distributed
+except ImportError:  # pragma: no cover - distributed is pinned in environment.txt
+    distributed = None
 
 from squeal.solve.cea import complex_modes, instability_threshold
 from squeal.solve.modal import TWO_PI
@@ -77,9 +92,96 @@ class _SweepPoint:
             return ("error", f"{type(e).__name__}: {e}\n{traceback.format_exc(limit=3)}")
 
 
+class _Call:
+    """Picklable task of a cluster sweep: apply the (scattered) worker to one value."""
+
+    def __call__(self, worker, value):
+        return worker(value)
+
+
+def _is_client(obj) -> bool:
+    return distributed is not None and isinstance(obj, distributed.Client)
+
+
+def _open_executor(executor, connect_timeout):
+    """(executor, client to close or None, client used or None) for any ``executor`` argument."""
+    if executor is None:
+        return None, None, None
+    if isinstance(executor, str):
+        if distributed is None:
+            raise ValueError("executor: a scheduler address needs the 'distributed' package")
+        if not executor.strip():
+            raise ValueError("executor: empty scheduler address")
+        try:
+            client = distributed.Client(executor, set_as_default=False, timeout=connect_timeout)
+        except (OSError, TimeoutError) as e:
+            raise ValueError(f"executor: cannot reach the dask scheduler at {executor!r} within "
+                             f"{connect_timeout:g} s ({type(e).__name__}: {e})") from e
+        return client.get_executor(pure=False), client, client
+    if _is_client(executor):
+        return executor.get_executor(pure=False), None, executor
+    if not callable(getattr(executor, "submit", None)):
+        raise TypeError("executor must be None, a concurrent.futures Executor (an object with "
+                        "submit), a distributed.Client or a scheduler address string, got "
+                        f"{type(executor).__name__}")
+    return executor, None, None
+
+
+def _progress_hook(progress, n, t0):
+    """Callable(done) for ``progress``: False/None, True (a line on stderr) or callable(done, n)."""
+    if progress is None or progress is False:
+        return lambda i: None
+    if progress is True:
+        return lambda i: print(f"sweep: {i}/{n} points ({time.perf_counter() - t0:.1f} s)",
+                               file=sys.stderr, flush=True)
+    if callable(progress):
+        return lambda i: progress(i, n)
+    raise TypeError(f"progress must be a bool or a callable(done, total), got {progress!r}")
+
+
+def _failure(e) -> tuple:
+    return ("error", f"{type(e).__name__}: {e}")
+
+
+def _collect(futures, report, timeout, t0):
+    """Results of ``futures`` in order; failures and points unfinished at ``timeout`` as errors."""
+    raw = [None] * len(futures)
+    index = {f: i for i, f in enumerate(futures)}
+    pending = set(futures)
+    use_wait = all(isinstance(f, cf.Future) for f in futures)
+    done_count = 0
+    while pending:
+        left = None if timeout is None else timeout - (time.perf_counter() - t0)
+        if left is not None and left <= 0:
+            for f in pending:
+                f.cancel()
+                raw[index[f]] = ("error", f"TimeoutError: point not finished within the sweep's "
+                                 f"timeout of {timeout:g} s")
+            break
+        if use_wait:
+            done, pending = cf.wait(pending, timeout=None if left is None else min(left, 1.0),
+                                    return_when=cf.FIRST_COMPLETED)
+        else:  # futures of a custom executor: poll
+            done = {f for f in pending if f.done()}
+            pending -= done
+            if not done:
+                time.sleep(0.01)
+        for f in done:
+            try:
+                raw[index[f]] = f.result()
+            except BaseException as e:  # worker process died, KilledWorker, cancelled, unpicklable
+                if isinstance(e, (KeyboardInterrupt, SystemExit)):
+                    raise
+                raw[index[f]] = _failure(e)
+            done_count += 1
+            report(done_count)
+    return raw
+
+
 def sweep(build_system: Callable, values: Sequence, *, kind="system", fmin_hz=0.0,
           fmax_hz=None, method="direct", basis=None, executor=None, progress=False,
-          keep_vectors=False, track=True, tracking=None, threshold=None, **solver_options):
+          keep_vectors=False, track=True, tracking=None, threshold=None, timeout=None,
+          connect_timeout=10.0, **solver_options):
     """Complex modes over a list of parameter values, tracked into branches.
 
     Parameters
@@ -88,17 +190,25 @@ def sweep(build_system: Callable, values: Sequence, *, kind="system", fmin_hz=0.
         ``kind='system'``: ``build_system(value) -> (K, M)`` or ``(K, M, C)``,
         solved by :func:`complex_modes`.  ``kind='modes'``: returns ``(s, V)``
         directly (any eigen-solver).  Must be picklable for a process pool
-        (a module-level function, ``functools.partial`` or :class:`LinearFamily`).
+        (a module-level function, ``functools.partial`` or :class:`LinearFamily`);
+        a dask cluster pickles with cloudpickle (closures work, but the
+        worker's Python must import every module they use).
     values : sequence
         Parameter values (kept in order).
     fmin_hz, fmax_hz, method, basis, **solver_options
         Passed to :func:`complex_modes`.
-    executor : concurrent.futures.Executor, optional
-        ``ThreadPoolExecutor``, ``ProcessPoolExecutor`` or any object with
-        ``submit`` returning futures (e.g. ``dask.distributed.Client.get_executor()``).
-        ``None`` runs serially.  Results are in the order of ``values``.
-    progress : bool
-        Print ``sweep: i/n points`` to stderr as points finish.
+    executor : None, Executor, distributed.Client or str, optional
+        Where the points run.  ``None``: serially in this process.  Any object
+        with ``submit`` returning futures: a ``ThreadPoolExecutor``,
+        ``ProcessPoolExecutor`` or ``distributed.Client.get_executor()``.  A
+        ``distributed.Client``: the sweep's solver is scattered once to every
+        worker and each point is one task.  A string: the address of a dask
+        scheduler (``'tcp://127.0.0.1:8786'``); a client is opened for the
+        sweep and closed after it.  Results are in the order of ``values``.
+    progress : bool or callable
+        ``True``: print ``sweep: i/n points`` to stderr as points finish; a
+        callable is called as ``progress(done, total)`` after each point
+        (e.g. to drive a progress bar).
     keep_vectors : bool
         Keep eigenvectors in ``result.modes`` (they are always used for tracking).
     track : bool
@@ -107,12 +217,29 @@ def sweep(build_system: Callable, values: Sequence, *, kind="system", fmin_hz=0.
         Keyword arguments of :func:`track_modes`.
     threshold : dict, optional
         Keyword arguments of :func:`instability_threshold`.
+    timeout : float, optional
+        Seconds to wait for the whole sweep on an executor; points not
+        finished by then are cancelled and reported in ``result.errors``
+        (``None``: wait as long as it takes).
+    connect_timeout : float
+        Seconds to wait for a scheduler given by address (``ValueError`` if
+        it cannot be reached).
 
     Returns
     -------
     SweepResult
-        A point whose build or solve raised appears in ``result.errors`` with
-        the exception text, and is skipped by the tracking; a warning is issued.
+        A point whose build or solve raised, whose worker died beyond the
+        cluster's retries, or that did not finish within ``timeout`` appears in
+        ``result.errors`` with the reason, and is skipped by the tracking; a
+        warning is issued.  Every point is in ``result.table`` or in
+        ``result.errors``.
+
+    Raises
+    ------
+    ValueError
+        Unknown ``kind``; an unreachable scheduler address.
+    TypeError
+        ``executor`` or ``progress`` of an unusable type.
 
     Notes
     -----
@@ -135,32 +262,33 @@ def sweep(build_system: Callable, values: Sequence, *, kind="system", fmin_hz=0.
     values = list(values)
     if kind not in ("system", "modes"):
         raise ValueError(f"kind must be 'system' or 'modes', got {kind!r}")
+    if timeout is not None and not (np.isscalar(timeout) and np.isfinite(timeout) and timeout > 0):
+        raise ValueError(f"timeout must be a number of seconds > 0 or None, got {timeout!r}")
     solver_kwargs = dict(fmin_hz=fmin_hz, fmax_hz=fmax_hz, method=method, **solver_options)
     if basis is not None:
         solver_kwargs["basis"] = basis
     worker = _SweepPoint(build_system, kind, solver_kwargs)
     n = len(values)
     t0 = time.perf_counter()
-
-    def _report(i):
-        if progress:
-            print(f"sweep: {i}/{n} points ({time.perf_counter() - t0:.1f} s)",
-                  file=sys.stderr, flush=True)
-
-    if executor is None:
-        raw = []
-        for i, v in enumerate(values):
-            raw.append(worker(v))
-            _report(i + 1)
-    else:
-        futures = [executor.submit(worker, v) for v in values]
-        raw = []
-        for i, f in enumerate(futures):
-            try:
-                raw.append(f.result())
-            except Exception as e:  # e.g. the worker process died or could not pickle
-                raw.append(("error", f"{type(e).__name__}: {e}"))
-            _report(i + 1)
+    report = _progress_hook(progress, n, t0)
+    ex, own_client, client = _open_executor(executor, connect_timeout)
+    try:
+        if ex is None:
+            raw = []
+            for i, v in enumerate(values):
+                raw.append(worker(v))
+                report(i + 1)
+        else:
+            if client is not None and n:
+                # one copy of the solver per worker (a dask replica survives a lost worker)
+                task, first = _Call(), client.scatter(worker, broadcast=True, hash=False)
+                futures = [ex.submit(task, first, v) for v in values]
+            else:
+                futures = [ex.submit(worker, v) for v in values]
+            raw = _collect(futures, report, timeout, t0)
+    finally:
+        if own_client is not None:
+            own_client.close()
 
     modes, err_rows = [], []
     for i, (v, r) in enumerate(zip(values, raw)):
