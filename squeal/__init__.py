@@ -3,6 +3,8 @@
 The curated API (the names below) is what users, notebooks and outside checks
 call; the subpackages are organised by layer, imports running downward only::
 
+    cli/        the ``squeal`` command line (click): modal, contact, stiffness, cea,
+                sweep (process pool or dask cluster), export; ``python -m squeal``
     chapters/   ch4 ... ch8: one chapter's studies, tables, plots; readings, scorecard
     validation/ Row / ComparisonTable, the published values, the tolerance table
     thesis/     the thesis's models: disc and pads, coupled system, pad contact,

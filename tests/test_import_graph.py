@@ -2,8 +2,9 @@
 
 Layers, top to bottom (README, "The package by layer")::
 
-    chapters -> validation -> thesis -> solve, physics -> fe -> io
+    __main__ -> cli -> chapters -> validation -> thesis -> solve, physics -> fe -> io
 
+(``squeal/__main__.py`` is ``python -m squeal``: it runs the command line.)
 Within a layer any import is allowed as long as the graph has no cycle; the
 top-level ``squeal/__init__.py`` (the curated API) may import every layer.
 No module imports inside a function, and none defines a module-level
@@ -19,7 +20,7 @@ import pytest
 
 PKG = Path(__file__).resolve().parents[1] / "squeal"
 #: Rank of each layer: a module may import only from layers of lower or equal rank.
-RANK = {"chapters": 5, "validation": 4, "thesis": 3, "solve": 2, "physics": 2, "fe": 1, "io": 0,
+RANK = {"__main__": 7, "cli": 6, "chapters": 5, "validation": 4, "thesis": 3, "solve": 2, "physics": 2, "fe": 1, "io": 0,
         "_data": 0}
 
 

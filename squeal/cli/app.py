@@ -16,6 +16,7 @@ from squeal.cli.contact import contact
 from squeal.cli.export import export
 from squeal.cli.modal import modal
 from squeal.cli.stiffness import stiffness
+from squeal.cli.sweep import sweep
 
 __all__ = ["cli", "main"]
 
@@ -47,6 +48,7 @@ cli.add_command(modal)
 cli.add_command(contact)
 cli.add_command(stiffness)
 cli.add_command(cea)
+cli.add_command(sweep)
 cli.add_command(export)
 
 

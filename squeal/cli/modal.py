@@ -51,7 +51,9 @@ def _gpa(x):
 @click.pass_context
 @package_errors
 def disc(ctx, band, inner_edge, segments, modulus, density, poisson, reduced, output):
-    """Disc modes in a band: mode, f_hz (Hz), order (nodal diameters, -1 unclassified),
+    """Disc modes in a band, classified by nodal diameters and circles.
+
+    Columns: mode, f_hz (Hz), order (nodal diameters, -1 unclassified),
     nodal_circles, dominance and transverse (shares, 0-1).
 
     Example: squeal modal disc --band 0:5000
@@ -88,8 +90,10 @@ def disc(ctx, band, inner_edge, segments, modulus, density, poisson, reduced, ou
 @package_errors
 def pad(ctx, side, band, node_reading, supports, backplate_modulus, friction_modulus, reduced,
         output):
-    """Pad modes in a band: mode, f_hz (Hz), label (B<k>, T<k>, BE, TE, IP) and the shape
-    features behind it (shares 0-1, sign-change counts).
+    """Pad modes in a band, labelled as in §4.4.2.
+
+    Columns: mode, f_hz (Hz), label (B<k> bending, T<k> twisting, BE/TE ear,
+    IP in-plane) and the shape features behind it (shares 0-1, sign-change counts).
 
     Example: squeal modal pad --side outboard --band 1000:14000
     """

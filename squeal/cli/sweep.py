@@ -1,0 +1,126 @@
+"""``squeal sweep``: complex modes of the coupled model over K_c, K_s or mu, tracked (thesis Ch 7-8).
+
+One of ``--kc``, ``--ks``, ``--mu`` is a range (``START:STOP:COUNT``) or a list.
+K_c and mu sweeps project the model's linear family once
+(:meth:`squeal.thesis.coupled.CoupledModel.reduced_family`, ``--method
+projected``) or solve its matrices directly; a K_s sweep builds the model at each
+point (:class:`squeal.cli.points.KsPoint`).  Points run serially, on a process
+pool (``--workers N``) or on a dask cluster (``--scheduler ADDRESS``), all through
+:func:`squeal.solve.sweeps.sweep`; a point that failed or was lost is reported
+(stderr, exit status 1), never dropped silently.
+"""
+
+from __future__ import annotations
+
+import warnings
+from concurrent.futures import ProcessPoolExecutor
+
+import click
+
+from squeal.cli.common import MN, Band, Values, info, one_line, package_errors, progress_bar, write_table
+from squeal.cli.model_options import coupled_kwargs, model_options
+from squeal.cli.plot import root_locus_figure
+from squeal.cli.points import KsPoint
+from squeal.solve.sweeps import sweep as run_sweep
+from squeal.thesis.coupled import coupled_model
+
+__all__ = ["sweep", "sweep_table", "PARAMS"]
+
+#: Swept parameter -> (CSV column, axis label, factor from the command line's unit to SI).
+PARAMS = {"kc": ("kc_mn_per_m", "contact stiffness K_c (MN/m)", MN),
+          "ks": ("ks_mn_per_m", "support stiffness K_s (MN/m)", MN),
+          "mu": ("mu", "friction coefficient mu", 1.0)}
+
+
+def sweep_table(result, param):
+    """The CSV table of a :class:`squeal.solve.sweeps.SweepResult` (parameter in command-line units)."""
+    col, _, factor = PARAMS[param]
+    t = result.table
+    out = t[["point", "mode", "branch", "sigma", "f_hz", "sigma_ansys", "zeta", "unstable"]].copy()
+    out.insert(0, col, t["param"].astype(float) / factor)
+    out = out.rename(columns={"sigma": "sigma_per_s", "sigma_ansys": "sigma_2pi_per_s"})
+    out["mode"] += 1
+    return out
+
+
+def _swept(kc, ks, mu):
+    ranges = [name for name, v in (("kc", kc), ("ks", ks), ("mu", mu)) if v.size > 1]
+    if len(ranges) > 1:
+        raise click.UsageError(f"sweep one parameter at a time: {', '.join('--' + r for r in ranges)} "
+                               "are each a range")
+    return ranges[0] if ranges else "kc"
+
+
+@click.command()
+@click.option("--kc", type=Values("MN/m"), default="350", show_default=True,
+              help="Contact stiffness K_c, MN/m: one value, A,B,C or START:STOP:COUNT "
+                   "(Ch 7: 50:600:12).")
+@click.option("--ks", type=Values("MN/m"), default="24", show_default=True,
+              help="Support stiffness K_s per pad, MN/m: one value, A,B,C or START:STOP:COUNT "
+                   "(§7.3.2: 2.4,24,240).")
+@click.option("--mu", type=Values("[-]"), default="0.4", show_default=True,
+              help="Friction coefficient mu, dimensionless: one value, A,B,C or START:STOP:COUNT.")
+@click.option("--method", type=click.Choice(("projected", "direct")), default=None,
+              help="Eigen-solver: 'projected' on the component-mode basis (default for K_c and "
+                   "mu) or 'direct' sparse shift-invert (default for K_s).")
+@click.option("--band", type=Band(), default="2000:11000", show_default=True,
+              help="Frequency band LO:HI, Hz.")
+@model_options
+@click.option("--workers", type=click.IntRange(min=1), default=None, metavar="N",
+              help="Run the points on a pool of N local processes.")
+@click.option("--scheduler", default=None, metavar="ADDRESS",
+              help="Run the points on a dask distributed cluster (e.g. tcp://10.0.0.5:8786).")
+@click.option("--timeout", type=float, default=None, metavar="SECONDS",
+              help="With --workers/--scheduler: report points not finished after this many "
+                   "seconds as failed (default: wait).")
+@click.option("--png", type=click.Path(dir_okay=False, writable=True), default=None,
+              help="Also write the root-locus figure (sigma/2pi vs f, sigma vs the parameter).")
+@click.option("-o", "--output", type=click.Path(dir_okay=False, writable=True), default=None,
+              help="CSV file (default: stdout).")
+@click.pass_context
+@package_errors
+def sweep(ctx, kc, ks, mu, method, band, workers, scheduler, timeout, png, output, **model):
+    """Complex modes over a range of K_c, K_s or mu, tracked into branches.
+
+    Writes one row per (point, mode): the swept parameter (kc_mn_per_m in
+    MN/m, ks_mn_per_m in MN/m or mu), point, mode, branch (tracked label),
+    sigma_per_s (1/s), f_hz (Hz), sigma_2pi_per_s (1/s), zeta, unstable.
+
+    Example: squeal sweep --kc 50:600:12 --workers 2 --png loci.png -o sweep.csv
+    """
+    if workers and scheduler:
+        raise click.UsageError("give --workers or --scheduler, not both")
+    param = _swept(kc, ks, mu)
+    options = coupled_kwargs(model)
+    values = {"kc": kc, "ks": ks, "mu": mu}[param] * PARAMS[param][2]
+    with progress_bar(ctx, "building the coupled model", total=len(values)) as bar:
+        if param == "ks":
+            method = method or "direct"
+            fn, kind = KsPoint(float(kc[0] * MN), float(mu[0]), tuple(band), method, options), "modes"
+        else:
+            method = method or "projected"
+            m = coupled_model(kc=float(kc[0] * MN), ks=float(ks[0] * MN), mu=float(mu[0]), **options)
+            fn = m.reduced_family(param, max(band[1], 11000.0)) if method == "projected" \
+                else m.family(param)
+            kind = "system"
+        bar.label(f"sweep over {param} ({method})")
+        pool = ProcessPoolExecutor(workers) if workers else None
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", RuntimeWarning)  # failures are reported below
+                res = run_sweep(fn, values, kind=kind, fmin_hz=band[0], fmax_hz=band[1],
+                                executor=pool or scheduler, progress=bar.update, timeout=timeout)
+        finally:
+            if pool is not None:
+                pool.shutdown(wait=False, cancel_futures=True)
+    table = sweep_table(res, param)
+    write_table(table, output)
+    if png:
+        col, label, _ = PARAMS[param]
+        root_locus_figure(table, col, label).savefig(png, dpi=120)
+        info(ctx, f"wrote {png}")
+    if len(res.errors):
+        col, _, factor = PARAMS[param]
+        lost = "; ".join(f"point {int(r.point)} ({col} = {float(r.param) / factor:g}): "
+                         f"{one_line(r.error)[:160]}" for r in res.errors.itertuples())
+        raise click.ClickException(f"{len(res.errors)} of {len(values)} points failed: {lost}")
