@@ -70,6 +70,8 @@ def _swept(kc, ks, mu):
               help="Run the points on a pool of N local processes.")
 @click.option("--scheduler", default=None, metavar="ADDRESS",
               help="Run the points on a dask distributed cluster (e.g. tcp://10.0.0.5:8786).")
+@click.option("--connect-timeout", type=float, default=10.0, show_default=True, metavar="SECONDS",
+              help="With --scheduler: seconds to wait for the scheduler to answer.")
 @click.option("--timeout", type=float, default=None, metavar="SECONDS",
               help="With --workers/--scheduler: report points not finished after this many "
                    "seconds as failed (default: wait).")
@@ -79,7 +81,8 @@ def _swept(kc, ks, mu):
               help="CSV file (default: stdout).")
 @click.pass_context
 @package_errors
-def sweep(ctx, kc, ks, mu, method, band, workers, scheduler, timeout, png, output, **model):
+def sweep(ctx, kc, ks, mu, method, band, workers, scheduler, connect_timeout, timeout, png, output,
+          **model):
     """Complex modes over a range of K_c, K_s or mu, tracked into branches.
 
     Writes one row per (point, mode): the swept parameter (kc_mn_per_m in
@@ -109,7 +112,8 @@ def sweep(ctx, kc, ks, mu, method, band, workers, scheduler, timeout, png, outpu
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore", RuntimeWarning)  # failures are reported below
                 res = run_sweep(fn, values, kind=kind, fmin_hz=band[0], fmax_hz=band[1],
-                                executor=pool or scheduler, progress=bar.update, timeout=timeout)
+                                executor=pool or scheduler, progress=bar.update, timeout=timeout,
+                                connect_timeout=connect_timeout)
         finally:
             if pool is not None:
                 pool.shutdown(wait=False, cancel_futures=True)

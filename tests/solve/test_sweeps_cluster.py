@@ -1,0 +1,177 @@
+"""Sweeps on a real dask cluster: a ``dask scheduler`` and two ``dask worker`` processes over TCP.
+
+The cluster is started from the environment's own ``dask`` command (random free
+ports, one thread per worker, no dashboard, no nanny so that a worker can be
+killed outright) and torn down by the fixture.  The sweeps -- through the Python
+API (a ``distributed.Client``, a scheduler address, ``client.get_executor()``)
+and through the command line's ``--scheduler`` -- must give the serial table,
+and a worker killed while the sweep runs must lose no point silently.
+
+The test that kills a worker is the last of the module (it leaves one worker).
+"""
+
+import io
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+from click.testing import CliRunner
+
+from squeal.cli.app import cli
+from squeal.solve.sweeps import sweep
+from squeal.thesis.coupled import coupled_model
+
+distributed = pytest.importorskip("distributed")
+
+DASK = Path(sys.executable).with_name("dask")
+KC = np.linspace(50e6, 600e6, 8)
+BAND = dict(fmin_hz=2000.0, fmax_hz=11000.0)
+
+
+def _wait_for(path, proc, timeout):
+    t0 = time.monotonic()
+    while not path.exists():
+        if proc.poll() is not None:
+            raise RuntimeError(f"{proc.args[:2]} exited with {proc.returncode}")
+        if time.monotonic() - t0 > timeout:
+            raise TimeoutError(f"{path} not written within {timeout} s")
+        time.sleep(0.1)
+
+
+@pytest.fixture(scope="module")
+def cluster(tmp_path_factory):
+    if not DASK.exists():
+        pytest.skip(f"the dask executable is missing ({DASK})")
+    d = tmp_path_factory.mktemp("dask")
+    env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1", MKL_NUM_THREADS="1")
+    logs = []
+
+    def start(*args):
+        log = open(d / f"{args[0]}-{len(logs)}.log", "w")
+        logs.append(log)
+        return subprocess.Popen([str(DASK), *args], stdout=log, stderr=subprocess.STDOUT, env=env,
+                                cwd=d)
+
+    sched_file = d / "scheduler.json"
+    procs = [start("scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard",
+                   "--scheduler-file", str(sched_file))]
+    client = None
+    try:
+        _wait_for(sched_file, procs[0], 60)
+        address = json.loads(sched_file.read_text())["address"]
+        workers = {}
+        for name in ("w1", "w2"):
+            workers[name] = start("worker", address, "--nthreads", "1", "--no-nanny",
+                                  "--no-dashboard", "--host", "127.0.0.1", "--name", name,
+                                  "--local-directory", str(d / name))
+            procs.append(workers[name])
+        client = distributed.Client(address, timeout=60, set_as_default=False)
+        client.wait_for_workers(2, timeout=60)
+        yield dict(address=address, client=client, workers=workers)
+    finally:
+        if client is not None:
+            client.close()
+        for p in reversed(procs):
+            if p.poll() is None:
+                p.send_signal(signal.SIGTERM)
+        for p in procs:
+            try:
+                p.wait(10)
+            except subprocess.TimeoutExpired:
+                p.kill()
+                p.wait()
+        for log in logs:
+            log.close()
+
+
+@pytest.fixture(scope="module")
+def model():
+    return coupled_model()
+
+
+@pytest.fixture(scope="module")
+def family(model):
+    return model.reduced_family("kc", 11000.0)
+
+
+@pytest.fixture(scope="module")
+def serial(family):
+    return sweep(family, KC, **BAND)
+
+
+def _same_table(a, b):
+    pd.testing.assert_frame_equal(a.reset_index(drop=True), b.reset_index(drop=True),
+                                  check_exact=False, rtol=1e-9, atol=1e-9)
+
+
+def test_python_api_client_address_and_executor_match_serial(cluster, family, serial):
+    client = cluster["client"]
+    with distributed.get_task_stream(client=client) as ts:
+        by_client = sweep(family, KC, executor=client, **BAND)
+    used = {client.scheduler_info(n_workers=-1)["workers"][t["worker"]]["name"]
+            for t in ts.data if "worker" in t}
+    assert used == {"w1", "w2"}, used                  # both worker processes did points
+    by_address = sweep(family, KC, executor=cluster["address"], **BAND)
+    by_executor = sweep(family, KC, executor=client.get_executor(), **BAND)
+    assert len(serial.table) > 0 and serial.table["unstable"].any()
+    for r in (by_client, by_address, by_executor):
+        assert r.errors.empty
+        _same_table(r.table, serial.table)
+        _same_table(r.branches, serial.branches)
+
+
+def test_cli_scheduler_matches_serial(cluster):
+    runner = CliRunner()
+    args = ["sweep", "--kc", "50:600:8"]
+    local = runner.invoke(cli, args)
+    remote = runner.invoke(cli, args + ["--scheduler", cluster["address"]])
+    assert local.exit_code == 0, local.output
+    assert remote.exit_code == 0, remote.output
+    a, b = pd.read_csv(io.StringIO(local.stdout)), pd.read_csv(io.StringIO(remote.stdout))
+    assert len(a) > 0 and a["unstable"].any()
+    _same_table(b, a)
+
+
+def test_unreachable_scheduler_is_one_line_exit_2():
+    r = CliRunner().invoke(cli, ["sweep", "--kc", "50:600:3", "--scheduler", "tcp://127.0.0.1:9",
+                                    "--connect-timeout", "2"])
+    assert r.exit_code == 2
+    assert "Traceback" not in r.output
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and "cannot reach the dask scheduler" in lines[0]
+
+
+def test_worker_killed_mid_sweep_loses_no_point(cluster, model):
+    """Kill one worker (SIGKILL) when the first result arrives: every point is there or reported."""
+    client, workers = cluster["client"], cluster["workers"]
+    fam = model.family("kc")                           # direct solves: ~0.3 s a point
+    values = np.linspace(50e6, 600e6, 10)
+    killed = {}
+
+    def on_progress(done, total):
+        if killed:
+            return
+        busy = [a for a, keys in client.processing().items() if keys]
+        info = client.scheduler_info(n_workers=-1)["workers"]
+        name = info[busy[0]]["name"] if busy else "w2"
+        workers[name].kill()
+        workers[name].wait(10)
+        killed.update(name=name, done=done, total=total)
+
+    res = sweep(fam, values, executor=client, progress=on_progress, timeout=120, **BAND)
+    assert killed and killed["done"] < killed["total"]  # the kill happened mid-sweep
+    assert workers[killed["name"]].poll() is not None
+    got = set(res.table["point"]) | set(res.errors["point"])
+    assert got == set(range(values.size))              # nothing silently missing
+    ref = sweep(fam, values, **BAND).table                # eigenvalues point by point
+    cols = ["point", "mode", "sigma", "f_hz"]
+    _same_table(res.table[cols], ref[ref["point"].isin(set(res.table["point"]))][cols])
+    if len(res.errors):                                # lost points carry the reason
+        assert res.errors["error"].str.len().min() > 0
