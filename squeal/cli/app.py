@@ -28,7 +28,7 @@ def _version():
         return "unknown"
 
 
-@click.group(cls=OneLineGroup, context_settings={"help_option_names": ["-h", "--help"],
+@click.group(name="squeal", cls=OneLineGroup, context_settings={"help_option_names": ["-h", "--help"],
                                                  "max_content_width": 100})
 @click.option("-q", "--quiet", is_flag=True, help="No progress bar and no notes on stderr.")
 @click.option("--progress/--no-progress", default=None,

@@ -22,7 +22,7 @@ from squeal.cli.model_options import coupled_kwargs, model_options
 from squeal.cli.plot import root_locus_figure
 from squeal.cli.points import KsPoint
 from squeal.solve.sweeps import sweep as run_sweep
-from squeal.thesis.coupled import coupled_model
+from squeal.thesis.coupled import CoupledOptions, coupled_model
 
 __all__ = ["sweep", "sweep_table", "PARAMS"]
 
@@ -96,13 +96,16 @@ def sweep(ctx, kc, ks, mu, method, band, workers, scheduler, connect_timeout, ti
     param = _swept(kc, ks, mu)
     options = coupled_kwargs(model)
     values = {"kc": kc, "ks": ks, "mu": mu}[param] * PARAMS[param][2]
+    point = dict(kc=float(kc[0] * MN), ks=float(ks[0] * MN), mu=float(mu[0]))
+    for v in values:                                   # the package's checks, before any work
+        CoupledOptions(**dict(point, **{param: float(v)}), **options).validate()
     with progress_bar(ctx, "building the coupled model", total=len(values)) as bar:
         if param == "ks":
             method = method or "direct"
-            fn, kind = KsPoint(float(kc[0] * MN), float(mu[0]), tuple(band), method, options), "modes"
+            fn, kind = KsPoint(point["kc"], point["mu"], tuple(band), method, options), "modes"
         else:
             method = method or "projected"
-            m = coupled_model(kc=float(kc[0] * MN), ks=float(ks[0] * MN), mu=float(mu[0]), **options)
+            m = coupled_model(**point, **options)
             fn = m.reduced_family(param, max(band[1], 11000.0)) if method == "projected" \
                 else m.family(param)
             kind = "system"
