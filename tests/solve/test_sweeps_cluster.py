@@ -163,10 +163,11 @@ def test_worker_killed_mid_sweep_loses_no_point(cluster, model):
         name = info[busy[0]]["name"] if busy else "w2"
         workers[name].kill()
         workers[name].wait(10)
-        killed.update(name=name, done=done, total=total)
+        killed.update(name=name, done=done, total=total, busy=bool(busy))
 
     res = sweep(fam, values, executor=client, progress=on_progress, timeout=120, **BAND)
-    assert killed and killed["done"] < killed["total"]  # the kill happened mid-sweep
+    assert killed and killed["done"] < killed["total"]  # the kill happened mid-sweep,
+    assert killed["busy"]                              # on a worker that was running a point
     assert workers[killed["name"]].poll() is not None
     got = set(res.table["point"]) | set(res.errors["point"])
     assert got == set(range(values.size))              # nothing silently missing
