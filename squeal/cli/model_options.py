@@ -67,10 +67,7 @@ def coupled_kwargs(raw: dict) -> dict:
     for key, value in raw.items():
         if value is None:
             continue
-        if key == "rigid_pads":
-            out[key] = False if value == 1.0 else value
-        else:
-            out[key] = value * scale[key] if key in scale else value
+        out[key] = value * scale[key] if key in scale else value
     return out
 
 

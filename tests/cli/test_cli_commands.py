@@ -79,6 +79,18 @@ def test_cea_point_and_options_equal_api(run):
     assert np.allclose(t["sigma_per_s"], s.real, rtol=1e-8, atol=1e-6)
 
 
+@pytest.mark.parametrize("args, options", [
+    (["--rigid-pads", "1000", "--kc", "300"], dict(kc=300e6, rigid_pads=True)),
+    (["--slots", "4", "--disc-modulus", "110", "--distribution", "uniform", "--abutment-stiffness",
+      "2.4"], dict(slots=4, disc_E_pa=110e9, distribution="uniform", abutment_stiffness=2.4e6)),
+])
+def test_cea_model_options_in_si(run, args, options):
+    t = csv(run("cea", *args, "--band", "4000:9000"))
+    s, _ = coupled_model(**options).complex_modes(4000.0, 9000.0)
+    assert np.allclose(t["f_hz"], s.imag / TWO_PI, rtol=1e-9)
+    assert np.allclose(t["sigma_per_s"], s.real, rtol=1e-8, atol=1e-6)
+
+
 def test_cea_finds_the_ch7_mode_b(run):
     """K_c = 150 MN/m: the 5D mode B near 4.75 kHz is unstable (sigma/2pi about 13 1/s)."""
     t = csv(run("cea", "--kc", 150))
