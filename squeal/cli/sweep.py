@@ -16,6 +16,7 @@ import warnings
 from concurrent.futures import ProcessPoolExecutor
 
 import click
+import distributed
 
 from squeal.cli.common import MN, Band, Values, info, one_line, package_errors, progress_bar, write_table
 from squeal.cli.model_options import coupled_kwargs, model_options
@@ -49,6 +50,18 @@ def _swept(kc, ks, mu):
         raise click.UsageError(f"sweep one parameter at a time: {', '.join('--' + r for r in ranges)} "
                                "are each a range")
     return ranges[0] if ranges else "kc"
+
+
+def _client(address, connect_timeout):
+    """A dask client on the scheduler at ``address`` (a clear error if it does not answer)."""
+    if not address.strip():
+        raise click.BadParameter("empty scheduler address", param_hint="--scheduler")
+    try:
+        return distributed.Client(address, set_as_default=False, timeout=connect_timeout)
+    except (OSError, TimeoutError, ValueError) as e:
+        raise click.BadParameter(f"cannot reach the dask scheduler at {address!r} within "
+                                 f"{connect_timeout:g} s ({type(e).__name__})",
+                                 param_hint="--scheduler") from e
 
 
 @click.command()
@@ -111,15 +124,17 @@ def sweep(ctx, kc, ks, mu, method, band, workers, scheduler, connect_timeout, ti
             kind = "system"
         bar.label(f"sweep over {param} ({method})")
         pool = ProcessPoolExecutor(workers) if workers else None
+        client = _client(scheduler, connect_timeout) if scheduler else None
         try:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore", RuntimeWarning)  # failures are reported below
                 res = run_sweep(fn, values, kind=kind, fmin_hz=band[0], fmax_hz=band[1],
-                                executor=pool or scheduler, progress=bar.update, timeout=timeout,
-                                connect_timeout=connect_timeout)
+                                executor=pool or client, progress=bar.update, timeout=timeout)
         finally:
             if pool is not None:
                 pool.shutdown(wait=False, cancel_futures=True)
+            if client is not None:
+                client.close()
     table = sweep_table(res, param)
     write_table(table, output)
     if png:

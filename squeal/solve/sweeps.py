@@ -6,8 +6,9 @@ progress, and tracks the branches (:mod:`squeal.solve.tracking`).
 
 Where the points run (``executor``): serially, on any ``concurrent.futures``
 executor (thread or process pool, ``distributed.Client.get_executor()``), or on a
-dask distributed cluster given as a ``distributed.Client`` or a scheduler address
-(``'tcp://host:8786'``).  On a cluster a worker that dies mid-sweep loses nothing:
+dask distributed cluster given as a ``distributed.Client`` (recognised by its
+``scatter`` and ``get_executor`` methods, so ``import squeal`` does not import
+dask; the command line's ``--scheduler ADDRESS`` opens the client).  On a cluster a worker that dies mid-sweep loses nothing:
 the scheduler re-runs its points on the other workers, and a point it gives up on
 (``distributed.scheduler.allowed-failures``) or one still unfinished at ``timeout``
 appears in :attr:`SweepResult.errors` with the reason -- every point is either in
@@ -26,11 +27,6 @@ from typing import Callable, Sequence
 
 import numpy as np
 import pandas as pd
-
-try:  # optional: dask distributed clusters (a Client or a scheduler address as executor)
-    import distributed
-except ImportError:  # pragma: no cover - distributed is pinned in environment.txt
-    distributed = None
 
 from squeal.solve.cea import complex_modes, instability_threshold
 from squeal.solve.modal import TWO_PI
@@ -100,31 +96,25 @@ class _Call:
 
 
 def _is_client(obj) -> bool:
-    return distributed is not None and isinstance(obj, distributed.Client)
+    """A dask ``distributed.Client`` (duck-typed: no dask import in the package)."""
+    return callable(getattr(obj, "scatter", None)) and callable(getattr(obj, "get_executor", None))
 
 
-def _open_executor(executor, connect_timeout):
-    """(executor, client to close or None, client used or None) for any ``executor`` argument."""
+def _open_executor(executor):
+    """(executor, client used or None) for any ``executor`` argument."""
     if executor is None:
-        return None, None, None
+        return None, None
     if isinstance(executor, str):
-        if distributed is None:
-            raise ValueError("executor: a scheduler address needs the 'distributed' package")
-        if not executor.strip():
-            raise ValueError("executor: empty scheduler address")
-        try:
-            client = distributed.Client(executor, set_as_default=False, timeout=connect_timeout)
-        except (OSError, TimeoutError) as e:
-            raise ValueError(f"executor: cannot reach the dask scheduler at {executor!r} within "
-                             f"{connect_timeout:g} s ({type(e).__name__}: {e})") from e
-        return client.get_executor(pure=False), client, client
+        raise TypeError(f"executor: got the string {executor!r}; for a dask scheduler address "
+                        "pass distributed.Client(address) (the command line's --scheduler "
+                        "does this)")
     if _is_client(executor):
-        return executor.get_executor(pure=False), None, executor
+        return executor.get_executor(pure=False), executor
     if not callable(getattr(executor, "submit", None)):
         raise TypeError("executor must be None, a concurrent.futures Executor (an object with "
-                        "submit), a distributed.Client or a scheduler address string, got "
+                        "submit) or a distributed.Client, got "
                         f"{type(executor).__name__}")
-    return executor, None, None
+    return executor, None
 
 
 def _progress_hook(progress, n, t0):
@@ -181,7 +171,7 @@ def _collect(futures, report, timeout, t0):
 def sweep(build_system: Callable, values: Sequence, *, kind="system", fmin_hz=0.0,
           fmax_hz=None, method="direct", basis=None, executor=None, progress=False,
           keep_vectors=False, track=True, tracking=None, threshold=None, timeout=None,
-          connect_timeout=10.0, **solver_options):
+          **solver_options):
     """Complex modes over a list of parameter values, tracked into branches.
 
     Parameters
@@ -197,14 +187,14 @@ def sweep(build_system: Callable, values: Sequence, *, kind="system", fmin_hz=0.
         Parameter values (kept in order).
     fmin_hz, fmax_hz, method, basis, **solver_options
         Passed to :func:`complex_modes`.
-    executor : None, Executor, distributed.Client or str, optional
+    executor : None, Executor or distributed.Client, optional
         Where the points run.  ``None``: serially in this process.  Any object
         with ``submit`` returning futures: a ``ThreadPoolExecutor``,
         ``ProcessPoolExecutor`` or ``distributed.Client.get_executor()``.  A
         ``distributed.Client``: the sweep's solver is scattered once to every
-        worker and each point is one task.  A string: the address of a dask
-        scheduler (``'tcp://127.0.0.1:8786'``); a client is opened for the
-        sweep and closed after it.  Results are in the order of ``values``.
+        worker and each point is one task (open it with
+        ``distributed.Client('tcp://host:8786')``).  Results are in the order
+        of ``values``.
     progress : bool or callable
         ``True``: print ``sweep: i/n points`` to stderr as points finish; a
         callable is called as ``progress(done, total)`` after each point
@@ -221,9 +211,6 @@ def sweep(build_system: Callable, values: Sequence, *, kind="system", fmin_hz=0.
         Seconds to wait for the whole sweep on an executor; points not
         finished by then are cancelled and reported in ``result.errors``
         (``None``: wait as long as it takes).
-    connect_timeout : float
-        Seconds to wait for a scheduler given by address (``ValueError`` if
-        it cannot be reached).
 
     Returns
     -------
@@ -271,24 +258,20 @@ def sweep(build_system: Callable, values: Sequence, *, kind="system", fmin_hz=0.
     n = len(values)
     t0 = time.perf_counter()
     report = _progress_hook(progress, n, t0)
-    ex, own_client, client = _open_executor(executor, connect_timeout)
-    try:
-        if ex is None:
-            raw = []
-            for i, v in enumerate(values):
-                raw.append(worker(v))
-                report(i + 1)
+    ex, client = _open_executor(executor)
+    if ex is None:
+        raw = []
+        for i, v in enumerate(values):
+            raw.append(worker(v))
+            report(i + 1)
+    else:
+        if client is not None and n:
+            # one copy of the solver per worker (a dask replica survives a lost worker)
+            task, first = _Call(), client.scatter(worker, broadcast=True, hash=False)
+            futures = [ex.submit(task, first, v) for v in values]
         else:
-            if client is not None and n:
-                # one copy of the solver per worker (a dask replica survives a lost worker)
-                task, first = _Call(), client.scatter(worker, broadcast=True, hash=False)
-                futures = [ex.submit(task, first, v) for v in values]
-            else:
-                futures = [ex.submit(worker, v) for v in values]
-            raw = _collect(futures, report, timeout, t0)
-    finally:
-        if own_client is not None:
-            own_client.close()
+            futures = [ex.submit(worker, v) for v in values]
+        raw = _collect(futures, report, timeout, t0)
 
     modes, err_rows = [], []
     for i, (v, r) in enumerate(zip(values, raw)):

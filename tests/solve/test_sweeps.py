@@ -149,7 +149,7 @@ def _exit_at_half(p):
     (dict(executor=42), TypeError, "executor"),
     (dict(progress="yes"), TypeError, "progress"),
     (dict(timeout=-1.0), ValueError, "timeout"),
-    (dict(executor="   "), ValueError, "scheduler address"),
+    (dict(executor="tcp://127.0.0.1:8786"), TypeError, "distributed.Client"),
 ])
 def test_bad_arguments(kwargs, exc, match):
     with pytest.raises(exc, match=match):

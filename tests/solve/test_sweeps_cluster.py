@@ -118,7 +118,8 @@ def test_python_api_client_address_and_executor_match_serial(cluster, family, se
     used = {client.scheduler_info(n_workers=-1)["workers"][t["worker"]]["name"]
             for t in ts.data if "worker" in t}
     assert used == {"w1", "w2"}, used                  # both worker processes did points
-    by_address = sweep(family, KC, executor=cluster["address"], **BAND)
+    with distributed.Client(cluster["address"], timeout=60, set_as_default=False) as own:
+        by_address = sweep(family, KC, executor=own, **BAND)
     by_executor = sweep(family, KC, executor=client.get_executor(), **BAND)
     assert len(serial.table) > 0 and serial.table["unstable"].any()
     for r in (by_client, by_address, by_executor):
