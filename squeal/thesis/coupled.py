@@ -82,13 +82,14 @@ import pandas as pd
 import scipy.sparse as sp
 
 from squeal.fe.assembly import assemble, cylindrical_frames
-from squeal.fe.elements.interface import assemble_interface
+from squeal.fe.elements.interface import assemble_interface, side_sign
 from squeal.fe.mesh import Mesh
+from squeal.fe.refine import check_refine, map_face_quantity, refine_hex8
 from squeal.io import deck
 from squeal.solve.cea import complex_modes
 from squeal.solve.modal import guyan, solve_modes
 from squeal.solve.projection import LinearFamily, assemble_basis, interface_loads, static_vectors
-from squeal.thesis.components import disc_mesh, disc_thickness_m, pad_mesh
+from squeal.thesis.components import disc_thickness_m, pad_mesh, refined_disc_mesh
 from squeal.thesis.pad_contact import ch5_force_distribution
 
 __all__ = [
@@ -147,7 +148,13 @@ _RIGID_FACTOR = 1e3
 #: Options that define the full structure (K_s, M) -- the key of :func:`_structure`.
 _FULL_FIELDS = ("ks", "support_mode", "abutment_stiffness", "abutments", "rigid_pads",
                 "disc_E_pa", "disc_rho", "slots", "slot_depth_m", "slot_rotation_deg",
-                "pad_friction_frame", "disc_inplane", "pad_nodes", "abutment_nodes")
+                "pad_friction_frame", "disc_inplane", "pad_nodes", "abutment_nodes",
+                "disc_refine", "pad_refine", "disc_points")
+#: Largest refinement factors: disc (node numbering 20010 + 100 k + 2 j holds 41 radial
+#: stations, 480 segments), thesis pads (the deck's brick at node 19 / 1119 / 18 is not convex
+#: in plane: its 3 x 3 x 3 sub-bricks fold, det J < 0).
+MAX_DISC_REFINE, MAX_PAD_REFINE = 8, 2
+_DISC_POINTS = ("deck", "beneath")
 
 
 def _nonneg(name, v, allow_zero=True):
@@ -212,11 +219,16 @@ class CoupledOptions:
     abutment_nodes: str = "ear_end"
     components: str = "reduced"         # primary: the as-run substructured model (§7.2)
     masters: str = "deck"
+    disc_refine: int = 1                # q: q x the 60 segments and q x the 5 rings
+    pad_refine: int = 1                 # p: each brick split p x p x p
+    disc_points: str = None             # 'deck' (p = 1) / 'beneath' (needed for p > 1)
 
     def __post_init__(self):
         for name, key in _DECK_DEFAULTS.items():
             if getattr(self, name) is None:
                 object.__setattr__(self, name, float(_par()[key]))
+        if self.disc_points is None:
+            object.__setattr__(self, "disc_points", "deck" if self.pad_refine == 1 else "beneath")
 
     def full_key(self):
         """The options that define the full structure's K_s and M (key of the structure cache)."""
@@ -249,7 +261,17 @@ class CoupledOptions:
                 _nonneg(name, getattr(self, name), allow_zero=False)
         self._validate_slots()
         self._validate_form()
+        self._validate_refine()
         return self
+
+    def _validate_refine(self):
+        check_refine("disc_refine", self.disc_refine, MAX_DISC_REFINE)
+        check_refine("pad_refine", self.pad_refine, MAX_PAD_REFINE)
+        _choice("disc_points", self.disc_points, _DISC_POINTS)
+        if self.pad_refine > 1 and self.disc_points == "deck":
+            raise ValueError("disc_points='deck' (the deck's node-to-node pairs) needs "
+                             "pad_refine=1: the new friction-face nodes have no deck partner; "
+                             "use disc_points='beneath'")
 
     def _validate_slots(self):
         if not (isinstance(self.slots, (int, np.integer)) and self.slots >= 0
@@ -345,14 +367,23 @@ def interface_forces(side, distribution="thesis") -> pd.Series:
 
 
 # ----------------------------------------------------------------------------- structure
-def _disc_part(o: CoupledOptions) -> Mesh:
-    """The disc mesh with slots (thinner 6-deg sectors of the rubbing rings) and rotation."""
-    m = disc_mesh(E_pa=o.disc_E_pa, rho=o.disc_rho)
+#: First id of the nodes a pad refinement adds (inboard, outboard): above every deck number.
+_NEW_PAD_IDS = {"inboard": 100000, "outboard": 200000}
+
+
+def _disc_part(o: CoupledOptions):
+    """The disc mesh (refined ``disc_refine`` times) with slots and rotation, and its refinement.
+
+    Slots thin the 6-deg sectors of the rubbing rings (deck rings 2-5); on a
+    refined disc the sub-elements of those sectors and rings.
+    """
+    q = o.disc_refine
+    m, ref = refined_disc_mesh(q, E_pa=o.disc_E_pa, rho=o.disc_rho)
     blk = m.blocks[0]
-    n_ring = disc_thickness_m().size
+    n_ring = disc_thickness_m().size * q
     if o.slots:
-        seg = np.arange(blk.n_el) // n_ring                      # body segment of each element
-        ring = np.arange(blk.n_el) % n_ring
+        seg = np.arange(blk.n_el) // n_ring // q                 # deck segment of each element
+        ring = np.arange(blk.n_el) % n_ring // q                 # deck ring
         slotted = (seg % (60 // o.slots) == 0) & (ring >= 1)     # rubbing rings (real 14)
         blk.props["thickness"][slotted] -= o.slot_depth_m
     rot = np.radians(o.slot_rotation_deg)
@@ -360,7 +391,7 @@ def _disc_part(o: CoupledOptions) -> Mesh:
         c, s = np.cos(rot), np.sin(rot)
         x, y = m.coords[:, 0].copy(), m.coords[:, 1].copy()
         m.coords[:, 0], m.coords[:, 1] = c * x - s * y, s * x + c * y
-    return m
+    return m, ref
 
 
 def _merge(parts) -> Mesh:
@@ -379,20 +410,46 @@ def _support_each(o: CoupledOptions, n_springs: int) -> float:
     return o.ks / (n_springs if o.support_mode == "total" else SUPPORT_NODES_REFERENCE)
 
 
-def _add_springs(mesh, o: CoupledOptions):
-    """Support springs (UZ) and abutment springs (UX, UY) to ground, in the pad nodal axes."""
+def _back_face(side) -> np.ndarray:
+    nodes = deck.pad_deck(side).nodes
+    return nodes.index[(nodes["layer"] == "back_face") & nodes["in_elements"]].to_numpy()
+
+
+def _on_refined(pads, side, nodes, k):
+    """Spring nodes and stiffnesses on the refined pad (back-face tributary map, total kept)."""
+    coarse, ref, _ = pads[side]
+    if ref is None:
+        return np.asarray(nodes, np.int64), np.broadcast_to(float(k), (len(nodes),)) \
+            if np.ndim(k) == 0 else np.asarray(k, float)
+    vals = pd.Series(np.broadcast_to(np.asarray(k, float), (len(nodes),)), index=nodes)
+    ids, kk, _ = map_face_quantity(coarse, ref, _back_face(side), vals)
+    keep = kk > 0
+    return ids[keep], kk[keep]
+
+
+def _add_springs(mesh, o: CoupledOptions, pads):
+    """Support springs (UZ) and abutment springs (UX, UY) to ground, in the pad nodal axes.
+
+    On a refined pad (``pad_refine > 1``) each set of springs is spread over the
+    refined back-face nodes by :func:`squeal.fe.refine.map_face_quantity`
+    (tributary areas), which keeps each pad's total support stiffness and each
+    ear's total abutment stiffness.
+    """
     for side in _SIDES:
         sp_ = deck.pad_deck(side).springs
         sup = sp_[sp_["role"].str.startswith("support")]
         k_each = _support_each(o, len(sup))
         if k_each > 0:
-            mesh.add_block("spring_ground", sup["pad_node"].to_numpy(), name=f"support_{side}",
-                           dof="uz", k=k_each)
+            nodes, k = _on_refined(pads, side, sup["pad_node"].to_numpy(), k_each)
+            k = k_each if pads[side][1] is None else k
+            mesh.add_block("spring_ground", nodes, name=f"support_{side}", dof="uz", k=k)
         nodes = _abutment_nodes(side, o)
         if o.abutment_stiffness > 0 and len(nodes):
+            nodes, k = _on_refined(pads, side, nodes, o.abutment_stiffness)
+            k = o.abutment_stiffness if pads[side][1] is None else k
             for dof in ("ux", "uy"):
                 mesh.add_block("spring_ground", nodes, name=f"abutment_{side}_{dof}",
-                               dof=dof, k=o.abutment_stiffness)
+                               dof=dof, k=k)
 
 
 def _abutment_nodes(side, o: CoupledOptions) -> np.ndarray:
@@ -416,16 +473,23 @@ def _abutment_nodes(side, o: CoupledOptions) -> np.ndarray:
     return np.asarray(sorted(keep), np.int64)
 
 
-def _repaired_disc_node(disc_node, steps):
-    """Disc node now at the angular row of ``disc_node`` after rotating the disc by ``steps`` x 6 deg."""
+def _repaired_disc_node(disc_node, steps, q=1):
+    """Disc node now at the angular row of deck node ``disc_node`` after rotating the disc.
+
+    ``steps`` x 6 deg rotation; on a disc refined ``q`` times the deck node
+    (segment k, station j) is refined node (q k, q j).
+    """
     k, rest = divmod(np.asarray(disc_node) - 20010, 100)
-    return 20010 + 100 * ((k - steps) % 60) + rest
+    return 20010 + 100 * ((q * (k - steps)) % (60 * q)) + q * rest
 
 
 def _component_of(node_ids) -> np.ndarray:
-    """Component name of each ANSYS node id (disc >= 20000, outboard 10000-19999, inboard < 10000)."""
+    """Component of each node id: disc 20000-99999; inboard < 10000 or 100000-199999 (refined
+    pad), outboard 10000-19999 or >= 200000."""
     n = np.asarray(node_ids)
-    return np.where(n >= 20000, "disc", np.where(n >= 10000, "outboard", "inboard"))
+    disc = (n >= 20000) & (n < _NEW_PAD_IDS["inboard"])
+    out = ((n >= 10000) & (n < 20000)) | (n >= _NEW_PAD_IDS["outboard"])
+    return np.where(disc, "disc", np.where(out, "outboard", "inboard"))
 
 
 def _split(labels_node) -> dict:
@@ -439,9 +503,14 @@ class _Structure:
     """The full structure: mesh, free-DOF system, K_s, M and the interface pairs.
 
     ``dofs`` are the free-set DOFs (disc-y or -1, disc-z, pad-y, pad-z) of each
-    pair, ``labels`` the (node, dof) of every free DOF, ``comp`` the DOF
-    indices of each component; ``T`` (None: identity) and ``cache`` (bases)
-    make it one of the two spaces a :class:`CoupledModel` works in.
+    pair (node-to-node pairs; with ``disc_points='beneath'`` the disc columns
+    are -1 and ``G`` holds the interface operators), ``labels`` the (node, dof)
+    of every free DOF, ``comp`` the DOF indices of each component; ``T``
+    (None: identity) and ``cache`` (bases) make it one of the two spaces a
+    :class:`CoupledModel` works in.  ``G = (G_y, G_z)``: sparse (n_pairs, n)
+    relative tangential / normal displacement (disc point minus pad node) of
+    each pair, or None for node-to-node pairs.  ``refinements``: side or
+    ``'disc'`` -> (parent mesh, :class:`squeal.fe.refine.Refinement` or None).
     """
 
     mesh: Mesh
@@ -455,22 +524,31 @@ class _Structure:
     T: object = None
     added: pd.DataFrame = field(default_factory=lambda: pd.DataFrame(columns=["component", "node", "dof"]))
     cache: dict = field(default_factory=dict)
+    G: object = None
+    refinements: dict = field(default_factory=dict)
 
 
-def _frames(mesh, disc, o):
+def _face_nodes(side, pads) -> np.ndarray:
+    """Friction-face nodes of a pad (refined: every node on the deck's face), ascending."""
+    face = deck.friction_face_nodes(side)
+    ref = pads[side][1]
+    return face if ref is None else np.sort(ref.inherit(face))
+
+
+def _frames(mesh, disc, o, pads):
     frames = cylindrical_frames(mesh, disc.node_ids)
     if o.pad_friction_frame == "tangential":
         frames.update(cylindrical_frames(mesh, np.concatenate(
-            [deck.friction_face_nodes(s) for s in _SIDES])))
+            [_face_nodes(s, pads) for s in _SIDES])))
     return frames
 
 
-def _pair_table(steps) -> pd.DataFrame:
+def _pair_table(steps, q=1) -> pd.DataFrame:
     rows = []
     for side in _SIDES:
         p = deck.interface_pairs(side)[["disc_node", "pad_node"]].copy()
         p.insert(0, "side", side)
-        p["disc_node"] = _repaired_disc_node(p["disc_node"].to_numpy(), steps)
+        p["disc_node"] = _repaired_disc_node(p["disc_node"].to_numpy(), steps, q)
         rows.append(p.reset_index())
     return pd.concat(rows, ignore_index=True)
 
@@ -482,31 +560,108 @@ def _pair_dofs(system, pairs, disc_inplane) -> np.ndarray:
                      system.index(pad, "uz")], axis=1).astype(np.int64)
 
 
+def beneath_weights(disc: Mesh, n_segments, radii, rot_rad, xy):
+    r"""Disc nodes and weights of the disc points beneath pad nodes at ``xy`` (``disc_points='beneath'``).
+
+    The point at the pad node's (r, theta) lies in one disc segment between two
+    radial stations; its displacement is the bilinear interpolation in
+    (r, theta) of the segment's four corner nodes, :math:`u = \sum_a N_a u_a`,
+    and by virtue of virtual work the contact force goes to those nodes with
+    the same weights.  A pad node above a disc node gets weight 1 on it.
+
+    Returns ``(nodes, weights)``, each (n_points, 4) (ids of the disc mesh).
+    """
+    r = np.hypot(xy[:, 0], xy[:, 1])
+    th = (np.arctan2(xy[:, 1], xy[:, 0]) - rot_rad) % (2 * np.pi)
+    d = 2 * np.pi / n_segments
+    k0 = np.floor(th / d + 1e-12).astype(int) % n_segments
+    t = np.clip((th - k0 * d) / d, 0.0, 1.0)
+    t[t < 1e-9] = 0.0
+    j0 = np.clip(np.searchsorted(radii, r, side="right") - 1, 0, radii.size - 2)
+    u = np.clip((r - radii[j0]) / (radii[j0 + 1] - radii[j0]), 0.0, 1.0)
+    u[u < 1e-9] = 0.0
+    if np.any((r < radii[0] - 1e-9) | (r > radii[-1] + 1e-9)):
+        raise ValueError("a pad friction-face node lies outside the disc's radial extent")
+    k1 = (k0 + 1) % n_segments
+    idx = lambda k, j: 20010 + 100 * k + 2 * j                     # noqa: E731  disc_mesh ids
+    nodes = np.stack([idx(k0, j0), idx(k0, j0 + 1), idx(k1, j0), idx(k1, j0 + 1)], 1)
+    w = np.stack([(1 - t) * (1 - u), (1 - t) * u, t * (1 - u), t * u], 1)
+    return nodes, w
+
+
+def _beneath_pairs(disc, o, pads):
+    rows = []
+    radii = np.unique(np.round(np.hypot(disc.coords[:, 0], disc.coords[:, 1]), 12))
+    for side in _SIDES:
+        mesh = pads[side][2]
+        face = _face_nodes(side, pads)
+        nodes, w = beneath_weights(disc, 60 * o.disc_refine, radii,
+                                   np.radians(o.slot_rotation_deg), mesh.coords_of(face))
+        rows.append(pd.DataFrame({"side": side, "pair": np.arange(1, face.size + 1),
+                                  "disc_node": nodes[np.arange(face.size), w.argmax(1)],
+                                  "pad_node": face, "_nodes": list(nodes), "_w": list(w)}))
+    return pd.concat(rows, ignore_index=True)
+
+
+def _operators(system, pairs, disc_inplane):
+    """``G_y, G_z`` (n_pairs, n): relative displacement disc point - pad node of each pair."""
+    n, m = system.K.shape[0], len(pairs)
+    out = []
+    for dof in ("uy", "uz"):
+        rows, cols, vals = [np.arange(m)], [system.index(pairs["pad_node"].to_numpy(), dof)], \
+            [-np.ones(m)]
+        if dof == "uz" or disc_inplane:
+            nodes, w = np.stack(pairs["_nodes"].to_numpy()), np.stack(pairs["_w"].to_numpy())
+            keep = w > 0
+            rows.append(np.broadcast_to(np.arange(m)[:, None], w.shape)[keep])
+            cols.append(system.index(nodes[keep], dof))
+            vals.append(w[keep])
+        out.append(sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows),
+                                                         np.concatenate(cols))), shape=(m, n)))
+    return tuple(out)
+
+
+def _pads(o: CoupledOptions):
+    """side -> (deck pad mesh, Refinement or None, the pad mesh used)."""
+    f = rigid_pad_factor(o.rigid_pads)
+    out = {}
+    for side in _SIDES:
+        mats = deck.pad_deck(side).materials
+        m = pad_mesh(side, E_backplate_pa=f * mats.loc[2, "E_pa"],
+                     E_friction_pa=f * mats.loc[3, "E_pa"], node_reading=o.pad_nodes)
+        ref = None if o.pad_refine == 1 else refine_hex8(m, o.pad_refine, _NEW_PAD_IDS[side])
+        out[side] = (m, ref, m if ref is None else ref.mesh)
+    return out
+
+
 @lru_cache(maxsize=8)
 def _structure(key) -> _Structure:
     """The full structure for :meth:`CoupledOptions.full_key` ``key`` (cached)."""
     o = CoupledOptions(**dict(zip(_FULL_FIELDS, key)))
-    f = rigid_pad_factor(o.rigid_pads)
-    pads = []
-    for side in _SIDES:
-        mats = deck.pad_deck(side).materials
-        pads.append(pad_mesh(side, E_backplate_pa=f * mats.loc[2, "E_pa"],
-                             E_friction_pa=f * mats.loc[3, "E_pa"], node_reading=o.pad_nodes))
-    disc = _disc_part(o)
-    mesh = _merge([disc] + pads)
-    _add_springs(mesh, o)
-    asm = assemble(mesh, frames=_frames(mesh, disc, o))
+    pads = _pads(o)
+    disc, disc_ref = _disc_part(o)
+    mesh = _merge([disc] + [pads[s][2] for s in _SIDES])
+    _add_springs(mesh, o, pads)
+    asm = assemble(mesh, frames=_frames(mesh, disc, o, pads))
     r = np.hypot(disc.coords[:, 0], disc.coords[:, 1])
     fixed = [(disc.node_ids[np.isclose(r, r.min())], ("ux", "uy", "uz"))]
     if not o.disc_inplane:
         fixed.append((disc.node_ids, ("ux", "uy", "rz")))
     system = asm.constrain(fixed)
-    pairs = _pair_table(int(round(o.slot_rotation_deg / _DISC_SEG_DEG)))
     node, dof = system.parent.dofs.labels()
     labels = (node[system.free], dof[system.free])
-    return _Structure(mesh, system, pairs, _pair_dofs(system, pairs, o.disc_inplane),
-                      system.K, system.M, labels, _split(labels[0]))
-
+    refs = {"disc": (None, disc_ref), **{s: pads[s][:2] for s in _SIDES}}
+    if o.disc_points == "deck":
+        pairs = _pair_table(int(round(o.slot_rotation_deg / _DISC_SEG_DEG)), o.disc_refine)
+        return _Structure(mesh, system, pairs, _pair_dofs(system, pairs, o.disc_inplane),
+                          system.K, system.M, labels, _split(labels[0]), refinements=refs)
+    pairs = _beneath_pairs(disc, o, pads)
+    G = _operators(system, pairs, o.disc_inplane)
+    dofs = np.stack([np.full(len(pairs), -1), np.full(len(pairs), -1),
+                     system.index(pairs["pad_node"].to_numpy(), "uy"),
+                     system.index(pairs["pad_node"].to_numpy(), "uz")], 1).astype(np.int64)
+    return _Structure(mesh, system, pairs.drop(columns=["_nodes", "_w"]), dofs, system.K,
+                      system.M, labels, _split(labels[0]), G=G, refinements=refs)
 
 # ----------------------------------------------------------------------------- reduction
 @dataclass
@@ -537,15 +692,30 @@ class _Reduced:
     comp: dict
     added: pd.DataFrame
     cache: dict = field(default_factory=dict)
+    G: object = None
 
 
 def _deck_masters(st: _Structure) -> np.ndarray:
-    """Free-set indices of the deck's master DOFs (M commands of SUBDISC, SUBPAD1, SUBPAD2)."""
+    """Free-set indices of the deck's master DOFs (M commands of SUBDISC, SUBPAD1, SUBPAD2).
+
+    On a refined component a node is a master in a DOF iff every deck node
+    with weight at it (the corners of the deck vertex / edge / face it lies on,
+    :meth:`squeal.fe.refine.Refinement.inherit`) is: the refined disc's masters
+    are UZ at r >= 78.5 mm, the refined pads' the back-face UZ, the ears' UX /
+    UY and the friction-face UY / UZ on every new node of those faces.
+    """
     if "deck_masters" not in st.cache:
-        md = pd.concat([deck.disc_deck().master_dofs]
-                       + [deck.pad_deck(s).master_dofs for s in _SIDES])
-        md = md[np.isin(md["node"], st.mesh.node_ids)]   # 1115, 1148 (+10000): no element
-        idx = [st.system.index(g["node"].to_numpy(), d.lower()) for d, g in md.groupby("dof")]
+        parts = {"disc": deck.disc_deck().master_dofs,
+                 **{s: deck.pad_deck(s).master_dofs for s in _SIDES}}
+        idx = []
+        for comp, md in parts.items():
+            ref = st.refinements.get(comp, (None, None))[1]
+            for d, g in md.groupby("dof"):
+                nodes = g["node"].to_numpy()
+                nodes = nodes[np.isin(nodes, st.mesh.node_ids if ref is None else ref.parent_ids)]
+                if ref is not None:                      # 1115, 1148 (+10000): no element
+                    nodes = ref.inherit(nodes)
+                idx.append(st.system.index(nodes, d.lower()))
         st.cache["deck_masters"] = np.unique(np.concatenate(idx))
     return st.cache["deck_masters"]
 
@@ -554,6 +724,8 @@ def _required_masters(st: _Structure, active) -> np.ndarray:
     """Free-set DOFs the STABILITY deck's elements act on: loaded interface pairs, abutments."""
     d = st.dofs[np.asarray(active, bool)]
     req = [d[d >= 0]]
+    if st.G is not None:
+        req += [np.unique(g[np.asarray(active, bool)].indices) for g in st.G]
     for b in st.mesh.blocks:
         if b.name and b.name.startswith("abutment_"):
             req.append(st.system.index(b.conn.ravel(), b.options["dof"]))
@@ -596,9 +768,12 @@ def _reduction(key, masters, extra) -> _Reduced:
     dofs = np.where(st.dofs >= 0, g2r[st.dofs], -1)
     labels = (st.labels[0][mast], st.labels[1][mast])
     comp = {c: np.arange(offs[i], offs[i + 1]) for i, c in enumerate(COMPONENTS)}
-    return _Reduced(st, mast, T, sp.block_diag([b[2] for b in blocks], format="csr"),
-                    sp.block_diag([b[3] for b in blocks], format="csr"), dofs, labels, comp,
-                    _added_table(st, extra))
+    red = _Reduced(st, mast, T, sp.block_diag([b[2] for b in blocks], format="csr"),
+                   sp.block_diag([b[3] for b in blocks], format="csr"), dofs, labels, comp,
+                   _added_table(st, extra))
+    if st.G is not None:                 # the interface acts on masters only (required masters)
+        red.G = tuple(g[:, mast].tocsr() for g in st.G)
+    return red
 
 
 def _space(st: _Structure, o: CoupledOptions, active):
@@ -626,14 +801,37 @@ def _component_basis(model, fmax_hz, cutoff_factor, active):
     lam = np.concatenate(lam)
     order = np.argsort(lam)
     lam, Phi = lam[order], np.hstack(cols)[:, order]
-    L = interface_loads(n, pairs=model.interface_dofs[active])
+    L = _loads(model, active)
     o = model.options
     stiff = o.ks > 0 and o.abutment_stiffness > 0 and o.abutments != "none"
     X, a = static_vectors(model.K_struct, model.M, L, 0.0 if stiff else 0.05 * fmax_hz)
     return assemble_basis(model.M, lam, Phi, X, L, a, None, 1e-10, cut)
+def _loads(model, active):
+    """Interface load patterns: normal and friction force of every loaded pair (interleaved)."""
+    n = model.n_dof
+    G = model.interface_operators
+    if G is None:
+        return interface_loads(n, pairs=model.interface_dofs[active])
+    Gy, Gz = (g[active] for g in G)
+    L = np.zeros((n, 2 * Gz.shape[0]))
+    L[:, 0::2] = Gz.T.toarray()
+    L[:, 1::2] = Gy.T.toarray()
+    return L[:, np.abs(L).sum(axis=0) > 0]
+
+
 # ----------------------------------------------------------------------------- model
+def _side_forces(st: _Structure, side, distribution) -> pd.Series:
+    """Nodal forces of one pad's friction face; mapped to the refined face (total kept)."""
+    F = interface_forces(side, distribution)
+    coarse, ref = st.refinements.get(side, (None, None))
+    if ref is None:
+        return F
+    ids, v, _ = map_face_quantity(coarse, ref, deck.friction_face_nodes(side), F)
+    return pd.Series(v, index=pd.Index(ids, name="node"), name="force_n")
+
+
 def _pairs_with_forces(st: _Structure, o: CoupledOptions) -> pd.DataFrame:
-    forces = pd.concat([interface_forces(s, o.distribution) for s in _SIDES])
+    forces = pd.concat([_side_forces(st, s, o.distribution) for s in _SIDES])
     pairs = st.pairs.copy()
     pairs["force_n"] = forces.loc[pairs["pad_node"]].to_numpy()
     pairs["k_n_per_m"] = pairs["force_n"].to_numpy() / o.ftot * o.kc
@@ -682,10 +880,16 @@ class CoupledModel:
         self.K_struct, self.M = self._st.K, self._st.M
         self.interface_dofs = self._st.dofs
         n, side = self.K_struct.shape[0], self.pairs["side"].to_numpy()
-        self.K_normal_unit = assemble_interface(self.interface_dofs, unit, 0.0, side, n,
-                                                part="normal")
-        self.K_friction_unit = assemble_interface(self.interface_dofs, unit, 1.0, side, n,
-                                                  part="friction")
+        self.interface_operators = self._st.G
+        if self._st.G is None:
+            self.K_normal_unit = assemble_interface(self.interface_dofs, unit, 0.0, side, n,
+                                                    part="normal")
+            self.K_friction_unit = assemble_interface(self.interface_dofs, unit, 1.0, side, n,
+                                                      part="friction")
+        else:
+            Gy, Gz = self._st.G
+            self.K_normal_unit = (Gz.T @ sp.diags(unit) @ Gz).tocsr()
+            self.K_friction_unit = (Gy.T @ sp.diags(side_sign(side) * unit) @ Gz).tocsr()
 
     def __repr__(self):
         o = self.options
