@@ -19,7 +19,7 @@ import pytest
 
 PKG = Path(__file__).resolve().parents[1] / "squeal"
 #: Rank of each layer: a module may import only from layers of lower or equal rank.
-RANK = {"chapters": 5, "validation": 4, "thesis": 3, "solve": 2, "physics": 2, "fe": 1, "io": 0,
+RANK = {"chapters": 6, "validation": 5, "thesis": 4, "brake": 3, "solve": 2, "physics": 2, "fe": 1, "io": 0,
         "_data": 0}
 
 

@@ -81,14 +81,14 @@ import numpy as np
 import pandas as pd
 import scipy.sparse as sp
 
+from squeal.brake.interface import interface_operators, locate_in_quads, unit_interface_matrices
+from squeal.brake.model import BrakeModel
 from squeal.fe.assembly import assemble, cylindrical_frames
-from squeal.fe.elements.interface import assemble_interface, side_sign
+from squeal.fe.elements.interface import assemble_interface
 from squeal.fe.mesh import Mesh
 from squeal.fe.refine import check_refine, map_face_quantity, refine_hex8
 from squeal.io import deck
-from squeal.solve.cea import complex_modes
-from squeal.solve.modal import guyan, solve_modes
-from squeal.solve.projection import LinearFamily, assemble_basis, interface_loads, static_vectors
+from squeal.solve.modal import guyan
 from squeal.thesis.components import disc_thickness_m, pad_mesh, refined_disc_mesh
 from squeal.thesis.pad_contact import ch5_force_distribution
 
@@ -484,8 +484,11 @@ def _repaired_disc_node(disc_node, steps, q=1):
 
 
 def _component_of(node_ids) -> np.ndarray:
-    """Component of each node id: disc 20000-99999; inboard < 10000 or 100000-199999 (refined
-    pad), outboard 10000-19999 or >= 200000."""
+    """Component of each node id (disc, inboard, outboard), by number range.
+
+    Disc 20000-99999; inboard < 10000 or 100000-199999 (refined pad); outboard
+    10000-19999 or >= 200000.
+    """
     n = np.asarray(node_ids)
     disc = (n >= 20000) & (n < _NEW_PAD_IDS["inboard"])
     out = ((n >= 10000) & (n < 20000)) | (n >= _NEW_PAD_IDS["outboard"])
@@ -560,69 +563,23 @@ def _pair_dofs(system, pairs, disc_inplane) -> np.ndarray:
                      system.index(pad, "uz")], axis=1).astype(np.int64)
 
 
-def beneath_weights(disc: Mesh, n_segments, radii, rot_rad, xy):
-    r"""Disc nodes and weights of the disc points beneath pad nodes at ``xy`` (``disc_points='beneath'``).
-
-    The point at the pad node's (r, theta) lies in one disc segment between two
-    radial stations; its displacement is the bilinear interpolation in
-    (r, theta) of the segment's four corner nodes, :math:`u = \sum_a N_a u_a`,
-    and by virtue of virtual work the contact force goes to those nodes with
-    the same weights.  A pad node above a disc node gets weight 1 on it.
-
-    Returns ``(nodes, weights)``, each (n_points, 4) (ids of the disc mesh).
-    """
-    r = np.hypot(xy[:, 0], xy[:, 1])
-    th = (np.arctan2(xy[:, 1], xy[:, 0]) - rot_rad) % (2 * np.pi)
-    d = 2 * np.pi / n_segments
-    k0 = np.floor(th / d + 1e-12).astype(int) % n_segments
-    t = np.clip((th - k0 * d) / d, 0.0, 1.0)
-    t[t < 1e-9] = 0.0
-    j0 = np.clip(np.searchsorted(radii, r, side="right") - 1, 0, radii.size - 2)
-    u = np.clip((r - radii[j0]) / (radii[j0 + 1] - radii[j0]), 0.0, 1.0)
-    u[u < 1e-9] = 0.0
-    if np.any((r < radii[0] - 1e-9) | (r > radii[-1] + 1e-9)):
-        raise ValueError("a pad friction-face node lies outside the disc's radial extent")
-    k1 = (k0 + 1) % n_segments
-    idx = lambda k, j: 20010 + 100 * k + 2 * j                     # noqa: E731  disc_mesh ids
-    nodes = np.stack([idx(k0, j0), idx(k0, j0 + 1), idx(k1, j0), idx(k1, j0 + 1)], 1)
-    w = np.stack([(1 - t) * (1 - u), (1 - t) * u, t * (1 - u), t * u], 1)
-    return nodes, w
-
-
 def _beneath_pairs(disc, o, pads):
+    """Pairs of every friction-face node with the disc point beneath it (:mod:`squeal.brake.interface`)."""
     rows = []
-    radii = np.unique(np.round(np.hypot(disc.coords[:, 0], disc.coords[:, 1]), 12))
+    blk = disc.blocks[0]
+    quad_xy = disc.coords_of(blk.conn)[:, :, :2]
     for side in _SIDES:
-        mesh = pads[side][2]
         face = _face_nodes(side, pads)
-        nodes, w = beneath_weights(disc, 60 * o.disc_refine, radii,
-                                   np.radians(o.slot_rotation_deg), mesh.coords_of(face))
+        q, w = locate_in_quads(quad_xy, pads[side][2].coords_of(face)[:, :2])
+        nodes = blk.conn[q]
         rows.append(pd.DataFrame({"side": side, "pair": np.arange(1, face.size + 1),
                                   "disc_node": nodes[np.arange(face.size), w.argmax(1)],
                                   "pad_node": face, "_nodes": list(nodes), "_w": list(w)}))
     return pd.concat(rows, ignore_index=True)
 
 
-def _operators(system, pairs, disc_inplane):
-    """``G_y, G_z`` (n_pairs, n): relative displacement disc point - pad node of each pair."""
-    n, m = system.K.shape[0], len(pairs)
-    out = []
-    for dof in ("uy", "uz"):
-        rows, cols, vals = [np.arange(m)], [system.index(pairs["pad_node"].to_numpy(), dof)], \
-            [-np.ones(m)]
-        if dof == "uz" or disc_inplane:
-            nodes, w = np.stack(pairs["_nodes"].to_numpy()), np.stack(pairs["_w"].to_numpy())
-            keep = w > 0
-            rows.append(np.broadcast_to(np.arange(m)[:, None], w.shape)[keep])
-            cols.append(system.index(nodes[keep], dof))
-            vals.append(w[keep])
-        out.append(sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows),
-                                                         np.concatenate(cols))), shape=(m, n)))
-    return tuple(out)
-
-
 def _pads(o: CoupledOptions):
-    """side -> (deck pad mesh, Refinement or None, the pad mesh used)."""
+    """Side -> (deck pad mesh, Refinement or None, the pad mesh used)."""
     f = rigid_pad_factor(o.rigid_pads)
     out = {}
     for side in _SIDES:
@@ -656,7 +613,8 @@ def _structure(key) -> _Structure:
         return _Structure(mesh, system, pairs, _pair_dofs(system, pairs, o.disc_inplane),
                           system.K, system.M, labels, _split(labels[0]), refinements=refs)
     pairs = _beneath_pairs(disc, o, pads)
-    G = _operators(system, pairs, o.disc_inplane)
+    G = interface_operators(system, pairs["pad_node"].to_numpy(), np.stack(pairs["_nodes"]),
+                            np.stack(pairs["_w"]), o.disc_inplane)
     dofs = np.stack([np.full(len(pairs), -1), np.full(len(pairs), -1),
                      system.index(pairs["pad_node"].to_numpy(), "uy"),
                      system.index(pairs["pad_node"].to_numpy(), "uz")], 1).astype(np.int64)
@@ -785,40 +743,6 @@ def _space(st: _Structure, o: CoupledOptions, active):
     return _reduction(o.full_key(), o.masters, extra)
 
 
-def _component_basis(model, fmax_hz, cutoff_factor, active):
-    """Component modes + interface residual-flexibility vectors (see ``CoupledModel.basis``)."""
-    if not (np.isfinite(fmax_hz) and fmax_hz > 0 and cutoff_factor >= 1):
-        raise ValueError("need fmax_hz > 0 and cutoff_factor >= 1")
-    n = model.n_dof
-    cut = cutoff_factor * fmax_hz
-    lam, cols = [], []
-    for dofs in model.component_dofs().values():
-        md = solve_modes(model.K_struct[dofs][:, dofs], model.M[dofs][:, dofs], band_hz=(0.0, cut))
-        P = np.zeros((n, md.shapes.shape[1]))
-        P[dofs] = md.shapes
-        lam.append(md.eigval)
-        cols.append(P)
-    lam = np.concatenate(lam)
-    order = np.argsort(lam)
-    lam, Phi = lam[order], np.hstack(cols)[:, order]
-    L = _loads(model, active)
-    o = model.options
-    stiff = o.ks > 0 and o.abutment_stiffness > 0 and o.abutments != "none"
-    X, a = static_vectors(model.K_struct, model.M, L, 0.0 if stiff else 0.05 * fmax_hz)
-    return assemble_basis(model.M, lam, Phi, X, L, a, None, 1e-10, cut)
-def _loads(model, active):
-    """Interface load patterns: normal and friction force of every loaded pair (interleaved)."""
-    n = model.n_dof
-    G = model.interface_operators
-    if G is None:
-        return interface_loads(n, pairs=model.interface_dofs[active])
-    Gy, Gz = (g[active] for g in G)
-    L = np.zeros((n, 2 * Gz.shape[0]))
-    L[:, 0::2] = Gz.T.toarray()
-    L[:, 1::2] = Gy.T.toarray()
-    return L[:, np.abs(L).sum(axis=0) > 0]
-
-
 # ----------------------------------------------------------------------------- model
 def _side_forces(st: _Structure, side, distribution) -> pd.Series:
     """Nodal forces of one pad's friction face; mapped to the refined face (total kept)."""
@@ -838,7 +762,7 @@ def _pairs_with_forces(st: _Structure, o: CoupledOptions) -> pd.DataFrame:
     return pairs
 
 
-class CoupledModel:
+class CoupledModel(BrakeModel):
     r"""The coupled disc + two pads system at one parameter set (full or Guyan-reduced).
 
     Attributes
@@ -887,20 +811,19 @@ class CoupledModel:
             self.K_friction_unit = assemble_interface(self.interface_dofs, unit, 1.0, side, n,
                                                       part="friction")
         else:
-            Gy, Gz = self._st.G
-            self.K_normal_unit = (Gz.T @ sp.diags(unit) @ Gz).tocsr()
-            self.K_friction_unit = (Gy.T @ sp.diags(side_sign(side) * unit) @ Gz).tocsr()
+            self.K_normal_unit, self.K_friction_unit = unit_interface_matrices(self._st.G, unit,
+                                                                               side)
+
+    def grounded(self) -> bool:
+        """Supports and abutments hold both pads (else the basis uses a static shift)."""
+        o = self.options
+        return o.ks > 0 and o.abutment_stiffness > 0 and o.abutments != "none"
 
     def __repr__(self):
         o = self.options
         return (f"CoupledModel(components={o.components!r}, n_dof={self.n_dof}, "
                 f"kc={o.kc / 1e6:g} MN/m, ks={o.ks / 1e6:g} MN/m, mu={o.mu:g}, distribution="
                 f"{o.distribution if isinstance(o.distribution, str) else 'custom'})")
-
-    @property
-    def n_dof(self) -> int:
-        """Number of DOFs of the model (the reduced ones for ``components='reduced'``)."""
-        return self.K_struct.shape[0]
 
     @property
     def reduction(self):
@@ -916,117 +839,11 @@ class CoupledModel:
         """A model with some options changed (the structure is shared when it can be)."""
         return CoupledModel(replace(self.options, **changes))
 
-    def stiffness(self, kc=None, mu=None) -> sp.csr_matrix:
-        """``K_s + kc (K_n + mu K_mu)`` (defaults: the model's kc and mu)."""
-        kc = self.options.kc if kc is None else _nonneg("kc", kc)
-        mu = self.options.mu if mu is None else float(mu)
-        if not 0 <= mu < 1:
-            raise ValueError(f"mu must lie in [0, 1), got {mu!r}")
-        return (self.K_struct + kc * (self.K_normal_unit + mu * self.K_friction_unit)).tocsr()
-
-    @property
-    def K(self) -> sp.csr_matrix:
-        """Coupled (unsymmetric) stiffness at the model's kc and mu."""
-        return self.stiffness()
-
-    def family(self, param="kc") -> LinearFamily:
-        """``K(p) = K0 + p K1`` for a sweep of ``'kc'`` (N/m, mu fixed) or ``'mu'`` (kc fixed)."""
-        o = self.options
-        if param == "kc":
-            return LinearFamily(self.K_struct, self.K_normal_unit + o.mu * self.K_friction_unit,
-                                self.M)
-        if param == "mu":
-            return LinearFamily(self.K_struct + o.kc * self.K_normal_unit,
-                                o.kc * self.K_friction_unit, self.M)
-        raise ValueError(f"param must be 'kc' or 'mu', got {param!r}")
-
-    def basis(self, fmax_hz=11000.0, cutoff_factor=3.0):
-        """Projection basis (cached; independent of kc and mu).
-
-        Component modes -- the real modes of the disc and of each pad on its
-        springs (``K_s`` is block-diagonal over the three components; for the
-        reduced model the modes of the superelements) up to
-        ``cutoff_factor * fmax_hz`` -- plus the residual-flexibility vectors
-        ``[K_s^-1 - Phi Lambda^-1 Phi^T] L`` of the two force patterns of every
-        loaded interface pair (normal ``e_z1 - e_z2``, friction ``e_y1 - e_y2``;
-        they span every force the interface elements can apply,
-        :func:`squeal.solve.projection.interface_loads`), M-orthonormalised
-        (:class:`squeal.solve.projection.ModalBasis`).  Pairs with zero contact force
-        (``k_i = 0`` for every K_c) are left out, so the basis depends on which
-        pairs are in contact but not on kc, mu or the force values.
-        Default cutoff 3 x 11 kHz: projected eigenvalues within 0.1 1/s of the
-        direct ones over the Ch 7 sweep (``tests/test_coupled.py``).
-        """
-        active = self.pairs["force_n"].to_numpy() > 0
-        key = ("basis", float(fmax_hz), float(cutoff_factor), active.tobytes())
-        if key not in self._st.cache:
-            self._st.cache[key] = _component_basis(self, fmax_hz, cutoff_factor, active)
-        return self._st.cache[key]
-
-    def reduced_family(self, param="kc", fmax_hz=11000.0, cutoff_factor=3.0) -> LinearFamily:
-        """:meth:`family` projected once on :meth:`basis` (small dense matrices)."""
-        return self.basis(fmax_hz, cutoff_factor).reduce_family(self.family(param))
-
-    def complex_modes(self, fmin_hz=2000.0, fmax_hz=11000.0, method="direct", *, kc=None,
-                      mu=None, cutoff_factor=3.0, **kwargs):
-        """Complex modes in the band, as :func:`squeal.solve.cea.complex_modes`.
-
-        ``method='direct'``: sparse shift-invert on the model's own matrices
-        (also for the 794-DOF reduced model, whose superelement blocks are
-        dense: 0.1 s against 0.5 s for dense LAPACK, ``benchmarks/bench_coupled.py``);
-        ``'projected'``: the cached :meth:`basis` (eigenvectors expanded to
-        the model's DOFs).  Returns ``(s, V)``: ``s = sigma + j omega``
-        (1/s, rad/s), ``V`` (n_dof, m) in the model's DOFs (:meth:`expand`
-        maps reduced ones to every FE DOF).
-        """
-        K = self.stiffness(kc, mu)
-        if method == "projected":
-            kwargs.setdefault("basis", self.basis(max(fmax_hz, 11000.0), cutoff_factor))
-        return complex_modes(K, self.M, None, fmin_hz, fmax_hz, method, **kwargs)
-
-    # ------------------------------------------------------------------ lookups
-    def expand(self, V) -> np.ndarray:
-        """Full free-set vectors of model vectors: ``u = T u_m`` (eq 4.5, F_s = 0), identity if full."""
-        V = np.asarray(V)
-        if V.shape[0] != self.n_dof:
-            raise ValueError(f"V must have {self.n_dof} rows (model DOFs), got {V.shape[0]}")
-        return V if self._st.T is None else self._st.T @ V
-
-    def index(self, node_ids, dof) -> np.ndarray:
-        """Model DOF indices of ``dof`` ('ux'..'rz', nodal axes) at ANSYS ``node_ids``.
-
-        Raises ``ValueError`` for a fixed DOF or, in the reduced model, a slave DOF.
-        """
-        full = self.system.index(node_ids, dof)
-        if self._st.T is None:
-            return full
-        g2r = np.full(self.system.K.shape[0], -1, np.int64)
-        g2r[self._st.masters] = np.arange(self.n_dof)
-        out = g2r[full]
-        if np.any(out < 0):
-            bad = np.atleast_1d(node_ids)[np.atleast_1d(out) < 0]
-            raise ValueError(f"{dof} at nodes {bad[:5].tolist()} is not a master DOF of the "
-                             "reduced model (components='reduced'); see dof_labels()")
-        return out
-
-    def dof_labels(self):
-        """(ANSYS node id, DOF name) of every model DOF, as two arrays."""
-        return self._st.labels[0].copy(), self._st.labels[1].copy()
-
-    def nodal_field(self, V, frame="global") -> np.ndarray:
-        """Per-node field (n_nodes, 6[, m]) of model vectors, expanded (NaN where absent)."""
-        return self.system.nodal_field(self.expand(V), frame)
-
     def component_nodes(self) -> dict:
         """ANSYS node ids of ``'disc'``, ``'inboard'``, ``'outboard'`` (all mesh nodes)."""
         ids = self.mesh.node_ids
         comp = _component_of(ids)
         return {c: ids[comp == c] for c in COMPONENTS}
-
-    def component_dofs(self) -> dict:
-        """Model DOF indices of each component."""
-        return {c: v.copy() for c, v in self._st.comp.items()}
-
 
 def coupled_model(kc=350e6, ks=24e6, mu=0.4, **options) -> CoupledModel:
     """The thesis's coupled pad–disc system (Ch 7 baseline) or a variant of it.
