@@ -1,0 +1,95 @@
+"""The own-brake path: parts from geometry and files, and the thesis model as one instance of it."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from squeal.brake.build import brake_model
+from squeal.brake.parts import disc_from_geometry, pad_from_mesh_file, write_pad_inp
+from squeal.io import deck
+from squeal.thesis.components import disc_radii_m, disc_thickness_m, pad_mesh
+from squeal.thesis.coupled import ABUTMENT_NODES, coupled_model, interface_forces
+
+BAND = (2000.0, 11000.0)
+
+
+def _thesis_pad_file(tmp_path, side):
+    """The thesis pad written as Abaqus .inp with its node sets and the two material sets."""
+    mesh = pad_mesh(side)
+    d = deck.pad_deck(side)
+    sup = d.springs[d.springs["role"].str.startswith("support")]["pad_node"].to_numpy()
+    off = 10000 if side == "outboard" else 0
+    ab = [n + off for pair in ABUTMENT_NODES["ear_end"] for n in pair]
+    mat = d.elements["mat"].to_numpy()
+    eids = mesh.blocks[0].ids
+    path = tmp_path / f"pad_{side}.inp"
+    write_pad_inp(path, mesh, {"FRICTION_FACE": deck.friction_face_nodes(side), "SUPPORTS": sup,
+                               "ABUTMENTS": ab},
+                  {"BACKPLATE": eids[mat == 2], "FRICTION": eids[mat == 3]})
+    return mesh, path
+
+
+def _materials(side):
+    m = deck.pad_deck(side).materials
+    return {"BACKPLATE": (m.loc[2, "E_pa"], 0.3, m.loc[2, "rho_kg_m3"]),
+            "FRICTION": (m.loc[3, "E_pa"], 0.3, m.loc[3, "rho_kg_m3"])}
+
+
+@pytest.fixture(scope="module")
+def thesis_as_own(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("pads")
+    z = float(deck.disc_deck().nodes["z_m"].iloc[0])
+    disc = disc_from_geometry(0.068, 0.120, disc_thickness_m(), radii_m=disc_radii_m(),
+                              n_segments=60, inner_edge="pinned", E_pa=120e9, nu=0.3, rho=7520.0,
+                              z_m=z, first_id=20000)
+    pads, forces = [], {}
+    for i, side in enumerate(("inboard", "outboard")):
+        mesh, path = _thesis_pad_file(tmp, side)
+        pad = pad_from_mesh_file(path, side, materials=_materials(side), first_id=1 + 100000 * (i + 1))
+        new_id = dict(zip(mesh.node_ids.tolist(), pad.mesh.node_ids.tolist()))
+        F = interface_forces(side, "thesis")
+        forces[i] = pd.Series(F.to_numpy(), index=[new_id[n] for n in F.index])
+        pads.append(pad)
+    return brake_model(disc, pads, kc=250e6, mu=0.4, ks=24e6, abutment_stiffness=1.2e6,
+                       distribution=forces, ftot=1734.9)
+
+
+def test_pad_read_from_inp_reproduces_the_thesis_pad_modes(tmp_path):
+    from squeal.fe.assembly import assemble
+    from squeal.solve.modal import solve_modes
+    mesh, path = _thesis_pad_file(tmp_path, "inboard")
+    pad = pad_from_mesh_file(path, "inboard", materials=_materials("inboard"))
+    f = []
+    for m in (mesh, pad.mesh):
+        c = assemble(m).constrain([])
+        f.append(np.sort(solve_modes(c.K, c.M, band_hz=(1000.0, 14000.0)).freq_hz))
+    assert f[0].size == f[1].size >= 5
+    np.testing.assert_allclose(f[1], f[0], rtol=1e-8)
+    assert pad.friction_face.size == 53 and pad.supports.size == 20 and pad.abutments.size == 4
+
+
+def test_own_brake_with_the_thesis_geometry_is_the_thesis_model(thesis_as_own):
+    th = coupled_model(kc=250e6, components="full", disc_points="beneath")
+    assert thesis_as_own.n_dof == th.n_dof
+    s_own, _ = thesis_as_own.complex_modes(*BAND)
+    s_th, _ = th.complex_modes(*BAND)
+    s_own, s_th = np.sort_complex(s_own), np.sort_complex(s_th)
+    assert s_own.size == s_th.size > 20
+    np.testing.assert_allclose(s_own.imag, s_th.imag, rtol=1e-8)
+    np.testing.assert_allclose(s_own.real, s_th.real, atol=1e-3 + 1e-6 * np.abs(s_th.real).max())
+    assert np.isclose(thesis_as_own.pairs["k_n_per_m"].sum(), th.pairs["k_n_per_m"].sum())
+
+
+def test_own_brake_kc_sweep_runs_through_squeal_sweep(thesis_as_own):
+    from squeal.solve.sweeps import sweep
+    fam = thesis_as_own.reduced_family("kc")
+    res = sweep(fam, [150e6, 250e6], fmin_hz=BAND[0], fmax_hz=BAND[1])
+    assert len(res.table) > 0
+
+
+def test_missing_node_set_names_set_and_file(tmp_path):
+    mesh, path = _thesis_pad_file(tmp_path, "inboard")
+    with pytest.raises(ValueError, match=r"no node set 'EARS'.*|.*pad_inboard\.inp.*EARS"):
+        pad_from_mesh_file(path, "inboard", abutments="EARS", materials=_materials("inboard"))
+    with pytest.raises(ValueError, match="does not exist"):
+        pad_from_mesh_file(tmp_path / "nope.inp", "inboard", material=(1e9, 0.3, 1000.0))
