@@ -7,9 +7,10 @@ call; the subpackages are organised by layer, imports running downward only::
     validation/ Row / ComparisonTable, the published values, the tolerance table
     thesis/     the thesis's models: disc and pads, coupled system, pad contact,
                 interface stiffness, the Appendix I program path
+    brake/      your own brake: parts from geometry / mesh files, interface, generic model
     solve/      modal (incl. Guyan), cea (complex modes), projection, tracking, sweeps, lcp
     physics/    Greenwood-Williamson formulas, lumped and analytic references
-    fe/         mesh, assembly, elements (shell, brick, spring, interface)
+    fe/         mesh, refine, assembly, elements (shell, brick, spring, interface)
     io/         data (package resources), the deck interpreter, export (meshio, CalculiX)
 
 Examples
@@ -19,6 +20,8 @@ Examples
 array([579., 695., 695.])
 """
 
+from squeal.brake.build import brake_model
+from squeal.brake.parts import disc_from_geometry, pad_from_mesh_file
 from squeal.chapters.scorecard import chapter_tables
 from squeal.io.data import load_table
 from squeal.io.export import ccx_available
@@ -58,4 +61,7 @@ __all__ = [
     "declared_deviations",
     "load_table",
     "ccx_available",
+    "brake_model",
+    "disc_from_geometry",
+    "pad_from_mesh_file",
 ]

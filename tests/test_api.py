@@ -9,7 +9,8 @@ import squeal
 CURATED = ["disc_model", "pad_model", "coupled_model", "CoupledOptions", "complex_modes", "match_modes",
            "solve_contact", "thesis_pad_contact", "piston_area", "contact_stiffness", "gw_integral",
            "thesis_contact_stiffness", "sweep", "track_modes", "mac_matrix", "chapter_tables",
-           "published", "declared_deviations", "load_table", "ccx_available"]
+           "published", "declared_deviations", "load_table", "ccx_available",
+           "brake_model", "disc_from_geometry", "pad_from_mesh_file"]
 
 
 def test_all_lists_the_curated_names():

@@ -214,7 +214,19 @@ def brake_model(disc: DiscPart, pads, *, kc=350e6, mu=0.4, ks=24e6, abutment_sti
 
     Examples
     --------
-    See the README section "Use it on your own brake".
+    The README section "Use it on your own brake" builds pads from files; here
+    the thesis's pads (the same objects a file gives):
+
+    >>> from squeal.brake.parts import PadPart, disc_from_geometry
+    >>> from squeal.io import deck
+    >>> from squeal.thesis.components import pad_mesh
+    >>> disc = disc_from_geometry(0.068, 0.12, 0.0102, E_pa=120e9, nu=0.3, rho=7520.0,
+    ...                           first_id=20000)
+    >>> pads = [PadPart(pad_mesh(s), s, deck.friction_face_nodes(s), np.zeros(0, int),
+    ...                 np.zeros(0, int)) for s in ("inboard", "outboard")]
+    >>> m = brake_model(disc, pads, kc=300e6, ks=0.0, abutment_stiffness=0.0)
+    >>> m.n_dof, round(m.pairs["k_n_per_m"].sum() / 1e6)
+    (2478, 600)
     """
     for name, v in (("kc", kc), ("ks", ks), ("abutment_stiffness", abutment_stiffness)):
         if not (np.isfinite(float(v)) and float(v) >= 0):

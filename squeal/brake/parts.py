@@ -101,6 +101,13 @@ def disc_from_geometry(inner_radius_m, outer_radius_m, thickness_m, *, inner_edg
         Mid-plane level (m).
     radii_m : array_like, optional
         Explicit radial stations (then ``n_radial = len - 1``).
+
+    Examples
+    --------
+    >>> d = disc_from_geometry(0.068, 0.12, 0.0102, n_radial=5, n_segments=60,
+    ...                        E_pa=120e9, nu=0.3, rho=7520.0)
+    >>> d.mesh.n_nodes, d.inner_nodes.size
+    (360, 60)
     """
     a, b = _pos("inner_radius_m", inner_radius_m), _pos("outer_radius_m", outer_radius_m)
     if not a < b:
@@ -183,6 +190,18 @@ def pad_from_mesh_file(path, side, *, friction_face="FRICTION_FACE", supports="S
     ValueError
         Missing file, unreadable file, missing node or element set (named with
         the file), no brick cells, or neither/both of ``material``/``materials``.
+
+    Examples
+    --------
+    >>> import os, tempfile
+    >>> from squeal.fe.mesh import box_brick_mesh
+    >>> box = box_brick_mesh(0.04, 0.05, 0.015, 2, 2, 1, E=1e10, nu=0.3, rho=2500.0)
+    >>> top = box.node_ids[box.coords[:, 2] > 0.01]
+    >>> path = write_pad_inp(os.path.join(tempfile.mkdtemp(), "pad.inp"), box,
+    ...                      {"FRICTION_FACE": top, "SUPPORTS": box.node_ids[:9]})
+    >>> pad = pad_from_mesh_file(path, "inboard", abutments=None, material=(1e10, 0.3, 2500.0))
+    >>> pad.friction_face.size, pad.supports.size, pad.mesh.blocks[0].n_el
+    (9, 9, 4)
     """
     if side not in ("inboard", "outboard"):
         raise ValueError(f"side must be 'inboard' or 'outboard', got {side!r}")

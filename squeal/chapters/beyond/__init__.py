@@ -1,0 +1,1 @@
+"""Beyond the thesis: studies the thesis could not afford (issue 13)."""

@@ -1,0 +1,256 @@
+r"""Mesh convergence of the Chapter 7 unstable modes (issue 13, section 1).
+
+The thesis could afford one coarse model (6-degree disc shells, 5 rings; 144
+bricks per pad).  Here the model is refined (:func:`squeal.thesis.coupled.coupled_model`
+``disc_refine`` = q: q x 60 segments and q x 5 rings; ``pad_refine`` = p:
+every brick split p x p x p; interface pairs and nodal stiffnesses mapped
+with the total K_c, the total force and the total K_s kept,
+:mod:`squeal.fe.refine`) and the Table 7.1 sweep (K_s = 24 MN/m) and the
+§7.3.2 sweeps (K_s = 2.4, 240 MN/m) are recomputed at each level.
+
+Baseline
+    The settled readings, i.e. the current defaults of ``coupled_model``
+    (node 838 at 57 deg, ``support_mode='total'``, abutments ``'ear_end'``,
+    ``distribution='thesis'``, mu = 0.4), with two choices the refinement
+    forces: the **full** FE model (``components='full'``: on a refined mesh a
+    Guyan reduction is a second approximation whose masters grow with the
+    mesh) and ``disc_points='beneath'`` (each friction-face node coupled to
+    the disc point beneath it, bilinear interpolation of the disc shell; the
+    deck's node-to-node pairs exist only at pad level 1) at *every* level,
+    so that the mesh is the only thing that changes.  The as-run model
+    (reduced, deck pairs) and the full model with deck pairs are reported
+    beside level 1 (:func:`baseline_families`), which separates the effect
+    of the pairing rule from that of the mesh.
+
+Families are the thesis's mode letters, assigned to our unstable episodes by
+the rule of :func:`squeal.chapters.ch7.tables.label_episodes` (8 % frequency
+gate, significant episodes only), plus every other significant episode
+(named by its frequency at level 1, tracked across levels by the nearest
+frequency within the same gate).
+
+Verdict (:func:`verdict`, between the two finest levels)
+    ``converged``: frequency within 1 % and max sigma/2pi within 10 %;
+    ``artefact``: the family vanishes at a finer level, or its dominant
+    circumferential order changes; ``drifting``: otherwise.  The observed
+    convergence rate is :math:`\log_2(|f_1 - f_0| / |f_2 - f_1|)` over three
+    levels refined by 2 each (NaN when it is not defined).
+
+Cost (measured, 2-core machine, ``benchmarks`` style medians not repeated
+here): see :data:`LEVEL_SECONDS`; the default ladder (disc x1, x2, x4, pads
+x1) fits a notebook, the pad step (``with_pads=True``) does not.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import pandas as pd
+
+from squeal.chapters.ch7.tables import MATCH_FREQ_GATE, SIGNIFICANT_SIGMA_ANSYS, label_episodes
+from squeal.thesis import coupled_analysis as ca
+from squeal.thesis.coupled import coupled_model
+
+__all__ = ["DISC_LADDER", "PAD_STEP", "FREQ_TOL", "REAL_TOL", "LEVEL_SECONDS", "level_families",
+           "convergence_table", "summarise", "verdict", "observed_rate", "baseline_families", "support_study"]
+
+#: Refinement levels (disc_refine, pad_refine) of the default study: the disc x1, x2, x4.
+DISC_LADDER = ((1, 1), (2, 1), (4, 1))
+#: The pad step added by ``with_pads=True``: pads split 2 x 2 x 2 on the finest disc.
+PAD_STEP = (4, 2)
+#: Convergence tolerances between the two finest levels (issue 13): frequency, real part.
+FREQ_TOL, REAL_TOL = 0.01, 0.10
+#: Measured seconds per level (build + 12-point projected K_c sweep), filled by the study run.
+LEVEL_SECONDS: dict = {}
+_LETTERS = {24.0: "ABCDEF", 2.4: "ACF", 240.0: "GF"}
+
+
+def observed_rate(values) -> float:
+    """Observed order log2(|v1 - v0| / |v2 - v1|) of the last three values (h halved each time)."""
+    v = np.asarray(values, float)
+    if v.size < 3 or not np.all(np.isfinite(v[-3:])):
+        return float("nan")
+    d1, d2 = abs(v[-2] - v[-3]), abs(v[-1] - v[-2])
+    if d1 == 0 or d2 == 0:
+        return float("nan")
+    return float(np.log2(d1 / d2))
+
+
+def verdict(freq_hz, real_part, order=None, freq_tol=FREQ_TOL, real_tol=REAL_TOL) -> str:
+    """``'converged'``, ``'drifting'`` or ``'artefact'`` of one family over the levels (coarse first).
+
+    Parameters
+    ----------
+    freq_hz, real_part : sequence of float
+        Per level; NaN where the family has no unstable episode.
+    order : sequence of int, optional
+        Dominant circumferential order per level (-1 / NaN: unknown).
+    """
+    f, re = np.asarray(freq_hz, float), np.asarray(real_part, float)
+    if f.size < 2 or f.size != re.size:
+        raise ValueError("need the same number (>= 2) of frequencies and real parts")
+    seen = np.isfinite(f) & np.isfinite(re)
+    if not seen[-1] or not seen[-2]:
+        return "artefact"
+    if order is not None:
+        o = np.asarray(order, float)
+        o = o[seen & np.isfinite(o) & (o >= 0)]
+        if o.size and np.any(o != o[-1]):
+            return "artefact"
+    df = abs(f[-1] - f[-2]) / f[-1]
+    dre = abs(re[-1] - re[-2]) / max(abs(re[-1]), 1e-300)
+    return "converged" if df <= freq_tol and dre <= real_tol else "drifting"
+
+
+def _model(level, ks, **options):
+    q, p = level
+    kw = dict(components="full", disc_points="beneath", disc_refine=q, pad_refine=p, ks=ks)
+    kw.update(options)
+    return coupled_model(**kw)
+
+
+def level_families(level, ks_mn=24.0, **options) -> pd.DataFrame:
+    """Significant unstable episodes of one level's K_c sweep, with the thesis letter and order.
+
+    Columns: ``disc_refine, pad_refine, n_dof, letter`` (thesis mode or ''),
+    ``f_at_max_hz, f_mid_hz, kc_first_mn, kc_last_mn, max_sigma_ansys, order``
+    (dominant circumferential order of the disc motion at the episode's
+    maximum, :func:`squeal.thesis.coupled_analysis.disc_harmonics`),
+    ``seconds`` (build + sweep).
+    """
+    t0 = time.perf_counter()
+    m = _model(level, ks_mn * 1e6, **options)
+    sw = ca.sweep_kc(model=m)
+    ep = ca.unstable_episodes(sw)
+    seconds = time.perf_counter() - t0
+    LEVEL_SECONDS[(tuple(level), float(ks_mn))] = seconds
+    cols = ["disc_refine", "pad_refine", "n_dof", "letter", "f_at_max_hz", "f_mid_hz",
+            "kc_first_mn", "kc_last_mn", "max_sigma_ansys", "order", "seconds"]
+    if ep.empty:
+        return pd.DataFrame(columns=cols)
+    lab = {j: m_ for m_, j in label_episodes(ep, ks_mn).items() if j is not None}
+    rows = []
+    for j, e in ep.iterrows():
+        if e["max_sigma_ansys"] < SIGNIFICANT_SIGMA_ANSYS:
+            continue
+        _, v = sw.mode(int(e["branch"]), value=e["p_at_max"])
+        order = int(np.argmax(ca.disc_harmonics(m, v)))
+        rows.append(dict(disc_refine=level[0], pad_refine=level[1], n_dof=m.n_dof,
+                         letter=lab.get(j, ""), f_at_max_hz=e["f_at_max_hz"],
+                         f_mid_hz=0.5 * (e["f_first_hz"] + e["f_last_hz"]),
+                         kc_first_mn=e["p_first"] / 1e6, kc_last_mn=e["p_last"] / 1e6,
+                         max_sigma_ansys=e["max_sigma_ansys"], order=order, seconds=seconds))
+    return pd.DataFrame(rows, columns=cols)
+
+
+def _track(levels_df: list[pd.DataFrame]) -> pd.DataFrame:
+    """Families over the levels: thesis letters by letter, other episodes by nearest frequency."""
+    base = levels_df[0]
+    fams = [(r["letter"] or f"{r['f_at_max_hz'] / 1e3:.2f} kHz", r["letter"], r["f_at_max_hz"])
+            for _, r in base.iterrows()]
+    for d in levels_df[1:]:                       # letters that appear only on a finer mesh
+        for _, r in d.iterrows():
+            if r["letter"] and all(f[1] != r["letter"] for f in fams):
+                fams.append((r["letter"], r["letter"], r["f_at_max_hz"]))
+    rows = []
+    for name, letter, f_ref in fams:
+        for k, d in enumerate(levels_df):
+            hit = d[d["letter"] == letter] if letter else d[d["letter"] == ""]
+            if not letter and len(hit):
+                df = np.abs(hit["f_at_max_hz"] - f_ref) / f_ref
+                hit = hit[df <= MATCH_FREQ_GATE]
+                hit = hit.iloc[[int(np.argmin(np.abs(hit["f_at_max_hz"] - f_ref)))]] if len(hit) else hit
+            r = hit.iloc[0] if len(hit) else None
+            rows.append(dict(family=name, level=k, f_hz=np.nan if r is None else r["f_at_max_hz"],
+                             max_sigma_ansys=np.nan if r is None else r["max_sigma_ansys"],
+                             order=-1 if r is None else r["order"]))
+    return pd.DataFrame(rows)
+
+
+def convergence_table(ks_mn=24.0, levels=DISC_LADDER, with_pads=False, **options):
+    """Per family: frequency and max sigma/2pi per level, observed rates and the verdict.
+
+    Parameters
+    ----------
+    ks_mn : float
+        Support stiffness (24: Table 7.1; 2.4, 240: §7.3.2).
+    levels : sequence of (disc_refine, pad_refine)
+        Coarse to fine (default :data:`DISC_LADDER`).
+    with_pads : bool
+        Append :data:`PAD_STEP` (pads 2 x 2 x 2; slow, see module docstring).
+    **options
+        Passed to ``coupled_model`` (beyond the baseline).
+
+    Returns
+    -------
+    (table, per_level)
+        ``table``: one row per family, ``family``, ``f_L<k>_hz``,
+        ``re_L<k>`` (max sigma/2pi, 1/s) for each level k, ``order_L<k>``,
+        ``rate_f``, ``rate_re`` (observed orders), ``df_last`` (relative
+        frequency change between the two finest levels), ``dre_last``,
+        ``verdict``; ``per_level``: the :func:`level_families` rows.
+    """
+    levels = list(levels) + ([PAD_STEP] if with_pads else [])
+    per = [level_families(lv, ks_mn, **options) for lv in levels]
+    return summarise(per, levels), pd.concat(per, ignore_index=True)
+
+
+def summarise(per_level, levels) -> pd.DataFrame:
+    """The family table of :func:`convergence_table` from per-level episode tables (coarse first).
+
+    ``per_level``: one DataFrame per level with columns ``letter``,
+    ``f_at_max_hz``, ``max_sigma_ansys``, ``order`` (as :func:`level_families`).
+    """
+    if len(per_level) != len(levels) or len(levels) < 2:
+        raise ValueError("need one episode table per level and at least two levels")
+    tr = _track(list(per_level))
+    rows = []
+    for fam, g in tr.groupby("family", sort=False):
+        g = g.sort_values("level")
+        f, re, o = (g[c].to_numpy(float) for c in ("f_hz", "max_sigma_ansys", "order"))
+        row = {"family": fam}
+        for k in range(len(levels)):
+            row[f"f_L{k}_hz"], row[f"re_L{k}"], row[f"order_L{k}"] = f[k], re[k], int(o[k])
+        disc_only = [k for k, lv in enumerate(levels) if lv[1] == levels[0][1]]
+        row["rate_f"] = observed_rate(f[disc_only])
+        row["rate_re"] = observed_rate(re[disc_only])
+        row["df_last"] = abs(f[-1] - f[-2]) / f[-1] if np.isfinite(f[-2:]).all() else np.nan
+        row["dre_last"] = abs(re[-1] - re[-2]) / abs(re[-1]) if np.isfinite(re[-2:]).all() else np.nan
+        row["verdict"] = verdict(f, re, np.where(o < 0, np.nan, o))
+        rows.append(row)
+    table = pd.DataFrame(rows)
+    table.attrs["levels"] = [tuple(lv) for lv in levels]
+    table.attrs["baseline"] = ("settled readings (coupled_model defaults), components='full', "
+                               "disc_points='beneath' at every level")
+    return table
+
+
+def baseline_families(ks_mn=24.0) -> pd.DataFrame:
+    """Level-1 families on the as-run model, the full model with deck pairs, and the study baseline."""
+    out = []
+    for name, kw in (("as run (reduced, deck pairs)", dict(components="reduced", disc_points="deck")),
+                     ("full, deck pairs", dict(components="full", disc_points="deck")),
+                     ("full, disc points beneath (study level 1)", dict())):
+        d = level_families((1, 1), ks_mn, **kw)
+        d.insert(0, "model", name)
+        out.append(d)
+    return pd.concat(out, ignore_index=True)
+
+
+def support_study(levels=DISC_LADDER, with_pads=False) -> pd.DataFrame:
+    """§7.3.2 at each level: the largest max sigma/2pi at K_s = 2.4, 24, 240 MN/m and the trend.
+
+    Columns ``disc_refine, pad_refine``, ``re_max_ks<K>`` (1/s), ``n_significant_ks<K>``,
+    ``stiffer_lowers`` (max at 240 < max at 24, the thesis's claim).
+    """
+    levels = list(levels) + ([PAD_STEP] if with_pads else [])
+    rows = []
+    for lv in levels:
+        row = {"disc_refine": lv[0], "pad_refine": lv[1]}
+        for ks in (2.4, 24.0, 240.0):
+            d = level_families(lv, ks)
+            row[f"re_max_ks{ks:g}"] = float(d["max_sigma_ansys"].max()) if len(d) else 0.0
+            row[f"n_significant_ks{ks:g}"] = len(d)
+        row["stiffer_lowers"] = row["re_max_ks240"] < row["re_max_ks24"]
+        rows.append(row)
+    return pd.DataFrame(rows)
