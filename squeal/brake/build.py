@@ -66,7 +66,7 @@ def pad_contact_forces(pad: PadPart, mu=0.4, load_n=1734.9) -> pd.Series:
     """Normal contact forces of ``pad`` pressed on a rigid flat disc (Ch 5, gap elements).
 
     The load ``load_n`` (N) is shared equally by the support nodes and pushes
-    the pad towards the disc; the abutment nodes are held in UX and UY; the
+    the pad towards the disc (from the support nodes' side to the face's); the abutment nodes are held in UX and UY; the
     friction-face nodes may lift off or stick/slide with friction ``mu``
     along the disc's sliding direction e_theta (thesis §5.2).
     """
@@ -74,8 +74,9 @@ def pad_contact_forces(pad: PadPart, mu=0.4, load_n=1734.9) -> pd.Series:
         raise ValueError("distribution='contact' needs support nodes (where the load acts)")
     asm = assemble(pad.mesh)
     con = asm.constrain([(pad.abutments, ("ux", "uy"))] if pad.abutments.size else [])
-    toward = 1.0 if pad.side == "inboard" else -1.0
     face = pad.friction_face
+    toward = float(np.sign(pad.mesh.coords_of(face)[:, 2].mean()
+                           - pad.mesh.coords_of(pad.supports)[:, 2].mean()))
     r, th, _ = pad.mesh.cylindrical(face)
     f = np.zeros(con.K.shape[0])
     f[con.index(pad.supports, "uz")] = toward * load_n / pad.supports.size

@@ -93,3 +93,29 @@ def test_missing_node_set_names_set_and_file(tmp_path):
         pad_from_mesh_file(path, "inboard", abutments="EARS", materials=_materials("inboard"))
     with pytest.raises(ValueError, match="does not exist"):
         pad_from_mesh_file(tmp_path / "nope.inp", "inboard", material=(1e9, 0.3, 1000.0))
+
+
+@pytest.mark.parametrize("side", ["inboard", "outboard"])
+def test_contact_distribution_is_the_chapter_5_analysis_of_that_pad(side):
+    from squeal.brake.build import pad_contact_forces
+    from squeal.brake.parts import PadPart
+    from squeal.thesis.pad_contact import E_BACKPLATE, NU_CH5, _ear_nodes, _load_nodes, piston_area, thesis_pad_contact
+    d = deck.pad_deck(side)
+    mesh = pad_mesh(side, E_backplate_pa=E_BACKPLATE, E_friction_pa=8e9, nu=NU_CH5)
+    pad = PadPart(mesh, side, deck.friction_face_nodes(side), _load_nodes(d, side),
+                  _ear_nodes(d, "both"))
+    P = 10.0 * 1e5 * piston_area()
+    ours = pad_contact_forces(pad, mu=0.4, load_n=P)
+    ref = thesis_pad_contact(side, mu=0.4, pressure_bar=10.0).normal_forces
+    np.testing.assert_allclose(ours.to_numpy(), ref.reindex(ours.index).to_numpy(), rtol=1e-6,
+                               atol=1e-6 * P)
+    assert (ours > 0).sum() == (ref > 0).sum() > 30
+
+
+def test_contact_distribution_in_the_model_keeps_kc_and_the_load(thesis_as_own):
+    m = brake_model(thesis_as_own.disc, thesis_as_own.pads, kc=300e6, distribution="contact",
+                    contact_load_n=1500.0)
+    g = m.pairs.groupby("pad")
+    np.testing.assert_allclose(g["k_n_per_m"].sum(), 300e6, rtol=1e-12)
+    np.testing.assert_allclose(g["force_n"].sum(), 1500.0, rtol=1e-6)
+    assert (m.pairs["force_n"] == 0).any()                # some face nodes lift off

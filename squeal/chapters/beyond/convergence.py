@@ -31,7 +31,12 @@ frequency within the same gate).
 Verdict (:func:`verdict`, between the two finest levels)
     ``converged``: frequency within 1 % and max sigma/2pi within 10 %;
     ``artefact``: the family vanishes at a finer level, or its dominant
-    circumferential order changes; ``drifting``: otherwise.  The observed
+    circumferential order changes; ``drifting``: otherwise (also a family that
+    appears only on the finest mesh).  Families are tracked by dominant
+    order and nearest frequency (:func:`_track`), so a thesis letter that the
+    matching rule moves to another episode on a finer mesh is not mistaken
+    for convergence; the letters each level's matching gives are listed per
+    level (``letter_L<k>``).  The observed
     convergence rate is :math:`\log_2(|f_1 - f_0| / |f_2 - f_1|)` over three
     levels refined by 2 each (NaN when it is not defined).
 
@@ -43,6 +48,7 @@ x1) fits a notebook, the pad step (``with_pads=True``) does not.
 from __future__ import annotations
 
 import time
+from functools import lru_cache
 
 import numpy as np
 import pandas as pd
@@ -90,8 +96,13 @@ def verdict(freq_hz, real_part, order=None, freq_tol=FREQ_TOL, real_tol=REAL_TOL
     if f.size < 2 or f.size != re.size:
         raise ValueError("need the same number (>= 2) of frequencies and real parts")
     seen = np.isfinite(f) & np.isfinite(re)
-    if not seen[-1] or not seen[-2]:
-        return "artefact"
+    if not seen.any():
+        raise ValueError("the family has no episode at any level")
+    first = int(np.argmax(seen))
+    if not np.all(seen[first:]):
+        return "artefact"                        # vanishes on a finer mesh
+    if first >= f.size - 1:
+        return "drifting"                        # appears only on the finest mesh: not settled
     if order is not None:
         o = np.asarray(order, float)
         o = o[seen & np.isfinite(o) & (o >= 0)]
@@ -110,6 +121,17 @@ def _model(level, ks, **options):
 
 
 def level_families(level, ks_mn=24.0, **options) -> pd.DataFrame:
+    """Significant unstable episodes of one level (cached; see :func:`_level_families`)."""
+    return _level_cached(tuple(int(v) for v in level), float(ks_mn),
+                         tuple(sorted(options.items()))).copy()
+
+
+@lru_cache(maxsize=32)
+def _level_cached(level, ks_mn, options):
+    return _level_families(level, ks_mn, **dict(options))
+
+
+def _level_families(level, ks_mn=24.0, **options) -> pd.DataFrame:
     """Significant unstable episodes of one level's K_c sweep, with the thesis letter and order.
 
     Columns: ``disc_refine, pad_refine, n_dof, letter`` (thesis mode or ''),
@@ -144,26 +166,40 @@ def level_families(level, ks_mn=24.0, **options) -> pd.DataFrame:
 
 
 def _track(levels_df: list[pd.DataFrame]) -> pd.DataFrame:
-    """Families over the levels: thesis letters by letter, other episodes by nearest frequency."""
-    base = levels_df[0]
-    fams = [(r["letter"] or f"{r['f_at_max_hz'] / 1e3:.2f} kHz", r["letter"], r["f_at_max_hz"])
-            for _, r in base.iterrows()]
-    for d in levels_df[1:]:                       # letters that appear only on a finer mesh
-        for _, r in d.iterrows():
-            if r["letter"] and all(f[1] != r["letter"] for f in fams):
-                fams.append((r["letter"], r["letter"], r["f_at_max_hz"]))
+    """Families over the levels: same dominant order, nearest frequency within the 8 % gate.
+
+    The families are the episodes of the coarsest level (named by their thesis
+    letter there, else by frequency); at each finer level every family takes
+    the unused episode of its order nearest to its last frequency (strongest
+    family first); episodes left over start new families from that level on.
+    """
+    fams = []                                     # [name, last f, order, {level: row}]
+    for k, d in enumerate(levels_df):
+        d = d.reset_index(drop=True)
+        used = set()
+        for fam in sorted(fams, key=lambda x: -max(r["max_sigma_ansys"] for r in x[3].values())):
+            cand = [(abs(r["f_at_max_hz"] - fam[1]) / fam[1], j) for j, r in d.iterrows()
+                    if j not in used and r["order"] == fam[2]
+                    and abs(r["f_at_max_hz"] - fam[1]) / fam[1] <= MATCH_FREQ_GATE]
+            if cand:
+                j = min(cand)[1]
+                used.add(j)
+                fam[3][k] = d.loc[j]
+                fam[1] = d.loc[j, "f_at_max_hz"]
+        for j, r in d.iterrows():
+            if j not in used:
+                name = r["letter"] or f"{r['f_at_max_hz'] / 1e3:.2f} kHz"
+                if any(f[0] == name for f in fams):
+                    name = f"{name} (from level {k})"
+                fams.append([name, r["f_at_max_hz"], r["order"], {k: r}])
     rows = []
-    for name, letter, f_ref in fams:
-        for k, d in enumerate(levels_df):
-            hit = d[d["letter"] == letter] if letter else d[d["letter"] == ""]
-            if not letter and len(hit):
-                df = np.abs(hit["f_at_max_hz"] - f_ref) / f_ref
-                hit = hit[df <= MATCH_FREQ_GATE]
-                hit = hit.iloc[[int(np.argmin(np.abs(hit["f_at_max_hz"] - f_ref)))]] if len(hit) else hit
-            r = hit.iloc[0] if len(hit) else None
-            rows.append(dict(family=name, level=k, f_hz=np.nan if r is None else r["f_at_max_hz"],
+    for name, _, order, hits in fams:
+        for k in range(len(levels_df)):
+            r = hits.get(k)
+            rows.append(dict(family=name, level=k, letter="" if r is None else r["letter"],
+                             f_hz=np.nan if r is None else r["f_at_max_hz"],
                              max_sigma_ansys=np.nan if r is None else r["max_sigma_ansys"],
-                             order=-1 if r is None else r["order"]))
+                             order=order if r is not None else -1))
     return pd.DataFrame(rows)
 
 
@@ -211,6 +247,7 @@ def summarise(per_level, levels) -> pd.DataFrame:
         row = {"family": fam}
         for k in range(len(levels)):
             row[f"f_L{k}_hz"], row[f"re_L{k}"], row[f"order_L{k}"] = f[k], re[k], int(o[k])
+            row[f"letter_L{k}"] = g["letter"].iloc[k]
         disc_only = [k for k, lv in enumerate(levels) if lv[1] == levels[0][1]]
         row["rate_f"] = observed_rate(f[disc_only])
         row["rate_re"] = observed_rate(re[disc_only])
