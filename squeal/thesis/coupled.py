@@ -69,6 +69,31 @@ Reading of the deck (see ``data/transcription_note.md`` and
   ``abutment_stiffness`` at two back-face nodes per ear (nodes 1, 2, 1040,
   1042 and +10000: all masters).
 
+Mesh refinement (``disc_refine`` = q, ``pad_refine`` = p; 1 = the deck's mesh, bit-identical)
+    Disc: q x 60 segments and each deck ring split into q rings of its own
+    thickness (:func:`squeal.thesis.components.refined_disc_mesh`; q <= 8).
+    Pads: every brick split p x p x p on its own trilinear map, so volume and
+    mass are kept (:func:`squeal.fe.refine.refine_hex8`; p <= 2: the deck's
+    non-convex brick at node 19 folds at p = 3).  New pad nodes are numbered
+    from 100000 (inboard) / 200000 (outboard).  The nodal forces of the
+    distribution, the support springs and the abutment springs are mapped
+    to the refined faces by tributary area (nodal pressure F_i / A_i,
+    interpolated bilinearly, integrated with the refined tributary areas,
+    :func:`squeal.fe.refine.map_face_quantity`): each pad's total force, so
+    its total K_c, its total K_s and each ear's abutment stiffness are kept.
+    Disc points (``disc_points``): ``'deck'`` keeps the deck's node-to-node
+    MATRIX27 pairs (the deck's disc node (k, j) is refined node (q k, q j));
+    ``'beneath'`` pairs every friction-face node with the disc point beneath
+    it, whose displacement is the bilinear interpolation of the disc shell
+    (:mod:`squeal.brake.interface`; the force goes to the same four nodes by
+    the same weights) -- needed when the pads are refined (default then).
+    Reduced form on a refined mesh: a node is a master in a DOF iff every
+    deck node with weight at it (the corners of the deck vertex, edge or face
+    it lies on) is a master in that DOF, so the disc keeps UZ at r >= 78.5 mm
+    and the pads their back-face UZ, ear UX/UY and friction-face UY/UZ on
+    every new node of those faces; loaded interface DOFs without a master are
+    added as before.
+
 All quantities SI (N/m, Pa, kg/m^3); Hz only for band limits.
 """
 
@@ -874,7 +899,10 @@ def coupled_model(kc=350e6, ks=24e6, mu=0.4, **options) -> CoupledModel:
         factor), ``disc_E_pa``, ``disc_rho``, ``slots`` (0 or a divisor of 60),
         ``slot_depth_m`` (5.5 mm, §8.8), ``slot_rotation_deg`` (multiple of 6),
         ``pad_friction_frame`` ('literal', 'tangential'), ``disc_inplane``
-        (bool, full model only).
+        (bool, full model only), ``disc_refine`` (1-8: q x the segments and
+        rings), ``pad_refine`` (1-2: bricks split p x p x p), ``disc_points``
+        ('deck' node-to-node pairs, default for pad_refine=1; 'beneath' the
+        interpolated disc point under each pad node; module docstring).
 
     Returns
     -------
