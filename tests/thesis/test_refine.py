@@ -158,3 +158,14 @@ def test_disc_diametral_frequencies_converge_with_refinement():
 def test_bad_refinement_is_refused(kw, match):
     with pytest.raises(ValueError, match=match):
         coupled_model(**kw)
+
+
+@pytest.mark.parametrize("rot", [0.0, 12.0])
+def test_deck_pairs_keep_their_disc_points_on_a_refined_rotated_slotted_disc(rot):
+    kw = dict(components="full", slots=4, slot_rotation_deg=rot)
+    a, b = coupled_model(**kw), coupled_model(disc_refine=2, **kw)
+    xa = a.mesh.coords_of(a.pairs["disc_node"].to_numpy())
+    xb = b.mesh.coords_of(b.pairs["disc_node"].to_numpy())
+    np.testing.assert_allclose(xb, xa, atol=1e-12)
+    slotted = lambda m: np.sort(m.mesh.blocks[0].props["thickness"])[0]   # noqa: E731
+    assert slotted(a) == slotted(b) < disc_thickness_m()[0]
