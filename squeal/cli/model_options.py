@@ -32,6 +32,9 @@ _CHOICES = [
      "Pad node reading: 'primary' = node 838 at 57 deg (default), 'literal' = printed 60 deg."),
     ("--pad-friction-frame", "pad_friction_frame", ("literal", "tangential"),
      "Pad friction force along global Y ('literal', default) or e_theta."),
+    ("--disc-points", "disc_points", ("deck", "beneath"),
+     "Disc side of the interface pairs: the deck's node pairs ('deck', default at --pad-refine 1) "
+     "or the disc point beneath each pad node ('beneath', default with refined pads)."),
 ]
 
 _NUMBERS = [
@@ -53,6 +56,10 @@ def model_options(fn):
         fn = click.option(flag, key, type=click.Choice(choices), default=None, help=text)(fn)
     fn = click.option("--disc-inplane", "disc_inplane", is_flag=True, default=None,
                       help="Keep the disc's in-plane DOFs and the disc-side friction (full model only).")(fn)
+    fn = click.option("--disc-refine", "disc_refine", type=int, default=None, metavar="Q",
+                      help="Refine the disc mesh: Q x the segments and rings (default 1 = the deck).")(fn)
+    fn = click.option("--pad-refine", "pad_refine", type=int, default=None, metavar="P",
+                      help="Refine the pads: each brick split P x P x P (default 1 = the deck).")(fn)
     fn = click.option("--slots", "slots", type=int, default=None,
                       help="Number of equispaced disc slots, 0 or a divisor of 60 (default 0, §8.8).")(fn)
     for flag, key, _, metavar, text in reversed(_NUMBERS):
@@ -73,4 +80,4 @@ def coupled_kwargs(raw: dict) -> dict:
 
 #: The option keys :func:`model_options` adds (to pop them from a command's keywords).
 MODEL_KEYS = tuple(k for _, k, _, _ in _CHOICES) + tuple(k for _, k, _, _, _ in _NUMBERS) + (
-    "disc_inplane", "slots")
+    "disc_inplane", "slots", "disc_refine", "pad_refine")

@@ -41,6 +41,7 @@ BAD = [
     (["sweep", "--kc", "100,200", "--timeout", "-1", "--workers", "1"], "timeout must be a number"),
     (["sweep", "--kc", "100,200", "--scheduler", "tcp://127.0.0.1:9", "--connect-timeout", "1"],
      "cannot reach the dask scheduler"),
+    (["cea", "--disc-refine", "0"], "disc_refine must be an integer in [1, 8]"),
     (["sweep", "--mu", "0.2,1.2"], "mu (friction coefficient) must lie in [0, 1), got 1.2"),
     (["sweep", "--ks", "24,-1"], "ks (support stiffness, N/m) must be finite and >= 0"),
     (["export", "disc", "-o", "disc.txt"], "cannot tell the format"),
