@@ -63,7 +63,8 @@ from squeal.thesis import coupled_analysis as ca
 from squeal.thesis.coupled import coupled_model
 
 __all__ = ["DISC_LADDER", "PAD_STEP", "FREQ_TOL", "REAL_TOL", "LEVEL_SECONDS", "level_families",
-           "convergence_table", "summarise", "verdict", "observed_rate", "baseline_families", "support_study"]
+           "convergence_table", "summarise", "verdict", "observed_rate", "baseline_families", "support_study",
+           "mesh_dependence"]
 
 #: Refinement levels (disc_refine, pad_refine) of the default study: the disc x1, x2, x4.
 DISC_LADDER = ((1, 1), (2, 1), (4, 1))
@@ -295,4 +296,45 @@ def support_study(levels=DISC_LADDER, with_pads=False) -> pd.DataFrame:
             row[f"n_significant_ks{ks:g}"] = len(d)
         row["stiffer_lowers"] = row["re_max_ks240"] < row["re_max_ks24"]
         rows.append(row)
+    return pd.DataFrame(rows)
+
+
+#: What each family verdict means for the thesis conclusion that rests on that family.
+_RESTS_ON = {"converged": "physics", "artefact": "the coarse mesh", "drifting": "not settled"}
+
+
+def mesh_dependence(table: pd.DataFrame, support: pd.DataFrame) -> pd.DataFrame:
+    """Which results of Ch 7 rest on physics and which on the thesis's mesh.
+
+    One row per family of ``table`` (:func:`convergence_table`) that carries a
+    thesis letter on the coarsest level, plus one row for the §7.3.2 trend of
+    ``support`` (:func:`support_study`).  ``rests_on`` is ``'physics'`` for a
+    converged family (or a trend that holds at every level), ``'the coarse
+    mesh'`` for an artefact (or a trend that changes with the level) and
+    ``'not settled'`` for a drifting family.
+
+    Returns
+    -------
+    DataFrame
+        ``result, coarse mesh, finest mesh, verdict, rests_on``.
+    """
+    if not {"family", "verdict", "letter_L0"} <= set(table.columns):
+        raise ValueError("table must be a convergence_table() result")
+    last = max(int(c[3:-3]) for c in table.columns if c.startswith("f_L") and c.endswith("_hz"))
+    rows = []
+    for _, r in table.iterrows():
+        if not r["letter_L0"]:
+            continue
+        fine = (f"{r[f'f_L{last}_hz']:.0f} Hz, {r[f're_L{last}']:.1f} 1/s"
+                if np.isfinite(r[f"f_L{last}_hz"]) else "no unstable episode")
+        rows.append({"result": f"Table 7.1 mode {r['letter_L0']}",
+                     "coarse mesh": f"{r['f_L0_hz']:.0f} Hz, {r['re_L0']:.1f} 1/s",
+                     "finest mesh": fine, "verdict": r["verdict"],
+                     "rests_on": _RESTS_ON[r["verdict"]]})
+    trend = support["stiffer_lowers"].astype(bool)
+    rows.append({"result": "§7.3.2: stiffer support (240 MN/m) lowers the largest growth rate",
+                 "coarse mesh": "holds" if trend.iloc[0] else "fails",
+                 "finest mesh": "holds" if trend.iloc[-1] else "fails",
+                 "verdict": "same at every level" if trend.nunique() == 1 else "changes with the mesh",
+                 "rests_on": "physics" if trend.nunique() == 1 else "the coarse mesh"})
     return pd.DataFrame(rows)

@@ -4,7 +4,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from squeal.chapters.beyond.convergence import observed_rate, summarise, verdict
+from squeal.chapters.beyond.convergence import mesh_dependence, observed_rate, summarise, verdict
 
 
 @pytest.mark.parametrize("f, re, order, want", [
@@ -54,3 +54,21 @@ def test_summarise_tracks_families_by_order_and_frequency():
     assert t.loc["C (from level 2)", "verdict"] == "drifting"        # 6D, only the finest
     with pytest.raises(ValueError, match="one episode table per level"):
         summarise(per[:2], [(1, 1), (2, 1), (4, 1)])
+
+
+def test_mesh_dependence_follows_the_verdicts_and_the_trend():
+    per = [_level([("A", 9070, 40, 7), ("C", 8000, 90, 7)]),
+           _level([("A", 9050, 38, 7), ("C", 8100, 60, 7)]),
+           _level([("A", 9045, 37.5, 7)])]
+    t = summarise(per, [(1, 1), (2, 1), (4, 1)])
+    holds = pd.DataFrame({"stiffer_lowers": [True, True, True]})
+    flips = pd.DataFrame({"stiffer_lowers": [True, True, False]})
+    d = mesh_dependence(t, holds).set_index("result")
+    assert d.loc["Table 7.1 mode A", "rests_on"] == "physics"
+    assert d.loc["Table 7.1 mode C", "rests_on"] == "the coarse mesh"
+    assert d.loc["Table 7.1 mode C", "finest mesh"] == "no unstable episode"
+    trend = [r for r in d.index if r.startswith("§7.3.2")][0]
+    assert d.loc[trend, "rests_on"] == "physics"
+    assert mesh_dependence(t, flips).set_index("result").loc[trend, "rests_on"] == "the coarse mesh"
+    with pytest.raises(ValueError, match="convergence_table"):
+        mesh_dependence(pd.DataFrame({"x": [1]}), holds)

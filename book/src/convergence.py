@@ -1,0 +1,161 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#       format_version: '1.3'
+#       jupytext_version: 1.19.7
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Mesh convergence of the unstable modes
+#
+# The thesis ran one mesh: a disc of 6° shell segments in five rings and pads of 144 bricks
+# each (§4.2, §4.3). Its instabilities are coalescences of two modes, and a coalescence is
+# sensitive to the distance between the two frequencies — a few per cent, the size of a
+# coarse-mesh error. This page refines the model and asks, family by family, whether the
+# Table 7.1 instabilities and the §7.3.2 support-stiffness trend survive.
+#
+# **Refinement** (`coupled_model(disc_refine=q, pad_refine=p)`): the disc gets q × the 60
+# segments and q × the rings (radii and thickness interpolated on the deck's geometry); each
+# pad brick is split p × p × p on its own trilinear map, so volume and mass are kept. The
+# nodal contact forces are moved to the refined friction face as a pressure (force over
+# tributary area, interpolated, integrated back) and rescaled so that the total force and
+# the total $K_c$ are exact; supports and abutments are spread the same way (total $K_s$
+# kept).
+#
+# **Baseline.** The settled readings of the {doc}`readings` page (the defaults of
+# `coupled_model`), with two choices the refinement forces on every level, so that only the
+# mesh changes between levels: the *full* finite-element model (a Guyan reduction on a
+# refined mesh would be a second approximation whose master set grows with the mesh) and
+# interface pairs that couple each friction-face node to the disc point beneath it
+# (bilinear interpolation on the disc shell; the deck's node-to-node pairs exist only on the
+# unrefined pads). The first table below shows what these two choices do on the thesis's own
+# mesh. μ = 0.4 and the $K_c$ ladder of Table 7.1 (50–600 MN/m) throughout.
+#
+# **Verdict per family**, between the two finest levels: *converged* (frequency within 1 %
+# and largest σ/2π within 10 %), *drifting* (still changing), *artefact* (vanishes on a
+# finer mesh or changes its circumferential order). Families are followed from level to
+# level by their dominant disc order and nearest frequency, not by the thesis letter the
+# matching rule gives on each level.
+
+# %% tags=["parameters"]
+# Refinement ladder (disc_refine, pad_refine), coarse to fine, and whether to add the pad
+# step (pads split 2 x 2 x 2 on the finest disc; about two minutes more).
+LEVELS = ((1, 1), (2, 1), (4, 1))
+WITH_PADS = False
+
+# %% tags=["remove-cell"]
+import time
+
+import matplotlib.pyplot as plt
+import numpy as np
+from IPython.display import HTML, Markdown, display
+
+from squeal.chapters.beyond import convergence as cv
+from squeal.chapters.style import use_book_style
+
+use_book_style()
+T0 = time.perf_counter()
+
+
+def html(df, **kw):
+    """A DataFrame as an HTML table without its index, missing values as a dash."""
+    return HTML(df.to_html(index=False, na_rep="\u2014", **kw))
+
+
+# %% [markdown]
+# ## The pairing rule on the thesis's mesh
+#
+# Three models on the unrefined mesh: as run (Guyan superelements, deck pairs — the primary
+# model of Chapter 7), the full model with the deck pairs, and the full model with the
+# disc point beneath each pad node (level 1 of this study). The significant unstable
+# episodes of the Table 7.1 sweep, with the thesis letter our matching rule gives them:
+
+# %% tags=["nbval-check-output"]
+base = cv.baseline_families(24.0)
+show = base[["model", "letter", "f_at_max_hz", "kc_first_mn", "kc_last_mn", "max_sigma_ansys",
+             "order"]].rename(columns={"f_at_max_hz": "f at max σ (Hz)", "kc_first_mn": "Kc from (MN/m)",
+                                       "kc_last_mn": "Kc to (MN/m)", "max_sigma_ansys": "max σ/2π (1/s)",
+                                       "order": "disc order"})
+print(show.round(1).to_string(index=False))
+
+# %% [markdown]
+# ## Table 7.1 families against refinement ($K_s$ = 24 MN/m)
+
+# %% tags=["nbval-check-output"]
+table, per_level = cv.convergence_table(24.0, levels=LEVELS, with_pads=WITH_PADS)
+levels = table.attrs["levels"]
+dofs = per_level.groupby(["disc_refine", "pad_refine"])["n_dof"].first()
+print("levels (disc_refine, pad_refine -> DOF):",
+      ", ".join(f"L{k} = ({q}, {p}) -> {dofs[(q, p)]}" for k, (q, p) in enumerate(levels)))
+cols = ["family"] + [c for k in range(len(levels)) for c in (f"f_L{k}_hz", f"re_L{k}")] + \
+       ["rate_f", "df_last", "dre_last", "verdict"]
+print(table[cols].round(3).to_string(index=False))
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig B.1 (ours, no thesis counterpart). Frequency (left) and largest growth rate (right) of each unstable family against the refinement level; open markers: the family has no unstable episode at that level.", "name": "fig-convergence-families"}}
+fig, (a1, a2) = plt.subplots(1, 2, figsize=(9.5, 3.8), constrained_layout=True)
+x = np.arange(len(levels))
+for i, r in table.iterrows():
+    f = np.array([r[f"f_L{k}_hz"] for k in x], float) / 1e3
+    re = np.array([r[f"re_L{k}"] for k in x], float)
+    line, = a1.plot(x, f, "o-", label=f"{r['family']} ({r['verdict']})")
+    a2.plot(x, re, "o-", color=line.get_color())
+a1.set_ylabel("frequency at max σ (kHz)")
+a2.set_ylabel("max σ/2π (1/s)")
+for a in (a1, a2):
+    a.set_xticks(x, [f"disc ×{q}\npads ×{p}" for q, p in levels])
+    a.set_xlabel("refinement level")
+a1.legend(fontsize=8, ncol=2, loc="upper left", bbox_to_anchor=(0.0, -0.3))
+plt.show()
+
+# %% [markdown]
+# ## The §7.3.2 trend against refinement
+#
+# The thesis found that a stiffer support (240 MN/m against 24) lowers the instability. On
+# the as-run model our replication does not reproduce that (Chapter 7). Here the largest
+# σ/2π over the $K_c$ sweep at each support stiffness and level:
+
+# %% tags=["nbval-check-output"]
+support = cv.support_study(levels=LEVELS, with_pads=WITH_PADS)
+print(support.round(2).to_string(index=False))
+
+# %% [markdown]
+# ## What rests on physics and what on the mesh
+#
+# Each Table 7.1 family the coarse mesh finds, and the §7.3.2 trend, with what the
+# refinement says about it:
+
+# %% tags=["nbval-check-output"]
+dep = cv.mesh_dependence(table, support)
+print(dep.to_string(index=False))
+
+# %% tags=["remove-input"]
+counts = dep["rests_on"].value_counts()
+display(Markdown(
+    f"Of the {len(dep)} results, **{counts.get('physics', 0)} rest on physics** (they survive "
+    f"the refinement), **{counts.get('the coarse mesh', 0)} on the coarse mesh** (they vanish "
+    f"or change order) and **{counts.get('not settled', 0)} are not settled** (still drifting "
+    "between the two finest levels). The pad mesh matters as well: splitting every pad brick "
+    "2 × 2 × 2 lowers the free pad's frequencies by 2–9 % (the pads are not converged at the "
+    "thesis's mesh); set `WITH_PADS = True` in the parameters cell to add that step to the "
+    "tables above."))
+display(html(dep))
+
+# %% [markdown]
+# ## Verification
+#
+# The refinement itself is checked in `tests/thesis/test_refine.py`: refinement level 1 is
+# bit-identical to the unrefined model; the total $K_c$, the total contact force, the total
+# $K_s$ and the abutment stiffness per ear are preserved at every level; disc and pad masses
+# are preserved; refined components keep six rigid-body modes; and a disc built from
+# geometry converges at second order to the clamped annular plate. The verdict rule and the
+# family tracking are tested on synthetic ladders in `tests/chapters/beyond/test_convergence.py`.
+
+# %% tags=["remove-cell"]
+print(f"page computed in {time.perf_counter() - T0:.0f} s")
