@@ -4,6 +4,10 @@ copyright: "2026"
 only_build_toc_files: true
 exclude_patterns: ["_build", "**.ipynb_checkpoints"]
 
+# Bibliography (sphinxcontrib-bibtex): {cite} roles in the pages, one list on bibliography.md.
+bibtex_bibfiles:
+  - references.bib
+
 execute:
   execute_notebooks: force
   timeout: 600
@@ -16,6 +20,7 @@ sphinx:
     nb_merge_streams: true
     html_show_copyright: false
     suppress_warnings: ["mystnb.unknown_mime_type"]
+    bibtex_reference_style: author_year
   extra_extensions:
     - sphinx-mathjax-offline
 

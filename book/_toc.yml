@@ -1,6 +1,9 @@
 format: jb-book
 root: intro
 parts:
+  - caption: Method
+    chapters:
+      - file: method
   - caption: Replication
     chapters:
       - file: ch4_modal
@@ -11,5 +14,9 @@ parts:
   - caption: Record
     chapters:
       - file: scorecard
+      - file: conclusions
       - file: deviations
       - file: readings
+  - caption: References
+    chapters:
+      - file: bibliography
