@@ -1,6 +1,7 @@
 # The two commands of the README:
 #   make book   build the HTML book (executes every notebook) -> book/_build/html/index.html
-#   make test   unit + verification tests, and nbval re-executing every notebook
+#   make test   unit + verification tests, and nbval re-executing every notebook; with a built
+#               book and chromium + chromedriver, also the browser test of every page
 # Both create the virtual environment .venv from environment.txt first if needed.
 #   make lab    open the chapter notebooks in JupyterLab (interactive use)
 
@@ -9,7 +10,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: book test venv bench lab clean
+.PHONY: book ccx test venv bench lab clean
 
 # One BLAS thread per process: the dense eigen-solves are small and a 2-core machine
 # runs the kernels of several notebooks/tests at once (oversubscription costs 10x).
@@ -26,7 +27,15 @@ $(STAMP): environment.txt pyproject.toml
 
 venv: $(STAMP)
 
-book: $(STAMP)
+# CalculiX (ccx) computes the Ch 4 cross-check section: use the one on PATH, else try to
+# install the Debian package as .ci/run does; without it the section says it was skipped.
+ccx:
+	@command -v ccx >/dev/null 2>&1 || \
+	  (apt-get install -y -qq calculix-ccx >/dev/null 2>&1 || \
+	   (apt-get update -qq >/dev/null 2>&1 && apt-get install -y -qq calculix-ccx >/dev/null 2>&1)) || \
+	  echo "warning: ccx not found and calculix-ccx could not be installed; the CalculiX cross-check of Ch 4 will be skipped"
+
+book: $(STAMP) ccx
 	$(BIN)/jupyter-book build book --warningiserror --keep-going
 	@echo "book written to book/_build/html/index.html"
 

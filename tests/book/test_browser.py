@@ -1,0 +1,184 @@
+"""Every page of the built book, opened in headless Chromium as a reader sees it.
+
+Runs after ``make book`` (``.ci/run`` builds the book before ``make test``); skipped, with
+the reason, when there is no built book (``book/_build/html``) or no ``chromium`` /
+``chromedriver`` (Debian packages ``chromium`` and ``chromium-driver``). For every page of
+the table of contents (``book/_toc.yml``), at a 1400 x 2400 px window:
+
+* no JavaScript console error (browser log level SEVERE);
+* every image loaded (``naturalWidth > 0``);
+* no table inside the main content's ``article`` (``.bd-article``) wider than the column:
+  ``scrollWidth <= clientWidth + 1`` of the column for every ``table`` element;
+* every animation has a caption. Contract with the chapter pages: an animation
+  (``div.animation``, matplotlib's ``to_jshtml`` player) sits inside an element with the
+  CSS class ``squeal-animation`` that also contains a ``figcaption`` or ``.caption``;
+* no test marker (``NBVAL_CHECK_OUTPUT``, ``NBVAL``) in the visible text;
+* no request leaves ``file://``: every ``Network.requestWillBeSent`` URL of Chrome's
+  performance log has scheme file, data, blob or about (the book must work offline);
+* every in-book link to a section (``page.html#id``) names an id that exists on that page.
+
+A full-page screenshot of each page (window height = page height, at most 12000 px) is
+saved as ``book/_build/screenshots/<page>.png``.
+"""
+
+import json
+import re
+import shutil
+import tempfile
+from pathlib import Path
+from urllib.parse import urlsplit
+
+import pytest
+import yaml
+
+BOOK = Path(__file__).resolve().parents[2] / "book"
+HTML = BOOK / "_build" / "html"
+SHOTS = BOOK / "_build" / "screenshots"
+CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
+CHROMEDRIVER = shutil.which("chromedriver") or "/usr/bin/chromedriver"
+WIDTH, HEIGHT, MAX_HEIGHT = 1400, 2400, 12000
+OFFLINE_SCHEMES = {"file", "data", "blob", "about"}
+MARKERS = ("NBVAL_CHECK_OUTPUT", "NBVAL")
+
+webdriver = pytest.importorskip("selenium.webdriver", reason="selenium is not installed")
+
+
+def _pages():
+    toc = yaml.safe_load((BOOK / "_toc.yml").read_text())
+    pages = [toc["root"]]
+    for part in toc.get("parts", []):
+        pages += [c["file"] for c in part.get("chapters", [])]
+    return pages
+
+
+PAGES = _pages()
+
+
+def _skip_reason():
+    if not (HTML / "index.html").exists():
+        return f"no built book at {HTML} (run `make book` first)"
+    if not (Path(CHROMIUM).exists() and Path(CHROMEDRIVER).exists()):
+        return "no chromium/chromedriver (Debian packages chromium and chromium-driver)"
+    return None
+
+
+pytestmark = pytest.mark.skipif(_skip_reason() is not None, reason=_skip_reason() or "")
+
+
+@pytest.fixture(scope="module")
+def browser():
+    from selenium.webdriver.chrome.service import Service
+
+    profile = tempfile.mkdtemp(prefix="squeal-chromium-")
+    opts = webdriver.ChromeOptions()
+    opts.binary_location = CHROMIUM
+    for arg in ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+                "--disable-background-networking", "--disable-component-update",
+                "--disable-sync", "--no-first-run", "--disable-dev-shm-usage",
+                f"--user-data-dir={profile}", f"--window-size={WIDTH},{HEIGHT}"):
+        opts.add_argument(arg)
+    opts.set_capability("goog:loggingPrefs", {"browser": "ALL", "performance": "ALL"})
+    driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=opts)
+    driver.set_page_load_timeout(120)
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    yield driver
+    driver.quit()
+    shutil.rmtree(profile, ignore_errors=True)
+
+
+_IDS = {}
+
+
+def _ids(page):
+    if page not in _IDS:
+        text = (HTML / page).read_text(encoding="utf-8", errors="replace")
+        _IDS[page] = set(re.findall(r'\sid="([^"]+)"', text))
+    return _IDS[page]
+
+
+@pytest.fixture(scope="module")
+def visited(browser):
+    """Open every page once; collect what the assertions need."""
+    out = {}
+    for page in PAGES:
+        browser.set_window_size(WIDTH, HEIGHT)
+        browser.get_log("browser")
+        browser.get_log("performance")
+        browser.get((HTML / f"{page}.html").as_uri())
+        browser.execute_script("return document.readyState")
+        res = browser.execute_script("""
+            const art = document.querySelector('article.bd-article') || document.querySelector('article');
+            const col = art ? art.clientWidth : document.body.clientWidth;
+            const tables = art ? [...art.querySelectorAll('table')] : [];
+            return {
+              images: [...document.images].filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.src.slice(0, 120)),
+              column: col,
+              wide: tables.filter(t => t.scrollWidth > col + 1).map(t => [t.scrollWidth,
+                     (t.innerText || '').slice(0, 60)]),
+              animations: [...document.querySelectorAll('div.animation')].map(a => {
+                 const box = a.closest('.squeal-animation');
+                 return !!(box && box.querySelector('figcaption, .caption'));
+              }),
+              text: document.body.innerText,
+              links: [...document.querySelectorAll('a[href*="#"]')].map(a => a.getAttribute('href')),
+              height: Math.max(document.body.scrollHeight, document.documentElement.scrollHeight),
+            };""")
+        res["console"] = [e["message"] for e in browser.get_log("browser") if e["level"] == "SEVERE"]
+        urls = []
+        for entry in browser.get_log("performance"):
+            msg = json.loads(entry["message"])["message"]
+            if msg.get("method") == "Network.requestWillBeSent":
+                urls.append(msg["params"]["request"]["url"])
+        res["requests"] = urls
+        browser.set_window_size(WIDTH, min(int(res["height"]) + 100, MAX_HEIGHT))
+        browser.save_screenshot(str(SHOTS / f"{page}.png"))
+        out[page] = res
+    return out
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_no_javascript_errors(visited, page):
+    assert visited[page]["console"] == []
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_every_image_loads(visited, page):
+    assert visited[page]["images"] == []
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_no_table_wider_than_the_column(visited, page):
+    r = visited[page]
+    assert r["wide"] == [], f"column {r['column']} px; tables (scrollWidth, start): {r['wide']}"
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_every_animation_has_a_caption(visited, page):
+    anims = visited[page]["animations"]
+    assert all(anims), (f"{anims.count(False)} of {len(anims)} animations are not inside a "
+                        "'.squeal-animation' element with a figcaption/.caption")
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_no_test_markers_visible(visited, page):
+    text = visited[page]["text"]
+    assert not [m for m in MARKERS if m in text]
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_no_request_leaves_file(visited, page):
+    away = [u for u in visited[page]["requests"] if urlsplit(u).scheme not in OFFLINE_SCHEMES]
+    assert away == []
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_section_links_resolve(visited, page):
+    broken = []
+    for href in visited[page]["links"]:
+        target, _, frag = href.partition("#")
+        if not frag or "://" in target or not target.endswith(".html") and target:
+            continue
+        name = target or f"{page}.html"
+        if (HTML / name).exists() and frag not in _ids(name):
+            broken.append(href)
+    assert broken == []
