@@ -80,14 +80,14 @@ print(verdicts["verdict"].value_counts().reindex(["holds", "partly", "does not h
                                                  fill_value=0).to_string())
 
 # %% [markdown]
-# Reading the verdicts. What holds is mostly the behaviour of the pad in contact (Chapter 5)
-# and the qualitative trends of the parametric studies: friction drives the instability,
-# uniform contact is worse than a leading-edge bias, which is worse than a trailing-edge
-# bias, and a rigid pad gives narrower and weaker instabilities. What does not hold is
-# mostly quantitative or a statement about *every* mode: the abutment arrangement changes
-# the contact forces by more than the thesis's 4 %, and in our model a stiffer support does
-# not lower the largest growth rate. Many rows are *partly* because the thesis's modes D, E
-# and G have no counterpart in our model (Chapter 7), and every statement that depends on
-# them then fails for those modes while it holds for the others. The chapter pages give the
+# Reading the verdicts. The claims that hold in full are mostly about the pad in contact
+# (Chapter 5: proportionality to pressure, the leading-edge bias under friction, the softer
+# material) and the pad's rigidity (Chapter 8). Two do not hold: the abutment arrangement
+# changes the contact forces by more than the thesis's 4 %, and a stiffer support does not
+# lower the largest growth rate in our model. Most verdicts are *partly*, for one of two
+# reasons: the stated trend holds while the printed numbers behind it differ (the order
+# uniform > leading > trailing of §9.1 x, for example, against its real parts), or the claim
+# is made for every mode and the thesis's modes D, E and G have no counterpart in our model
+# (Chapter 7), so it fails for those and holds for the others. The chapter pages give the
 # reason for every row, and {doc}`readings` shows how much of this depends on readings of
 # the thesis that are open.
