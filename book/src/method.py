@@ -293,7 +293,9 @@ plt.show()
 
 # %%
 err = mt.projection_error()
-err
+err.rename(columns={"cutoff_khz": "cut-off (kHz)", "interface_vectors": "interface vectors",
+                    "basis_size": "basis", "max_dsigma": "max |Δσ| (1/s)",
+                    "max_df_hz": "max |Δf| (Hz)", "max_rel_ds": "max |Δs|/|s|"})
 
 # %% tags=["remove-input"]
 # NBVAL_CHECK_OUTPUT

@@ -18,7 +18,9 @@ the table of contents (``book/_toc.yml``), at a 1400 x 2400 px window:
 * every in-book link to a section (``page.html#id``) names an id that exists on that page.
 
 A full-page screenshot of each page (window height = page height, at most 12000 px) is
-saved as ``book/_build/screenshots/<page>.png``.
+saved as ``book/_build/screenshots/<page>.png``. Before the first page the browser opens the
+book's index once and discards its logs (a fresh profile's new-tab page and the theme's
+first-visit notice are not the book's).
 """
 
 import json
@@ -81,6 +83,12 @@ def browser():
     driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=opts)
     driver.set_page_load_timeout(120)
     SHOTS.mkdir(parents=True, exist_ok=True)
+    # Warm-up: a fresh profile first shows Chrome's new-tab page (chrome:// requests) and the
+    # theme logs once that it has no stored light/dark mode; neither is the book's doing.
+    driver.get((HTML / "index.html").as_uri())
+    driver.get("about:blank")
+    driver.get_log("browser")
+    driver.get_log("performance")
     yield driver
     driver.quit()
     shutil.rmtree(profile, ignore_errors=True)
