@@ -14,6 +14,7 @@ parts:
   - caption: Beyond the thesis
     chapters:
       - file: beyond
+      - file: convergence
   - caption: Record
     chapters:
       - file: scorecard
