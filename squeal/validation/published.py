@@ -13,7 +13,7 @@ from functools import lru_cache
 import numpy as np
 import pandas as pd
 
-from squeal.io.data import data_path, load_table
+from squeal.io.data import load_table, read_csv
 
 __all__ = ["CHAPTERS", "published", "published_value", "printed_unit", "raw_table"]
 
@@ -29,8 +29,7 @@ def raw_table(name: str) -> pd.DataFrame:
     >>> raw_table("ch6_published").set_index("id").loc["eq649_slope", "value"]
     '47.221'
     """
-    with data_path(name).open("r", encoding="utf-8") as f:
-        return pd.read_csv(f, comment="#", dtype=str, skipinitialspace=True)
+    return read_csv(name, dtype=str)
 
 
 def printed_unit(text: str) -> float:

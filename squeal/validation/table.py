@@ -46,7 +46,7 @@ from typing import Iterable, Mapping
 
 import pandas as pd
 
-from squeal.io.data import load_table
+from squeal.io.data import load_table, modified_banner
 from squeal.validation.tolerances import STATUSES, Tolerance, _is_missing, round_sig, status_of, tolerance
 
 __all__ = [
@@ -284,7 +284,7 @@ class ComparisonTable:
         head, body = self._cells()
         widths = [max(len(str(c)) for c in col) for col in zip(head, *body)]
         line = lambda cells: "  ".join(str(c).ljust(w) for c, w in zip(cells, widths)).rstrip()  # noqa: E731
-        out = [self.title, line(head), line(["-" * w for w in widths])]
+        out = [self.title + modified_banner(), line(head), line(["-" * w for w in widths])]
         out += [line(b) for b in body]
         if reasons:
             out.append("")
@@ -299,7 +299,7 @@ class ComparisonTable:
         head, body = self._cells()
         df = pd.DataFrame(body, columns=head)
         df["reason"] = [r.reason_text for r in self.rows]
-        return f"<p><b>{self.title}</b></p>" + df.to_html(index=False, escape=True)
+        return f"<p><b>{self.title + modified_banner()}</b></p>" + df.to_html(index=False, escape=True)
 
 
 def compare(title: str, rows: Iterable[Row | Mapping]) -> ComparisonTable:

@@ -51,7 +51,7 @@ import numpy as np
 import pandas as pd
 
 from squeal.io import deck
-from squeal.io.data import data_path, load_table
+from squeal.io.data import load_table, read_csv
 from squeal.thesis import pad_contact as ct
 from squeal.thesis.pad_contact import ThesisPadContact, ch5_force_distribution
 from squeal.thesis.pad_contact import pad_contact_cached as solve
@@ -426,7 +426,7 @@ def _claim(quantity, holds: bool, source, reason) -> Row:
 
 
 def _printed_half_units(side: str) -> float:
-    raw = pd.read_csv(data_path("pad_nodal_forces"), comment="#", dtype=str)
+    raw = read_csv("pad_nodal_forces", dtype=str)
     v = raw.loc[raw["side"] == side, "force_n"].str.strip()
     out = 0.0
     for t in v:
