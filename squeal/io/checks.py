@@ -153,10 +153,13 @@ def _as_float(name, value, unit=""):
 
 
 def _range_text(lo, hi, lo_open, hi_open, unit):
-    left = "(" if lo_open else "["
-    right = ")" if hi_open else "]"
-    txt = f"{left}{lo:g}, {hi:g}{right}"
-    return txt + (f" {unit}" if unit else "")
+    """``'be > 0 N'``, ``'be <= 1'`` or ``'lie in [0, 1)'`` for a one- or two-sided range."""
+    u = f" {unit}" if unit else ""
+    if hi == _INF:
+        return f"be {'>' if lo_open else '>='} {lo:g}{u}"
+    if lo == -_INF:
+        return f"be {'<' if hi_open else '<='} {hi:g}{u}"
+    return f"lie in {'(' if lo_open else '['}{lo:g}, {hi:g}{')' if hi_open else ']'}{u}"
 
 
 def _fmt(v):
@@ -211,7 +214,7 @@ def _check_range(name, a, lo, hi, unit, lo_open, hi_open, plausible, hint, allow
     above = a >= hi if hi_open else a > hi
     if np.any(below | above):
         bad = a[below | above] if a.ndim else a
-        raise ValueError(f"{name} must lie in {_range_text(lo, hi, lo_open, hi_open, unit)}, got "
+        raise ValueError(f"{name} must {_range_text(lo, hi, lo_open, hi_open, unit)}, got "
                          f"{_fmt(bad.ravel()[0] if a.ndim else bad)}")
     if plausible is None or allow_extreme:
         return
@@ -307,9 +310,9 @@ def choice(name, value, valid):
     """
     valid = tuple(valid)
     if all(isinstance(x, str) for x in valid) and not isinstance(value, str):
-        raise _type_error(name, value, f"one of {valid} (a string)")
+        raise _type_error(name, value, f"one of {list(valid)} (a string)")
     if value not in valid:
-        raise ValueError(f"{name} must be one of {valid}, got {value!r}")
+        raise ValueError(f"{name} must be one of {list(valid)}, got {value!r}")
     return value
 
 

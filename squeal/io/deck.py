@@ -30,6 +30,7 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import linear_sum_assignment
 
+from squeal.io import checks
 from squeal.io.data import load_table
 
 __all__ = [
@@ -78,9 +79,7 @@ PAD_AXIS_DEG = 30.0
 
 
 def _check_side(side: str) -> str:
-    if side not in SIDES:
-        raise ValueError(f"side must be one of {sorted(SIDES)}, got {side!r}")
-    return SIDES[side]
+    return SIDES[checks.choice("side", side, sorted(SIDES))]
 
 
 @dataclass(frozen=True)
@@ -148,9 +147,7 @@ class DeckModel:
 
 
 def _check_reading(node_reading: str) -> str:
-    if node_reading not in PAD_NODE_READINGS:
-        raise ValueError(f"node_reading must be one of {list(PAD_NODE_READINGS)}, got {node_reading!r}")
-    return node_reading
+    return checks.choice("node_reading", node_reading, list(PAD_NODE_READINGS))
 
 
 def _deck_rows(table: str, deck: str) -> pd.DataFrame:

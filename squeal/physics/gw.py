@@ -47,6 +47,8 @@ from functools import lru_cache
 import numpy as np
 from scipy import optimize, special
 
+from squeal.io import checks
+
 __all__ = [
     "NAYAK_FACTOR",
     "gw_integral",
@@ -78,17 +80,11 @@ _GH_W = _GH_W / _SQRT2PI
 
 # --------------------------------------------------------------------------- checks
 def _finite(name: str, x) -> np.ndarray:
-    a = np.asarray(x, dtype=float)
-    if not np.all(np.isfinite(a)):
-        raise ValueError(f"{name} must be finite, got {x!r}")
-    return a
+    return checks.reals(name, x)
 
 
 def _positive(name: str, x, unit: str = "") -> np.ndarray:
-    a = _finite(name, x)
-    if not np.all(a > 0):
-        raise ValueError(f"{name} must be > 0{(' ' + unit) if unit else ''}, got {x!r}")
-    return a
+    return checks.reals(name, x, 0.0, unit=unit, lo_open=True)
 
 
 def _out(a: np.ndarray, like):
@@ -147,14 +143,19 @@ def gw_integral(n, h):
     float or ndarray
         ``F_n(h)``; a float when both inputs are scalars.
 
+    Raises
+    ------
+    TypeError
+        ``n`` or ``h`` is not numeric (a string, None, bool).
+    ValueError
+        NaN / inf, or ``n < 0``.
+
     Examples
     --------
     >>> round(gw_integral(1.5, 2.0), 6)
     0.006648
     """
-    n_a = _finite("n", n)
-    if np.any(n_a < 0):
-        raise ValueError(f"n must be >= 0, got {n!r}")
+    n_a = checks.reals("n", n, 0.0)
     h_a = _finite("h", h)
     nb, hb = np.broadcast_arrays(n_a, h_a)
     out = np.empty(nb.shape)
@@ -416,7 +417,7 @@ def gw_constant(density, radius, modulus, rms, area):
     return float(c) if c.ndim == 0 else c
 
 
-def contact_stiffness(load, c, rms):
+def contact_stiffness(load, c, rms, *, allow_extreme: bool = False):
     """Contact stiffness ``K = (3 / 2 sigma) F_1/2(h) / F_3/2(h) P`` (eq 6.24), N/m.
 
     ``h`` follows from ``P = c F_3/2(h)`` (eq 6.21).
@@ -428,13 +429,19 @@ def contact_stiffness(load, c, rms):
     c : float
         GW constant (N), > 0 (:func:`gw_constant`).
     rms : float
-        rms roughness ``sigma`` used in eq 6.24 (m), > 0.
+        rms roughness ``sigma`` used in eq 6.24 (m), > 0; plausible 10 nm-1 mm.
+    allow_extreme : bool
+        Accept an rms roughness outside 10 nm-1 mm (otherwise refused as a
+        probable unit slip, e.g. um given as m).
 
     Raises
     ------
+    TypeError
+        For a string, None or bool (or an array of them).
     ValueError
-        For non-positive or non-finite input, or a load beyond the
-        positive-separation limit ``P < 0.430 c``.
+        For non-positive or non-finite input, a load beyond the
+        positive-separation limit ``P < 0.430 c``, or an implausible rms
+        without ``allow_extreme``.
 
     Examples
     --------
@@ -442,8 +449,8 @@ def contact_stiffness(load, c, rms):
     387.1
     """
     p = _positive("load", load, "N")
-    c_ = float(_positive("c", c, "N"))
-    s = float(_positive("rms", rms, "m"))
+    c_ = float(checks.real("c", c, 0.0, unit="N", lo_open=True))
+    s = checks.quantity("roughness", "rms", rms, allow_extreme=checks.flag("allow_extreme", allow_extreme))
     if np.any(p >= separation_limit() * c_):
         raise ValueError(
             f"load must be < F_3/2(0) c = {separation_limit() * c_:.6g} N (positive separation, "

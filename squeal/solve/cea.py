@@ -51,6 +51,7 @@ import scipy.sparse.linalg as spla
 from scipy.optimize import linear_sum_assignment
 from scipy.sparse.csgraph import connected_components
 
+from squeal.io import checks
 from squeal.solve.modal import TWO_PI, _check_square, _dense, start_vector
 from squeal.solve.projection import (
     ModalBasis,
@@ -465,6 +466,18 @@ def complex_modes(K, M, C=None, fmin_hz=0.0, fmax_hz=None, method="direct", *,
     info : dict
         Only with ``return_info=True``.
 
+    Raises
+    ------
+    TypeError
+        A band edge that is not a real number (a string, None for ``fmin_hz``, bool).
+    ValueError
+        Non-square or mismatched matrices, NaN / inf or negative band edges, a
+        reversed or empty band (``fmin_hz >= fmax_hz``), an unknown method,
+        ``method='projected'`` without a matching basis.
+    MemoryError
+        If a dense solve would need more memory than is free (about 64 n^2
+        bytes undamped, 256 n^2 with damping).
+
     Examples
     --------
     A two-DOF system with a non-symmetric (friction-like) stiffness flutters:
@@ -479,12 +492,13 @@ def complex_modes(K, M, C=None, fmin_hz=0.0, fmax_hz=None, method="direct", *,
     n = _check_square("K", K)
     _check_square("M", M, n)
     _check_square("C", C, n)
-    if not (np.isfinite(fmin_hz) and fmin_hz >= 0):
-        raise ValueError(f"fmin_hz must be finite and >= 0, got {fmin_hz}")
-    if fmax_hz is not None and not (np.isfinite(fmax_hz) and fmax_hz > fmin_hz):
-        raise ValueError(f"fmax_hz must be finite and > fmin_hz={fmin_hz}, got {fmax_hz}")
-    if method not in ("direct", "projected"):
-        raise ValueError(f"method must be 'direct' or 'projected', got {method!r}")
+    if fmax_hz is None:
+        fmin_hz = checks.real("fmin_hz", fmin_hz, 0.0, unit="Hz")
+    else:
+        fmin_hz, fmax_hz = checks.band("(fmin_hz, fmax_hz)", (fmin_hz, fmax_hz))
+    checks.choice("method", method, ("direct", "projected"))
+    if method == "direct" and (n <= dense_max or fmax_hz is None or not (sp.issparse(K) or sp.issparse(M))):
+        checks.memory_guard("K", n, (64 if C is None else 256) * n, what="the dense eigen-solve")
     info = {"method": method, "n": n}
     if method == "projected":
         if not isinstance(basis, ModalBasis):

@@ -83,6 +83,8 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.linalg import splu
 
+from squeal.io import checks
+
 __all__ = [
     "ContactError",
     "ContactResult",
@@ -256,9 +258,7 @@ def _signs(x, nc: int, name: str) -> np.ndarray:
 
 
 def _validate(K, f, normal_dofs, tangent_dofs, mu, gap, normal_sign, tangent_direction) -> _Problem:
-    if not np.isscalar(mu) or not np.isfinite(mu) or not (0.0 <= float(mu) < 1.0):
-        raise ValueError(f"mu (friction coefficient) must be a finite number in [0, 1), got {mu!r}")
-    mu = float(mu)
+    mu = checks.quantity("friction", "mu (friction coefficient)", mu)
     if not sp.issparse(K):
         K = np.asarray(K, dtype=float)
         if K.ndim != 2:
@@ -328,10 +328,8 @@ def _validate(K, f, normal_dofs, tangent_dofs, mu, gap, normal_sign, tangent_dir
 
 
 def _check_tol(tol, max_iter):
-    if not np.isfinite(tol) or not (0 < tol < 1e-2):
-        raise ValueError(f"tol must be in (0, 1e-2), got {tol!r}")
-    if int(max_iter) != max_iter or max_iter < 1:
-        raise ValueError(f"max_iter must be an integer >= 1, got {max_iter!r}")
+    checks.real("tol", tol, 0.0, 1e-2, lo_open=True, hi_open=True)
+    checks.integer("max_iter", max_iter, 1)
 
 
 # --------------------------------------------------------------------------
@@ -636,6 +634,9 @@ def solve_contact(
 
     Raises
     ------
+    TypeError
+        A string, None or bool for ``mu``, ``tol``, ``max_iter`` or
+        ``applied_normal_load``; a non-string ``method``.
     ValueError
         Bad input (``mu`` outside [0, 1), non-finite loads, mismatched or
         duplicate DOF indices, ...).
@@ -655,9 +656,8 @@ def solve_contact(
     """
     p = _validate(K, f, normal_dofs, tangent_dofs, mu, gap, normal_sign, tangent_direction)
     _check_tol(tol, max_iter)
-    if method not in ("active-set", "lemke"):
-        raise ValueError(f"method must be 'active-set' or 'lemke', got {method!r}")
-    if applied_normal_load is not None and not (np.isfinite(applied_normal_load) and applied_normal_load != 0):
+    checks.choice("method", method, ("active-set", "lemke"))
+    if applied_normal_load is not None and checks.real("applied_normal_load", applied_normal_load, unit="N") == 0:
         raise ValueError("applied_normal_load must be a finite non-zero force (N)")
     n, nc = p.K.shape[0], p.nc
     d = p.td.shape[1]

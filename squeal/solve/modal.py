@@ -86,7 +86,7 @@ TWO_PI = 2.0 * np.pi
 def _check_square(name, A, n=None):
     if A is None:
         return None
-    shape = A.shape
+    shape = np.shape(A)
     if len(shape) != 2 or shape[0] != shape[1]:
         raise ValueError(f"{name} must be a square matrix, got shape {shape}")
     if n is not None and shape[0] != n:

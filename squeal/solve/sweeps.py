@@ -17,6 +17,7 @@ from typing import Callable, Sequence
 import numpy as np
 import pandas as pd
 
+from squeal.io import checks
 from squeal.solve.cea import complex_modes, instability_threshold
 from squeal.solve.modal import TWO_PI
 from squeal.solve.tracking import branch_summary, track_modes
@@ -114,6 +115,15 @@ def sweep(build_system: Callable, values: Sequence, *, kind="system", fmin_hz=0.
         A point whose build or solve raised appears in ``result.errors`` with
         the exception text, and is skipped by the tracking; a warning is issued.
 
+    Raises
+    ------
+    TypeError
+        ``build_system`` not callable, ``values`` not a sequence, a band edge
+        or flag of the wrong type.
+    ValueError
+        No values, an unknown ``kind`` or ``method``, a reversed, empty or
+        negative band (checked once, before any point is solved).
+
     Notes
     -----
     Fast projected sweeps: build one basis, project the family once and sweep
@@ -132,9 +142,22 @@ def sweep(build_system: Callable, values: Sequence, *, kind="system", fmin_hz=0.
     >>> res.table.query("unstable")[["param", "branch"]].values.tolist()
     [[0.5, 1.0], [1.5, 1.0]]
     """
+    if not callable(build_system):
+        raise TypeError(f"build_system must be callable (value -> (K, M) or (s, V)), got {build_system!r}")
+    if isinstance(values, (str, bytes)) or not hasattr(values, "__iter__"):
+        raise TypeError(f"values must be a sequence of parameter values, got {values!r}")
     values = list(values)
-    if kind not in ("system", "modes"):
-        raise ValueError(f"kind must be 'system' or 'modes', got {kind!r}")
+    if not values:
+        raise ValueError("values must not be empty")
+    checks.choice("kind", kind, ("system", "modes"))
+    if kind == "system":   # a bad band would fail every point: refuse it before the sweep
+        if fmax_hz is None:
+            checks.real("fmin_hz", fmin_hz, 0.0, unit="Hz")
+        else:
+            checks.band("(fmin_hz, fmax_hz)", (fmin_hz, fmax_hz))
+        checks.choice("method", method, ("direct", "projected"))
+    for name, v in (("progress", progress), ("keep_vectors", keep_vectors), ("track", track)):
+        checks.flag(name, v)
     solver_kwargs = dict(fmin_hz=fmin_hz, fmax_hz=fmax_hz, method=method, **solver_options)
     if basis is not None:
         solver_kwargs["basis"] = basis

@@ -37,7 +37,7 @@ from numpy.polynomial import legendre as _leg
 
 from squeal.fe.assembly import Assembly, Constrained, assemble, cylindrical_frames
 from squeal.fe.mesh import Mesh, cylindrical_to_cartesian
-from squeal.io import deck
+from squeal.io import checks, deck
 from squeal.solve.modal import DiscModes, Modes, disc_mode_order, guyan, guyan_compare, solve_modes
 
 __all__ = [
@@ -94,16 +94,38 @@ _INNER_EDGES = {"pinned": ("ux", "uy", "uz"), "clamped": ("ux", "uy", "uz", "rx"
 
 
 def _positive(name, value, unit):
-    arr = np.asarray(value, float)
-    if arr.size == 0 or not np.all(np.isfinite(arr)) or np.any(arr <= 0):
-        raise ValueError(f"{name} must be finite and > 0 ({unit}), got {value!r}")
-    return arr
+    return checks.reals(name, value, 0.0, unit=unit, lo_open=True)
 
 
 def _poisson(nu):
-    if not (np.isfinite(nu) and -1.0 < nu < 0.5):
-        raise ValueError(f"nu (Poisson ratio) must lie in (-1, 0.5), got {nu!r}")
-    return float(nu)
+    return float(checks.quantity("poisson", "nu (Poisson ratio)", nu, allow_extreme=True))
+
+
+#: Peak memory of a disc model per DOF (build + band solve), bytes: measured 8.3-10.0 kB for
+#: 8 250-33 000 DOFs (benchmarks/bench_disc_memory.py).
+_DISC_BYTES_PER_DOF = 10_000
+#: Largest shell aspect ratio (radial / circumferential element length) accepted without
+#: ``allow_extreme``: the common FE element-shape warning limit (ANSYS SHAPE: 20).  Past it the
+#: mesh is refined in one direction only: 2000 segments on the deck radii (ratio 49) makes the
+#: sparse factorisation fall back to pivoting and the band solve does not finish.
+_MAX_ASPECT = 20.0
+
+
+def _check_disc_size(radii_m, n_segments, allow_extreme):
+    """Memory guard and element-shape check of a disc mesh, before it is built."""
+    r = disc_radii_m() if radii_m is None else np.sort(np.atleast_1d(np.asarray(radii_m, float)))
+    checks.memory_guard("n_segments", n_segments * r.size * 6, _DISC_BYTES_PER_DOF,
+                        what=f"a disc of {n_segments} x {r.size} nodes")
+    if allow_extreme or r.size < 2:
+        return
+    dr, ds = np.diff(r), 2 * np.pi * r[:-1] / n_segments
+    aspect = np.maximum(dr / ds, ds / dr)
+    k = int(np.argmax(aspect))
+    if aspect[k] > _MAX_ASPECT:
+        raise ValueError(f"n_segments={n_segments} with these radii gives shell elements of aspect ratio "
+                         f"{aspect[k]:.3g} (radial {dr[k] * 1e3:.3g} mm / circumferential {ds[k] * 1e3:.3g} "
+                         f"mm at r = {r[k] * 1e3:.4g} mm), above {_MAX_ASPECT:g}: refine the radii too "
+                         "(radii_m) or pass allow_extreme=True")
 
 
 @dataclass
@@ -431,8 +453,7 @@ def disc_mesh(radii_m=None, thickness_m=None, n_segments: int = 60, E_pa=None, n
         if thickness.size != n_ring:
             raise ValueError(f"thickness_m: give a scalar or one value per ring ({n_ring}), "
                              f"got {thickness.size}")
-    if not (isinstance(n_segments, (int, np.integer)) and n_segments >= 8):
-        raise ValueError(f"n_segments must be an integer >= 8, got {n_segments!r}")
+    n_segments = checks.integer("n_segments", n_segments, 8)
     E = float(_positive("E_pa", _disc_mat().E_pa if E_pa is None else E_pa, "Pa"))
     dens = float(_positive("rho", _disc_mat().rho_kg_m3 if rho is None else rho, "kg/m^3"))
     nu = _poisson(_disc_mat().nu_ansys_default if nu is None else nu)
@@ -453,7 +474,7 @@ def disc_mesh(radii_m=None, thickness_m=None, n_segments: int = 60, E_pa=None, n
 
 
 def disc_model(radii_m=None, thickness_m=None, n_segments: int = 60, E_pa=None, nu=None,
-               rho=None, inner_edge: str = "pinned") -> DiscModel:
+               rho=None, inner_edge: str = "pinned", *, allow_extreme: bool = False) -> DiscModel:
     """The thesis disc (§4.3.1, SUBDISC deck) or a variant of it.
 
     Parameters
@@ -471,10 +492,25 @@ def disc_model(radii_m=None, thickness_m=None, n_segments: int = 60, E_pa=None, 
     inner_edge : {'pinned', 'clamped'}
         'pinned' as the deck (translations of the inner periphery fixed,
         rotations free), 'clamped' also fixes the rotations.
+    allow_extreme : bool
+        Accept implausible values (:data:`squeal.io.checks.QUANTITIES`: radii
+        above 1 m, a thickness above 0.1 m, E outside 0.1-1000 GPa, ...) and
+        elements of aspect ratio above 20.
 
     Returns
     -------
     DiscModel
+
+    Raises
+    ------
+    TypeError
+        A string, None (where no default is meant) or bool for a number.
+    ValueError
+        NaN / inf, a non-positive size or material value, nu outside (-1, 0.5),
+        n_segments < 8, an unknown inner_edge, an implausible value (unit
+        slip) or element aspect ratio without ``allow_extreme``.
+    MemoryError
+        If the estimated memory (10 kB per DOF) exceeds 80 % of the memory free.
 
     Examples
     --------
@@ -482,8 +518,13 @@ def disc_model(radii_m=None, thickness_m=None, n_segments: int = 60, E_pa=None, 
     >>> disc.natural_frequencies(1000.0, 3000.0).round(0)
     array([1129., 1129., 1939., 1939.])
     """
-    if inner_edge not in _INNER_EDGES:
-        raise ValueError(f"inner_edge must be one of {sorted(_INNER_EDGES)}, got {inner_edge!r}")
+    checks.choice("inner_edge", inner_edge, sorted(_INNER_EDGES))
+    ax = dict(allow_extreme=checks.flag("allow_extreme", allow_extreme), optional=True)
+    checks.quantity("radius", "radii_m", radii_m, array=True, **ax)
+    checks.quantity("thickness", "thickness_m", thickness_m, array=True, **ax)
+    checks.quantity("modulus", "E_pa", E_pa, **ax)
+    checks.quantity("density", "rho", rho, **ax)
+    _check_disc_size(radii_m, checks.integer("n_segments", n_segments, 8), allow_extreme)
     mesh = disc_mesh(radii_m, thickness_m, n_segments, E_pa, nu, rho)
     asm = assemble(mesh, frames=cylindrical_frames(mesh))
     r, _, _ = mesh.cylindrical()
@@ -537,7 +578,7 @@ def pad_mesh(side: str = "inboard", E_backplate_pa=None, E_friction_pa=None, nu=
 
 def pad_model(side: str = "inboard", E_backplate_pa=None, E_friction_pa=None, nu=None,
               rho_backplate=None, rho_friction=None, supports: bool = False,
-              node_reading: str = "primary") -> PadModel:
+              node_reading: str = "primary", *, allow_extreme: bool = False) -> PadModel:
     """A thesis pad (§4.4.1), free-free unless ``supports=True``.
 
     Parameters
@@ -566,6 +607,9 @@ def pad_model(side: str = "inboard", E_backplate_pa=None, E_friction_pa=None, nu
           (printed 59, line 3683), the images of nodes 19, 2 and 5.
 
         :func:`pad_reading_moves` lists the nodes a reading moves.
+    allow_extreme : bool
+        Accept moduli outside 0.1-1000 GPa and densities outside
+        500-25 000 kg/m^3 (:data:`squeal.io.checks.QUANTITIES`).
 
     Returns
     -------
@@ -573,15 +617,25 @@ def pad_model(side: str = "inboard", E_backplate_pa=None, E_friction_pa=None, nu
 
     Raises
     ------
+    TypeError
+        A string, bool or None-in-a-list for a number; a non-bool ``supports``.
     ValueError
-        If ``side`` or ``node_reading`` is not valid, or a material value is
-        not positive.
+        If ``side`` or ``node_reading`` is not valid, a material value is
+        not finite and positive, nu is outside (-1, 0.5), or a value is
+        implausible (unit slip) without ``allow_extreme``.
 
     Examples
     --------
     >>> pad_model("inboard").natural_frequencies(1000.0, 6000.0).round(0)
     array([2619., 4613., 5757.])
     """
+    checks.choice("side", side, sorted(deck.SIDES))
+    checks.flag("supports", supports)
+    ax = dict(allow_extreme=checks.flag("allow_extreme", allow_extreme), optional=True)
+    for name, v in (("E_backplate_pa", E_backplate_pa), ("E_friction_pa", E_friction_pa)):
+        checks.quantity("modulus", name, v, **ax)
+    for name, v in (("rho_backplate", rho_backplate), ("rho_friction", rho_friction)):
+        checks.quantity("density", name, v, **ax)
     mesh = pad_mesh(side, E_backplate_pa, E_friction_pa, nu, rho_backplate, rho_friction, supports,
                     node_reading)
     asm = assemble(mesh)

@@ -84,7 +84,7 @@ import scipy.sparse as sp
 from squeal.fe.assembly import assemble, cylindrical_frames
 from squeal.fe.elements.interface import assemble_interface
 from squeal.fe.mesh import Mesh
-from squeal.io import deck
+from squeal.io import checks, deck
 from squeal.solve.cea import complex_modes
 from squeal.solve.modal import guyan, solve_modes
 from squeal.solve.projection import LinearFamily, assemble_basis, interface_loads, static_vectors
@@ -151,15 +151,11 @@ _FULL_FIELDS = ("ks", "support_mode", "abutment_stiffness", "abutments", "rigid_
 
 
 def _nonneg(name, v, allow_zero=True):
-    v = float(v)
-    if not np.isfinite(v) or v < 0 or (v == 0 and not allow_zero):
-        raise ValueError(f"{name} must be finite and {'>=' if allow_zero else '>'} 0, got {v!r}")
-    return v
+    return checks.real(name, v, 0.0, lo_open=not allow_zero)
 
 
 def _choice(name, value, valid):
-    if not (isinstance(value, str) and value in valid):
-        raise ValueError(f"{name} must be one of {valid}, got {value!r}")
+    checks.choice(name, value, valid)
 
 
 def rigid_pad_factor(rigid_pads) -> float:
@@ -174,10 +170,7 @@ def rigid_pad_factor(rigid_pads) -> float:
         return 1.0
     if rigid_pads is True:
         return _RIGID_FACTOR
-    f = float(rigid_pads)
-    if not (np.isfinite(f) and f >= 1):
-        raise ValueError(f"rigid_pads must be a bool or a modulus factor >= 1, got {rigid_pads!r}")
-    return f
+    return checks.real("rigid_pads (a bool or a modulus factor >= 1)", rigid_pads, 1.0)
 
 
 @dataclass(frozen=True)
@@ -190,6 +183,9 @@ class CoupledOptions:
     primary reading of §7.2 / §7.3.2): each pad's support springs sum to
     ``ks`` (inboard 20 springs of ks/20, outboard 30 of ks/30);
     ``'per_node'`` (labelled variant): every spring ks/20, outboard total 1.5 ks.
+    ``allow_extreme=True`` accepts values outside the plausible ranges of
+    :data:`squeal.io.checks.QUANTITIES` (e.g. a K_c below 1 MN/m, a 'rigid'
+    disc of 120 TPa); it changes no result.
     """
 
     kc: float = None                    # deck KC (350 MN/m)
@@ -212,6 +208,7 @@ class CoupledOptions:
     abutment_nodes: str = "ear_end"
     components: str = "reduced"         # primary: the as-run substructured model (§7.2)
     masters: str = "deck"
+    allow_extreme: bool = False         # accept implausible values (squeal.io.checks.QUANTITIES)
 
     def __post_init__(self):
         for name, key in _DECK_DEFAULTS.items():
@@ -228,13 +225,19 @@ class CoupledOptions:
         return self.full_key() + (self.components, self.masters)
 
     def validate(self):
-        """Check every option; returns ``self``, raises ``ValueError`` naming the bad one."""
-        _nonneg("kc (total contact stiffness, N/m)", self.kc)
-        _nonneg("ks (support stiffness, N/m)", self.ks)
-        _nonneg("abutment_stiffness (N/m per node and direction)", self.abutment_stiffness)
-        _nonneg("ftot (total force of eq 3.3, N)", self.ftot, allow_zero=False)
-        if not (np.isfinite(self.mu) and 0 <= self.mu < 1):
-            raise ValueError(f"mu (friction coefficient) must lie in [0, 1), got {self.mu!r}")
+        """Check every option; returns ``self``, raises naming the bad one.
+
+        ``TypeError`` for a wrong type (a string or None for a number), ``ValueError``
+        for a value out of range or implausible (unless ``allow_extreme``).
+        """
+        ax = dict(allow_extreme=checks.flag("allow_extreme", self.allow_extreme))
+        checks.quantity("contact_stiffness", "kc (total contact stiffness, N/m)", self.kc, **ax)
+        checks.quantity("spring_stiffness", "ks (support stiffness, N/m)", self.ks, **ax)
+        checks.quantity("spring_stiffness", "abutment_stiffness (N/m per node and direction)",
+                        self.abutment_stiffness, **ax)
+        checks.quantity("force", "ftot (total force of eq 3.3, N)", self.ftot, **ax)
+        checks.quantity("friction", "mu (friction coefficient)", self.mu)
+        checks.flag("disc_inplane", self.disc_inplane)
         _choice("support_mode", self.support_mode, _SUPPORT_MODES)
         _choice("abutments", self.abutments, _ABUTMENTS)
         _choice("pad_friction_frame", self.pad_friction_frame, ("literal", "tangential"))
@@ -243,15 +246,20 @@ class CoupledOptions:
         if isinstance(self.distribution, str) and self.distribution not in DISTRIBUTIONS:
             raise ValueError(f"distribution must be one of {DISTRIBUTIONS} or forces by pad "
                              f"node, got {self.distribution!r}")
+        if not isinstance(self.distribution, (str, pd.Series, dict)):
+            raise TypeError(f"distribution must be one of {DISTRIBUTIONS} or forces by pad node "
+                            f"(a pandas Series or a dict of them), got {self.distribution!r}")
         rigid_pad_factor(self.rigid_pads)
-        for name in ("disc_E_pa", "disc_rho"):
-            if getattr(self, name) is not None:
-                _nonneg(name, getattr(self, name), allow_zero=False)
+        checks.quantity("modulus", "disc_E_pa", self.disc_E_pa, optional=True, **ax)
+        checks.quantity("density", "disc_rho", self.disc_rho, optional=True, **ax)
         self._validate_slots()
         self._validate_form()
         return self
 
     def _validate_slots(self):
+        checks.integer("slots", self.slots, 0)
+        checks.real("slot_depth_m", self.slot_depth_m, 0.0, unit="m")
+        checks.real("slot_rotation_deg", self.slot_rotation_deg, unit="deg")
         if not (isinstance(self.slots, (int, np.integer)) and self.slots >= 0
                 and (self.slots == 0 or 60 % self.slots == 0)):
             raise ValueError("slots must be 0 or a divisor of 60 (equispaced 6-degree sectors), "
@@ -715,9 +723,7 @@ class CoupledModel:
     def stiffness(self, kc=None, mu=None) -> sp.csr_matrix:
         """``K_s + kc (K_n + mu K_mu)`` (defaults: the model's kc and mu)."""
         kc = self.options.kc if kc is None else _nonneg("kc", kc)
-        mu = self.options.mu if mu is None else float(mu)
-        if not 0 <= mu < 1:
-            raise ValueError(f"mu must lie in [0, 1), got {mu!r}")
+        mu = self.options.mu if mu is None else checks.quantity("friction", "mu", mu)
         return (self.K_struct + kc * (self.K_normal_unit + mu * self.K_friction_unit)).tocsr()
 
     @property
@@ -861,9 +867,16 @@ def coupled_model(kc=350e6, ks=24e6, mu=0.4, **options) -> CoupledModel:
 
     Raises
     ------
+    TypeError
+        For a string, None or bool where a number is expected (None for
+        ``kc``, ``ks``, ``mu`` too: omit them for the defaults), a non-string
+        option value.
     ValueError
-        For a negative stiffness, mu outside [0, 1), an unknown option or
-        option value, ``disc_inplane=True`` with ``components='reduced'``.
+        For NaN / inf, a negative stiffness, mu outside [0, 1), an unknown
+        option or option value, ``disc_inplane=True`` with
+        ``components='reduced'``, or an implausible value (K_c below 1 MN/m,
+        probably MN/m given as N/m; see :data:`squeal.io.checks.QUANTITIES`)
+        unless ``allow_extreme=True``.
 
     Examples
     --------
@@ -875,4 +888,6 @@ def coupled_model(kc=350e6, ks=24e6, mu=0.4, **options) -> CoupledModel:
     bad = sorted(set(options) - set(CoupledOptions.__dataclass_fields__))
     if bad:
         raise ValueError(f"unknown option(s) {bad}; valid: {sorted(CoupledOptions.__dataclass_fields__)}")
+    for name, v in (("kc", kc), ("ks", ks), ("mu", mu)):
+        checks.real(name, v)  # None is no default here (CoupledOptions: None = the deck's value)
     return CoupledModel(CoupledOptions(kc=kc, ks=ks, mu=mu, **options))

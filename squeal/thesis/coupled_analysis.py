@@ -38,6 +38,7 @@ import pandas as pd
 import scipy.linalg as sla
 from scipy.optimize import brentq
 
+from squeal.io import checks
 from squeal.io.data import load_table
 from squeal.solve.modal import guyan, solve_modes
 from squeal.solve.sweeps import SweepResult, sweep
@@ -141,13 +142,14 @@ class CoupledSweep:
 
 
 def _run(model, param, values, method, executor, progress, cutoff_factor, band):
-    values = np.asarray(values, float)
-    if values.ndim != 1 or values.size == 0 or not np.all(np.isfinite(values)):
-        raise ValueError(f"{param} values must be a non-empty 1-D array of finite numbers")
-    if param == "kc" and np.any(values < 0):
-        raise ValueError("kc values must be >= 0 (N/m)")
-    if param == "mu" and np.any((values < 0) | (values >= 1)):
-        raise ValueError("mu values must lie in [0, 1)")
+    if not isinstance(model, CoupledModel):
+        raise TypeError(f"model must be a CoupledModel (squeal.coupled_model), got {type(model).__name__}")
+    values = checks.quantity("contact_stiffness" if param == "kc" else "friction", f"{param}_values", values,
+                             array=True, ndim=1, allow_extreme=model.options.allow_extreme)
+    band = checks.band("band_hz", band)
+    checks.choice("method", method, ("projected", "direct"))
+    checks.real("cutoff_factor", cutoff_factor, 1.0)
+    checks.flag("progress", progress)
     if method == "projected":
         basis = model.basis(max(band[1], BAND_HZ[1]), cutoff_factor)
         fam = basis.reduce_family(model.family(param))
@@ -180,6 +182,15 @@ def sweep_kc(kc_values=THESIS_KC_N_PER_M, *, model=None, method="projected", exe
         Band solved and tracked (default 1.5-12 kHz around the thesis's 2-11 kHz).
     **options
         Passed to :func:`squeal.thesis.coupled.coupled_model` (``ks``, ``mu``, ...).
+
+    Raises
+    ------
+    TypeError
+        Values not numeric, ``model`` not a CoupledModel, a non-bool ``progress``.
+    ValueError
+        Empty, non-1-D, non-finite or negative values, values between 0 and
+        1 MN/m (probably MN/m given as N/m) unless the model has
+        ``allow_extreme=True``, a reversed or empty ``band_hz``, an unknown method.
     """
     model = coupled_model(**options) if model is None else model
     return _run(model, "kc", kc_values, method, executor, progress, cutoff_factor, band_hz)
@@ -510,10 +521,10 @@ def line_pressure_bar(kc, relation="gw"):
         out = kc_arr / slope
     elif relation == "gw":
         hi = 2000.0
-        kmax = float(thesis_contact_stiffness(hi))
+        kmax = float(thesis_contact_stiffness(hi, allow_extreme=True))
         if np.any(kc_arr >= kmax):
             raise ValueError(f"kc must be below {kmax:.4g} N/m (K at {hi:g} bar)")
-        out = np.array([brentq(lambda p, k=k: float(thesis_contact_stiffness(p)) - k, 1e-6, hi,
+        out = np.array([brentq(lambda p, k=k: float(thesis_contact_stiffness(p, allow_extreme=True)) - k, 1e-6, hi,
                                xtol=1e-10) for k in kc_arr])
     else:
         raise ValueError(f"relation must be 'gw' or 'eq6.49', got {relation!r}")

@@ -12,6 +12,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from squeal.io import checks
 from squeal.io.data import load_table
 from squeal.physics.gw import Interface, Surface, _finite, _out, effective_modulus
 
@@ -57,8 +58,7 @@ def thesis_interface(omega: str = "table", **overrides) -> Interface:
     -----
     The disc rms is the program's 11.384 um (Table 6.1 prints 11.38 um).
     """
-    if omega not in OMEGA_RULES:
-        raise ValueError(f"omega must be one of {OMEGA_RULES}, got {omega!r}")
+    checks.choice("omega", omega, OMEGA_RULES)
     s, i = _inputs()
     allowed = {f"{w}_{q}" for w in ("pad", "disc") for q in ("rms", "decay", "modulus", "poisson", "yield")} | {"area"}
     unknown = set(overrides) - allowed
@@ -111,7 +111,7 @@ def max_pressure_bar(interface: Interface | None = None) -> float:
     return float(itf.max_load("disc") / line_force(1.0))
 
 
-def thesis_contact_stiffness(pressure_bar):
+def thesis_contact_stiffness(pressure_bar, *, allow_extreme: bool = False):
     """Total pad–disc contact stiffness (N/m) of the thesis's baseline interface.
 
     Measured disc roughness (Table 6.1, rms 11.384 um), printed Omega values
@@ -124,26 +124,35 @@ def thesis_contact_stiffness(pressure_bar):
     pressure_bar : float or array_like
         Line pressure (bar); finite, > 0 and below the positive-separation limit
         (:func:`max_pressure_bar`, about 2 600 bar).
+    allow_extreme : bool
+        Accept pressures above 200 bar (otherwise refused as a probable unit slip).
 
     Returns
     -------
     float or ndarray
         ``K`` in N/m (float for scalar input).
 
+    Raises
+    ------
+    TypeError
+        A string, None or bool (or an array of them).
+    ValueError
+        NaN / inf, a pressure <= 0 or at / beyond the positive-separation limit,
+        or above 200 bar without ``allow_extreme``.
+
     Examples
     --------
     >>> round(thesis_contact_stiffness(10.0) / 1e6, 1)  # MN/m at 10 bar
     487.2
     """
-    p = _finite("pressure_bar", pressure_bar)
-    if np.any(p <= 0):
-        raise ValueError(f"pressure_bar must be > 0 bar, got {pressure_bar!r}")
+    p = checks.reals("pressure_bar", pressure_bar, 0.0, unit="bar", lo_open=True)
     itf = _baseline()
     pmax = itf.max_load("disc") / line_force(1.0)
     if np.any(p >= pmax):
         raise ValueError(
             f"pressure_bar must be < {pmax:.1f} bar (positive mean-plane separation, §6.2.3.1), got {np.max(p):.6g}"
         )
+    checks.quantity("pressure_bar", "pressure_bar", p, array=True, allow_extreme=allow_extreme)
     return _out(np.asarray(itf.stiffness(line_force(p)), dtype=float), pressure_bar)
 
 

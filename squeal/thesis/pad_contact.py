@@ -46,7 +46,7 @@ import numpy as np
 import pandas as pd
 
 from squeal.fe.assembly import assemble
-from squeal.io import deck
+from squeal.io import checks, deck
 from squeal.solve.lcp import ContactResult, solve_contact, solve_contact_penalty
 from squeal.thesis import components as models
 
@@ -185,17 +185,13 @@ def _solve(system, side, mu, pressure_bar, abutment, friction_modulus_pa, *, pen
     )
 
 
-def _check_common(side, mu, pressure_bar, abutment, friction_modulus_pa):
-    if side not in deck.SIDES:
-        raise ValueError(f"side must be one of {sorted(deck.SIDES)}, got {side!r}")
-    if abutment not in ABUTMENTS:
-        raise ValueError(f"abutment must be one of {ABUTMENTS}, got {abutment!r}")
-    if not (np.isscalar(pressure_bar) and np.isfinite(pressure_bar) and pressure_bar > 0):
-        raise ValueError(f"pressure_bar (line pressure, bar) must be a finite number > 0, got {pressure_bar!r}")
-    if not (np.isscalar(mu) and np.isfinite(mu) and 0 <= mu < 1):
-        raise ValueError(f"mu (friction coefficient) must be in [0, 1), got {mu!r}")
-    if not (np.isscalar(friction_modulus_pa) and np.isfinite(friction_modulus_pa) and friction_modulus_pa > 0):
-        raise ValueError(f"friction_modulus_pa must be a finite modulus > 0 (Pa), got {friction_modulus_pa!r}")
+def _check_common(side, mu, pressure_bar, abutment, friction_modulus_pa, allow_extreme=False):
+    checks.choice("side", side, sorted(deck.SIDES))
+    checks.choice("abutment", abutment, ABUTMENTS)
+    ax = dict(allow_extreme=checks.flag("allow_extreme", allow_extreme))
+    checks.quantity("pressure_bar", "pressure_bar (line pressure, bar)", pressure_bar, **ax)
+    checks.quantity("friction", "mu (friction coefficient)", mu)
+    checks.quantity("modulus", "friction_modulus_pa (friction material modulus, Pa)", friction_modulus_pa, **ax)
 
 
 def _ear_nodes(d: deck.DeckModel, abutment: str) -> np.ndarray:
@@ -221,6 +217,7 @@ def thesis_pad_contact(
     *,
     tol: float = 1e-10,
     max_iter: int = 100,
+    allow_extreme: bool = False,
 ) -> ThesisPadContact:
     """Nodal contact forces of a thesis pad pressed on the rigid disc face (thesis Ch 5).
 
@@ -236,6 +233,9 @@ def thesis_pad_contact(
         Ears restrained radially and circumferentially (§5.4.3, line 1972).
     friction_modulus_pa : float
         Young's modulus of the friction material, Pa (> 0; 8 GPa baseline, §5.4.4).
+    allow_extreme : bool
+        Accept a pressure above 200 bar or a modulus outside 0.1-1000 GPa
+        (:data:`squeal.io.checks.QUANTITIES`; otherwise refused as a probable unit slip).
 
     Returns
     -------
@@ -243,9 +243,12 @@ def thesis_pad_contact(
 
     Raises
     ------
+    TypeError
+        A string, None or bool for a number, a non-string side or abutment.
     ValueError
         Unknown side or abutment, negative or non-finite pressure, mu outside
-        [0, 1), non-positive modulus.
+        [0, 1), non-positive modulus, a pressure above 200 bar or an
+        implausible modulus without ``allow_extreme``.
     ContactError
         No contact, load not carried, non-convergence, equilibrium violated.
 
@@ -255,7 +258,7 @@ def thesis_pad_contact(
     >>> r.n_contact
     40
     """
-    _check_common(side, mu, pressure_bar, abutment, friction_modulus_pa)
+    _check_common(side, mu, pressure_bar, abutment, friction_modulus_pa, allow_extreme)
     system = _pad_system(side, float(friction_modulus_pa), abutment)
     return _solve(system, side, mu, pressure_bar, abutment, friction_modulus_pa, tol=tol,
                   max_iter=max_iter)

@@ -183,10 +183,11 @@ def test_f_bad_options_raise():
     for kw, word in [(dict(components="partial"), "components"),
                      (dict(components="reduced", masters="some"), "masters"),
                      (dict(components="full", masters="all"), "masters"),
-                     (dict(components="reduced", disc_inplane=True), "disc_inplane"),
-                     (dict(components=None), "components")]:
+                     (dict(components="reduced", disc_inplane=True), "disc_inplane")]:
         with pytest.raises(ValueError, match=word):
             coupled_model(**kw)
+    with pytest.raises(TypeError, match="components"):     # not a string: a TypeError
+        coupled_model(components=None)
 
 
 def test_f_slave_dofs_and_bad_vectors_raise(red):

@@ -107,11 +107,12 @@ ROTATION_DEG = tuple(range(0, 61, 6))
 #: because modes M and N are unstable over only 75-100 MN/m).
 ROTATION_KC_N_PER_M = tuple(np.arange(50e6, 600e6 + 1.0, 25e6))
 #: Disc materials of §8.7 (E in Pa, rho in kg/m^3; None = the deck's 120 GPa / 7520 kg/m^3).
+#: The two stiff discs are deliberate extremes (above 1000 GPa: ``allow_extreme``).
 DISC_MATERIALS = {
     "baseline": dict(disc_E_pa=None, disc_rho=None),
     "almmc": dict(disc_E_pa=None, disc_rho=2250.0),
-    "e8000": dict(disc_E_pa=8000e9, disc_rho=None),
-    "rigid_disc": dict(disc_E_pa=120e12, disc_rho=None),
+    "e8000": dict(disc_E_pa=8000e9, disc_rho=None, allow_extreme=True),
+    "rigid_disc": dict(disc_E_pa=120e12, disc_rho=None, allow_extreme=True),
 }
 #: Episodes with max sigma/2pi below this are not counted as unstable modes (as Ch 7).
 SIGNIFICANT_SIGMA_ANSYS = 10.0

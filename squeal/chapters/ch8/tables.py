@@ -465,7 +465,7 @@ def rigid_pads_table(res=None) -> ComparisonTable:
 @lru_cache(maxsize=8)
 def _free_disc(case):
     mat = pm.DISC_MATERIALS[case]
-    d = disc_model(E_pa=mat["disc_E_pa"], rho=mat["disc_rho"])
+    d = disc_model(E_pa=mat["disc_E_pa"], rho=mat["disc_rho"], allow_extreme=mat.get("allow_extreme", False))
     fmax = 40000.0 if case == "rigid_disc" else 14000.0
     f = np.asarray(d.modes(0.0, fmax).freq_hz)
     o = d.classify(0.0, fmax).order
