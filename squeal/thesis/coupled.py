@@ -889,5 +889,6 @@ def coupled_model(kc=350e6, ks=24e6, mu=0.4, **options) -> CoupledModel:
     if bad:
         raise ValueError(f"unknown option(s) {bad}; valid: {sorted(CoupledOptions.__dataclass_fields__)}")
     for name, v in (("kc", kc), ("ks", ks), ("mu", mu)):
-        checks.real(name, v)  # None is no default here (CoupledOptions: None = the deck's value)
+        if v is None:          # no default here (in CoupledOptions None means the deck's value)
+            checks.real(name, v)
     return CoupledModel(CoupledOptions(kc=kc, ks=ks, mu=mu, **options))

@@ -141,15 +141,20 @@ class CoupledSweep:
         return t[t["branch"] == branch].sort_values("point")
 
 
-def _run(model, param, values, method, executor, progress, cutoff_factor, band):
-    if not isinstance(model, CoupledModel):
+def _checked(param, values, model, options, method, progress, cutoff_factor, band):
+    """The sweep's arguments checked before any model is built: (values, band)."""
+    if model is not None and not isinstance(model, CoupledModel):
         raise TypeError(f"model must be a CoupledModel (squeal.coupled_model), got {type(model).__name__}")
+    allow = model.options.allow_extreme if model is not None else options.get("allow_extreme", False)
     values = checks.quantity("contact_stiffness" if param == "kc" else "friction", f"{param}_values", values,
-                             array=True, ndim=1, allow_extreme=model.options.allow_extreme)
-    band = checks.band("band_hz", band)
+                             array=True, ndim=1, allow_extreme=checks.flag("allow_extreme", allow))
     checks.choice("method", method, ("projected", "direct"))
     checks.real("cutoff_factor", cutoff_factor, 1.0)
     checks.flag("progress", progress)
+    return values, checks.band("band_hz", band)
+
+
+def _run(model, param, values, method, executor, progress, cutoff_factor, band):
     if method == "projected":
         basis = model.basis(max(band[1], BAND_HZ[1]), cutoff_factor)
         fam = basis.reduce_family(model.family(param))
@@ -192,6 +197,7 @@ def sweep_kc(kc_values=THESIS_KC_N_PER_M, *, model=None, method="projected", exe
         1 MN/m (probably MN/m given as N/m) unless the model has
         ``allow_extreme=True``, a reversed or empty ``band_hz``, an unknown method.
     """
+    kc_values, band_hz = _checked("kc", kc_values, model, options, method, progress, cutoff_factor, band_hz)
     model = coupled_model(**options) if model is None else model
     return _run(model, "kc", kc_values, method, executor, progress, cutoff_factor, band_hz)
 
@@ -199,6 +205,7 @@ def sweep_kc(kc_values=THESIS_KC_N_PER_M, *, model=None, method="projected", exe
 def sweep_mu(mu_values, *, model=None, method="projected", executor=None, progress=False,
              cutoff_factor=3.0, band_hz=TRACK_BAND_HZ, **options) -> CoupledSweep:
     """As :func:`sweep_kc` over the friction coefficient at the model's K_c (§8.3)."""
+    mu_values, band_hz = _checked("mu", mu_values, model, options, method, progress, cutoff_factor, band_hz)
     model = coupled_model(**options) if model is None else model
     return _run(model, "mu", mu_values, method, executor, progress, cutoff_factor, band_hz)
 

@@ -196,7 +196,8 @@ def test_bad_reading_raises():
     for call in (lambda: deck.pad_deck("inboard", "printed"),
                  lambda: deck.reading_moves("inboard", ""),
                  lambda: models.pad_mesh("inboard", node_reading="Primary"),
-                 lambda: models.pad_model("outboard", node_reading="mirrored"),
-                 lambda: models.pad_model_backplate(0.005, node_reading=None)):
+                 lambda: models.pad_model("outboard", node_reading="mirrored")):
         with pytest.raises(ValueError, match=BAD):
             call()
+    with pytest.raises(TypeError, match=BAD):        # not a string at all: a TypeError
+        models.pad_model_backplate(0.005, node_reading=None)
