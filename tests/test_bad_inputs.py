@@ -19,6 +19,7 @@ import scipy.sparse as sp
 
 import squeal
 import squeal.io.data as data
+from squeal.io import checks
 from squeal.io.data import MalformedTableError, ModifiedDataError
 from squeal.solve.lcp import ContactError
 from squeal.thesis import coupled_analysis as ca
@@ -50,8 +51,11 @@ add("disc_model", "type", lambda: d(n_segments=60.0), TypeError, r"n_segments mu
 add("disc_model", "range", lambda: d(n_segments=4), ValueError, r"n_segments must be an integer in \[8, inf\], got 4")
 add("disc_model", "huge mesh", lambda: d(n_segments=2000), ValueError,
     r"n_segments=2000 .*aspect ratio 49.* above 20")
-add("disc_model", "huge mesh", lambda: d(n_segments=100_000), MemoryError,
-    r"n_segments: a disc of 100000 x 6 nodes would need about 36 GB .*memory free")
+if checks.available_memory_bytes() < 36e9 / 0.8:     # the project machines (24 GiB): refused for memory
+    add("disc_model", "huge mesh", lambda: d(n_segments=100_000), MemoryError,
+        r"n_segments: a disc of 100000 x 6 nodes would need about 36 GB .*memory free")
+else:                                                 # a bigger machine: still refused, for its shape
+    add("disc_model", "huge mesh", lambda: d(n_segments=100_000), ValueError, r"aspect ratio 2\.46e\+03")
 add("disc_model", "huge mesh", lambda: d(n_segments=10**9, allow_extreme=True), MemoryError, r"would need about")
 add("disc_model", "string", lambda: d(E_pa="120e9"), TypeError, r"E_pa must be a real number .*got str")
 add("disc_model", "nan/inf", lambda: d(E_pa=np.nan), ValueError, r"E_pa must be finite")
