@@ -27,6 +27,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from squeal.brake.interface import interface_load_patterns
+from squeal.io import checks
 from squeal.solve.cea import complex_modes
 from squeal.solve.modal import solve_modes
 from squeal.solve.projection import LinearFamily, assemble_basis, interface_loads, static_vectors
@@ -35,10 +36,7 @@ __all__ = ["BrakeModel", "component_basis", "interface_load_matrix"]
 
 
 def _nonneg_kc(v):
-    v = float(v)
-    if not np.isfinite(v) or v < 0:
-        raise ValueError(f"kc must be finite and >= 0, got {v!r}")
-    return v
+    return checks.real("kc", v, 0.0, unit="N/m")
 
 
 def interface_load_matrix(model, active):
@@ -85,9 +83,7 @@ class BrakeModel:
     def stiffness(self, kc=None, mu=None) -> sp.csr_matrix:
         """``K_s + kc (K_n + mu K_mu)`` (defaults: the model's kc and mu)."""
         kc = self.options.kc if kc is None else _nonneg_kc(kc)
-        mu = self.options.mu if mu is None else float(mu)
-        if not 0 <= mu < 1:
-            raise ValueError(f"mu must lie in [0, 1), got {mu!r}")
+        mu = self.options.mu if mu is None else checks.quantity("friction", "mu", mu)
         return (self.K_struct + kc * (self.K_normal_unit + mu * self.K_friction_unit)).tocsr()
 
     @property
