@@ -23,6 +23,9 @@ sphinx:
     bibtex_reference_style: author_year
   extra_extensions:
     - sphinx-mathjax-offline
+  # book/_ext/offline_assets.py: no thebe scripts (declared twice by Jupyter Book) and no CDN scripts.
+  local_extensions:
+    offline_assets: _ext/
 
 parse:
   myst_enable_extensions:
