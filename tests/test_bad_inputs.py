@@ -218,7 +218,7 @@ add("sweep", "type", lambda: sw(system, 5.0), TypeError, r"values must be a sequ
 add("sweep", "size", lambda: sw(system, []), ValueError, r"values must not be empty")
 add("sweep", "choice", lambda: sw(system, [1.0], kind="modal"), ValueError, r"kind must be one of \['system', 'modes'\]")
 add("sweep", "band", lambda: sw(system, [1.0], fmin_hz=2000.0, fmax_hz=1000.0), ValueError, r"reversed or empty band")
-add("sweep", "type", lambda: sw(system, [1.0], progress="yes"), TypeError, r"progress must be True or False")
+add("sweep", "type", lambda: sw(system, [1.0], progress="yes"), TypeError, r"progress must be a bool or a callable")
 
 # ----------------------------------------------------------------------------- sweep_kc / sweep_mu
 add("sweep_kc", "band", lambda: ca.sweep_kc(band_hz=(11000.0, 2000.0)), ValueError,
