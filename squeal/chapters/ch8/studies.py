@@ -568,7 +568,7 @@ def slotted_disc_model(slots: int = 0, slot_depth_m: float = 5.5e-3, *, E_pa=Non
     if slot_r_min_m is None:
         o = CoupledOptions(slots=slots, slot_depth_m=slot_depth_m, disc_E_pa=E_pa,
                            disc_rho=rho).validate()
-        mesh = _coupled._disc_part(o)
+        mesh, _ = _coupled._disc_part(o)
     else:
         if not (isinstance(slots, (int, np.integer)) and slots >= 0 and (slots == 0 or 60 % slots == 0)):
             raise ValueError(f"slots must be 0 or a divisor of 60, got {slots!r}")
