@@ -274,9 +274,34 @@ def solve_modes(K, M, band_hz=None, n_modes=None, *, sigma_hz=None, k_max=120,
         lam, Phi = _ritz(Ks, Ms, V[:, sel])
         return Modes(_freq(lam), lam, Phi, 1)
 
+    lam, V, solves = band_pairs(Ks, Ms, lam_lo, lam_hi, k_max=k_max, tol=tol)
+    if lam.size == 0:
+        empty.n_solves = solves
+        return empty
+    lam, Phi = _ritz(Ks, Ms, V)
+    return Modes(_freq(lam), lam, Phi, solves)
+
+
+def band_pairs(Ks, Ms, lam_lo, lam_hi, *, k_max=120, tol=0.0, edges=None):
+    """Raw eigenpairs ``lam_lo <= lam < lam_hi`` of sparse (K, M) (the band algorithm).
+
+    The algorithm of :func:`solve_modes` (Sturm counts at the band edges,
+    bisection to at most ``k_max`` per piece, one shift-invert Lanczos solve per
+    piece), without the final Rayleigh-Ritz step.  ``edges`` maps shifts to
+    factorisations (:class:`_Shift`) already made -- e.g. the static shift of a
+    projection basis -- and is filled with those made here, so a caller can reuse
+    them.  A piece with no eigenvalue below its lower edge is solved with the
+    lower edge's own factorisation as the shift (its ``cnt`` nearest eigenvalues
+    are exactly those in the piece), so the lowest piece costs no extra
+    factorisation.  Returns ``(lam, V, n_solves)``, unsorted.
+    """
+    n = Ks.shape[0]
+    edges = {} if edges is None else edges
+    for e in (lam_lo, lam_hi):
+        if e not in edges:
+            edges[e] = _Shift(Ks, Ms, e)
     found_l, found_v = [], []
     solves = 0
-    edges = {lam_lo: _Shift(Ks, Ms, lam_lo), lam_hi: _Shift(Ks, Ms, lam_hi)}
     queue = [(lam_lo, lam_hi)]
     fallback = []
     while queue:
@@ -293,7 +318,7 @@ def solve_modes(K, M, band_hz=None, n_modes=None, *, sigma_hz=None, k_max=120,
             edges[mid] = _Shift(Ks, Ms, mid)
             queue += [(a, mid), (mid, b)]
             continue
-        shift = _Shift(Ks, Ms, 0.5 * (a + b) + 1e-7 * (b - a))
+        shift = edges[a] if ca == 0 else _Shift(Ks, Ms, 0.5 * (a + b) + 1e-7 * (b - a))
         lam, V = _eigsh(Ks, Ms, shift, min(cnt + 2, n - 1), tol)
         solves += 1
         inside = (lam >= a) & (lam < b)
@@ -322,11 +347,9 @@ def solve_modes(K, M, band_hz=None, n_modes=None, *, sigma_hz=None, k_max=120,
             if hi > lo:
                 fallback.append((lo, hi))
                 k = int(np.ceil(1.3 * density * (hi - lo))) + 6
-    if not found_l or sum(x.size for x in found_l) == 0:
-        empty.n_solves = solves
-        return empty
-    lam, Phi = _ritz(Ks, Ms, np.hstack(found_v))
-    return Modes(_freq(lam), lam, Phi, solves)
+    if not found_l:
+        return np.zeros(0), np.zeros((n, 0)), solves
+    return np.concatenate(found_l), np.hstack(found_v), solves
 
 
 def _scale(K, M):

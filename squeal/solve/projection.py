@@ -18,10 +18,12 @@ import numpy as np
 import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
+from scipy.sparse.csgraph import connected_components
 
-from squeal.solve.modal import TWO_PI, _check_square, _dense, start_vector
+from squeal.solve.modal import TWO_PI, _check_square, _dense, _ritz, _Shift, band_pairs, start_vector
 
-__all__ = ["assemble_basis", "static_vectors", "ModalBasis", "interface_loads", "build_basis", "project", "LinearFamily"]
+__all__ = ["assemble_basis", "static_vectors", "ModalBasis", "interface_loads", "build_basis",
+           "component_basis", "project", "LinearFamily"]
 
 
 @dataclasses.dataclass
@@ -67,9 +69,19 @@ class ModalBasis:
         return self.Phi.shape[0]
 
     def reduce(self, A):
-        """Dense ``Phi^T A Phi`` (``None`` stays ``None``)."""
+        """Dense ``Phi^T A Phi`` (``None`` stays ``None``).
+
+        A sparse ``A`` acting on few DOFs (an interface operator) is reduced on its
+        nonzero rows only: ``Phi[r]^T (A[r] Phi)``, the same matrix at a fraction of
+        the cost of the ``n x m x m`` product.
+        """
         if A is None:
             return None
+        if sp.issparse(A):
+            A = sp.csr_matrix(A)
+            rows = np.flatnonzero(np.diff(A.indptr))
+            if rows.size < 0.5 * A.shape[0]:
+                return self.Phi[rows].T @ np.asarray(A[rows] @ self.Phi)
         return self.Phi.T @ np.asarray(A @ self.Phi)
 
     def expand(self, Y):
@@ -100,11 +112,13 @@ def _normal_modes(K, M, cutoff_hz, n_modes, dense_max):
         lam, Phi = sla.eigh(_dense(K), _dense(M))
     else:
         Ks, Ms = sp.csc_matrix(K), sp.csc_matrix(M)
-        shift = -(TWO_PI * max(cutoff_hz, 1.0) * 1e-3) ** 2
+        # one symmetric-mode factorisation of K - shift M, reused as k grows
+        shift = _Shift(Ks, Ms, -(TWO_PI * max(cutoff_hz, 1.0) * 1e-3) ** 2)
         k = n_modes if n_modes else 40
         while True:
             k = int(min(k, n - 2))
-            lam, Phi = spla.eigsh(Ks, k=k, M=Ms, sigma=shift, which="LM", v0=start_vector(n))
+            lam, Phi = spla.eigsh(Ks, k=k, M=Ms, sigma=shift.sigma, which="LM", OPinv=shift.op,
+                                  v0=start_vector(n))
             order = np.argsort(lam)
             lam, Phi = lam[order], Phi[:, order]
             if n_modes or lam[-1] > lam_cut or k >= n - 2:
@@ -168,58 +182,191 @@ def _modal_loads(coupling, lam, Phi, enrich_hz, n):
     return np.hstack(out)
 
 
+_SINGULAR = ("reference stiffness is singular: give static_shift_hz > 0 (e.g. 1% of fmax) "
+             "for the interface vectors")
+
+
+def _blocks(K, M):
+    """DOF sets of the uncoupled blocks of (K, M) (connected components of their graph)."""
+    G = (abs(sp.csr_matrix(K)) + abs(sp.csr_matrix(M))).tocsr()
+    nb, lab = connected_components(G, directed=False)
+    order = np.argsort(lab, kind="stable")
+    return np.split(order, np.cumsum(np.bincount(lab, minlength=nb))[:-1])
+
+
+def _block_solve(X, lu, dofs, Ls):
+    """``X[dofs, c] = lu^-1 L[dofs, c]`` for the columns c of sparse L loading ``dofs``."""
+    Lb = Ls[dofs]
+    cols = np.flatnonzero(np.diff(sp.csc_matrix(Lb).indptr))
+    if cols.size:
+        Y = lu.solve(np.asarray(Lb[:, cols].toarray(), dtype=float))
+        if not np.all(np.isfinite(Y)):
+            raise ValueError(_SINGULAR)
+        X[np.ix_(dofs, cols)] = Y
+
+
+def _factor(K, M, a):
+    try:
+        return _Shift(K, M, a)
+    except RuntimeError as e:
+        raise ValueError(_SINGULAR) from e
+
+
 def static_vectors(K, M, L, shift_hz):
-    """``X = (K - a M)^-1 L`` for load patterns L, ``a = -(2pi shift_hz)^2``."""
+    r"""``X = (K - a M)^-1 L`` for load patterns L, ``a = -(2pi shift_hz)^2``.
+
+    Sparse (K, M): each uncoupled block of the matrices (e.g. the components of
+    a substructured model) is factorised on its own, in SuperLU's symmetric mode
+    with the minimum-degree ordering of ``A + A^T`` (:class:`squeal.solve.modal._Shift`;
+    several times less fill than the default column ordering on shell and brick
+    meshes), and solved only for the load columns that touch it.
+    """
     a = -(TWO_PI * shift_hz) ** 2
-    msg = ("reference stiffness is singular: give static_shift_hz > 0 (e.g. 1% of fmax) "
-           "for the interface vectors")
     if sp.issparse(K) or sp.issparse(M):
-        A = sp.csc_matrix(K - a * M) if a else sp.csc_matrix(K)
-        try:
-            X = spla.splu(A).solve(np.asarray(L, dtype=float))
-        except RuntimeError as e:
-            raise ValueError(msg) from e
+        Ks, Ms = sp.csr_matrix(K), sp.csr_matrix(M)
+        Ls = sp.csr_matrix(L)
+        X = np.zeros(Ls.shape)
+        for dofs in _blocks(Ks, Ms):
+            if Ls[dofs].nnz:
+                Kb, Mb = Ks[dofs][:, dofs].tocsc(), Ms[dofs][:, dofs].tocsc()
+                _block_solve(X, _factor(Kb, Mb, a).lu, dofs, Ls)
     else:
         try:
             X = sla.solve(_dense(K) - a * _dense(M), L, assume_a="sym")
         except sla.LinAlgError as e:
-            raise ValueError(msg) from e
+            raise ValueError(_SINGULAR) from e
     if not np.all(np.isfinite(X)):
-        raise ValueError(msg)
+        raise ValueError(_SINGULAR)
     return X, a
 
 
-def assemble_basis(M, lam, Phi, X, L, a, n_static, rank_tol, cutoff_hz):
+def assemble_basis(M, lam, Phi, X, L, a, n_static, rank_tol, cutoff_hz, *, static_tol=None):
+    r"""``[Phi | R]``: modes and M-orthonormal residual attachment modes (see :func:`build_basis`).
+
+    Residual attachment modes ``X_r = X - Phi (Lam - a)^{-1} Phi^T L``; the interface
+    residual flexibility ``G = L^T X_r`` (p x p, symmetric) is diagonalised,
+    ``G = Q W Q^T``, and only the directions with ``w_i >= static_tol^2 w_1`` are kept:
+    for ``a = 0``, ``G = X_r^T K X_r``, so ``sqrt(w_i)`` are the singular values of the
+    residual vectors in the strain-energy norm, and ``static_tol`` truncates them relative
+    to the largest (the compression of the interface vectors; ``None``: ``sqrt(rank_tol)``,
+    i.e. only numerically dependent directions dropped).  ``n_static`` caps the count.
+    ``rank_tol`` also drops dependent directions of the M-orthonormalisation.
+    """
     if X is None or X.shape[1] == 0 or n_static == 0:
         R = np.zeros((Phi.shape[0], 0))
     else:
+        Ls = sp.csc_matrix(L)
         # residual attachment modes G_res L = X - Phi (Lam - a)^-1 Phi^T L
-        PhiL = Phi.T @ L
+        PhiL = np.asarray((Ls.T @ Phi).T)
         Xr = X - Phi @ (PhiL / (lam - a)[:, None])
-        G = L.T @ Xr
+        G = np.asarray(Ls.T @ Xr)
         G = 0.5 * (G + G.T)  # residual flexibility seen by the loads (p x p)
         w, Q = np.linalg.eigh(G)
         order = np.argsort(w)[::-1]
         w, Q = w[order], Q[:, order]
-        good = w > rank_tol * max(w[0], 1e-300)
+        tol_w = rank_tol if static_tol is None else max(static_tol ** 2, rank_tol)
+        good = w > tol_w * max(w[0], 1e-300)
         Q = Q[:, good]
         if n_static is not None:
             Q = Q[:, :n_static]
         R = Xr @ Q
         # M-orthogonalise against the modes (twice) and among themselves
         for _ in range(2):
-            R = R - Phi @ (Phi.T @ (M @ R))
-        G2 = R.T @ (M @ R)
+            R = R - Phi @ (Phi.T @ np.asarray(M @ R))
+        G2 = R.T @ np.asarray(M @ R)
         G2 = 0.5 * (G2 + G2.T)
         w2, Q2 = np.linalg.eigh(G2)
         good = w2 > rank_tol * max(w2.max() if w2.size else 0.0, 1e-300)
         R = R @ (Q2[:, good] / np.sqrt(w2[good]))
-        R = R - Phi @ (Phi.T @ (M @ R))
+        R = R - Phi @ (Phi.T @ np.asarray(M @ R))
     B = np.hstack([Phi, R])
-    Mr = B.T @ (M @ B)
+    Mr = B.T @ np.asarray(M @ B)
     Mr = 0.5 * (Mr + Mr.T)
     omega = np.sqrt(np.maximum(lam, 0.0))
     return ModalBasis(B, omega, Phi.shape[1], R.shape[1], cutoff_hz, Mr, M)
+
+
+def component_basis(K, M, cutoff_hz, L, *, components=None, static_shift_hz=0.0,
+                    static_tol=1e-3, rank_tol=1e-10, k_max=120):
+    r"""Component modes + compressed interface vectors, one factorisation per component.
+
+    For a structure whose ``K`` and ``M`` are block-diagonal over ``components``
+    (index arrays; default: the connected blocks of the matrices), each
+    component ``c`` is factorised once at the static shift,
+    ``K_c - a M_c = L D U`` (SuperLU symmetric mode, minimum degree on
+    ``A + A^T``; ``a = -(2 pi static_shift_hz)^2``), and that one factorisation
+    serves three purposes: the Sturm count at the bottom of the band, the
+    shift-invert Lanczos solve of the component's modes
+    ``(K_c - omega^2 M_c) phi = 0`` up to ``cutoff_hz``
+    (:func:`squeal.solve.modal.band_pairs`; one more factorisation at the top of
+    the band gives its count), and the static solves ``(K_c - a M_c)^{-1} L_c``
+    of the load columns that touch the component.  The modes get a
+    Rayleigh-Ritz step per component (M-orthonormal); the interface vectors are
+    the residual attachment modes of :func:`assemble_basis`, compressed to the
+    directions whose strain-energy singular value is at least ``static_tol``
+    times the largest.
+
+    Parameters
+    ----------
+    K, M : sparse (n, n)
+        Symmetric reference stiffness (block-diagonal over the components) and mass.
+    cutoff_hz : float
+        Modes up to this frequency are kept.
+    L : (n, p) array or sparse matrix
+        Interface load patterns (:func:`interface_loads`).
+    components : sequence of int arrays, optional
+        DOFs of each component (they must not couple through ``K`` or ``M``).
+    static_shift_hz : float
+        ``a = -(2 pi f)^2`` (0: static correction; > 0 for singular components).
+    static_tol : float
+        Relative singular-value tolerance of the interface-vector compression
+        (``None``: keep every independent direction).
+    rank_tol : float
+        Relative threshold for dependent directions.
+    k_max : int
+        Eigenpairs per Lanczos solve (larger bands are bisected).
+
+    Returns
+    -------
+    ModalBasis
+    """
+    n = _check_square("K", K)
+    _check_square("M", M, n)
+    if not (np.isfinite(cutoff_hz) and cutoff_hz > 0):
+        raise ValueError(f"cutoff_hz must be finite and > 0, got {cutoff_hz}")
+    if not (np.isfinite(static_shift_hz) and static_shift_hz >= 0):
+        raise ValueError(f"static_shift_hz must be finite and >= 0, got {static_shift_hz}")
+    if static_tol is not None and not 0 <= static_tol < 1:
+        raise ValueError(f"static_tol must lie in [0, 1) or be None, got {static_tol}")
+    Ks, Ms = sp.csr_matrix(K), sp.csr_matrix(M)
+    Ls = sp.csr_matrix(L)
+    if Ls.shape[0] != n:
+        raise ValueError(f"L must have {n} rows like K, got {Ls.shape[0]}")
+    comps = _blocks(Ks, Ms) if components is None else [np.asarray(c, np.int64)
+                                                        for c in components]
+    a = -(TWO_PI * static_shift_hz) ** 2
+    lam_hi = (TWO_PI * cutoff_hz) ** 2
+    X = np.zeros(Ls.shape)
+    lams, cols = [], []
+    for dofs in comps:
+        Kc, Mc = Ks[dofs][:, dofs].tocsc(), Ms[dofs][:, dofs].tocsc()
+        edges = {a: _factor(Kc, Mc, a)}
+        if edges[a].count not in (None, 0):
+            raise ValueError(_SINGULAR.replace("singular", "indefinite at the static shift"))
+        lam, V, _ = band_pairs(Kc, Mc, a, lam_hi, k_max=k_max, edges=edges)
+        if lam.size:
+            lam, V = _ritz(Kc, Mc, V)
+            P = np.zeros((n, lam.size))
+            P[dofs] = V
+            lams.append(lam)
+            cols.append(P)
+        if Ls.shape[1]:
+            _block_solve(X, edges[a].lu, dofs, Ls)
+    lam = np.concatenate(lams) if lams else np.zeros(0)
+    Phi = np.hstack(cols) if cols else np.zeros((n, 0))
+    order = np.argsort(lam, kind="stable")
+    return assemble_basis(Ms, lam[order], Phi[:, order], X if Ls.shape[1] else None, Ls, a,
+                          None, rank_tol, cutoff_hz, static_tol=static_tol)
 
 
 def build_basis(K_sym, M, fmax_hz, interface_dofs=None, *, pairs=None, coupling=None,

@@ -86,8 +86,8 @@ from squeal.fe.elements.interface import assemble_interface
 from squeal.fe.mesh import Mesh
 from squeal.io import deck
 from squeal.solve.cea import complex_modes
-from squeal.solve.modal import guyan, solve_modes
-from squeal.solve.projection import LinearFamily, assemble_basis, interface_loads, static_vectors
+from squeal.solve.modal import guyan
+from squeal.solve.projection import LinearFamily, component_basis, interface_loads
 from squeal.thesis.components import disc_mesh, disc_thickness_m, pad_mesh
 from squeal.thesis.pad_contact import ch5_force_distribution
 
@@ -142,6 +142,8 @@ _PAD_NODES = ("primary", "literal", "mirror")
 #: ear's end edge (``'ear_outer'``), a reading variant (Appendix II line 4534, §8.4).
 ABUTMENT_NODES = {"ear_end": ((1, 2), (1040, 1042)), "ear_outer": ((2, 3), (1042, 1044))}
 _DISC_SEG_DEG = 6.0
+#: Singular-value tolerance of the interface-vector compression (``CoupledModel.basis``).
+_STATIC_TOL = None
 #: Factor on both pad moduli for ``rigid_pads=True`` (lowest flexible pad mode ~ 80 kHz).
 _RIGID_FACTOR = 1e3
 #: Options that define the full structure (K_s, M) -- the key of :func:`_structure`.
@@ -614,23 +616,13 @@ def _component_basis(model, fmax_hz, cutoff_factor, active):
     """Component modes + interface residual-flexibility vectors (see ``CoupledModel.basis``)."""
     if not (np.isfinite(fmax_hz) and fmax_hz > 0 and cutoff_factor >= 1):
         raise ValueError("need fmax_hz > 0 and cutoff_factor >= 1")
-    n = model.n_dof
-    cut = cutoff_factor * fmax_hz
-    lam, cols = [], []
-    for dofs in model.component_dofs().values():
-        md = solve_modes(model.K_struct[dofs][:, dofs], model.M[dofs][:, dofs], band_hz=(0.0, cut))
-        P = np.zeros((n, md.shapes.shape[1]))
-        P[dofs] = md.shapes
-        lam.append(md.eigval)
-        cols.append(P)
-    lam = np.concatenate(lam)
-    order = np.argsort(lam)
-    lam, Phi = lam[order], np.hstack(cols)[:, order]
-    L = interface_loads(n, pairs=model.interface_dofs[active])
+    L = interface_loads(model.n_dof, pairs=model.interface_dofs[active])
     o = model.options
     stiff = o.ks > 0 and o.abutment_stiffness > 0 and o.abutments != "none"
-    X, a = static_vectors(model.K_struct, model.M, L, 0.0 if stiff else 0.05 * fmax_hz)
-    return assemble_basis(model.M, lam, Phi, X, L, a, None, 1e-10, cut)
+    return component_basis(model.K_struct, model.M, cutoff_factor * fmax_hz, L,
+                           components=list(model.component_dofs().values()),
+                           static_shift_hz=0.0 if stiff else 0.05 * fmax_hz,
+                           static_tol=_STATIC_TOL)
 # ----------------------------------------------------------------------------- model
 def _pairs_with_forces(st: _Structure, o: CoupledOptions) -> pd.DataFrame:
     forces = pd.concat([interface_forces(s, o.distribution) for s in _SIDES])
