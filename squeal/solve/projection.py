@@ -252,9 +252,7 @@ def assemble_basis(M, lam, Phi, X, L, a, n_static, rank_tol, cutoff_hz, *, stati
     i.e. only numerically dependent directions dropped).  ``n_static`` caps the count.
     ``rank_tol`` also drops dependent directions of the M-orthonormalisation.
     """
-    if X is None or X.shape[1] == 0 or n_static == 0:
-        R = np.zeros((Phi.shape[0], 0))
-    else:
+    if X is not None and X.shape[1] and n_static != 0:
         Ls = sp.csc_matrix(L)
         # residual attachment modes G_res L = X - Phi (Lam - a)^-1 Phi^T L
         PhiL = np.asarray((Ls.T @ Phi).T)
@@ -270,17 +268,29 @@ def assemble_basis(M, lam, Phi, X, L, a, n_static, rank_tol, cutoff_hz, *, stati
         if n_static is not None:
             Q = Q[:, :n_static]
         R = Xr @ Q
-        # M-orthogonalise against the modes (twice) and among themselves
-        for _ in range(2):
-            R = R - Phi @ (Phi.T @ np.asarray(M @ R))
-        G2 = R.T @ np.asarray(M @ R)
+        del Xr
+        # M-orthogonalise against the modes (X_r is so analytically; once more after
+        # the normalisation) and among themselves; M R is carried along, not recomputed
+        MPhi = np.asarray(M @ Phi)
+        MR = np.asarray(M @ R)
+        C = Phi.T @ MR
+        R -= Phi @ C
+        MR -= MPhi @ C
+        G2 = R.T @ MR
         G2 = 0.5 * (G2 + G2.T)
         w2, Q2 = np.linalg.eigh(G2)
         good = w2 > rank_tol * max(w2.max() if w2.size else 0.0, 1e-300)
-        R = R @ (Q2[:, good] / np.sqrt(w2[good]))
-        R = R - Phi @ (Phi.T @ np.asarray(M @ R))
+        T = Q2[:, good] / np.sqrt(w2[good])
+        R, MR = R @ T, MR @ T
+        C = Phi.T @ MR
+        R -= Phi @ C
+        MR -= MPhi @ C
+    else:
+        MPhi = np.asarray(M @ Phi)
+        R, MR = np.zeros((Phi.shape[0], 0)), np.zeros((Phi.shape[0], 0))
     B = np.hstack([Phi, R])
-    Mr = B.T @ np.asarray(M @ B)
+    PMP, PMR, RMR = Phi.T @ MPhi, Phi.T @ MR, R.T @ MR
+    Mr = np.block([[PMP, PMR], [PMR.T, RMR]])
     Mr = 0.5 * (Mr + Mr.T)
     omega = np.sqrt(np.maximum(lam, 0.0))
     return ModalBasis(B, omega, Phi.shape[1], R.shape[1], cutoff_hz, Mr, M)
