@@ -69,6 +69,31 @@ Reading of the deck (see ``data/transcription_note.md`` and
   ``abutment_stiffness`` at two back-face nodes per ear (nodes 1, 2, 1040,
   1042 and +10000: all masters).
 
+Mesh refinement (``disc_refine`` = q, ``pad_refine`` = p; 1 = the deck's mesh, bit-identical)
+    Disc: q x 60 segments and each deck ring split into q rings of its own
+    thickness (:func:`squeal.thesis.components.refined_disc_mesh`; q <= 8).
+    Pads: every brick split p x p x p on its own trilinear map, so volume and
+    mass are kept (:func:`squeal.fe.refine.refine_hex8`; p <= 2: the deck's
+    non-convex brick at node 19 folds at p = 3).  New pad nodes are numbered
+    from 100000 (inboard) / 200000 (outboard).  The nodal forces of the
+    distribution, the support springs and the abutment springs are mapped
+    to the refined faces by tributary area (nodal pressure F_i / A_i,
+    interpolated bilinearly, integrated with the refined tributary areas,
+    :func:`squeal.fe.refine.map_face_quantity`): each pad's total force, so
+    its total K_c, its total K_s and each ear's abutment stiffness are kept.
+    Disc points (``disc_points``): ``'deck'`` keeps the deck's node-to-node
+    MATRIX27 pairs (the deck's disc node (k, j) is refined node (q k, q j));
+    ``'beneath'`` pairs every friction-face node with the disc point beneath
+    it, whose displacement is the bilinear interpolation of the disc shell
+    (:mod:`squeal.brake.interface`; the force goes to the same four nodes by
+    the same weights) -- needed when the pads are refined (default then).
+    Reduced form on a refined mesh: a node is a master in a DOF iff every
+    deck node with weight at it (the corners of the deck vertex, edge or face
+    it lies on) is a master in that DOF, so the disc keeps UZ at r >= 78.5 mm
+    and the pads their back-face UZ, ear UX/UY and friction-face UY/UZ on
+    every new node of those faces; loaded interface DOFs without a master are
+    added as before.
+
 All quantities SI (N/m, Pa, kg/m^3); Hz only for band limits.
 """
 
@@ -81,14 +106,15 @@ import numpy as np
 import pandas as pd
 import scipy.sparse as sp
 
+from squeal.brake.interface import interface_operators, locate_in_quads, unit_interface_matrices
+from squeal.brake.model import BrakeModel
 from squeal.fe.assembly import assemble, cylindrical_frames
 from squeal.fe.elements.interface import assemble_interface
 from squeal.fe.mesh import Mesh
+from squeal.fe.refine import check_refine, map_face_quantity, refine_hex8
 from squeal.io import deck
-from squeal.solve.cea import complex_modes
 from squeal.solve.modal import guyan
-from squeal.solve.projection import LinearFamily, component_basis, interface_loads
-from squeal.thesis.components import disc_mesh, disc_thickness_m, pad_mesh
+from squeal.thesis.components import disc_thickness_m, pad_mesh, refined_disc_mesh
 from squeal.thesis.pad_contact import ch5_force_distribution
 
 __all__ = [
@@ -142,14 +168,18 @@ _PAD_NODES = ("primary", "literal", "mirror")
 #: ear's end edge (``'ear_outer'``), a reading variant (Appendix II line 4534, §8.4).
 ABUTMENT_NODES = {"ear_end": ((1, 2), (1040, 1042)), "ear_outer": ((2, 3), (1042, 1044))}
 _DISC_SEG_DEG = 6.0
-#: Singular-value tolerance of the interface-vector compression (``CoupledModel.basis``).
-_STATIC_TOL = None
 #: Factor on both pad moduli for ``rigid_pads=True`` (lowest flexible pad mode ~ 80 kHz).
 _RIGID_FACTOR = 1e3
 #: Options that define the full structure (K_s, M) -- the key of :func:`_structure`.
 _FULL_FIELDS = ("ks", "support_mode", "abutment_stiffness", "abutments", "rigid_pads",
                 "disc_E_pa", "disc_rho", "slots", "slot_depth_m", "slot_rotation_deg",
-                "pad_friction_frame", "disc_inplane", "pad_nodes", "abutment_nodes")
+                "pad_friction_frame", "disc_inplane", "pad_nodes", "abutment_nodes",
+                "disc_refine", "pad_refine", "disc_points")
+#: Largest refinement factors: disc (node numbering 20010 + 100 k + 2 j holds 41 radial
+#: stations, 480 segments), thesis pads (the deck's brick at node 19 / 1119 / 18 is not convex
+#: in plane: its 3 x 3 x 3 sub-bricks fold, det J < 0).
+MAX_DISC_REFINE, MAX_PAD_REFINE = 8, 2
+_DISC_POINTS = ("deck", "beneath")
 
 
 def _nonneg(name, v, allow_zero=True):
@@ -214,11 +244,16 @@ class CoupledOptions:
     abutment_nodes: str = "ear_end"
     components: str = "reduced"         # primary: the as-run substructured model (§7.2)
     masters: str = "deck"
+    disc_refine: int = 1                # q: q x the 60 segments and q x the 5 rings
+    pad_refine: int = 1                 # p: each brick split p x p x p
+    disc_points: str = None             # 'deck' (p = 1) / 'beneath' (needed for p > 1)
 
     def __post_init__(self):
         for name, key in _DECK_DEFAULTS.items():
             if getattr(self, name) is None:
                 object.__setattr__(self, name, float(_par()[key]))
+        if self.disc_points is None:
+            object.__setattr__(self, "disc_points", "deck" if self.pad_refine == 1 else "beneath")
 
     def full_key(self):
         """The options that define the full structure's K_s and M (key of the structure cache)."""
@@ -251,7 +286,17 @@ class CoupledOptions:
                 _nonneg(name, getattr(self, name), allow_zero=False)
         self._validate_slots()
         self._validate_form()
+        self._validate_refine()
         return self
+
+    def _validate_refine(self):
+        check_refine("disc_refine", self.disc_refine, MAX_DISC_REFINE)
+        check_refine("pad_refine", self.pad_refine, MAX_PAD_REFINE)
+        _choice("disc_points", self.disc_points, _DISC_POINTS)
+        if self.pad_refine > 1 and self.disc_points == "deck":
+            raise ValueError("disc_points='deck' (the deck's node-to-node pairs) needs "
+                             "pad_refine=1: the new friction-face nodes have no deck partner; "
+                             "use disc_points='beneath'")
 
     def _validate_slots(self):
         if not (isinstance(self.slots, (int, np.integer)) and self.slots >= 0
@@ -347,14 +392,23 @@ def interface_forces(side, distribution="thesis") -> pd.Series:
 
 
 # ----------------------------------------------------------------------------- structure
-def _disc_part(o: CoupledOptions) -> Mesh:
-    """The disc mesh with slots (thinner 6-deg sectors of the rubbing rings) and rotation."""
-    m = disc_mesh(E_pa=o.disc_E_pa, rho=o.disc_rho)
+#: First id of the nodes a pad refinement adds (inboard, outboard): above every deck number.
+_NEW_PAD_IDS = {"inboard": 100000, "outboard": 200000}
+
+
+def _disc_part(o: CoupledOptions):
+    """The disc mesh (refined ``disc_refine`` times) with slots and rotation, and its refinement.
+
+    Slots thin the 6-deg sectors of the rubbing rings (deck rings 2-5); on a
+    refined disc the sub-elements of those sectors and rings.
+    """
+    q = o.disc_refine
+    m, ref = refined_disc_mesh(q, E_pa=o.disc_E_pa, rho=o.disc_rho)
     blk = m.blocks[0]
-    n_ring = disc_thickness_m().size
+    n_ring = disc_thickness_m().size * q
     if o.slots:
-        seg = np.arange(blk.n_el) // n_ring                      # body segment of each element
-        ring = np.arange(blk.n_el) % n_ring
+        seg = np.arange(blk.n_el) // n_ring // q                 # deck segment of each element
+        ring = np.arange(blk.n_el) % n_ring // q                 # deck ring
         slotted = (seg % (60 // o.slots) == 0) & (ring >= 1)     # rubbing rings (real 14)
         blk.props["thickness"][slotted] -= o.slot_depth_m
     rot = np.radians(o.slot_rotation_deg)
@@ -362,7 +416,7 @@ def _disc_part(o: CoupledOptions) -> Mesh:
         c, s = np.cos(rot), np.sin(rot)
         x, y = m.coords[:, 0].copy(), m.coords[:, 1].copy()
         m.coords[:, 0], m.coords[:, 1] = c * x - s * y, s * x + c * y
-    return m
+    return m, ref
 
 
 def _merge(parts) -> Mesh:
@@ -381,20 +435,46 @@ def _support_each(o: CoupledOptions, n_springs: int) -> float:
     return o.ks / (n_springs if o.support_mode == "total" else SUPPORT_NODES_REFERENCE)
 
 
-def _add_springs(mesh, o: CoupledOptions):
-    """Support springs (UZ) and abutment springs (UX, UY) to ground, in the pad nodal axes."""
+def _back_face(side) -> np.ndarray:
+    nodes = deck.pad_deck(side).nodes
+    return nodes.index[(nodes["layer"] == "back_face") & nodes["in_elements"]].to_numpy()
+
+
+def _on_refined(pads, side, nodes, k):
+    """Spring nodes and stiffnesses on the refined pad (back-face tributary map, total kept)."""
+    coarse, ref, _ = pads[side]
+    if ref is None:
+        return np.asarray(nodes, np.int64), np.broadcast_to(float(k), (len(nodes),)) \
+            if np.ndim(k) == 0 else np.asarray(k, float)
+    vals = pd.Series(np.broadcast_to(np.asarray(k, float), (len(nodes),)), index=nodes)
+    ids, kk, _ = map_face_quantity(coarse, ref, _back_face(side), vals)
+    keep = kk > 0
+    return ids[keep], kk[keep]
+
+
+def _add_springs(mesh, o: CoupledOptions, pads):
+    """Support springs (UZ) and abutment springs (UX, UY) to ground, in the pad nodal axes.
+
+    On a refined pad (``pad_refine > 1``) each set of springs is spread over the
+    refined back-face nodes by :func:`squeal.fe.refine.map_face_quantity`
+    (tributary areas), which keeps each pad's total support stiffness and each
+    ear's total abutment stiffness.
+    """
     for side in _SIDES:
         sp_ = deck.pad_deck(side).springs
         sup = sp_[sp_["role"].str.startswith("support")]
         k_each = _support_each(o, len(sup))
         if k_each > 0:
-            mesh.add_block("spring_ground", sup["pad_node"].to_numpy(), name=f"support_{side}",
-                           dof="uz", k=k_each)
+            nodes, k = _on_refined(pads, side, sup["pad_node"].to_numpy(), k_each)
+            k = k_each if pads[side][1] is None else k
+            mesh.add_block("spring_ground", nodes, name=f"support_{side}", dof="uz", k=k)
         nodes = _abutment_nodes(side, o)
         if o.abutment_stiffness > 0 and len(nodes):
+            nodes, k = _on_refined(pads, side, nodes, o.abutment_stiffness)
+            k = o.abutment_stiffness if pads[side][1] is None else k
             for dof in ("ux", "uy"):
                 mesh.add_block("spring_ground", nodes, name=f"abutment_{side}_{dof}",
-                               dof=dof, k=o.abutment_stiffness)
+                               dof=dof, k=k)
 
 
 def _abutment_nodes(side, o: CoupledOptions) -> np.ndarray:
@@ -418,16 +498,26 @@ def _abutment_nodes(side, o: CoupledOptions) -> np.ndarray:
     return np.asarray(sorted(keep), np.int64)
 
 
-def _repaired_disc_node(disc_node, steps):
-    """Disc node now at the angular row of ``disc_node`` after rotating the disc by ``steps`` x 6 deg."""
+def _repaired_disc_node(disc_node, steps, q=1):
+    """Disc node now at the angular row of deck node ``disc_node`` after rotating the disc.
+
+    ``steps`` x 6 deg rotation; on a disc refined ``q`` times the deck node
+    (segment k, station j) is refined node (q k, q j).
+    """
     k, rest = divmod(np.asarray(disc_node) - 20010, 100)
-    return 20010 + 100 * ((k - steps) % 60) + rest
+    return 20010 + 100 * ((q * (k - steps)) % (60 * q)) + q * rest
 
 
 def _component_of(node_ids) -> np.ndarray:
-    """Component name of each ANSYS node id (disc >= 20000, outboard 10000-19999, inboard < 10000)."""
+    """Component of each node id (disc, inboard, outboard), by number range.
+
+    Disc 20000-99999; inboard < 10000 or 100000-199999 (refined pad); outboard
+    10000-19999 or >= 200000.
+    """
     n = np.asarray(node_ids)
-    return np.where(n >= 20000, "disc", np.where(n >= 10000, "outboard", "inboard"))
+    disc = (n >= 20000) & (n < _NEW_PAD_IDS["inboard"])
+    out = ((n >= 10000) & (n < 20000)) | (n >= _NEW_PAD_IDS["outboard"])
+    return np.where(disc, "disc", np.where(out, "outboard", "inboard"))
 
 
 def _split(labels_node) -> dict:
@@ -441,9 +531,14 @@ class _Structure:
     """The full structure: mesh, free-DOF system, K_s, M and the interface pairs.
 
     ``dofs`` are the free-set DOFs (disc-y or -1, disc-z, pad-y, pad-z) of each
-    pair, ``labels`` the (node, dof) of every free DOF, ``comp`` the DOF
-    indices of each component; ``T`` (None: identity) and ``cache`` (bases)
-    make it one of the two spaces a :class:`CoupledModel` works in.
+    pair (node-to-node pairs; with ``disc_points='beneath'`` the disc columns
+    are -1 and ``G`` holds the interface operators), ``labels`` the (node, dof)
+    of every free DOF, ``comp`` the DOF indices of each component; ``T``
+    (None: identity) and ``cache`` (bases) make it one of the two spaces a
+    :class:`CoupledModel` works in.  ``G = (G_y, G_z)``: sparse (n_pairs, n)
+    relative tangential / normal displacement (disc point minus pad node) of
+    each pair, or None for node-to-node pairs.  ``refinements``: side or
+    ``'disc'`` -> (parent mesh, :class:`squeal.fe.refine.Refinement` or None).
     """
 
     mesh: Mesh
@@ -457,22 +552,31 @@ class _Structure:
     T: object = None
     added: pd.DataFrame = field(default_factory=lambda: pd.DataFrame(columns=["component", "node", "dof"]))
     cache: dict = field(default_factory=dict)
+    G: object = None
+    refinements: dict = field(default_factory=dict)
 
 
-def _frames(mesh, disc, o):
+def _face_nodes(side, pads) -> np.ndarray:
+    """Friction-face nodes of a pad (refined: every node on the deck's face), ascending."""
+    face = deck.friction_face_nodes(side)
+    ref = pads[side][1]
+    return face if ref is None else np.sort(ref.inherit(face))
+
+
+def _frames(mesh, disc, o, pads):
     frames = cylindrical_frames(mesh, disc.node_ids)
     if o.pad_friction_frame == "tangential":
         frames.update(cylindrical_frames(mesh, np.concatenate(
-            [deck.friction_face_nodes(s) for s in _SIDES])))
+            [_face_nodes(s, pads) for s in _SIDES])))
     return frames
 
 
-def _pair_table(steps) -> pd.DataFrame:
+def _pair_table(steps, q=1) -> pd.DataFrame:
     rows = []
     for side in _SIDES:
         p = deck.interface_pairs(side)[["disc_node", "pad_node"]].copy()
         p.insert(0, "side", side)
-        p["disc_node"] = _repaired_disc_node(p["disc_node"].to_numpy(), steps)
+        p["disc_node"] = _repaired_disc_node(p["disc_node"].to_numpy(), steps, q)
         rows.append(p.reset_index())
     return pd.concat(rows, ignore_index=True)
 
@@ -484,31 +588,63 @@ def _pair_dofs(system, pairs, disc_inplane) -> np.ndarray:
                      system.index(pad, "uz")], axis=1).astype(np.int64)
 
 
+def _beneath_pairs(disc, o, pads):
+    """Pairs of every friction-face node with the disc point beneath it (:mod:`squeal.brake.interface`)."""
+    rows = []
+    blk = disc.blocks[0]
+    quad_xy = disc.coords_of(blk.conn)[:, :, :2]
+    for side in _SIDES:
+        face = _face_nodes(side, pads)
+        q, w = locate_in_quads(quad_xy, pads[side][2].coords_of(face)[:, :2])
+        nodes = blk.conn[q]
+        rows.append(pd.DataFrame({"side": side, "pair": np.arange(1, face.size + 1),
+                                  "disc_node": nodes[np.arange(face.size), w.argmax(1)],
+                                  "pad_node": face, "_nodes": list(nodes), "_w": list(w)}))
+    return pd.concat(rows, ignore_index=True)
+
+
+def _pads(o: CoupledOptions):
+    """Side -> (deck pad mesh, Refinement or None, the pad mesh used)."""
+    f = rigid_pad_factor(o.rigid_pads)
+    out = {}
+    for side in _SIDES:
+        mats = deck.pad_deck(side).materials
+        m = pad_mesh(side, E_backplate_pa=f * mats.loc[2, "E_pa"],
+                     E_friction_pa=f * mats.loc[3, "E_pa"], node_reading=o.pad_nodes)
+        ref = None if o.pad_refine == 1 else refine_hex8(m, o.pad_refine, _NEW_PAD_IDS[side])
+        out[side] = (m, ref, m if ref is None else ref.mesh)
+    return out
+
+
 @lru_cache(maxsize=8)
 def _structure(key) -> _Structure:
     """The full structure for :meth:`CoupledOptions.full_key` ``key`` (cached)."""
     o = CoupledOptions(**dict(zip(_FULL_FIELDS, key)))
-    f = rigid_pad_factor(o.rigid_pads)
-    pads = []
-    for side in _SIDES:
-        mats = deck.pad_deck(side).materials
-        pads.append(pad_mesh(side, E_backplate_pa=f * mats.loc[2, "E_pa"],
-                             E_friction_pa=f * mats.loc[3, "E_pa"], node_reading=o.pad_nodes))
-    disc = _disc_part(o)
-    mesh = _merge([disc] + pads)
-    _add_springs(mesh, o)
-    asm = assemble(mesh, frames=_frames(mesh, disc, o))
+    pads = _pads(o)
+    disc, disc_ref = _disc_part(o)
+    mesh = _merge([disc] + [pads[s][2] for s in _SIDES])
+    _add_springs(mesh, o, pads)
+    asm = assemble(mesh, frames=_frames(mesh, disc, o, pads))
     r = np.hypot(disc.coords[:, 0], disc.coords[:, 1])
     fixed = [(disc.node_ids[np.isclose(r, r.min())], ("ux", "uy", "uz"))]
     if not o.disc_inplane:
         fixed.append((disc.node_ids, ("ux", "uy", "rz")))
     system = asm.constrain(fixed)
-    pairs = _pair_table(int(round(o.slot_rotation_deg / _DISC_SEG_DEG)))
     node, dof = system.parent.dofs.labels()
     labels = (node[system.free], dof[system.free])
-    return _Structure(mesh, system, pairs, _pair_dofs(system, pairs, o.disc_inplane),
-                      system.K, system.M, labels, _split(labels[0]))
-
+    refs = {"disc": (None, disc_ref), **{s: pads[s][:2] for s in _SIDES}}
+    if o.disc_points == "deck":
+        pairs = _pair_table(int(round(o.slot_rotation_deg / _DISC_SEG_DEG)), o.disc_refine)
+        return _Structure(mesh, system, pairs, _pair_dofs(system, pairs, o.disc_inplane),
+                          system.K, system.M, labels, _split(labels[0]), refinements=refs)
+    pairs = _beneath_pairs(disc, o, pads)
+    G = interface_operators(system, pairs["pad_node"].to_numpy(), np.stack(pairs["_nodes"]),
+                            np.stack(pairs["_w"]), o.disc_inplane)
+    dofs = np.stack([np.full(len(pairs), -1), np.full(len(pairs), -1),
+                     system.index(pairs["pad_node"].to_numpy(), "uy"),
+                     system.index(pairs["pad_node"].to_numpy(), "uz")], 1).astype(np.int64)
+    return _Structure(mesh, system, pairs.drop(columns=["_nodes", "_w"]), dofs, system.K,
+                      system.M, labels, _split(labels[0]), G=G, refinements=refs)
 
 # ----------------------------------------------------------------------------- reduction
 @dataclass
@@ -539,15 +675,30 @@ class _Reduced:
     comp: dict
     added: pd.DataFrame
     cache: dict = field(default_factory=dict)
+    G: object = None
 
 
 def _deck_masters(st: _Structure) -> np.ndarray:
-    """Free-set indices of the deck's master DOFs (M commands of SUBDISC, SUBPAD1, SUBPAD2)."""
+    """Free-set indices of the deck's master DOFs (M commands of SUBDISC, SUBPAD1, SUBPAD2).
+
+    On a refined component a node is a master in a DOF iff every deck node
+    with weight at it (the corners of the deck vertex / edge / face it lies on,
+    :meth:`squeal.fe.refine.Refinement.inherit`) is: the refined disc's masters
+    are UZ at r >= 78.5 mm, the refined pads' the back-face UZ, the ears' UX /
+    UY and the friction-face UY / UZ on every new node of those faces.
+    """
     if "deck_masters" not in st.cache:
-        md = pd.concat([deck.disc_deck().master_dofs]
-                       + [deck.pad_deck(s).master_dofs for s in _SIDES])
-        md = md[np.isin(md["node"], st.mesh.node_ids)]   # 1115, 1148 (+10000): no element
-        idx = [st.system.index(g["node"].to_numpy(), d.lower()) for d, g in md.groupby("dof")]
+        parts = {"disc": deck.disc_deck().master_dofs,
+                 **{s: deck.pad_deck(s).master_dofs for s in _SIDES}}
+        idx = []
+        for comp, md in parts.items():
+            ref = st.refinements.get(comp, (None, None))[1]
+            for d, g in md.groupby("dof"):
+                nodes = g["node"].to_numpy()
+                nodes = nodes[np.isin(nodes, st.mesh.node_ids if ref is None else ref.parent_ids)]
+                if ref is not None:                      # 1115, 1148 (+10000): no element
+                    nodes = ref.inherit(nodes)
+                idx.append(st.system.index(nodes, d.lower()))
         st.cache["deck_masters"] = np.unique(np.concatenate(idx))
     return st.cache["deck_masters"]
 
@@ -556,6 +707,8 @@ def _required_masters(st: _Structure, active) -> np.ndarray:
     """Free-set DOFs the STABILITY deck's elements act on: loaded interface pairs, abutments."""
     d = st.dofs[np.asarray(active, bool)]
     req = [d[d >= 0]]
+    if st.G is not None:
+        req += [np.unique(g[np.asarray(active, bool)].indices) for g in st.G]
     for b in st.mesh.blocks:
         if b.name and b.name.startswith("abutment_"):
             req.append(st.system.index(b.conn.ravel(), b.options["dof"]))
@@ -598,9 +751,12 @@ def _reduction(key, masters, extra) -> _Reduced:
     dofs = np.where(st.dofs >= 0, g2r[st.dofs], -1)
     labels = (st.labels[0][mast], st.labels[1][mast])
     comp = {c: np.arange(offs[i], offs[i + 1]) for i, c in enumerate(COMPONENTS)}
-    return _Reduced(st, mast, T, sp.block_diag([b[2] for b in blocks], format="csr"),
-                    sp.block_diag([b[3] for b in blocks], format="csr"), dofs, labels, comp,
-                    _added_table(st, extra))
+    red = _Reduced(st, mast, T, sp.block_diag([b[2] for b in blocks], format="csr"),
+                   sp.block_diag([b[3] for b in blocks], format="csr"), dofs, labels, comp,
+                   _added_table(st, extra))
+    if st.G is not None:                 # the interface acts on masters only (required masters)
+        red.G = tuple(g[:, mast].tocsr() for g in st.G)
+    return red
 
 
 def _space(st: _Structure, o: CoupledOptions, active):
@@ -612,27 +768,26 @@ def _space(st: _Structure, o: CoupledOptions, active):
     return _reduction(o.full_key(), o.masters, extra)
 
 
-def _component_basis(model, fmax_hz, cutoff_factor, active):
-    """Component modes + interface residual-flexibility vectors (see ``CoupledModel.basis``)."""
-    if not (np.isfinite(fmax_hz) and fmax_hz > 0 and cutoff_factor >= 1):
-        raise ValueError("need fmax_hz > 0 and cutoff_factor >= 1")
-    L = interface_loads(model.n_dof, pairs=model.interface_dofs[active])
-    o = model.options
-    stiff = o.ks > 0 and o.abutment_stiffness > 0 and o.abutments != "none"
-    return component_basis(model.K_struct, model.M, cutoff_factor * fmax_hz, L,
-                           components=list(model.component_dofs().values()),
-                           static_shift_hz=0.0 if stiff else 0.05 * fmax_hz,
-                           static_tol=_STATIC_TOL)
 # ----------------------------------------------------------------------------- model
+def _side_forces(st: _Structure, side, distribution) -> pd.Series:
+    """Nodal forces of one pad's friction face; mapped to the refined face (total kept)."""
+    F = interface_forces(side, distribution)
+    coarse, ref = st.refinements.get(side, (None, None))
+    if ref is None:
+        return F
+    ids, v, _ = map_face_quantity(coarse, ref, deck.friction_face_nodes(side), F)
+    return pd.Series(v, index=pd.Index(ids, name="node"), name="force_n")
+
+
 def _pairs_with_forces(st: _Structure, o: CoupledOptions) -> pd.DataFrame:
-    forces = pd.concat([interface_forces(s, o.distribution) for s in _SIDES])
+    forces = pd.concat([_side_forces(st, s, o.distribution) for s in _SIDES])
     pairs = st.pairs.copy()
     pairs["force_n"] = forces.loc[pairs["pad_node"]].to_numpy()
     pairs["k_n_per_m"] = pairs["force_n"].to_numpy() / o.ftot * o.kc
     return pairs
 
 
-class CoupledModel:
+class CoupledModel(BrakeModel):
     r"""The coupled disc + two pads system at one parameter set (full or Guyan-reduced).
 
     Attributes
@@ -674,21 +829,26 @@ class CoupledModel:
         self.K_struct, self.M = self._st.K, self._st.M
         self.interface_dofs = self._st.dofs
         n, side = self.K_struct.shape[0], self.pairs["side"].to_numpy()
-        self.K_normal_unit = assemble_interface(self.interface_dofs, unit, 0.0, side, n,
-                                                part="normal")
-        self.K_friction_unit = assemble_interface(self.interface_dofs, unit, 1.0, side, n,
-                                                  part="friction")
+        self.interface_operators = self._st.G
+        if self._st.G is None:
+            self.K_normal_unit = assemble_interface(self.interface_dofs, unit, 0.0, side, n,
+                                                    part="normal")
+            self.K_friction_unit = assemble_interface(self.interface_dofs, unit, 1.0, side, n,
+                                                      part="friction")
+        else:
+            self.K_normal_unit, self.K_friction_unit = unit_interface_matrices(self._st.G, unit,
+                                                                               side)
+
+    def grounded(self) -> bool:
+        """Supports and abutments hold both pads (else the basis uses a static shift)."""
+        o = self.options
+        return o.ks > 0 and o.abutment_stiffness > 0 and o.abutments != "none"
 
     def __repr__(self):
         o = self.options
         return (f"CoupledModel(components={o.components!r}, n_dof={self.n_dof}, "
                 f"kc={o.kc / 1e6:g} MN/m, ks={o.ks / 1e6:g} MN/m, mu={o.mu:g}, distribution="
                 f"{o.distribution if isinstance(o.distribution, str) else 'custom'})")
-
-    @property
-    def n_dof(self) -> int:
-        """Number of DOFs of the model (the reduced ones for ``components='reduced'``)."""
-        return self.K_struct.shape[0]
 
     @property
     def reduction(self):
@@ -704,117 +864,11 @@ class CoupledModel:
         """A model with some options changed (the structure is shared when it can be)."""
         return CoupledModel(replace(self.options, **changes))
 
-    def stiffness(self, kc=None, mu=None) -> sp.csr_matrix:
-        """``K_s + kc (K_n + mu K_mu)`` (defaults: the model's kc and mu)."""
-        kc = self.options.kc if kc is None else _nonneg("kc", kc)
-        mu = self.options.mu if mu is None else float(mu)
-        if not 0 <= mu < 1:
-            raise ValueError(f"mu must lie in [0, 1), got {mu!r}")
-        return (self.K_struct + kc * (self.K_normal_unit + mu * self.K_friction_unit)).tocsr()
-
-    @property
-    def K(self) -> sp.csr_matrix:
-        """Coupled (unsymmetric) stiffness at the model's kc and mu."""
-        return self.stiffness()
-
-    def family(self, param="kc") -> LinearFamily:
-        """``K(p) = K0 + p K1`` for a sweep of ``'kc'`` (N/m, mu fixed) or ``'mu'`` (kc fixed)."""
-        o = self.options
-        if param == "kc":
-            return LinearFamily(self.K_struct, self.K_normal_unit + o.mu * self.K_friction_unit,
-                                self.M)
-        if param == "mu":
-            return LinearFamily(self.K_struct + o.kc * self.K_normal_unit,
-                                o.kc * self.K_friction_unit, self.M)
-        raise ValueError(f"param must be 'kc' or 'mu', got {param!r}")
-
-    def basis(self, fmax_hz=11000.0, cutoff_factor=3.0):
-        """Projection basis (cached; independent of kc and mu).
-
-        Component modes -- the real modes of the disc and of each pad on its
-        springs (``K_s`` is block-diagonal over the three components; for the
-        reduced model the modes of the superelements) up to
-        ``cutoff_factor * fmax_hz`` -- plus the residual-flexibility vectors
-        ``[K_s^-1 - Phi Lambda^-1 Phi^T] L`` of the two force patterns of every
-        loaded interface pair (normal ``e_z1 - e_z2``, friction ``e_y1 - e_y2``;
-        they span every force the interface elements can apply,
-        :func:`squeal.solve.projection.interface_loads`), M-orthonormalised
-        (:class:`squeal.solve.projection.ModalBasis`).  Pairs with zero contact force
-        (``k_i = 0`` for every K_c) are left out, so the basis depends on which
-        pairs are in contact but not on kc, mu or the force values.
-        Default cutoff 3 x 11 kHz: projected eigenvalues within 0.1 1/s of the
-        direct ones over the Ch 7 sweep (``tests/test_coupled.py``).
-        """
-        active = self.pairs["force_n"].to_numpy() > 0
-        key = ("basis", float(fmax_hz), float(cutoff_factor), active.tobytes())
-        if key not in self._st.cache:
-            self._st.cache[key] = _component_basis(self, fmax_hz, cutoff_factor, active)
-        return self._st.cache[key]
-
-    def reduced_family(self, param="kc", fmax_hz=11000.0, cutoff_factor=3.0) -> LinearFamily:
-        """:meth:`family` projected once on :meth:`basis` (small dense matrices)."""
-        return self.basis(fmax_hz, cutoff_factor).reduce_family(self.family(param))
-
-    def complex_modes(self, fmin_hz=2000.0, fmax_hz=11000.0, method="direct", *, kc=None,
-                      mu=None, cutoff_factor=3.0, **kwargs):
-        """Complex modes in the band, as :func:`squeal.solve.cea.complex_modes`.
-
-        ``method='direct'``: sparse shift-invert on the model's own matrices
-        (also for the 794-DOF reduced model, whose superelement blocks are
-        dense: 0.1 s against 0.5 s for dense LAPACK, ``benchmarks/bench_coupled.py``);
-        ``'projected'``: the cached :meth:`basis` (eigenvectors expanded to
-        the model's DOFs).  Returns ``(s, V)``: ``s = sigma + j omega``
-        (1/s, rad/s), ``V`` (n_dof, m) in the model's DOFs (:meth:`expand`
-        maps reduced ones to every FE DOF).
-        """
-        K = self.stiffness(kc, mu)
-        if method == "projected":
-            kwargs.setdefault("basis", self.basis(max(fmax_hz, 11000.0), cutoff_factor))
-        return complex_modes(K, self.M, None, fmin_hz, fmax_hz, method, **kwargs)
-
-    # ------------------------------------------------------------------ lookups
-    def expand(self, V) -> np.ndarray:
-        """Full free-set vectors of model vectors: ``u = T u_m`` (eq 4.5, F_s = 0), identity if full."""
-        V = np.asarray(V)
-        if V.shape[0] != self.n_dof:
-            raise ValueError(f"V must have {self.n_dof} rows (model DOFs), got {V.shape[0]}")
-        return V if self._st.T is None else self._st.T @ V
-
-    def index(self, node_ids, dof) -> np.ndarray:
-        """Model DOF indices of ``dof`` ('ux'..'rz', nodal axes) at ANSYS ``node_ids``.
-
-        Raises ``ValueError`` for a fixed DOF or, in the reduced model, a slave DOF.
-        """
-        full = self.system.index(node_ids, dof)
-        if self._st.T is None:
-            return full
-        g2r = np.full(self.system.K.shape[0], -1, np.int64)
-        g2r[self._st.masters] = np.arange(self.n_dof)
-        out = g2r[full]
-        if np.any(out < 0):
-            bad = np.atleast_1d(node_ids)[np.atleast_1d(out) < 0]
-            raise ValueError(f"{dof} at nodes {bad[:5].tolist()} is not a master DOF of the "
-                             "reduced model (components='reduced'); see dof_labels()")
-        return out
-
-    def dof_labels(self):
-        """(ANSYS node id, DOF name) of every model DOF, as two arrays."""
-        return self._st.labels[0].copy(), self._st.labels[1].copy()
-
-    def nodal_field(self, V, frame="global") -> np.ndarray:
-        """Per-node field (n_nodes, 6[, m]) of model vectors, expanded (NaN where absent)."""
-        return self.system.nodal_field(self.expand(V), frame)
-
     def component_nodes(self) -> dict:
         """ANSYS node ids of ``'disc'``, ``'inboard'``, ``'outboard'`` (all mesh nodes)."""
         ids = self.mesh.node_ids
         comp = _component_of(ids)
         return {c: ids[comp == c] for c in COMPONENTS}
-
-    def component_dofs(self) -> dict:
-        """Model DOF indices of each component."""
-        return {c: v.copy() for c, v in self._st.comp.items()}
-
 
 def coupled_model(kc=350e6, ks=24e6, mu=0.4, **options) -> CoupledModel:
     """The thesis's coupled pad–disc system (Ch 7 baseline) or a variant of it.
@@ -845,7 +899,10 @@ def coupled_model(kc=350e6, ks=24e6, mu=0.4, **options) -> CoupledModel:
         factor), ``disc_E_pa``, ``disc_rho``, ``slots`` (0 or a divisor of 60),
         ``slot_depth_m`` (5.5 mm, §8.8), ``slot_rotation_deg`` (multiple of 6),
         ``pad_friction_frame`` ('literal', 'tangential'), ``disc_inplane``
-        (bool, full model only).
+        (bool, full model only), ``disc_refine`` (1-8: q x the segments and
+        rings), ``pad_refine`` (1-2: bricks split p x p x p), ``disc_points``
+        ('deck' node-to-node pairs, default for pad_refine=1; 'beneath' the
+        interpolated disc point under each pad node; module docstring).
 
     Returns
     -------
