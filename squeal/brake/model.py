@@ -34,8 +34,9 @@ from squeal.solve.projection import component_basis as projected_component_basis
 __all__ = ["BrakeModel", "component_basis", "interface_load_matrix", "STATIC_TOL"]
 
 #: Singular-value tolerance of the interface-vector compression of :func:`component_basis`
-#: (strain-energy singular values below STATIC_TOL x the largest are dropped; None: none).
-STATIC_TOL = None
+#: on a refined interface (strain-energy singular values below STATIC_TOL x the largest are
+#: dropped); the node-to-node pair patterns of the deck's interface are kept whole.
+STATIC_TOL = 1e-3
 
 
 def _nonneg_kc(v):
@@ -56,10 +57,12 @@ def interface_load_matrix(model, active):
 def component_basis(model, fmax_hz, cutoff_factor, active):
     """Component modes + interface residual-flexibility vectors (see :meth:`BrakeModel.basis`).
 
-    :func:`squeal.solve.projection.component_basis`: each component factorised
-    once at the static shift (Sturm count, Lanczos shift and static solves),
-    interface vectors compressed to singular values >= ``STATIC_TOL`` of the
-    largest.
+    :func:`squeal.solve.projection.component_basis` (``interface='auto'``): each
+    component factorised once at the static shift (Sturm count, Lanczos shift and
+    static solves); the interface vectors are those of the pair patterns, or, when
+    the modal interface forces ``K_n phi``, ``K_mu phi`` of the basis modes are fewer
+    (a refined interface), of those, compressed to strain-energy singular values
+    >= ``STATIC_TOL`` of the largest.
     """
     if not (np.isfinite(fmax_hz) and fmax_hz > 0 and cutoff_factor >= 1):
         raise ValueError("need fmax_hz > 0 and cutoff_factor >= 1")
@@ -67,7 +70,8 @@ def component_basis(model, fmax_hz, cutoff_factor, active):
     return projected_component_basis(
         model.K_struct, model.M, cutoff_factor * fmax_hz, L,
         components=list(model.component_dofs().values()),
-        static_shift_hz=0.0 if model.grounded() else 0.05 * fmax_hz, static_tol=STATIC_TOL)
+        static_shift_hz=0.0 if model.grounded() else 0.05 * fmax_hz, static_tol=STATIC_TOL,
+        coupling=[model.K_normal_unit, model.K_friction_unit], interface="auto")
 
 
 class BrakeModel:
@@ -119,12 +123,17 @@ class BrakeModel:
         :func:`squeal.solve.projection.interface_loads`), M-orthonormalised
         (:class:`squeal.solve.projection.ModalBasis`).  Pairs with zero contact force
         (``k_i = 0`` for every K_c) are left out, so the basis depends on which
-        pairs are in contact but not on kc, mu or the force values.
+        pairs are in contact but not on kc or mu.  On a refined interface, where
+        the modal interface forces of the basis modes are fewer than the pair
+        patterns, those are used instead (and compressed; :func:`component_basis`):
+        the basis then also depends on the force values (not on kc or mu).
         Default cutoff 3 x 11 kHz: projected eigenvalues within 0.1 1/s of the
         direct ones over the Ch 7 sweep (``tests/test_coupled.py``).
         """
-        active = self.pairs["force_n"].to_numpy() > 0
-        key = ("basis", float(fmax_hz), float(cutoff_factor), active.tobytes())
+        forces = self.pairs["force_n"].to_numpy()
+        # the modal-force interface vectors of a refined interface depend on the forces
+        key = ("basis", float(fmax_hz), float(cutoff_factor), forces.tobytes())
+        active = forces > 0
         if key not in self._st.cache:
             self._st.cache[key] = component_basis(self, fmax_hz, cutoff_factor, active)
         return self._st.cache[key]

@@ -297,8 +297,9 @@ def assemble_basis(M, lam, Phi, X, L, a, n_static, rank_tol, cutoff_hz, *, stati
 
 
 def component_basis(K, M, cutoff_hz, L, *, components=None, static_shift_hz=0.0,
-                    static_tol=1e-3, rank_tol=1e-10, k_max=120):
-    r"""Component modes + compressed interface vectors, one factorisation per component.
+                    static_tol=None, rank_tol=1e-10, k_max=120, coupling=None,
+                    interface="pairs"):
+    r"""Component modes + interface vectors, one factorisation per component.
 
     For a structure whose ``K`` and ``M`` are block-diagonal over ``components``
     (index arrays; default: the connected blocks of the matrices), each
@@ -311,10 +312,23 @@ def component_basis(K, M, cutoff_hz, L, *, components=None, static_shift_hz=0.0,
     (:func:`squeal.solve.modal.band_pairs`; one more factorisation at the top of
     the band gives its count), and the static solves ``(K_c - a M_c)^{-1} L_c``
     of the load columns that touch the component.  The modes get a
-    Rayleigh-Ritz step per component (M-orthonormal); the interface vectors are
-    the residual attachment modes of :func:`assemble_basis`, compressed to the
-    directions whose strain-energy singular value is at least ``static_tol``
-    times the largest.
+    Rayleigh-Ritz step per component (M-orthonormal).
+
+    Interface vectors: the residual attachment modes of :func:`assemble_basis` for
+
+    * ``interface='pairs'``: the load patterns ``L`` (one or two per contact pair;
+      every force the interface can apply);
+    * ``interface='modal'``: the modal interface forces ``K_j phi_i`` of every
+      matrix ``K_j`` in ``coupling`` (e.g. the normal and friction parts at unit
+      K_c and mu) and every mode ``phi_i`` of the basis -- the first-order
+      correction of each mode under the coupling, ``len(coupling) x n_modes``
+      vectors whatever the size of the interface;
+    * ``interface='auto'``: ``'modal'`` if that gives fewer load vectors than ``L``
+      has columns (a refined interface), else ``'pairs'``.
+
+    The span of the interface vectors is then compressed: directions whose
+    strain-energy singular value is below ``static_tol`` times the largest are
+    dropped (``None``: only dependent directions, ``rank_tol``).
 
     Parameters
     ----------
@@ -328,13 +342,15 @@ def component_basis(K, M, cutoff_hz, L, *, components=None, static_shift_hz=0.0,
         DOFs of each component (they must not couple through ``K`` or ``M``).
     static_shift_hz : float
         ``a = -(2 pi f)^2`` (0: static correction; > 0 for singular components).
-    static_tol : float
-        Relative singular-value tolerance of the interface-vector compression
-        (``None``: keep every independent direction).
+    static_tol : float or None
+        Relative singular-value tolerance of the interface-vector compression.
     rank_tol : float
         Relative threshold for dependent directions.
     k_max : int
         Eigenpairs per Lanczos solve (larger bands are bisected).
+    coupling : sequence of (n, n) sparse matrices, optional
+        Needed for ``interface='modal'`` / ``'auto'``.
+    interface : {'pairs', 'modal', 'auto'}
 
     Returns
     -------
@@ -348,6 +364,10 @@ def component_basis(K, M, cutoff_hz, L, *, components=None, static_shift_hz=0.0,
         raise ValueError(f"static_shift_hz must be finite and >= 0, got {static_shift_hz}")
     if static_tol is not None and not 0 <= static_tol < 1:
         raise ValueError(f"static_tol must lie in [0, 1) or be None, got {static_tol}")
+    if interface not in ("pairs", "modal", "auto"):
+        raise ValueError(f"interface must be 'pairs', 'modal' or 'auto', got {interface!r}")
+    if interface != "pairs" and not coupling:
+        raise ValueError(f"interface={interface!r} needs coupling=[K_normal, K_friction, ...]")
     Ks, Ms = sp.csr_matrix(K), sp.csr_matrix(M)
     Ls = sp.csr_matrix(L)
     if Ls.shape[0] != n:
@@ -356,8 +376,7 @@ def component_basis(K, M, cutoff_hz, L, *, components=None, static_shift_hz=0.0,
                                                         for c in components]
     a = -(TWO_PI * static_shift_hz) ** 2
     lam_hi = (TWO_PI * cutoff_hz) ** 2
-    X = np.zeros(Ls.shape)
-    lams, cols = [], []
+    lams, cols, lus = [], [], []
     for dofs in comps:
         Kc, Mc = Ks[dofs][:, dofs].tocsc(), Ms[dofs][:, dofs].tocsc()
         edges = {a: _factor(Kc, Mc, a)}
@@ -370,13 +389,23 @@ def component_basis(K, M, cutoff_hz, L, *, components=None, static_shift_hz=0.0,
             P[dofs] = V
             lams.append(lam)
             cols.append(P)
-        if Ls.shape[1]:
-            _block_solve(X, edges[a].lu, dofs, Ls)
+        lus.append(edges[a].lu)
+        del edges
     lam = np.concatenate(lams) if lams else np.zeros(0)
     Phi = np.hstack(cols) if cols else np.zeros((n, 0))
     order = np.argsort(lam, kind="stable")
-    return assemble_basis(Ms, lam[order], Phi[:, order], X if Ls.shape[1] else None, Ls, a,
-                          None, rank_tol, cutoff_hz, static_tol=static_tol)
+    lam, Phi = lam[order], Phi[:, order]
+    if interface == "auto":
+        interface = "modal" if len(coupling) * lam.size < Ls.shape[1] else "pairs"
+    if interface == "modal":
+        Ls = sp.csr_matrix(np.hstack([np.asarray(Kj @ Phi) for Kj in coupling]))
+    X = np.zeros(Ls.shape)
+    for dofs, lu in zip(comps, lus):
+        if Ls.shape[1]:
+            _block_solve(X, lu, dofs, Ls)
+    del lus
+    return assemble_basis(Ms, lam, Phi, X if Ls.shape[1] else None, Ls, a, None, rank_tol,
+                          cutoff_hz, static_tol=static_tol)
 
 
 def build_basis(K_sym, M, fmax_hz, interface_dofs=None, *, pairs=None, coupling=None,
