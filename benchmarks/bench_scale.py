@@ -185,7 +185,7 @@ def bench_scale(levels=None, repeats=3):
     if levels is None:
         levels = [(1, 1), (2, 1), (4, 1), (8, 1)]
         if _has_refine():
-            levels += [(2, 2), (4, 2)]
+            levels += [(2, 2), (8, 2)]
     rows = [bench_level(q, p, repeats) for q, p in levels]
     table = pd.DataFrame(rows).sort_values("n_dof", ignore_index=True)
     return table, fit_exponents(table), factorisation_ratio(

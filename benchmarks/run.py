@@ -1,4 +1,4 @@
-"""Run every benchmark (``make bench``): modal solves, CEA core, coupled thesis model.
+"""Run every benchmark (``make bench``): modal solves, CEA core, coupled thesis model, scale.
 
 Each benchmark reports medians of repeated runs; nothing here is a test and no
 timing is asserted anywhere.  Single-threaded BLAS (set by the Makefile).
@@ -15,6 +15,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import pandas as pd  # noqa: E402
 from bench_coupled import bench_coupled  # noqa: E402
 from bench_modal import bench_modal  # noqa: E402
+from bench_scale import bench_scale, print_scale  # noqa: E402
 from bench_stability import bench_stability  # noqa: E402
 
 pd.set_option("display.width", 200)
@@ -28,3 +29,5 @@ if __name__ == "__main__":
     print(bench_stability())
     print("\n== coupled thesis model (thesis: 6-12 h per complex eigen-solve) ==")
     print(bench_coupled())
+    print("\n== speed at scale: refined coupled model, DOF vs time (issue 13 section 5) ==")
+    print_scale(*bench_scale())
