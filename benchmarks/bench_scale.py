@@ -14,7 +14,7 @@ model supports it) it reports, as the median (and the minimum) of repeated runs:
   dense solves),
 
 with the basis size and ``dsigma``, the largest |sigma_projected - sigma_direct| (1/s) of
-the modes matched in 2-11 kHz at K_c = 350 MN/m.  Wall and CPU (process) times are both
+the modes matched in 2-11 kHz at K_c = 250 MN/m (unstable modes in the band at every level).  Wall and CPU (process) times are both
 given: the machine is shared, wall time is inflated by other processes, CPU time much less.
 Growth exponents b of ``t = a n^b`` are fitted by least squares on log t against log n
 (wall medians).  ``factorisation`` compares, on the same disc matrices ``K - sigma M``,
@@ -46,7 +46,7 @@ from squeal.thesis.components import disc_mesh
 
 __all__ = ["bench_scale", "fit_exponents", "factorisation_ratio", "refined_model"]
 
-KC = 350e6
+KC = 250e6                      # several unstable modes in 2-11 kHz at every level
 BAND = (2000.0, 11000.0)
 WIDE = dict(fmin_hz=0.9 * BAND[0], fmax_hz=1.1 * BAND[1])
 SWEEP_KC = np.arange(50e6, 650e6, 50e6)         # the thesis's 12 values, 50-600 MN/m

@@ -57,12 +57,14 @@ def interface_load_matrix(model, active):
 def component_basis(model, fmax_hz, cutoff_factor, active):
     """Component modes + interface residual-flexibility vectors (see :meth:`BrakeModel.basis`).
 
-    :func:`squeal.solve.projection.component_basis` (``interface='auto'``): each
-    component factorised once at the static shift (Sturm count, Lanczos shift and
-    static solves); the interface vectors are those of the pair patterns, or, when
-    the modal interface forces ``K_n phi``, ``K_mu phi`` of the basis modes are fewer
-    (a refined interface), of those, compressed to strain-energy singular values
-    >= ``STATIC_TOL`` of the largest.
+    :func:`squeal.solve.projection.component_basis`: each component factorised
+    once at the static shift (Sturm count, Lanczos shift and static solves).  The
+    interface vectors are those of the pair patterns for node-to-node pairs (the
+    deck's interface, results unchanged); for an interface of disc points beneath
+    the pad nodes (a refined pad, an own brake; ``interface_operators``) those of
+    the modal interface forces ``K_n phi``, ``K_mu phi`` of the basis modes when
+    they are fewer (``interface='auto'``), compressed to strain-energy singular
+    values >= ``STATIC_TOL`` of the largest.
     """
     if not (np.isfinite(fmax_hz) and fmax_hz > 0 and cutoff_factor >= 1):
         raise ValueError("need fmax_hz > 0 and cutoff_factor >= 1")
@@ -71,7 +73,8 @@ def component_basis(model, fmax_hz, cutoff_factor, active):
         model.K_struct, model.M, cutoff_factor * fmax_hz, L,
         components=list(model.component_dofs().values()),
         static_shift_hz=0.0 if model.grounded() else 0.05 * fmax_hz, static_tol=STATIC_TOL,
-        coupling=[model.K_normal_unit, model.K_friction_unit], interface="auto")
+        coupling=[model.K_normal_unit, model.K_friction_unit],
+        interface="pairs" if model.interface_operators is None else "auto")
 
 
 class BrakeModel:

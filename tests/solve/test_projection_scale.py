@@ -19,7 +19,7 @@ from squeal.solve.projection import (
 )
 from squeal.thesis.coupled import coupled_model
 
-KC = 350e6
+KC = 250e6
 BAND = (2000.0, 11000.0)
 CUT = 33000.0
 
