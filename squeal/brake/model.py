@@ -29,10 +29,15 @@ import scipy.sparse as sp
 from squeal.brake.interface import interface_load_patterns
 from squeal.io import checks
 from squeal.solve.cea import complex_modes
-from squeal.solve.modal import solve_modes
-from squeal.solve.projection import LinearFamily, assemble_basis, interface_loads, static_vectors
+from squeal.solve.projection import LinearFamily, interface_loads
+from squeal.solve.projection import component_basis as projected_component_basis
 
-__all__ = ["BrakeModel", "component_basis", "interface_load_matrix"]
+__all__ = ["BrakeModel", "component_basis", "interface_load_matrix", "STATIC_TOL"]
+
+#: Singular-value tolerance of the interface-vector compression of :func:`component_basis`
+#: on a refined interface (strain-energy singular values below STATIC_TOL x the largest are
+#: dropped); the node-to-node pair patterns of the deck's interface are kept whole.
+STATIC_TOL = 1e-3
 
 
 def _nonneg_kc(v):
@@ -48,24 +53,26 @@ def interface_load_matrix(model, active):
 
 
 def component_basis(model, fmax_hz, cutoff_factor, active):
-    """Component modes + interface residual-flexibility vectors (see :meth:`BrakeModel.basis`)."""
+    """Component modes + interface residual-flexibility vectors (see :meth:`BrakeModel.basis`).
+
+    :func:`squeal.solve.projection.component_basis`: each component factorised
+    once at the static shift (Sturm count, Lanczos shift and static solves).  The
+    interface vectors are those of the pair patterns for node-to-node pairs (the
+    deck's interface, results unchanged); for an interface of disc points beneath
+    the pad nodes (a refined pad, an own brake; ``interface_operators``) those of
+    the modal interface forces ``K_n phi``, ``K_mu phi`` of the basis modes when
+    they are fewer (``interface='auto'``), compressed to strain-energy singular
+    values >= ``STATIC_TOL`` of the largest.
+    """
     if not (np.isfinite(fmax_hz) and fmax_hz > 0 and cutoff_factor >= 1):
         raise ValueError("need fmax_hz > 0 and cutoff_factor >= 1")
-    n = model.n_dof
-    cut = cutoff_factor * fmax_hz
-    lam, cols = [], []
-    for dofs in model.component_dofs().values():
-        md = solve_modes(model.K_struct[dofs][:, dofs], model.M[dofs][:, dofs], band_hz=(0.0, cut))
-        P = np.zeros((n, md.shapes.shape[1]))
-        P[dofs] = md.shapes
-        lam.append(md.eigval)
-        cols.append(P)
-    lam = np.concatenate(lam)
-    order = np.argsort(lam)
-    lam, Phi = lam[order], np.hstack(cols)[:, order]
     L = interface_load_matrix(model, active)
-    X, a = static_vectors(model.K_struct, model.M, L, 0.0 if model.grounded() else 0.05 * fmax_hz)
-    return assemble_basis(model.M, lam, Phi, X, L, a, None, 1e-10, cut)
+    return projected_component_basis(
+        model.K_struct, model.M, cutoff_factor * fmax_hz, L,
+        components=list(model.component_dofs().values()),
+        static_shift_hz=0.0 if model.grounded() else 0.05 * fmax_hz, static_tol=STATIC_TOL,
+        coupling=[model.K_normal_unit, model.K_friction_unit],
+        interface="pairs" if model.interface_operators is None else "auto")
 
 
 class BrakeModel:
@@ -115,12 +122,17 @@ class BrakeModel:
         :func:`squeal.solve.projection.interface_loads`), M-orthonormalised
         (:class:`squeal.solve.projection.ModalBasis`).  Pairs with zero contact force
         (``k_i = 0`` for every K_c) are left out, so the basis depends on which
-        pairs are in contact but not on kc, mu or the force values.
+        pairs are in contact but not on kc or mu.  On a refined interface, where
+        the modal interface forces of the basis modes are fewer than the pair
+        patterns, those are used instead (and compressed; :func:`component_basis`):
+        the basis then also depends on the force values (not on kc or mu).
         Default cutoff 3 x 11 kHz: projected eigenvalues within 0.1 1/s of the
         direct ones over the Ch 7 sweep (``tests/test_coupled.py``).
         """
-        active = self.pairs["force_n"].to_numpy() > 0
-        key = ("basis", float(fmax_hz), float(cutoff_factor), active.tobytes())
+        forces = self.pairs["force_n"].to_numpy()
+        # the modal-force interface vectors of a refined interface depend on the forces
+        key = ("basis", float(fmax_hz), float(cutoff_factor), forces.tobytes())
+        active = forces > 0
         if key not in self._st.cache:
             self._st.cache[key] = component_basis(self, fmax_hz, cutoff_factor, active)
         return self._st.cache[key]
