@@ -54,7 +54,7 @@ def test_slotted_disc_is_the_coupled_models_disc():
     for n in (4, 6, 12):
         a = pm.slotted_disc_model(n).mesh.blocks[0].props["thickness"]
         b = pm.slotted_disc_model(n, slot_r_min_m=0.0785).mesh.blocks[0].props["thickness"]
-        c = cp._disc_part(cp.CoupledOptions(slots=n)).blocks[0].props["thickness"]
+        c = cp._disc_part(cp.CoupledOptions(slots=n))[0].blocks[0].props["thickness"]
         np.testing.assert_array_equal(a, b)
         np.testing.assert_array_equal(a, c)
         assert np.sum(a < np.tile(disc_thickness_m(), 60) - 1e-9) == n * 4   # four rubbing rings per slot
@@ -115,12 +115,12 @@ def test_rotation_equals_an_independently_built_shifted_slot_pattern(monkeypatch
     orig = cp._disc_part
 
     def shifted(o):
-        m = orig(cp.CoupledOptions(disc_E_pa=o.disc_E_pa, disc_rho=o.disc_rho))
+        m, refinement = orig(cp.CoupledOptions(disc_E_pa=o.disc_E_pa, disc_rho=o.disc_rho))
         blk = m.blocks[0]
         n_ring = disc_thickness_m().size
         seg, ring = np.arange(blk.n_el) // n_ring, np.arange(blk.n_el) % n_ring
         blk.props["thickness"][(seg % 10 == 1) & (ring >= 1)] -= o.slot_depth_m
-        return m
+        return m, refinement
 
     cp._structure.cache_clear()
     cp._reduction.cache_clear()
