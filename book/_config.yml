@@ -16,6 +16,10 @@ sphinx:
     nb_merge_streams: true
     html_show_copyright: false
     suppress_warnings: ["mystnb.unknown_mime_type"]
+    # Figure numbers are in the captions, by chapter ("Fig 7.7 (ours)" beside the thesis's Fig 7.7)
+    numfig: false
+    # Comparison tables and wide frames that fit the content column (book/_static/squeal.css)
+    html_css_files: ["squeal.css"]
   extra_extensions:
     - sphinx-mathjax-offline
 

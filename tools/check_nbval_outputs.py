@@ -1,11 +1,16 @@
-"""Compare the stored outputs of every ``# NBVAL_CHECK_OUTPUT`` cell with another git revision.
+"""Compare the stored outputs of every checked cell with another git revision.
 
 Usage: python tools/check_nbval_outputs.py [REV] [book/<nb>.ipynb ...]
 
+A checked cell is one tagged ``nbval-check-output`` (nbval's cell tag; the book's
+convention) or, in older revisions, one whose source holds ``# NBVAL_CHECK_OUTPUT``.
 For each notebook (default: every ``book/*.ipynb``) the checked cells of the working
 tree are paired, in order, with those of ``git show REV:<path>`` (default ``main``) and
-their outputs (stream text, ``text/plain`` results, errors) compared exactly.  Prints
-one line per notebook and exits 1 on any difference.
+their *text* compared exactly: the stream text and the ``text/plain`` form of every
+result or display (each followed by a newline, as ``print`` would end it), concatenated,
+and errors.  So a table that was ``print()``ed before and is displayed now (text/plain
+is its deterministic text form, text/html what the book renders) compares equal when
+its rows are the same.  Prints one line per notebook and exits 1 on any difference.
 """
 
 import subprocess
@@ -16,22 +21,30 @@ import nbformat
 
 ROOT = Path(__file__).resolve().parents[1]
 MARK = "# NBVAL_CHECK_OUTPUT"
+TAG = "nbval-check-output"
+
+
+def is_checked(cell) -> bool:
+    """Whether nbval (``--nbval-lax``) compares this cell's outputs."""
+    return cell.cell_type == "code" and (TAG in cell.get("metadata", {}).get("tags", [])
+                                         or MARK in cell.source)
+
+
+def _text(cell) -> str:
+    parts = []
+    for o in cell.get("outputs", []):
+        if o.output_type == "stream":
+            parts.append(o.text)
+        elif o.output_type in ("execute_result", "display_data"):
+            t = o.get("data", {}).get("text/plain", "")
+            parts.append(t if t.endswith("\n") else t + "\n")
+        elif o.output_type == "error":
+            parts.append("error: " + o.ename + ": " + o.evalue + "\n")
+    return "".join(parts)
 
 
 def _checked(nb):
-    out = []
-    for c in nb.cells:
-        if c.cell_type == "code" and MARK in c.source:
-            parts = []
-            for o in c.get("outputs", []):
-                if o.output_type == "stream":
-                    parts.append((o.name, o.text))
-                elif o.output_type in ("execute_result", "display_data"):
-                    parts.append((o.output_type, o.get("data", {}).get("text/plain", "")))
-                elif o.output_type == "error":
-                    parts.append(("error", o.ename + ": " + o.evalue))
-            out.append((c.get("id"), parts))
-    return out
+    return [(c.get("id"), _text(c)) for c in nb.cells if is_checked(c)]
 
 
 def compare(path: Path, rev: str) -> list[str]:

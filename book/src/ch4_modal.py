@@ -52,7 +52,7 @@ from squeal.chapters.ch4 import tables as mt
 
 pd.set_option("display.precision", 1)
 pd.set_option("display.max_colwidth", None)
-plt.rcParams.update({"figure.dpi": 64, "savefig.dpi": 64, "font.size": 8})
+pm.use_book_style()  # the book style: 100 dpi, >= 9 pt, Okabe-Ito colours, constrained layout
 disc = mt.thesis_disc()
 pad = mt.thesis_pad()
 exp = mt._exp_series()
@@ -91,15 +91,14 @@ dev[["id", "item", "thesis", "replication", "effect"]]
 # displacement ring by ring (`squeal.solve.modal.disc_mode_order`): the frequency of nD is the
 # lowest doublet with n nodal diameters and no nodal circle.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Equal-displacement contours of the transverse displacement of the diametral modes 2D-8D on the thesis mesh (one mode of each doublet, scaled to a largest magnitude of 1). The heavy lines are the nodal lines (the thesis's lines marked E): 2n of them, equally spaced, as in Fig 4.7.", "name": "fig-ch4-disc-modes"}}
-fig, axes = plt.subplots(2, 4, figsize=(9, 4.6))
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.7 (ours). Equal-displacement contours of the transverse displacement of the diametral modes 2D-8D on the thesis mesh (one mode of each doublet, scaled to a largest magnitude of 1). The heavy lines are the nodal lines (the thesis's lines marked E): 2n of them, equally spaced, as in Fig 4.7.", "name": "fig-ch4-disc-modes"}}
+fig, axes = plt.subplots(2, 4, figsize=(8.4, 4.6))
 pm.disc_mode_shapes(disc, axes=axes)
 fig.colorbar(axes.flat[0].collections[0], ax=axes, shrink=0.6, label="w / max |w|")
 plt.show()
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(mt.disc_fe_table())
+# %% tags=["nbval-check-output"]
+mt.disc_fe_table()
 
 # %% [markdown]
 # Every diametral frequency is within 1.4 % of the thesis's: our 4-node shell and STIF63
@@ -109,9 +108,8 @@ print(mt.disc_fe_table())
 # eqs 4.7 and 4.11) changes nothing visible — a plate's diametral modes live in its
 # transverse DOFs:
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(mt.disc_reduced_table())
+# %% tags=["nbval-check-output"]
+mt.disc_reduced_table()
 
 # %% [markdown]
 # ## 3 Angular definition and mesh convergence (§4.3.1, Fig 4.3)
@@ -124,20 +122,18 @@ print(mt.disc_reduced_table())
 # the thesis (each deck ring split in q, 60 q segments, up to q = 4: 1.5°, 20 rings, 29 520
 # DOFs), with a Richardson extrapolation from the two finest meshes.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Left: difference of each diametral frequency from the experiment (Table 4.2) against the angular definition, four elements across the rubbing surface (the study of Fig 4.3); crosses: the thesis's 6 degree values. Right: difference from the extrapolated frequency against the number of DOFs when both directions are refined (q = 1, 2, 4); the dashed line is the O(h^2) rate.", "name": "fig-ch4-angular"}}
-fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.2))
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.3 (ours). Left: difference of each diametral frequency from the experiment (Table 4.2) against the angular definition, four elements across the rubbing surface (the study of Fig 4.3); crosses: the thesis's 6 degree values. Right: difference from the extrapolated frequency against the number of DOFs when both directions are refined (q = 1, 2, 4); the dashed line is the O(h^2) rate.", "name": "fig-ch4-angular"}}
+fig, (a1, a2) = plt.subplots(1, 2, figsize=(8.4, 3.2))
 thesis_fe = mt.disc_frequency_frame()["thesis_fe_hz"]
 pm.angular_study_plot(mt.angular_study()[exp.index], exp, thesis_fe, ax=a1)
 pm.convergence_plot(mt.convergence_study(), ax=a2)
-fig.tight_layout()
 plt.show()
 
 # %% tags=["hide-input"]
 mt.angular_study().round(0)
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(mt.angular_table())
+# %% tags=["nbval-check-output"]
+mt.angular_table()
 
 # %% [markdown]
 # Our frequencies fall monotonically as the angle is refined, for every order: the shell
@@ -162,9 +158,8 @@ mt.convergence_study().round(1)
 # %% tags=["hide-input"]
 mt.kirchhoff_reference().round(2)
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(mt.convergence_table())
+# %% tags=["nbval-check-output"]
+mt.convergence_table()
 
 # %% [markdown]
 # ## 4 The disc against the experiment (§4.5.1, Table 4.2, §4.6, Fig 4.6)
@@ -176,7 +171,7 @@ print(mt.convergence_table())
 # full brick model of the disc with its top hat (1380 bricks) reduces the 8D error to 253 Hz
 # (2.38 %).
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Diametral frequencies against the experiment (Table 4.2), as in Fig 4.6: the thesis's simplified model, ours on the same mesh, ours converged, and the pinned and clamped limits of the inner edge on the thesis mesh.", "name": "fig-ch4-disc-exp"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.6 (ours). Diametral frequencies against the experiment (Table 4.2), as in Fig 4.6: the thesis's simplified model, ours on the same mesh, ours converged, and the pinned and clamped limits of the inner edge on the thesis mesh.", "name": "fig-ch4-disc-exp"}}
 var = mt.disc_variants()
 conv = mt.convergence_study().loc["extrapolated", exp.index]
 fig, ax = plt.subplots(figsize=(6, 3.2))
@@ -189,9 +184,8 @@ pm.frequency_comparison(list(exp.index), {
 ax.set_ylim(-30, 60)
 plt.show()
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(mt.disc_experiment_table())
+# %% tags=["nbval-check-output"]
+mt.disc_experiment_table()
 
 # %% [markdown]
 # We reproduce the thesis's offsets from the experiment order by order (within 1.2
@@ -237,8 +231,8 @@ var.round(1)
 # %% tags=["hide-input"]
 mt.pad_modes("full").round(2)
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Equal-displacement contours of the transverse displacement of our pad modes in 1-14 kHz (full model), over the back face unrolled along the pad (the ears at both upper corners), scaled to 1 on the central part of the pad so that the ears saturate; heavy lines: nodal lines. Labels by the rule above.", "name": "fig-ch4-pad-modes"}}
-fig, axes = plt.subplots(4, 3, figsize=(9, 7.5), constrained_layout=True)
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.10 (ours; cf. thesis Fig 4.10). Equal-displacement contours of the transverse displacement of our pad modes in 1-14 kHz (full model), over the back face unrolled along the pad (the ears at both upper corners), scaled to 1 on the central part of the pad so that the ears saturate; heavy lines: nodal lines. Labels by the rule above.", "name": "fig-ch4-pad-modes"}}
+fig, axes = plt.subplots(4, 3, figsize=(8.4, 7.5), constrained_layout=True)
 pm.pad_mode_shapes(pad, axes=axes)
 plt.show()
 
@@ -260,13 +254,11 @@ plt.show()
 # %% tags=["hide-input"]
 mt.pad_pairing().round(1)
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(mt.pad_fe_table("guyan"))
+# %% tags=["nbval-check-output"]
+mt.pad_fe_table("guyan")
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(mt.pad_fe_table("full"))
+# %% tags=["nbval-check-output"]
+mt.pad_fe_table("full")
 
 # %% [markdown]
 # **Full against reduced (§4.6).** The thesis compared its reduced solution with a full
@@ -283,18 +275,17 @@ print(mt.pad_fe_table("full"))
 # the Guyan modes mix our full in-plane and ear modes (MAC about 0.5 each), so reduced and
 # full partners of TE and T3 need not be the same mode.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Transverse displacement of our in-plane mode in the full model and in the Guyan-reduced model (expanded), beside the first ear mode (full). Seen through w alone, as in the thesis's contour plots, the in-plane mode looks like a twisting mode.", "name": "fig-ch4-pad-ip"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.A (ours). Transverse displacement of our in-plane mode in the full model and in the Guyan-reduced model (expanded), beside the first ear mode (full). Seen through w alone, as in the thesis's contour plots, the in-plane mode looks like a twisting mode.", "name": "fig-ch4-pad-ip"}}
 full_m = pad.modes(1000, 14000)
 red_m = pad.guyan_modes(pad.master_dofs(), 1000, 14000)
-fig, axes = plt.subplots(1, 3, figsize=(10, 2.6), constrained_layout=True)
+fig, axes = plt.subplots(1, 3, figsize=(8.4, 2.6), constrained_layout=True)
 pm.pad_mode_contour(pad, full_m.shapes[:, 4], f"IP, full  {full_m.freq_hz[4]:.0f} Hz", ax=axes[0])
 pm.pad_mode_contour(pad, red_m.shapes[:, 4], f"IP, Guyan  {red_m.freq_hz[4]:.0f} Hz", ax=axes[1])
 pm.pad_mode_contour(pad, full_m.shapes[:, 5], f"TE, full  {full_m.freq_hz[5]:.0f} Hz", ax=axes[2])
 plt.show()
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(mt.pad_reduction_table())
+# %% tags=["nbval-check-output"]
+mt.pad_reduction_table()
 
 # %% [markdown]
 # The master set decides how much an in-plane mode is stiffened. Without the face's UY masters
@@ -305,7 +296,7 @@ print(mt.pad_reduction_table())
 # %% tags=["hide-input"]
 mt.pad_master_variants()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Pad frequencies against the experiment of Table 4.3, as in Fig 4.13: the thesis FE (reduced) and ours (Guyan-reduced and full), each paired with the measured mode through the thesis's labels. BE (7615 Hz) has no FE partner in the thesis or in ours.", "name": "fig-ch4-pad-exp"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.13 (ours). Pad frequencies against the experiment of Table 4.3, as in Fig 4.13: the thesis FE (reduced) and ours (Guyan-reduced and full), each paired with the measured mode through the thesis's labels. BE (7615 Hz) has no FE partner in the thesis or in ours.", "name": "fig-ch4-pad-exp"}}
 pp = mt.pad_pairing()
 pe = pp[pp["exp_label"].notna()]
 fig, ax = plt.subplots(figsize=(6, 3.2))
@@ -316,9 +307,8 @@ pm.frequency_comparison(pe["thesis_label"].tolist(), {
 }, reference=pe["exp_hz"].to_numpy(), ax=ax)
 plt.show()
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(mt.pad_experiment_table())
+# %% tags=["nbval-check-output"]
+mt.pad_experiment_table()
 
 # %% [markdown]
 # **Variants.** The text's materials (205 GPa, 7750 and 2250 kg/m³) and its 5 mm backplate
@@ -345,9 +335,8 @@ mt.pad_variants().round(0)
 # %% tags=["hide-input"]
 mt.problem_sizes()
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(mt.sizes_table())
+# %% tags=["nbval-check-output"]
+mt.sizes_table()
 
 # %% [markdown]
 # Timings of this machine (median of repeated runs on fresh models; not checked, they depend

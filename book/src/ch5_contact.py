@@ -54,7 +54,7 @@ from squeal.chapters.ch5 import tables as ct5
 
 pd.set_option("display.precision", 3)
 pd.set_option("display.max_colwidth", None)
-plt.rcParams.update({"figure.dpi": 64, "savefig.dpi": 64, "font.size": 8})
+pc.use_book_style()  # the book style: 100 dpi, >= 9 pt, Okabe-Ito colours, constrained layout
 
 # %% [markdown]
 # ## 1 The model
@@ -83,13 +83,12 @@ plt.rcParams.update({"figure.dpi": 64, "savefig.dpi": 64, "font.size": 8})
 # * the standard deviation of a force distribution is the population one over all 53 nodes
 #   (`ch5-std-definition`, section 2).
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The reconstructed load and support of the two pads (thesis Fig 5.3, figure lost), in the deck's cylindrical coordinates. Red: load nodes (support-spring nodes of SUBPAD1 / SUBPAD2); squares: ear nodes held in the leading- and trailing-edge abutment cases; circles: the 53 friction-face nodes that may touch the disc.", "name": "fig-ch5-model"}}
-fig, ax = plt.subplots(1, 2, figsize=(10, 3.6), sharey=True)
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 5.3 (ours). The reconstructed load and support of the two pads (thesis Fig 5.3, figure lost), in the deck's cylindrical coordinates. Red: load nodes (support-spring nodes of SUBPAD1 / SUBPAD2); squares: ear nodes held in the leading- and trailing-edge abutment cases; circles: the 53 friction-face nodes that may touch the disc.", "name": "fig-ch5-model"}}
+fig, ax = plt.subplots(1, 2, figsize=(8.4, 3.6), sharey=True)
 for a, side, load in zip(ax, ("inboard", "outboard"), ("piston", "paw")):
     pc.model_plan(side, ax=a)
     a.set_title(f"{side} pad ({load} load)", fontsize=9)
-ax[0].legend(fontsize=6.5, loc="lower left")
-fig.tight_layout()
+ax[0].legend(fontsize=9, loc="lower left")
 plt.show()
 
 # %%
@@ -111,8 +110,8 @@ print(f"baseline solve: {r.result.method}, {r.result.iterations} iterations, {r.
 # the $\mu = 0.4$ case of both pads: 39 (piston) and 38 (paw) nodes in contact, peaks
 # 109.5 N and 123.0 N.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Nodal contact forces at 10 bar over the friction face (thesis Figs 5.5 and 5.6). Left and middle: ours without and with friction; right: the thesis's forces from the Appendix II deck (mu = 0.4; its mu = 0 figures are lost). Crosses: nodes out of contact. Top row: inboard pad, piston load; bottom row: outboard pad, paw load. The disc moves towards larger theta.", "name": "fig-ch5-bars"}}
-fig = plt.figure(figsize=(10.5, 6.2))
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Figs 5.5-5.6 (ours). Nodal contact forces at 10 bar over the friction face (thesis Figs 5.5 and 5.6). Left and middle: ours without and with friction; right: the thesis's forces from the Appendix II deck (mu = 0.4; its mu = 0 figures are lost). Crosses: nodes out of contact. Top row: inboard pad, piston load; bottom row: outboard pad, paw load. The disc moves towards larger theta.", "name": "fig-ch5-bars"}}
+fig = plt.figure(figsize=(8.4, 6.2))
 k = 1
 for side, load in (("inboard", "piston"), ("outboard", "paw")):
     panels = [(ct5.solve(side, 0.0), f"ours, mu = 0"), (ct5.solve(side, 0.4), f"ours, mu = 0.4"),
@@ -121,11 +120,10 @@ for side, load in (("inboard", "piston"), ("outboard", "paw")):
         ax = fig.add_subplot(2, 3, k, projection="3d")
         pc.force_bars(f, zmax=125, title=f"{load}: {title}", ax=ax)
         k += 1
-fig.tight_layout()
 plt.show()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The same forces as a map of the face (N, size and colour), ours at mu = 0.4 beside the thesis's. Under the piston, ours loads the inner and outer edge rows (r = 80.5 and 116.5 mm) much more than the thesis, and the 98.5 and 107.5 mm rows less; under the paw, ours peaks at the trailing finger where the thesis peaks at the leading one.", "name": "fig-ch5-maps"}}
-fig, ax = plt.subplots(2, 2, figsize=(10, 6.4), sharex=True, sharey=True)
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 5.A (ours). The same forces as a map of the face (N, size and colour), ours at mu = 0.4 beside the thesis's. Under the piston, ours loads the inner and outer edge rows (r = 80.5 and 116.5 mm) much more than the thesis, and the 98.5 and 107.5 mm rows less; under the paw, ours peaks at the trailing finger where the thesis peaks at the leading one.", "name": "fig-ch5-maps"}}
+fig, ax = plt.subplots(2, 2, figsize=(8.4, 6.4), sharex=True, sharey=True)
 for i, side in enumerate(("inboard", "outboard")):
     pc.force_map(ct5.solve(side, 0.4), vmax=125, title=f"{side}: ours, mu = 0.4", ax=ax[i, 0])
     pc.force_map(ct5.thesis_forces(side), vmax=125, title=f"{side}: thesis (App. II)", ax=ax[i, 1])
@@ -180,9 +178,8 @@ for side in ("inboard", "outboard"):
                      "implied load centre theta (deg)": m["inferred_load_centre_theta_deg"]})
 pd.DataFrame(rows).round(3)
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(ct5.friction_table())
+# %% tags=["nbval-check-output"]
+ct5.friction_table()
 
 # %% [markdown]
 # ### Node by node against the Appendix II forces
@@ -193,13 +190,12 @@ print(ct5.friction_table())
 # exactly (eq 3.2a); the thesis's piston-pad forces add up to 7.9 N less than the FTOT of
 # its own deck, more than their printed rounding explains (the paw-pad forces balance).
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Our nodal forces against the thesis's (Appendix II), mu = 0.4, 10 bar, one point per friction-face node; the line is equality. Piston: the points well above the line are the inner and outer edge rows (r = 80.5 and 116.5 mm), those well below it mostly the 98.5 mm row and the 42 deg line.", "name": "fig-ch5-scatter"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 5.B (ours). Our nodal forces against the thesis's (Appendix II), mu = 0.4, 10 bar, one point per friction-face node; the line is equality. Piston: the points well above the line are the inner and outer edge rows (r = 80.5 and 116.5 mm), those well below it mostly the 98.5 mm row and the 42 deg line.", "name": "fig-ch5-scatter"}}
 fig, ax = plt.subplots(1, 2, figsize=(8.4, 4))
 for a, side, load in zip(ax, ("inboard", "outboard"), ("piston", "paw")):
     st = ct5.nodewise_stats(side)
     pc.scatter_vs_thesis(ct5.solve(side, 0.4), ct5.thesis_forces(side), ax=a)
     a.set_title(f"{side} ({load}): r = {st['correlation']:.3f}, rms {st['rms_diff_n']:.1f} N", fontsize=9)
-fig.tight_layout()
 plt.show()
 
 # %%
@@ -208,9 +204,8 @@ nw["r_mm"] = (1e3 * nw.pop("r_m")).round(1)
 print("row means of the piston-pad forces (N), mu = 0.4, by radius:")
 print(nw.groupby("r_mm")[["thesis_n", "ours_n"]].mean().round(1).T.to_string())
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(ct5.nodewise_table())
+# %% tags=["nbval-check-output"]
+ct5.nodewise_table()
 
 # %% [markdown]
 # ## 3 Displaced shape and trailing-edge lift (Fig 5.7)
@@ -221,8 +216,8 @@ print(ct5.nodewise_table())
 # ends curl away from the disc symmetrically. The pad is held normal to the disc only by the
 # contact, so its tilt is free: friction tips it onto the leading edge.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Displaced shape of the piston-loaded pad (thesis Fig 5.7), side view of the elements at r >= 104 mm (the outer band and the ears), displacements x 500 (grey: undeformed); the disc face is the black line. Left: mu = 0; right: mu = 0.4. Bottom: gap between each friction-face node and the disc, coloured by radius (mm).", "name": "fig-ch5-displaced"}}
-fig = plt.figure(figsize=(11, 6))
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 5.7 (ours). Displaced shape of the piston-loaded pad (thesis Fig 5.7), side view of the elements at r >= 104 mm (the outer band and the ears), displacements x 500 (grey: undeformed); the disc face is the black line. Left: mu = 0; right: mu = 0.4. Bottom: gap between each friction-face node and the disc, coloured by radius (mm).", "name": "fig-ch5-displaced"}}
+fig = plt.figure(figsize=(8.4, 6))
 for i, mu in enumerate((0.0, 0.4)):
     res = ct5.solve("inboard", mu)
     ax = fig.add_subplot(2, 2, i + 1)
@@ -232,7 +227,6 @@ for i, mu in enumerate((0.0, 0.4)):
     pc.gap_profile(res, ax=ax)
     ax.set_ylim(-0.3, 7)
 fig.colorbar(ax.collections[-1], ax=fig.axes[-1], label="r (mm)")
-fig.tight_layout()
 plt.show()
 
 # %% [markdown]
@@ -257,16 +251,15 @@ plt.show()
 # (`tests/test_contact_variants.py`). A non-uniform gap (a warped pad or disc), a pre-loaded
 # support, or a nonlinear contact stiffness would make the contact patch grow with the load.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Specific reaction force along the outer arc (nodes at r >= 116 mm) for 1, 5 and 10 bar (thesis Fig 5.8). Left: mu = 0 (symmetric); right: mu = 0.4 (shifted to the leading edge). Inset numbers: the trapezoidal area under each curve, N.", "name": "fig-ch5-fig58"}}
-fig, ax = plt.subplots(1, 2, figsize=(10, 3.6), sharey=True)
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 5.8 (ours). Specific reaction force along the outer arc (nodes at r >= 116 mm) for 1, 5 and 10 bar (thesis Fig 5.8). Left: mu = 0 (symmetric); right: mu = 0.4 (shifted to the leading edge). Inset numbers: the trapezoidal area under each curve, N.", "name": "fig-ch5-fig58"}}
+fig, ax = plt.subplots(1, 2, figsize=(8.4, 3.6), sharey=True)
 for a, mu in zip(ax, (0.0, 0.4)):
     res = {p: ct5.solve("inboard", mu, p) for p in (1.0, 5.0, 10.0)}
     pc.specific_force_curves(res, ax=a)
     areas = [float((q.specific_n_per_m * q.distance_m).sum())
              for q in (ct5.specific_reaction_force(res[p]) for p in (1.0, 5.0, 10.0))]
     a.set_title(f"mu = {mu:g}; areas " + ", ".join(f"{v:.0f}" for v in areas) + " N", fontsize=9)
-    a.legend(fontsize=7)
-fig.tight_layout()
+    a.legend(fontsize=9)
 plt.show()
 
 # %%
@@ -276,9 +269,8 @@ for mu in (0.0, 0.4):
     print(f"mu = {mu:g}: contact counts at 1..10 bar = {sorted(set((sw > 0).sum()))}, "
           f"max |F(p) 10/p - F(10 bar)| / max F = {ratio / sw[10.0].max():.0e}")
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(ct5.pressure_table())
+# %% tags=["nbval-check-output"]
+ct5.pressure_table()
 
 # %% [markdown]
 # ## 5 Abutment arrangement (§5.4.3, Table 5.1)
@@ -288,17 +280,15 @@ print(ct5.pressure_table())
 # 3.4 N (3.1 %) and the standard deviations by 1.307 N (3.9 %), trailing-edge abutment
 # highest (Table 5.1).
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Nodal forces for the three abutment arrangements, piston load, mu = 0.4, 10 bar (thesis Fig 5.9).", "name": "fig-ch5-abutments"}}
-fig = plt.figure(figsize=(11, 3.5))
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 5.9 (ours). Nodal forces for the three abutment arrangements, piston load, mu = 0.4, 10 bar (thesis Fig 5.9).", "name": "fig-ch5-abutments"}}
+fig = plt.figure(figsize=(8.4, 3.5))
 for i, ab in enumerate(("leading", "trailing", "both")):
     ax = fig.add_subplot(1, 3, i + 1, projection="3d")
     pc.force_bars(ct5.solve("inboard", 0.4, 10.0, ab), zmax=125, title=f"{ab} abutment", ax=ax)
-fig.tight_layout()
 plt.show()
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(ct5.abutment_table())
+# %% tags=["nbval-check-output"]
+ct5.abutment_table()
 
 # %% [markdown]
 # Ours follows the thesis's ranking (trailing > both > leading for peak and spread), but it
@@ -318,19 +308,18 @@ print(ct5.abutment_table())
 # nodes into contact (43 at 1500 MPa, 39 at 10 000 MPa), lowers the peak and evens out the
 # forces: the standard deviation rises with the modulus, though not linearly (Fig 5.11).
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Nodal forces for the four friction-material moduli, piston load, mu = 0.4, 10 bar, both abutments (thesis Fig 5.10).", "name": "fig-ch5-modulus-bars"}}
-fig = plt.figure(figsize=(11.5, 3.2))
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 5.10 (ours). Nodal forces for the four friction-material moduli, piston load, mu = 0.4, 10 bar, both abutments (thesis Fig 5.10).", "name": "fig-ch5-modulus-bars"}}
+fig = plt.figure(figsize=(8.4, 3.2))
 for i, E in enumerate(ct5.MODULI_PA):
     ax = fig.add_subplot(1, 4, i + 1, projection="3d")
     pc.force_bars(ct5.solve("inboard", 0.4, 10.0, "both", E), zmax=125, title=f"E = {E / 1e6:.0f} MPa", ax=ax)
-fig.tight_layout()
 plt.show()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Standard deviation of the nodal forces (population, 53 nodes) and nodes in contact against the friction-material modulus (thesis Fig 5.11; the thesis's two printed counts as open squares). The thesis's std at 8000 MPa (Table 5.1, both abutments) is the open circle.", "name": "fig-ch5-fig511"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 5.11 (ours). Standard deviation of the nodal forces (population, 53 nodes) and nodes in contact against the friction-material modulus (thesis Fig 5.11; the thesis's two printed counts as open squares). The thesis's std at 8000 MPa (Table 5.1, both abutments) is the open circle.", "name": "fig-ch5-fig511"}}
 E = np.array(ct5.MODULI_PA)
 sums = [ct5.summary(ct5.solve("inboard", 0.4, 10.0, "both", e)) for e in E]
 pub = published(5)["value"]
-fig, ax = plt.subplots(1, 2, figsize=(9, 3.2))
+fig, ax = plt.subplots(1, 2, figsize=(8.4, 3.2))
 ax[0].plot(E / 1e6, [s["std_n"] for s in sums], "o-", label="ours")
 ax[0].plot([8000], [pub["t51_std_both"]], "o", mfc="none", color="C3", label="thesis, Table 5.1")
 ax[0].set(xlabel="friction material modulus (MPa)", ylabel="std of nodal forces (N)")
@@ -340,12 +329,10 @@ ax[1].plot([1500, 10000], [pub["n_modulus_1500"], pub["n_modulus_10000"]], "s", 
            label="thesis, §5.4.4")
 ax[1].set(xlabel="friction material modulus (MPa)", ylabel="nodes in contact")
 ax[1].legend()
-fig.tight_layout()
 plt.show()
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(ct5.modulus_table())
+# %% tags=["nbval-check-output"]
+ct5.modulus_table()
 
 # %% [markdown]
 # ## 7 Variants (labelled; not the faithful model)

@@ -47,11 +47,11 @@ from IPython.display import HTML
 
 from squeal import declared_deviations, load_table, published
 from squeal.chapters.ch6 import appendix as ap
-from squeal.chapters.ch6 import gw, interface_stiffness
+from squeal.chapters.ch6 import gw, interface_stiffness, use_book_style
 from squeal.chapters.ch6 import tables as gt
 
 pd.set_option("display.precision", 4)
-plt.rcParams.update({"figure.dpi": 90, "savefig.dpi": 90, "font.size": 9})
+use_book_style()  # the book style: 100 dpi, >= 9 pt, Okabe-Ito colours, constrained layout
 
 # %% [markdown]
 # ## 1 The Greenwood–Williamson integrals
@@ -72,9 +72,9 @@ plt.rcParams.update({"figure.dpi": 90, "savefig.dpi": 90, "font.size": 9})
 # graphs (Figs 6.6 and 6.7, after Thomas & Sayles); those readings are stored as data and
 # plotted here against the exact curves.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Left: the GW integrals. Middle and right: the two graphs the Appendix I program digitised (points, joined as the program interpolates) against the exact functions (lines). The shaded band is the range of loads the thesis used (1-11 bar on the disc surface).", "name": "fig-ch6-gw-functions"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 6.A (ours). Left: the GW integrals. Middle and right: the two graphs the Appendix I program digitised (points, joined as the program interpolates) against the exact functions (lines). The shaded band is the range of loads the thesis used (1-11 bar on the disc surface).", "name": "fig-ch6-gw-functions"}}
 h = np.linspace(-1.5, 4.5, 301)
-fig, ax = plt.subplots(1, 3, figsize=(11, 3.4))
+fig, ax = plt.subplots(1, 3, figsize=(8.4, 3.4))
 for n in (0, 0.5, 1, 1.5):
     ax[0].semilogy(h, gw.gw_integral(n, h), label=f"$F_{{{n:g}}}$")
 ax[0].set(xlabel="h", ylabel="$F_n(h)$", title="GW integrals (eq 6.20)", ylim=(1e-6, 5))
@@ -97,7 +97,6 @@ ax[2].plot(gr.h, gr.ratio, "o--", color="C3", ms=4, label="Appendix I readings")
 ax[2].axvspan(run.h_graph.min(), run.h_graph.max(), color="0.85")
 ax[2].set(xlabel="h", ylabel="$F_{1/2}/F_{3/2}$", title="Fig 6.7: stiffness ratio")
 ax[2].legend()
-fig.tight_layout()
 plt.show()
 
 # %%
@@ -133,9 +132,8 @@ print(f"at P/c = 1e-5: h_graph - h_exact                 = {ap.appendix_separati
 s = load_table("ch6_surfaces")
 s[["surface", "rms_um", "rms_program_um", "variance_program_um2", "decay_per_mm", "modulus_mpa", "poisson", "yield_mpa"]]
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(gt.inputs_table())
+# %% tags=["nbval-check-output"]
+gt.inputs_table()
 
 # %% [markdown]
 # ## 3 Table 6.2 and the bandwidth discrepancy
@@ -174,8 +172,8 @@ om[["rule", "surface", "omega", "beta_mm", "eta_per_mm2", "c_disc_n", "k_10bar_e
 # %% tags=["hide-input"]
 gt.omega_yield_needed().round(2)
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Bandwidth Omega from the yield strength for both rules (eq 6.30 as printed with E' = 8 GPa; unsquared ratio with the surface's own modulus). Horizontal: the thesis's printed Omega; vertical: the stated yield strengths. Only the unsquared rule meets the printed Omega at the stated yield strengths.", "name": "fig-ch6-omega"}}
-fig, ax = plt.subplots(1, 2, figsize=(10, 3.4))
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 6.B (ours). Bandwidth Omega from the yield strength for both rules (eq 6.30 as printed with E' = 8 GPa; unsquared ratio with the surface's own modulus). Horizontal: the thesis's printed Omega; vertical: the stated yield strengths. Only the unsquared rule meets the printed Omega at the stated yield strengths.", "name": "fig-ch6-omega"}}
+fig, ax = plt.subplots(1, 2, figsize=(8.4, 3.4))
 t2 = load_table("ch6_table6_2").set_index("surface")
 sf = load_table("ch6_surfaces").set_index("surface")
 base = interface_stiffness.thesis_interface()
@@ -188,13 +186,11 @@ for a_, w in zip(ax, ("pad", "disc")):
     a_.axhline(t2.loc[w, "omega"], color="k", ls="--", lw=0.8, label=f"printed Omega = {t2.loc[w, 'omega']:g}")
     a_.axvline(sf.loc[w, "yield_mpa"], color="0.4", ls=":", label=f"stated yield {sf.loc[w, 'yield_mpa']:g} MPa")
     a_.set(xlabel="yield strength (MPa)", ylabel="Omega", title=w)
-    a_.legend(fontsize=7)
-fig.tight_layout()
+    a_.legend(fontsize=9)
 plt.show()
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(gt.table_6_2())
+# %% tags=["nbval-check-output"]
+gt.table_6_2()
 
 # %% [markdown]
 # With eq 6.30 as printed the disc summit radius doubles (0.83 instead of 0.43 mm), the pad's
@@ -240,7 +236,7 @@ fits.round(2).set_index(["path", "fit"])
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 6.12 recomputed. Left: K against line pressure (program path: points; exact functions: line), with eq 6.49, the least-squares line through the origin, and the three single values the thesis quotes. Right: K/P, which falls by 17 % from 1 to 11 bar: K is not proportional to P.", "name": "fig-ch6-fig612"}}
 pub = published(6)
 p = np.linspace(0.5, 11.5, 200)
-fig, ax = plt.subplots(1, 2, figsize=(10.5, 3.6))
+fig, ax = plt.subplots(1, 2, figsize=(8.4, 3.6))
 ax[0].plot(p, interface_stiffness.thesis_contact_stiffness(p) * 1e-6, "k-", label="exact functions")
 ax[0].plot(run.pressure_bar, run.k_graph_n_per_m * 1e-6, "o", color="C3", ms=4, label="program path (Appendix I)")
 ax[0].plot(p, pub.loc["eq649_slope", "value"] * p, "C0--", label="eq 6.49: 47.221 P")
@@ -250,18 +246,16 @@ ax[0].plot(10, pub.loc["k_10bar_fig612", "value"], "s", mfc="none", color="C1", 
 ax[0].plot(pub.loc["p_similar_load", "value"], pub.loc["k_similar_load", "value"], "D", mfc="none", color="C4", ms=6, label="279.9 at 5.7 bar (§6.4.4)")
 ax[0].plot(10, load_table("ch6_table6_4").set_index("case").loc["measured pad", "k_10bar_mn_per_m"], "x", color="k", ms=7, label="481.4 at 10 bar (Table 6.4)")
 ax[0].set(xlabel="line pressure (bar)", ylabel="K (MN/m)", xlim=(0, 11.5), ylim=(0, 580))
-ax[0].legend(fontsize=7)
+ax[0].legend(fontsize=9)
 ax[1].plot(p, interface_stiffness.thesis_contact_stiffness(p) * 1e-6 / p, "k-", label="exact functions")
 ax[1].plot(run.pressure_bar, run.k_graph_n_per_m * 1e-6 / run.pressure_bar, "o", color="C3", ms=4, label="program path")
 ax[1].axhline(pub.loc["eq649_slope", "value"], color="C0", ls="--", label="eq 6.49")
 ax[1].set(xlabel="line pressure (bar)", ylabel="K / P (MN/m per bar)", xlim=(0, 11.5))
-ax[1].legend(fontsize=7)
-fig.tight_layout()
+ax[1].legend(fontsize=9)
 plt.show()
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(gt.load_stiffness_table())
+# %% tags=["nbval-check-output"]
+gt.load_stiffness_table()
 
 # %% [markdown]
 # **Which 10-bar value do our numbers support?** The program path gives 481.4 MN/m at 10 bar
@@ -303,9 +297,8 @@ except ValueError as err:
 # one unit of the last digit. The printed pad density of the measured column, 0.415, is a
 # decimal slip for Table 6.2's 0.0415.
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(gt.table_6_4())
+# %% tags=["nbval-check-output"]
+gt.table_6_4()
 
 # %% [markdown]
 # ## 6 Sensitivity studies: Figs 6.13–6.15
@@ -324,25 +317,23 @@ print(gt.table_6_4())
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Figs 6.13-6.15 recomputed (exact functions, Omega from the materials by the reconstructed rule; points: program path). Left: friction-material modulus at E/sigma_y = 400. Middle: disc materials of Table 6.3. Right: disc rms roughness.", "name": "fig-ch6-sensitivity"}}
 cur = gt.sensitivity_curves()
-fig, ax = plt.subplots(1, 3, figsize=(12, 3.5), sharey=True)
+fig, ax = plt.subplots(1, 3, figsize=(8.4, 3.5), sharey=True)
 for a_, (study, title) in zip(ax, (("fig6.13", "Fig 6.13: pad modulus"), ("fig6.14", "Fig 6.14: disc material"), ("fig6.15", "Fig 6.15: disc rms"))):
     d = cur[cur.study == study]
     for i, (lab, g) in enumerate(d.groupby("label", sort=False)):
         a_.plot(g.pressure_bar, g.k_exact_mn_per_m, "-", color=f"C{i}", label=lab)
         a_.plot(g.pressure_bar, g.k_program_mn_per_m, "o", color=f"C{i}", ms=3)
     a_.set(title=title, xlabel="line pressure (bar)")
-    a_.legend(fontsize=7)
+    a_.legend(fontsize=9)
 ax[0].set_ylabel("K (MN/m)")
-fig.tight_layout()
 plt.show()
 
 # %% tags=["hide-input"]
 at10 = cur[cur.pressure_bar == 10][["study", "label", "beta_pad_mm", "beta_disc_mm", "eta_disc_per_mm2", "k_exact_mn_per_m", "k_program_mn_per_m"]]
 at10.round(4).set_index(["study", "label"])
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(gt.sensitivity_table())
+# %% tags=["nbval-check-output"]
+gt.sensitivity_table()
 
 # %% [markdown]
 # The trends are all reproduced with the reconstructed $\Omega$ rule. With eq 6.30 as printed
@@ -351,7 +342,7 @@ print(gt.sensitivity_table())
 # used the unsquared rule:
 
 # %%
-print(gt.sensitivity_table("eq6.30").to_text(reasons=False))
+gt.sensitivity_table("eq6.30")
 
 # %% [markdown]
 # The 104 MN/m difference is not reproduced (94 MN/m on the program path, 93 exact); the
@@ -378,9 +369,8 @@ print(gt.sensitivity_table("eq6.30").to_text(reasons=False))
 # %% tags=["hide-input"]
 gt.piston_force().round(2)
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(gt.nodal_example())
+# %% tags=["nbval-check-output"]
+gt.nodal_example()
 
 # %% [markdown]
 # The arithmetic of eq 3.3 reproduces 31.3 MN/m from the thesis's own inputs; with our total
@@ -399,8 +389,7 @@ HTML(declared_deviations("6").drop(columns=["chapter"]).to_html(index=False))
 # %% [markdown]
 # ## Summary
 
-# %%
-# NBVAL_CHECK_OUTPUT
+# %% tags=["nbval-check-output"]
 tables = gt.all_tables()
 summary = pd.DataFrame({name: t.counts() for name, t in tables.items()}).T
 summary.loc["total"] = summary.sum()

@@ -41,6 +41,16 @@
 # "real + j f" with f in Hz, whose real part is most likely $\sigma/2\pi$. Real parts are
 # shown as $\sigma/2\pi$ (and compared both ways in Table 7.1). $K_c$, $K_s$ in MN/m.
 
+# %% tags=["parameters"]
+# The page's parameters (papermill's "parameters" cell). Sections 1, 2 and 2b (the model,
+# its solution and its eigenvalues) follow them; Sections 3-10 compare with the thesis and
+# always run at the thesis's parameters (they say so when these differ).
+mu = 0.4               # friction coefficient (thesis §7.2: 0.4)
+kc_mn = 350.0          # total contact stiffness K_c for the single-point studies, MN/m (deck: 350)
+ks_mn = 24.0           # support stiffness K_s per pad, MN/m (§7.2: 24)
+band_hz = [2000.0, 11000.0]  # eigenvalue band, Hz (§7.2: 2-11 kHz)
+components = "reduced"  # "reduced" (Guyan superelements, as the thesis ran) or "full"
+
 # %% tags=["remove-cell"]
 # %matplotlib inline
 import time
@@ -57,12 +67,25 @@ from squeal.chapters.ch7 import tables as st
 
 pd.set_option("display.precision", 1)
 pd.set_option("display.width", 140)
-plt.rcParams.update({"figure.dpi": 72, "savefig.dpi": 72, "font.size": 9})
+ps.use_book_style()  # the book style: 100 dpi, >= 9 pt, Okabe-Ito colours, constrained layout
 TWO_PI = 2 * np.pi
 
 
 def mn(x):
     return np.round(np.asarray(x) / 1e6, 1)
+
+
+THESIS = dict(mu=0.4, kc_mn=350.0, ks_mn=24.0, band_hz=[2000.0, 11000.0], components="reduced")
+PAGE = dict(mu=mu, kc_mn=kc_mn, ks_mn=ks_mn, band_hz=[float(b) for b in band_hz], components=components)
+CHANGED = {k: v for k, v in PAGE.items() if v != THESIS[k]}
+
+
+def thesis_parameters_note():
+    """One line, printed only when the parameters cell differs from the thesis."""
+    if CHANGED:
+        print("Comparison with the thesis: this section runs at the thesis's parameters (mu = 0.4, "
+              "Kc = 350 MN/m, Ks = 24 MN/m, 2-11 kHz, reduced components), not at the page's ("
+              + ", ".join(f"{k} = {v}" for k, v in CHANGED.items()) + ").")
 
 
 # %% [markdown]
@@ -84,13 +107,13 @@ def mn(x):
 # thesis's run; `components='full'` keeps every DOF. Every parameter is an argument.
 
 # %%
-model = coupled_model()
+model = coupled_model(kc=kc_mn * 1e6, ks=ks_mn * 1e6, mu=mu, components=components)
 print(model)
-print("master DOFs per component:", {k: len(v) for k, v in model.component_dofs().items()})
+print("DOFs per component:", {k: len(v) for k, v in model.component_dofs().items()})
 print("full model DOFs per component:",
       {k: len(v) for k, v in coupled_model(components="full").component_dofs().items()})
 k_side = model.pairs.groupby("side")["k_n_per_m"].sum() / 1e6
-print("sum of nodal contact stiffness at Kc = 350 MN/m (MN/m):", k_side.round(2).to_dict())
+print(f"sum of nodal contact stiffness at Kc = {kc_mn:g} MN/m (MN/m):", k_side.round(2).to_dict())
 A = model.K - model.K.T
 Kf = model.options.kc * model.options.mu * model.K_friction_unit
 print("max |K - K^T - (K_f - K_f^T)| / max |K| =",
@@ -142,6 +165,40 @@ pd.DataFrame(rows)
 # threshold is $10^{-6}|s|$).
 
 # %% [markdown]
+# ### 2b The eigenvalues at the page's parameters
+#
+# The model of Section 1 at the parameters cell's $K_c$, μ, $K_s$ and band (at the thesis's
+# values by default: μ = 0.4, $K_c$ = 350 MN/m, $K_s$ = 24 MN/m, 2–11 kHz), solved directly:
+# every mode in the band on the s-plane and the unstable ones listed, and the unstable
+# branches over the thesis's $K_c$ grid at the same μ and $K_s$. This part is exploration,
+# not comparison: the thesis prints no eigenvalue list at $K_c$ = 350 MN/m.
+
+# %%
+s_page, _ = model.complex_modes(fmin_hz=band_hz[0], fmax_hz=band_hz[1], vectors=False)
+unst = s_page[s_page.real > 1e-6 * np.abs(s_page)]
+print(f"eigenvalues at mu = {mu:g}, Kc = {kc_mn:g} MN/m, Ks = {ks_mn:g} MN/m ({components} components), "
+      f"{band_hz[0] / 1e3:g}-{band_hz[1] / 1e3:g} kHz: {len(s_page)} modes, {len(unst)} unstable")
+pd.DataFrame({"f (Hz)": np.round(unst.imag / TWO_PI, 1), "sigma/2pi (1/s)": np.round(unst.real / TWO_PI, 2)})
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 7.A (ours, at the page's parameters). Left: eigenvalues in the band at the parameters cell's Kc, mu and Ks (unstable: vermillion diamonds). Right: frequency of the unstable branches over the thesis's Kc grid at the same mu and Ks (thick where unstable).", "name": "fig-ch7-page-parameters"}}
+sw_page = ca.sweep_kc(ca.THESIS_KC_N_PER_M, model=model)
+ep_page = ca.unstable_episodes(sw_page, band_hz=tuple(band_hz))
+fig, (a0, a1) = plt.subplots(1, 2, figsize=(8.4, 3.4))
+ps.plot_splane(s_page, ax=a0, title=f"Kc = {kc_mn:g} MN/m, mu = {mu:g}", band_hz=tuple(band_hz))
+for i, (_, e) in enumerate(ep_page.iterrows()):
+    g = sw_page.branch(int(e["branch"]))
+    kc_g = g["param"].to_numpy() / 1e6
+    a1.plot(kc_g, g["f_hz"], color="0.7", lw=0.8)
+    a1.plot(np.where(g["unstable"], kc_g, np.nan), np.where(g["unstable"], g["f_hz"], np.nan), lw=3,
+            label=f"{0.5 * (e.f_first_hz + e.f_last_hz):.0f} Hz")
+a1.set_xlabel(r"contact stiffness $K_c$ (MN/m)")
+a1.set_ylabel("frequency (Hz)")
+a1.set_title(f"unstable branches, mu = {mu:g}, Ks = {ks_mn:g} MN/m")
+if len(ep_page):
+    a1.legend(fontsize=9, ncol=2, loc="best")
+plt.show()
+
+# %% [markdown]
 # ## 3 The s-plane at 100, 150 and 200 MN/m (§7.3.1, Figs 7.5–7.6)
 #
 # **Thesis claim.** The lowest $K_c$ with an instability is 100 MN/m, where one mode (A,
@@ -149,26 +206,27 @@ pd.DataFrame(rows)
 # more appear — B (13 + 4799j) and C (60 + 7753j) — and A has grown to 32 + 9063j; at
 # 200 MN/m B has restabilised while A (26 + 9241j) and C (100 + 7954j) remain unstable.
 
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
 # %%
 sw24 = st.thesis_sweep(24.0)
 matches = st.mode_matches(24.0)
 letters = {m: int(e["branch"]) for m, e in matches.items() if e is not None}
 print("our branches matched to the thesis letters:", letters)
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Our eigenvalues in 2-11 kHz at Kc = 100, 150 and 200 MN/m (Ks = 24 MN/m). Unstable modes are red diamonds; the letters mark the branches matched to the thesis's modes.", "name": "fig-ch7-splane"}}
-fig, axs = plt.subplots(1, 3, figsize=(11, 3.8), sharey=True)
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Figs 7.5-7.6 (ours; cf. thesis Figs 7.5-7.6). Our eigenvalues in 2-11 kHz at Kc = 100, 150 and 200 MN/m (Ks = 24 MN/m). Unstable modes are red diamonds; the letters mark the branches matched to the thesis's modes.", "name": "fig-ch7-splane"}}
+fig, axs = plt.subplots(1, 3, figsize=(8.4, 3.8), sharey=True)
 for ax, kc in zip(axs, (100e6, 150e6, 200e6)):
     pt = int(np.argmin(np.abs(sw24.values - kc)))
     s = sw24.result.modes[pt][0]
     g = sw24.table[(sw24.table["point"] == pt) & sw24.table["unstable"]].set_index("branch")
     lab = {m: complex(g.loc[b, "sigma"], g.loc[b, "omega"]) for m, b in letters.items() if b in g.index}
     ps.plot_splane(s, ax=ax, title=f"Kc = {kc / 1e6:.0f} MN/m", labels=lab)
-fig.tight_layout()
 plt.show()
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(st.splane_table())
+# %% tags=["nbval-check-output"]
+st.splane_table()
 
 # %% [markdown]
 # On the as-run model the picture at low $K_c$ is close to the thesis's but shifted by one
@@ -195,9 +253,12 @@ print(st.splane_table())
 # The figure shows the significant episodes (max $\sigma/2\pi \ge$ 10 1/s); the table
 # under it lists all.
 
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
 # %%
 t0 = time.perf_counter()
-fine = {ks: ca.sweep_kc(ca.FINE_KC_N_PER_M, ks=ks * 1e6) for ks in (2.4, 24.0, 240.0)}
+fine = {ks: ca.sweep_kc(ca.FINE_KC_N_PER_M, ks=ks * 1e6, mu=THESIS["mu"]) for ks in (2.4, 24.0, 240.0)}
 fine_ep = {ks: ca.unstable_episodes(sw) for ks, sw in fine.items()}
 t_fine = time.perf_counter() - t0
 
@@ -213,7 +274,7 @@ BOXES = {24.0: dict(A=(100, 250, 8917, 9236), B=(150, 150, 4799, 4799), C=(150, 
          2.4: dict(A=(125, 250, 8977, 9394), C=(200, 600, 7833, 7833), F=(350, 600, 10053, 10053)),
          240.0: dict(G=(200, 250, 3500, 3600), F=(400, 600, 9262, 9496))}
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Ks = 24 MN/m: frequency (top) and real part sigma/2pi (bottom) of our unstable branches and their coalescing partners against Kc (cf. thesis Fig 7.7). Letters: our episodes matched to the thesis modes; grey boxes: the thesis's unstable Kc and frequency ranges.", "name": "fig-ch7-locus-24"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 7.7 (ours). Ks = 24 MN/m: frequency (top) and real part sigma/2pi (bottom) of our unstable branches and their coalescing partners against Kc (cf. thesis Fig 7.7). Letters: our episodes matched to the thesis modes; grey boxes: the thesis's unstable Kc and frequency ranges.", "name": "fig-ch7-locus-24"}}
 ps.plot_root_locus(fine[24.0], fine_ep[24.0], names=named(24.0), thesis_boxes=BOXES[24.0],
                    min_sigma_ansys=st.SIGNIFICANT_SIGMA_ANSYS, title="Ks = 24 MN/m")
 plt.show()
@@ -225,9 +286,8 @@ show = fine_ep[24.0].assign(kc_first=lambda d: mn(d.p_first), kc_last=lambda d: 
 show[["episode", "letter", "kc_first", "kc_last", "f_first_hz", "f_last_hz", "max_sigma_ansys",
       "max_sigma", "kc_at_max"]].round(1)
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(st.table_7_1())
+# %% tags=["nbval-check-output"]
+st.table_7_1()
 
 # %% [markdown]
 # What holds: four of the thesis's six modes are found, each a coalescence of two branches,
@@ -252,19 +312,21 @@ print(st.table_7_1())
 # E and narrows C; at 240 MN/m only G (3.5–3.6 kHz, 200–250 MN/m) and F (9.3–9.5 kHz,
 # 400–600 MN/m) remain, with real parts of at most 40: stiffer supports stabilise.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Root loci for Ks = 2.4 MN/m, as in the previous figure (cf. thesis Fig 7.8).", "name": "fig-ch7-locus-ks2"}}
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 7.8 (ours). Root loci for Ks = 2.4 MN/m, as in the previous figure (cf. thesis Fig 7.8).", "name": "fig-ch7-locus-ks2"}}
 ps.plot_root_locus(fine[2.4], fine_ep[2.4], names=named(2.4), thesis_boxes=BOXES[2.4],
                    min_sigma_ansys=st.SIGNIFICANT_SIGMA_ANSYS, title="Ks = 2.4 MN/m")
 plt.show()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Root loci for Ks = 240 MN/m, as in the previous figures (cf. thesis Fig 7.9).", "name": "fig-ch7-locus-ks240"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 7.9 (ours). Root loci for Ks = 240 MN/m, as in the previous figures (cf. thesis Fig 7.9).", "name": "fig-ch7-locus-ks240"}}
 ps.plot_root_locus(fine[240.0], fine_ep[240.0], names=named(240.0), thesis_boxes=BOXES[240.0],
                    min_sigma_ansys=st.SIGNIFICANT_SIGMA_ANSYS, title="Ks = 240 MN/m")
 plt.show()
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(st.support_table())
+# %% tags=["nbval-check-output"]
+st.support_table()
 
 # %% [markdown]
 # Half of the $K_s$ picture holds. At 240 MN/m the low-$K_c$ modes A, B and C vanish, as in
@@ -291,6 +353,9 @@ print(st.support_table())
 # each matched mode is shown at the thesis's $K_c$ or, where ours is stable there, at its
 # nearest unstable $K_c$.
 
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
 # %% tags=["hide-input"]
 def shape_of(letter, kc_ref):
     sw, b, kc = st.unstable_point(24.0, letter, kc_ref)
@@ -301,7 +366,7 @@ def shape_of(letter, kc_ref):
 SHAPES = {m: shape_of(m, kc) for m, kc in (("A", 150), ("C", 150), ("D", 350), ("E", 500), ("F", 500))
           if matches.get(m) is not None}
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Real shapes of our unstable modes matched to A, C, D, E and F, developed around the disc: transverse displacement of the disc's outer edge and mid-radius and of the pads' friction-face rows against angle (grey: caliper arc). Cf. thesis Figs 7.10-7.15.", "name": "fig-ch7-shapes"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 7.B (ours). Real shapes of our unstable modes matched to A, C, D, E and F, developed around the disc: transverse displacement of the disc's outer edge and mid-radius and of the pads' friction-face rows against angle (grey: caliper arc). Cf. thesis Figs 7.10-7.15.", "name": "fig-ch7-shapes"}}
 fig, axs = plt.subplots(len(SHAPES), 1, figsize=(7.5, 2.5 * len(SHAPES)), sharex=True)
 for ax, (m, (mdl, s, v, kc)) in zip(np.atleast_1d(axs), SHAPES.items()):
     h = ca.disc_harmonics(mdl, v)
@@ -310,17 +375,15 @@ for ax, (m, (mdl, s, v, kc)) in zip(np.atleast_1d(axs), SHAPES.items()):
     if ax is not np.atleast_1d(axs)[-1]:
         ax.set_xlabel("")
         ax.get_legend().remove()
-fig.tight_layout()
 plt.show()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Equal-displacement contours of the real shape of our mode C (cf. thesis Fig 7.19a-c) and mode F (Fig 7.21a-c): disc with the caliper arc (bold lines), outboard and inboard pad back faces (developed, leading edge left). Each panel has its own colour scale.", "name": "fig-ch7-contours"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 7.C (ours). Equal-displacement contours of the real shape of our mode C (cf. thesis Fig 7.19a-c) and mode F (Fig 7.21a-c): disc with the caliper arc (bold lines), outboard and inboard pad back faces (developed, leading edge left). Each panel has its own colour scale.", "name": "fig-ch7-contours"}}
 cf = [m for m in ("C", "F") if m in SHAPES]
-fig, axs = plt.subplots(len(cf), 3, figsize=(10.5, 3.4 * len(cf)), squeeze=False,
+fig, axs = plt.subplots(len(cf), 3, figsize=(8.4, 3.4 * len(cf)), squeeze=False,
                         gridspec_kw=dict(width_ratios=[1.25, 1, 1]))
 for row, m in zip(axs, cf):
     mdl, s, v, kc = SHAPES[m]
     ps.plot_contours(mdl, v, axs=row, title=f"mode {m}: {kc:g} MN/m, {s.imag / TWO_PI:.0f} Hz")
-fig.tight_layout()
 plt.show()
 
 # %% [markdown]
@@ -340,13 +403,12 @@ display_cols
 # %% tags=["hide-input"]
 top.round(2)
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Kinetic-energy share of disc, inboard pad and outboard pad in each of our matched unstable modes.", "name": "fig-ch7-participation"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 7.D (ours). Kinetic-energy share of disc, inboard pad and outboard pad in each of our matched unstable modes.", "name": "fig-ch7-participation"}}
 ps.plot_participation(shares, title="energy shares of the unstable modes")
 plt.show()
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(st.shapes_table())
+# %% tags=["nbval-check-output"]
+st.shapes_table()
 
 # %% [markdown]
 # The disc content agrees for every mode that has a counterpart: A and F are 7-diametral and
@@ -373,7 +435,10 @@ print(st.shapes_table())
 # any real mode and independent of the eigenvector's arbitrary phase. Nodes: 4430 (inboard),
 # 20520 (disc), 14430 (outboard) — the printed 4480/14480 do not exist.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Phase folds of the normal displacements at nodes 4430 / 20520 / 14430 in our mode C against Kc (circles) and the thesis's Table 7.2 recomputed with atan2 (crosses), with our real part (dotted). Cf. thesis Fig 7.16.", "name": "fig-ch7-phase"}}
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 7.16 (ours). Phase folds of the normal displacements at nodes 4430 / 20520 / 14430 in our mode C against Kc (circles) and the thesis's Table 7.2 recomputed with atan2 (crosses), with our real part (dotted). Cf. thesis Fig 7.16.", "name": "fig-ch7-phase"}}
 kcs = np.array([100, 150, 200, 250, 300, 350, 425.0])
 sw_ph = st.thesis_sweep(24.0, st.PHASE_GRID_MN)
 eC = st.mode_matches(24.0, st.PHASE_GRID_MN)["C"]
@@ -384,9 +449,8 @@ th = pd.DataFrame({kc: st.thesis_phase_folds(kc) for kc in kcs}).T.rename(column
 ps.plot_phase(ph, th, title="mode C")
 plt.show()
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(st.phase_table())
+# %% tags=["nbval-check-output"]
+st.phase_table()
 
 # %% [markdown]
 # In our model too the pad–disc phase relations open up only while the mode is unstable (the
@@ -407,7 +471,10 @@ print(st.phase_table())
 # exact GW relation of Chapter 6 (`squeal.thesis_contact_stiffness`, not proportional to
 # pressure) and with the thesis's linear eq 6.49 for comparison.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Line pressure against frequency of our modes C and F (Ks = 24 MN/m; thick: unstable), converted with the exact Chapter 6 relation (solid) and with eq 6.49 (dashed, thin); dashed vertical line: the experimental low-pressure squeal frequency (cf. thesis Fig 7.17).", "name": "fig-ch7-pressure"}}
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 7.17 (ours). Line pressure against frequency of our modes C and F (Ks = 24 MN/m; thick: unstable), converted with the exact Chapter 6 relation (solid) and with eq 6.49 (dashed, thin); dashed vertical line: the experimental low-pressure squeal frequency (cf. thesis Fig 7.17).", "name": "fig-ch7-pressure"}}
 lab24 = named(24.0)
 inv = {v: k for k, v in lab24.items()}
 curves = {}
@@ -444,6 +511,9 @@ for name, d in curves.items():
 # the reduction. The tables below are Table 7.1 and the §7.3.2 comparison on the full model;
 # the effect of every other open reading, one at a time, is on the page {doc}`readings`.
 
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
 # %% tags=["hide-input"]
 def families(ks):
     rows = []
@@ -462,14 +532,12 @@ def families(ks):
 
 families(24.0)
 
-# %%
-# NBVAL_CHECK_OUTPUT
+# %% tags=["nbval-check-output"]
 FULL = st.all_tables("full")
-print(FULL["table_7_1"])
+FULL["table_7_1"]
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(FULL["support"])
+# %% tags=["nbval-check-output"]
+FULL["support"]
 
 # %% [markdown]
 # Both forms find the same four families A, B, C and F at 24 MN/m, and neither finds D, E or
@@ -487,13 +555,21 @@ print(FULL["support"])
 # (right; grey: caliper arc). The nodes drift around the disc — the travelling part of the
 # wave that the hologram freezes.
 
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
 # %% tags=["hide-input", "strip-stored-output"]
 for m in ("C", "F"):
     if m in SHAPES:
         mdl, s, v, kc = SHAPES[m]
         anim = ps.animate_mode(mdl, s, v, frames=20, title=f"mode {m}, Kc = {kc:g} MN/m, "
                                f"{s.imag / TWO_PI:.0f} Hz")
-        display(HTML(anim.to_jshtml()))
+        display(HTML('<figure class="sq-animation">' + ps.animation_html(anim) + "<figcaption>"
+                     f"Animation 7.{'E' if m == 'C' else 'F'} (ours): one cycle of our complex mode {m} at "
+                     f"Kc = {kc:g} MN/m ({s.imag / TWO_PI:.0f} Hz, growth removed; thesis parameters). Left: "
+                     "disc transverse displacement on the disc's own colour scale; right: the disc's outer "
+                     "edge (left axis) and the pads' outer friction-face rows (right axis, the pads' own "
+                     "scale) against angle; grey: caliper arc.</figcaption></figure>"))
 
 # %% [markdown]
 # ## 11 How long it takes

@@ -63,7 +63,7 @@ from squeal.chapters.ch8 import tables as pt
 
 pd.set_option("display.precision", 1)
 pd.set_option("display.width", 140)
-plt.rcParams.update({"figure.dpi": 64, "savefig.dpi": 64, "font.size": 8})
+pp.use_book_style()  # the book style: 100 dpi, >= 9 pt, Okabe-Ito colours, constrained layout
 TWO_PI = 2 * np.pi
 
 
@@ -117,9 +117,8 @@ tables = pt.all_tables(res)
 # μ = 0.4 and the leading-edge-biased contact stiffness; its $K_c$ sweep (Fig 7.7) has five
 # unstable modes.
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(tables["setup"])
+# %% tags=["nbval-check-output"]
+tables["setup"]
 
 # %% [markdown]
 # Every input of the baseline matches the thesis; its outcome does not. On the 50 MN/m grid
@@ -147,21 +146,20 @@ print(tables["setup"])
 # threshold (in this undamped system σ is exactly zero before coalescence and grows like
 # $\sqrt{\mu-\mu_c}$ after it).
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Friction coefficient study at Kc = 300 MN/m (left) and 250 MN/m (right): frequency (top, thick where unstable) and real part sigma/2pi (bottom) of each significant unstable branch and its coalescing partner against mu (cf. thesis Figs 8.1-8.4). Triangles: exact onsets.", "name": "fig-ch8-mu"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Figs 8.1-8.4 (ours). Friction coefficient study at Kc = 300 MN/m (left) and 250 MN/m (right): frequency (top, thick where unstable) and real part sigma/2pi (bottom) of each significant unstable branch and its coalescing partner against mu (cf. thesis Figs 8.1-8.4). Triangles: exact onsets.", "name": "fig-ch8-mu"}}
 fig = pp.plot_loci([res["mu_kc300"], res["mu_kc250"]], titles=["Kc = 300 MN/m", "Kc = 250 MN/m"])
 plt.show()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Real part sigma/2pi of the significant unstable branches against mu at Kc = 300 MN/m, with our exact onsets (solid lines) and the thesis's critical mu of its modes A (0.4-0.5, drawn at 0.45), B (0.5) and C (0.35) (dashed).", "name": "fig-ch8-mu-onsets"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 8.A (ours). Real part sigma/2pi of the significant unstable branches against mu at Kc = 300 MN/m, with our exact onsets (solid lines) and the thesis's critical mu of its modes A (0.4-0.5, drawn at 0.45), B (0.5) and C (0.35) (dashed).", "name": "fig-ch8-mu-onsets"}}
 fig = pp.plot_onsets(res["mu_kc300"], thesis={"A": 0.45, "B": 0.5, "C": 0.35})
 plt.show()
 
-# %%
-# NBVAL_CHECK_OUTPUT
+# %% tags=["nbval-check-output"]
 with pd.option_context("display.precision", 3):
     print(episodes("mu_kc300", ("p_first", "p_onset", "f_onset_hz", "max_sigma_ansys", "p_at_max",
                                 "disc_mode_order")).round(3).to_string())
 print()
-print(tables["mu"])
+display(tables["mu"])
 
 # %% [markdown]
 # At 300 MN/m we find three significant unstable modes, as the thesis does, but they are not
@@ -193,20 +191,19 @@ print(tables["mu"])
 # the unstable $K_c$ ranges narrow, the real parts grow and mode F sets in at 300 instead of
 # 400 MN/m. (Per node and direction our springs are half the per-end value.)
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Root loci for abutment stiffness 0.0024, 2.4 (baseline) and 2400 MN/m per pad end (cf. thesis Figs 8.5, 7.7, 8.6). Grey: the thesis's band of mode F (10.1-10.6 kHz) from its stated onset.", "name": "fig-ch8-abutment"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 8.5 (ours). Root loci for abutment stiffness 0.0024, 2.4 (baseline) and 2400 MN/m per pad end (cf. thesis Figs 8.5, 7.7, 8.6). Grey: the thesis's band of mode F (10.1-10.6 kHz) from its stated onset.", "name": "fig-ch8-abutment"}}
 boxF = {"F": (400, 600, 10100, 10600)}
 fig = pp.plot_loci([res["abutment_low"], res["baseline"], res["abutment_high"]],
                    titles=["0.0024 MN/m per end", "2.4 MN/m (baseline)", "2400 MN/m per end"],
                    boxes=[boxF, boxF, {"F": (300, 600, 10100, 10600)}])
 plt.show()
 
-# %%
-# NBVAL_CHECK_OUTPUT
+# %% tags=["nbval-check-output"]
 for n in ("abutment_low", "abutment_high"):
     print(n)
     print(episodes(n).to_string())
 print()
-print(tables["abutment"])
+display(tables["abutment"])
 
 # %% [markdown]
 # With the abutments softened a thousandfold we find six significant modes (thesis five; our
@@ -238,7 +235,7 @@ print(tables["abutment"])
 # We also run our own Chapter 5 contact forces (μ = 0.4, 10 bar, both abutments) as a fourth
 # distribution; the thesis has no such case.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Root loci for the leading-edge-biased baseline, the uniform and the trailing-edge-biased contact stiffness, and our own Chapter 5 forces (cf. thesis Figs 7.7, 8.7, 8.8). Grey: the thesis's stated Kc ranges at the Table 7.1 frequencies of the lettered modes.", "name": "fig-ch8-distribution"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 8.B (ours). Root loci for the leading-edge-biased baseline, the uniform and the trailing-edge-biased contact stiffness, and our own Chapter 5 forces (cf. thesis Figs 7.7, 8.7, 8.8). Grey: the thesis's stated Kc ranges at the Table 7.1 frequencies of the lettered modes.", "name": "fig-ch8-distribution"}}
 p7 = {m: (pt._ch7_mid_f(m) - 100, pt._ch7_mid_f(m) + 100) for m in "CDEF"}
 fig = pp.plot_loci([res["baseline"], res["uniform"], res["trailing"], res["ch5"]],
                    titles=["leading-edge biased (baseline)", "uniform", "trailing-edge biased",
@@ -248,20 +245,19 @@ fig = pp.plot_loci([res["baseline"], res["uniform"], res["trailing"], res["ch5"]
                           None])
 plt.show()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Largest real part sigma/2pi of each case (ours) and the thesis's largest printed real part where it gives one.", "name": "fig-ch8-maxreal"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 8.C (ours). Largest real part sigma/2pi of each case (ours) and the thesis's largest printed real part where it gives one.", "name": "fig-ch8-maxreal"}}
 order = ["baseline", "uniform", "trailing", "ch5", "abutment_low", "abutment_high", "rigid_pads",
          "almmc", "e8000", "rigid_disc"]
 thesis_max = {"baseline": 107, "uniform": 175, "trailing": 70, "rigid_pads": 42, "rigid_disc": 245}
 fig = pp.plot_max_real_parts({k: res[k].significant()["max_sigma_ansys"].max() for k in order}, thesis_max)
 plt.show()
 
-# %%
-# NBVAL_CHECK_OUTPUT
+# %% tags=["nbval-check-output"]
 for n in ("uniform", "trailing", "ch5"):
     print(n)
     print(episodes(n).to_string())
 print()
-print(tables["distribution"])
+display(tables["distribution"])
 
 # %% [markdown]
 # Uniform contact gives six significant modes against the thesis's three. Its D, C and F all
@@ -293,16 +289,15 @@ print(tables["distribution"])
 # pads therefore stabilise. We multiply both moduli by 10³ (the lowest flexible pad mode moves
 # to about 80 kHz; 10⁹ would only spoil the conditioning — declared `ch7-rigid-pads`).
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Root loci with rigid pads (cf. thesis Fig 8.9; the flexible-pad baseline is the first panel of the distribution figure). Grey: the thesis's two unstable frequencies (Kc not stated).", "name": "fig-ch8-rigid-pads"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 8.9 (ours). Root loci with rigid pads (cf. thesis Fig 8.9; the flexible-pad baseline is the first panel of the distribution figure). Grey: the thesis's two unstable frequencies (Kc not stated).", "name": "fig-ch8-rigid-pads"}}
 fig = pp.plot_loci([res["rigid_pads"]], titles=["rigid pads"],
                    boxes=[{"4227 Hz": (50, 600, 4200, 4250), "6253-6387 Hz": (50, 600, 6253, 6387)}])
 plt.show()
 
-# %%
-# NBVAL_CHECK_OUTPUT
+# %% tags=["nbval-check-output"]
 print(episodes("rigid_pads").to_string())
 print()
-print(tables["rigid_pads"])
+display(tables["rigid_pads"])
 
 # %% [markdown]
 # **Verdict.** Conclusion (xii) holds: with rigid pads no mode is unstable over more than one
@@ -326,24 +321,22 @@ print(tables["rigid_pads"])
 # thesis's tables are exact scalings of its plain disc by $\sqrt{E/\rho}$ with that density,
 # see `ch8-disc-density-evidence`):
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(tables["free_disc"])
+# %% tags=["nbval-check-output"]
+tables["free_disc"]
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Root loci for the Al-MMC disc, the 8000 GPa disc and the rigid disc (cf. thesis Figs 8.10-8.12). Grey: the thesis's rigid-disc bands.", "name": "fig-ch8-material"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Figs 8.10-8.12 (ours). Root loci for the Al-MMC disc, the 8000 GPa disc and the rigid disc (cf. thesis Figs 8.10-8.12). Grey: the thesis's rigid-disc bands.", "name": "fig-ch8-material"}}
 fig = pp.plot_loci([res["almmc"], res["e8000"], res["rigid_disc"]],
                    titles=["Al-MMC (E 120 GPa, rho 2250)", "E = 8000 GPa", "rigid disc (E = 120e3 GPa)"],
                    boxes=[{"thesis": (100, 600, 6950, 7050)}, None,
                           {"1": (50, 600, 5680, 6609), "2": (50, 600, 6975, 7370), "3": (50, 600, 8676, 9419)}])
 plt.show()
 
-# %%
-# NBVAL_CHECK_OUTPUT
+# %% tags=["nbval-check-output"]
 for n in ("almmc", "e8000", "rigid_disc"):
     print(n)
     print(episodes(n).to_string())
 print()
-print(tables["material"])
+display(tables["material"])
 
 # %% [markdown]
 # The free-disc tables are reproduced to within 1.4 %. Coupled, the 8000 GPa disc has three
@@ -381,11 +374,10 @@ print(tables["material"])
 # its antinodes on the slots (lower frequency), the other its nodes. The thesis's own Table 8.4
 # obeys this exactly (4 slots: 2, 4, 6, 8; 5 and 10 slots: 5; 6 slots: 3 and 6; 12 slots: 6).
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(tables["slots"])
+# %% tags=["nbval-check-output"]
+tables["slots"]
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Doublet separation f2 - f1 against the number of slots for orders 2-8: our slotted discs (lines), the thesis's Table 8.4 (circles) and the variant with slots only under the friction face (dotted). Cf. thesis Fig 8.13.", "name": "fig-ch8-splits"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 8.13 (ours). Doublet separation f2 - f1 against the number of slots for orders 2-8: our slotted discs (lines), the thesis's Table 8.4 (circles) and the variant with slots only under the friction face (dotted). Cf. thesis Fig 8.13.", "name": "fig-ch8-splits"}}
 pub = published(8)
 th_split = {}
 for n in pt.SLOT_COUNTS:
@@ -396,7 +388,7 @@ var_split = {n: pt._doublets(n, pt.RUBBING_R_MIN_M) if n else pt._doublets(0) fo
 fig = pp.plot_slot_splits(ours_split, th_split, variant=var_split)
 plt.show()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The two 6D modes of our six-slot disc (slots hatched, inner hat ring not slotted): the lower has its antinodes over the slots, the upper its nodes (cf. thesis Figs 8.14-8.16).", "name": "fig-ch8-slot-modes"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Figs 8.14-8.16 (ours). The two 6D modes of our six-slot disc (slots hatched, inner hat ring not slotted): the lower has its antinodes over the slots, the upper its nodes (cf. thesis Figs 8.14-8.16).", "name": "fig-ch8-slot-modes"}}
 d6 = pm.slotted_disc_model(6)
 f6 = pt._doublets(6).set_index("order").loc[6, ["f1_hz", "f2_hz"]].to_list()
 fig = pp.plot_slotted_modes(d6, f6, titles=[f"lower 6D, {f6[0]:.0f} Hz", f"upper 6D, {f6[1]:.0f} Hz"])
@@ -415,9 +407,8 @@ plt.show()
 # its agreement is a hint about the thesis's model, not independent evidence. The coupled
 # rotation study below keeps the coupled model's slots (every ring of the rubbing annulus).
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(tables["slots_variant"])
+# %% tags=["nbval-check-output"]
+tables["slots_variant"]
 
 # %% [markdown]
 # **Verdict.** The thesis's description of doublet splitting holds and is exactly the symmetry
@@ -445,22 +436,21 @@ print(tables["slots_variant"])
 # puts the slot axes 27° and 33° from the pad centreline (6° sectors cannot be centred on the
 # 30° node line), so our angle $a$ is the thesis's $a + 3°$.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Root loci of the six-slot disc at our rotation angles 0, 12 and 24 deg (25 MN/m grid; cf. thesis Fig 8.17 at 0 deg). Grey: the thesis's M and N ranges at 0 deg near the free 6D doublet.", "name": "fig-ch8-rot-loci"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 8.17 (ours). Root loci of the six-slot disc at our rotation angles 0, 12 and 24 deg (25 MN/m grid; cf. thesis Fig 8.17 at 0 deg). Grey: the thesis's M and N ranges at 0 deg near the free 6D doublet.", "name": "fig-ch8-rot-loci"}}
 fig = pp.plot_loci([res["rot_0"], res["rot_12"], res["rot_24"]],
                    titles=["rotation 0 deg (thesis 3)", "12 deg (thesis 15)", "24 deg (thesis 27)"],
                    boxes=[{"M": (250, 350, 5700, 6000), "N": (375, 450, 6000, 6300)}, None, None])
 plt.show()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Largest real part sigma/2pi over the Kc sweep against the rotation angle: (a) modes M (lower 6D) and N (upper 6D), with the thesis's peak angles as dotted lines of the same colour; (b) modes O (7D) and P (8D), over the sweep and at 550 MN/m (cf. thesis Figs 8.18a/b). Bottom axis: our angle; top axis: the thesis's.", "name": "fig-ch8-rotation"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 8.18 (ours). Largest real part sigma/2pi over the Kc sweep against the rotation angle: (a) modes M (lower 6D) and N (upper 6D), with the thesis's peak angles as dotted lines of the same colour; (b) modes O (7D) and P (8D), over the sweep and at 550 MN/m (cf. thesis Figs 8.18a/b). Bottom axis: our angle; top axis: the thesis's.", "name": "fig-ch8-rotation"}}
 rs = pm.rotation_summary(res)
 fig = pp.plot_rotation(rs, thesis_peaks={"M": [0, 30, 60], "N": [18, 48]})
 plt.show()
 
-# %%
-# NBVAL_CHECK_OUTPUT
+# %% tags=["nbval-check-output"]
 print(rs[["angle_deg", "M", "M_kc", "N", "N_kc", "O", "O_at", "P", "P_at"]].round(1).to_string(index=False))
 print()
-print(tables["rotation"])
+display(tables["rotation"])
 
 # %% [markdown]
 # At our 0° (thesis 3°) the lettered modes are all present but sit at lower $K_c$ than in the
@@ -474,8 +464,7 @@ print(tables["rotation"])
 # N at 3.5°, not at the thesis's 18°: the two members rise and fall together (correlation
 # +0.85) instead of taking turns.
 
-# %%
-# NBVAL_CHECK_OUTPUT
+# %% tags=["nbval-check-output"]
 a = rs[rs["angle_deg"] < 60]
 for lab in "MN":
     pk = (pm.cyclic_peak_deg(a["angle_deg"], a[lab]) + pt.THESIS_ANGLE_OFFSET_DEG) % 30
@@ -510,12 +499,10 @@ with ProcessPoolExecutor(max_workers=2) as ex:
     res_full = pm.run_cases(pm.study_cases(components="full"), executor=ex)
 tables_full = pt.all_tables(res_full)
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(tables_full["mu"])
+# %% tags=["nbval-check-output"]
+tables_full["mu"]
 
-# %%
-# NBVAL_CHECK_OUTPUT
+# %% tags=["nbval-check-output"]
 both = pd.concat({"reduced (primary)": pd.DataFrame({k: t.counts() for k, t in tables.items()}).T,
                   "full": pd.DataFrame({k: t.counts() for k, t in tables_full.items()}).T}, axis=1)
 print(both.to_string())
@@ -542,8 +529,7 @@ print(both.to_string())
 #
 # Status counts of every Chapter 8 comparison on this page (the as-run model):
 
-# %%
-# NBVAL_CHECK_OUTPUT
+# %% tags=["nbval-check-output"]
 summary = pd.DataFrame({k: t.counts() for k, t in tables.items()}).T
 summary.loc["total"] = summary.sum()
 print(summary.to_string())

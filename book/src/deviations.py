@@ -31,7 +31,6 @@ HTML(dev.to_html(index=False))
 # %% [markdown]
 # The ids by chapter (checked by the test suite, so a deviation cannot disappear unnoticed):
 
-# %%
-# NBVAL_CHECK_OUTPUT
+# %% tags=["nbval-check-output"]
 for chapter, ids in dev.groupby("chapter")["id"]:
     print(f"Ch {chapter}: {len(ids)} -- " + ", ".join(sorted(ids)))

@@ -60,8 +60,7 @@ HTML(tab.to_html(index=False))
 # thickness, on both pads) at 57°, the mirror image of node 16; the printed value is the
 # variant. The other three offsets have no such signature and stay as printed.
 
-# %%
-# NBVAL_CHECK_OUTPUT
+# %% tags=["nbval-check-output"]
 for reading in ("literal", "primary", "mirror"):
     un = rd.unpaired_back_face_nodes("inboard", node_reading=reading)
     print(f"{reading:8s}: " + ("none" if un.empty else ", ".join(
@@ -97,8 +96,7 @@ HTML("<p><b>Table 7.1 families at Ks = 24 MN/m (Kc in MN/m)</b></p>" + view[firs
      + "<p><b>Sec 7.3.2 families, Sec 8.3 critical mu, Table 8.4 6D splits (Hz)</b></p>"
      + view[second].to_html(index=False))
 
-# %% tags=["remove-cell"]
-# NBVAL_CHECK_OUTPUT
+# %% tags=["remove-cell", "nbval-check-output"]
 cols = ["reading", "role", "families_ks24", "n_significant_ks24", "A_kc_mn", "B_kc_mn", "C_kc_mn",
         "D_kc_mn", "E_kc_mn", "F_kc_mn", "families_ks2.4", "families_ks240", "mu_crit_min_kc300",
         "split_6d_4slots_hz", "split_6d_6slots_hz", "split_6d_12slots_hz", "error"]

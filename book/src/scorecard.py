@@ -32,11 +32,14 @@
 # tolerance, close factor and why), set before comparing and shared by every chapter; no row
 # sets its own.
 
-# %%
-# NBVAL_CHECK_OUTPUT
+# %% tags=["remove-input"]
+from IPython.display import HTML
 from squeal.chapters.scorecard import scorecard
 
 card = scorecard()
+HTML(card.to_html(index=False, na_rep="\u2014", classes="sq-frame", border=0))
+
+# %% tags=["remove-cell", "nbval-check-output"]
 print(card.to_string(index=False))
 
 # %% [markdown]

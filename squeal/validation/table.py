@@ -40,7 +40,9 @@ the scorecard, the "status counts" line).
 
 from __future__ import annotations
 
+import html
 import math
+import re
 from dataclasses import KW_ONLY, dataclass, field
 from typing import Iterable, Mapping
 
@@ -57,6 +59,7 @@ __all__ = [
     "ComparisonTable",
     "compare",
     "declared_deviations",
+    "short_source",
 ]
 
 #: Status column of a stand-in row (shown, never counted).
@@ -292,14 +295,86 @@ class ComparisonTable:
         out += ["", self.counts_line()]
         return "\n".join(out)
 
+    def text(self, reasons: bool = True) -> str:
+        """The deterministic text form (same as :meth:`to_text`; what nbval checks)."""
+        return self.to_text(reasons)
+
     def __str__(self) -> str:
         return self.to_text()
 
+    def _repr_pretty_(self, p, cycle) -> None:
+        # IPython's text/plain form of a displayed table: the deterministic text that
+        # nbval compares (the book renders the text/html form instead).
+        p.text(self.to_text())
+
     def _repr_html_(self) -> str:
+        """The table as HTML for the book (classes styled by ``book/_static/squeal.css``).
+
+        Quantity with its unit, thesis and our values at the row's significant figures,
+        deviation and tolerance, the status as a labelled badge (class ``sq-status-<word>``)
+        and the thesis source as a short reference (full source in the tooltip); the
+        reason wraps in its own column.  The same cells as :meth:`to_text`.
+        """
         head, body = self._cells()
-        df = pd.DataFrame(body, columns=head)
-        df["reason"] = [r.reason_text for r in self.rows]
-        return f"<p><b>{self.title}</b></p>" + df.to_html(index=False, escape=True)
+        e = html.escape
+        out = ['<div class="sq-table-wrap"><table class="sq-comparison">',
+               f"<caption>{e(self.title)}</caption>",
+               "<thead><tr><th>quantity</th><th>thesis</th><th>ours</th><th>deviation</th>"
+               "<th>tolerance</th><th>status</th><th>source</th><th>reason</th></tr></thead><tbody>"]
+        for r, (q, unit, th, ours, dev, tol, kind, status, source) in zip(self.rows, body):
+            qcell = e(q) + (f' <span class="sq-unit">({e(unit)})</span>' if unit else "")
+            word = status.replace(" ", "-")
+            out.append(
+                f'<tr class="sq-row-{word}"><td class="sq-quantity">{qcell}</td>'
+                f'<td class="sq-num">{e(th)}</td><td class="sq-num">{e(ours)}</td>'
+                f'<td class="sq-num">{e(dev)}</td>'
+                f'<td class="sq-num" title="kind: {e(kind)}">{e(tol)}</td>'
+                f'<td><span class="sq-status sq-status-{word}">{e(status)}</span></td>'
+                f'<td class="sq-source" title="{e(source)}">{e(short_source(source))}</td>'
+                f'<td class="sq-reason">{e(r.reason_text)}</td></tr>')
+        out.append(f'</tbody></table><p class="sq-counts">{e(self.counts_line())}</p></div>')
+        return "".join(out)
+
+
+_REF = re.compile(
+    r"(?P<table>Tables?\s+(?P<tn>[0-9]+\.[0-9]+))"
+    r"|(?P<fig>Figs?\.?\s+(?P<fn>[0-9]+\.[0-9]+[a-z]?))"
+    r"|(?P<sec>§\s*(?P<sn>[0-9]+(?:\.[0-9]+)*))"
+    r"|(?P<eq>eqs?\.?\s+(?P<en>[0-9]+\.[0-9]+))"
+    r"|(?P<app>Appendix\s+(?P<an>[IVX]+))")
+
+
+def short_source(source: str) -> str:
+    """A short reference for a thesis source: ``"Table 7.1 lines 2010-2040"`` -> ``"T7.1"``.
+
+    The first table / figure / section / equation / appendix reference found, as
+    ``T7.1``, ``Fig 8.4``, ``§7.3.2``, ``eq 6.49``, ``App II``, followed by ``+`` when the
+    source names more than that; sources without such a reference are returned cut to
+    16 characters.
+
+    Examples
+    --------
+    >>> short_source("Table 7.1; §7.3.1 line 2300")
+    'T7.1+'
+    >>> short_source("§7.3.2")
+    '§7.3.2'
+    """
+    source = (source or "").strip()
+    m = _REF.search(source)
+    if m is None:
+        return source if len(source) <= 16 else source[:15] + "\u2026"
+    if m["table"]:
+        ref = "T" + m["tn"]
+    elif m["fig"]:
+        ref = "Fig " + m["fn"]
+    elif m["sec"]:
+        ref = "§" + m["sn"]
+    elif m["eq"]:
+        ref = "eq " + m["en"]
+    else:
+        ref = "App " + m["an"]
+    rest = (source[:m.start()] + source[m.end():]).strip(" ;,.")
+    return ref + ("+" if rest else "")
 
 
 def compare(title: str, rows: Iterable[Row | Mapping]) -> ComparisonTable:

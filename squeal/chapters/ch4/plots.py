@@ -19,6 +19,7 @@ import matplotlib.tri as mtri
 import numpy as np
 import pandas as pd
 
+from squeal.chapters.style import book_style, use_book_style  # noqa: F401 (pages call it)
 from squeal.io import deck
 from squeal.thesis.components import DiscModel, PadModel
 
@@ -46,7 +47,7 @@ def _axes(ax, projection=None):
 def _figure(axes, shape=(2, 4)):
     """``(figure, axes)`` of the given axes, or of a new ``shape`` grid if None."""
     if axes is None:
-        fig, axes = plt.subplots(*shape, figsize=(11, 5))
+        fig, axes = plt.subplots(*shape, figsize=(8.4, 5))
         return fig, axes
     return np.ravel(axes)[0].figure, axes
 
@@ -79,11 +80,12 @@ def _contour(ax, tri, w, title, levels):
     cs = ax.tricontourf(tri, w, levels=levels, cmap=_CMAP, extend="both")
     ax.tricontour(tri, w, levels=levels, colors="k", linewidths=0.3)
     ax.tricontour(tri, w, levels=[0.0], colors="k", linewidths=1.4)
-    ax.set_title(title, fontsize=8)
+    ax.set_title(title, fontsize=9)
     ax.set_aspect("equal")
     return cs
 
 
+@book_style()
 def disc_mode_contour(model: DiscModel, shape, title="", levels=None, ax=None):
     """Equal-displacement contours of one disc mode (free-set vector) over the annulus."""
     ax = _axes(ax)
@@ -93,6 +95,7 @@ def disc_mode_contour(model: DiscModel, shape, title="", levels=None, ax=None):
     return ax
 
 
+@book_style()
 def disc_mode_shapes(model: DiscModel, orders=(2, 3, 4, 5, 6, 7, 8), band_hz=(1000.0, 14000.0), axes=None):
     """Fig 4.7: one contour plot per diametral order (the first mode of each doublet)."""
     fig, axes = _figure(axes)
@@ -130,6 +133,7 @@ def pad_triangulation(model: PadModel) -> mtri.Triangulation:
     return mtri.Triangulation(x, 1e3 * r, _split_quads(model.mesh.index_of(_pad_back_face(model))))
 
 
+@book_style()
 def pad_mode_contour(model: PadModel, shape, title="", levels=None, scale="body", ax=None):
     """Equal-displacement contours of one pad mode (free-set vector) over the back face.
 
@@ -149,12 +153,13 @@ def pad_mode_contour(model: PadModel, shape, title="", levels=None, scale="body"
     w = np.zeros_like(f)
     w[used] = f[used] / (m if m > 0 else 1.0)
     _contour(ax, tri, w, title, _levels() if levels is None else levels)
-    ax.set_xlabel("along the pad (mm)", fontsize=7)
-    ax.set_ylabel("r (mm)", fontsize=7)
-    ax.tick_params(labelsize=6)
+    ax.set_xlabel("along the pad (mm)", fontsize=9)
+    ax.set_ylabel("r (mm)", fontsize=9)
+    ax.tick_params(labelsize=9)
     return ax
 
 
+@book_style()
 def pad_mode_shapes(model: PadModel, modes=None, band_hz=(1000.0, 14000.0), titles=None, axes=None):
     """Fig 4.10: contour plots of the pad modes in the band (or of ``modes``), with their labels."""
     fig, axes = _figure(axes)
@@ -171,6 +176,7 @@ def pad_mode_shapes(model: PadModel, modes=None, band_hz=(1000.0, 14000.0), titl
     return fig
 
 
+@book_style()
 def angular_study_plot(study: pd.DataFrame, experiment: pd.Series, thesis: pd.Series | None = None, ax=None):
     """Fig 4.3: frequency of each diametral mode against the angular definition, with the experiment.
 
@@ -186,10 +192,11 @@ def angular_study_plot(study: pd.DataFrame, experiment: pd.Series, thesis: pd.Se
     ax.invert_xaxis()
     ax.set_xlabel("angular definition (deg per segment)")
     ax.set_ylabel("FE - experiment (%)")
-    ax.legend(fontsize=6, ncol=2)
+    ax.legend(fontsize=9, ncol=2)
     return ax
 
 
+@book_style()
 def convergence_plot(study: pd.DataFrame, ax=None):
     """Difference of each diametral frequency from the extrapolated value against the DOF count."""
     ax = _axes(ax)
@@ -203,10 +210,11 @@ def convergence_plot(study: pd.DataFrame, ax=None):
     ax.xaxis.set_minor_formatter(mticker.NullFormatter())
     ax.set_xlabel("free DOFs")
     ax.set_ylabel("FE / extrapolated - 1 (%)")
-    ax.legend(fontsize=6, ncol=2)
+    ax.legend(fontsize=9, ncol=2)
     return ax
 
 
+@book_style()
 def frequency_comparison(labels, series: dict, styles: dict | None = None, reference=None, ax=None):
     """Figs 4.6 / 4.13: frequencies of several models against the mode (categorical x axis).
 
@@ -223,12 +231,12 @@ def frequency_comparison(labels, series: dict, styles: dict | None = None, refer
         st.update(styles.get(name, {}))
         f = np.asarray(f, float)
         ax.plot(x, 1e-3 * f if ref is None else 100 * (f / ref - 1), label=name, **st)
-    ax.set_xticks(x, labels, fontsize=7)
+    ax.set_xticks(x, labels, fontsize=9)
     if ref is None:
         ax.set_ylabel("frequency (kHz)")
     else:
         ax.axhline(0, color="k", lw=0.8)
         ax.set_ylabel("difference from the experiment (%)")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=9)
     return ax

@@ -13,6 +13,7 @@ import numpy as np
 import pandas as pd
 
 from squeal.chapters.ch5.tables import face_coordinates, specific_reaction_force, trailing_edge_gaps
+from squeal.chapters.style import book_style, use_book_style  # noqa: F401 (pages call it)
 from squeal.io import deck
 from squeal.thesis import pad_contact as ct
 from squeal.thesis.pad_contact import ThesisPadContact
@@ -43,6 +44,7 @@ def _side(forces: pd.Series) -> str:
     return "inboard" if int(forces.index[0]) < 10000 else "outboard"
 
 
+@book_style()
 def model_plan(side: str = "inboard", ax=None):
     """Plan view (theta, r) of the pad model: back-face nodes, friction-face nodes, load and ear nodes.
 
@@ -69,6 +71,7 @@ def model_plan(side: str = "inboard", ax=None):
     return ax
 
 
+@book_style()
 def force_bars(forces, *, zmax: float | None = None, title: str | None = None, cmap: str = "viridis",
                width_deg: float = 2.2, depth_mm: float = 3.0, ax=None):
     """3-D bar chart of nodal forces over (theta, r), like thesis Figs 5.5, 5.6, 5.9, 5.10.
@@ -101,6 +104,7 @@ def force_bars(forces, *, zmax: float | None = None, title: str | None = None, c
     return ax
 
 
+@book_style()
 def force_map(forces, *, vmax: float | None = None, cmap: str = "viridis", title: str | None = None,
               annotate: bool = True, ax=None):
     """Nodal forces as coloured discs on the friction face (theta, r); crosses out of contact.
@@ -118,7 +122,7 @@ def force_map(forces, *, vmax: float | None = None, cmap: str = "viridis", title
     ax.scatter(th[~on], r[~on], marker="x", color="0.4", s=18)
     if annotate:
         for t_, r_, F_ in zip(th[on], r[on], F[on]):
-            ax.annotate(f"{F_:.0f}", (t_, r_), textcoords="offset points", xytext=(0, 7), ha="center", fontsize=6)
+            ax.annotate(f"{F_:.0f}", (t_, r_), textcoords="offset points", xytext=(0, 7), ha="center", fontsize=9)
     ax.axvline(30, color="0.7", lw=0.6, ls=":")
     ax.set(xlabel="theta (deg)", ylabel="r (mm)", xlim=(-2, 62), ylim=(77, 121))
     if title:
@@ -126,6 +130,7 @@ def force_map(forces, *, vmax: float | None = None, cmap: str = "viridis", title
     return ax
 
 
+@book_style()
 def scatter_vs_thesis(ours, thesis: pd.Series, *, label: str = "", color=None, ax=None):
     """Our nodal forces against the thesis's (Appendix II), node by node, with the 1:1 line."""
     ax = _axes(ax)
@@ -139,6 +144,7 @@ def scatter_vs_thesis(ours, thesis: pd.Series, *, label: str = "", color=None, a
     return ax
 
 
+@book_style()
 def displaced_shape(result: ThesisPadContact, *, scale: float | None = None, r_min_mm: float | None = None, ax=None):
     """Side view of the pad, undeformed and displaced (magnified), like thesis Fig 5.7.
 
@@ -182,12 +188,13 @@ def displaced_shape(result: ThesisPadContact, *, scale: float | None = None, r_m
     ax.axhline(0, color="k", lw=1.2)
     ax.annotate("", xy=(0.62, 0.06), xytext=(0.38, 0.06), xycoords="axes fraction",
                 arrowprops=dict(arrowstyle="->", color="C3"))
-    ax.text(0.5, 0.09, "disc motion", color="C3", ha="center", transform=ax.transAxes, fontsize=8)
+    ax.text(0.5, 0.09, "disc motion", color="C3", ha="center", transform=ax.transAxes, fontsize=9)
     ax.set(xlabel=f"arc length at r = {rm:.0f} mm (mm)", ylabel="height above disc face (mm)")
     ax.set_title(f"displacements x {scale:.0f}", fontsize=9)
     return ax
 
 
+@book_style()
 def gap_profile(result: ThesisPadContact, *, label: str = "", ax=None):
     """Gap (um) between the friction-face nodes and the disc against theta, coloured by radius."""
     ax = _axes(ax)
@@ -198,6 +205,7 @@ def gap_profile(result: ThesisPadContact, *, label: str = "", ax=None):
     return ax
 
 
+@book_style()
 def specific_force_curves(results, *, cmap: str = "viridis", ax=None):
     """Specific reaction force along the outer arc for several line pressures (thesis Fig 5.8).
 

@@ -8,11 +8,14 @@ ANSYS form) unless stated, K_c in MN/m.
 
 from __future__ import annotations
 
+import re
+
 import matplotlib.pyplot as plt
 import matplotlib.tri as mtri
 import numpy as np
 from matplotlib import animation
 
+from squeal.chapters.style import OKABE_ITO, STABLE, UNSTABLE, book_style, use_book_style  # noqa: F401 (pages call it)
 from squeal.io import deck
 from squeal.thesis import coupled_analysis as ca
 
@@ -22,16 +25,18 @@ __all__ = [
     "plot_contours",
     "plot_mode_shape",
     "animate_mode",
+    "animation_html",
     "plot_phase",
     "plot_pressure_frequency",
     "plot_participation",
 ]
 
 _TWO_PI = 2 * np.pi
-_UNSTABLE = "#c0392b"
-_STABLE = "#2c3e50"
+_UNSTABLE = UNSTABLE
+_STABLE = STABLE
 
 
+@book_style()
 def plot_splane(s, ax=None, title="", band_hz=ca.BAND_HZ, labels=None):
     """Eigenvalues on the s-plane (Figs 7.5-7.6): real part sigma/2pi against frequency.
 
@@ -53,10 +58,11 @@ def plot_splane(s, ax=None, title="", band_hz=ca.BAND_HZ, labels=None):
     ax.set_xlabel(r"real part $\sigma/2\pi$ (1/s)")
     ax.set_ylabel("frequency (Hz)")
     ax.set_title(title, fontsize=10)
-    ax.legend(fontsize=8, loc="lower left")
+    ax.legend(fontsize=9, loc="lower left")
     return fig
 
 
+@book_style()
 def plot_root_locus(sw, episodes=None, names=None, thesis_boxes=None, title="",
                     min_sigma_ansys=0.0):
     """Frequency and real part of each unstable branch and its partner against K_c (Figs 7.7-7.9).
@@ -73,9 +79,9 @@ def plot_root_locus(sw, episodes=None, names=None, thesis_boxes=None, title="",
     for name, (k0, k1, f0, f1) in (thesis_boxes or {}).items():
         ax.add_patch(plt.Rectangle((k0 - 8, f0 - 40), k1 - k0 + 16, f1 - f0 + 80, color="0.85",
                                    zorder=0, lw=0))
-        ax.text(k1 + 12, 0.5 * (f0 + f1), name, fontsize=8, color="0.4", va="center")
+        ax.text(k1 + 12, 0.5 * (f0 + f1), name, fontsize=9, color="0.4", va="center")
     for i, (_, e) in enumerate(ep.iterrows()):
-        c = plt.cm.tab10(i % 10)
+        c = OKABE_ITO[i % len(OKABE_ITO)]
         lab = names.get(int(e["episode"]), f"#{int(e['episode'])}") if names else f"#{int(e['episode'])}"
         for b, lw in ((int(e["branch"]), 1.0), (int(e["partner"]), 0.6)):
             if b < 0:
@@ -95,8 +101,7 @@ def plot_root_locus(sw, episodes=None, names=None, thesis_boxes=None, title="",
     ax2.set_xlabel(r"contact stiffness $K_c$ (MN/m)")
     ax.set_title(title, fontsize=10)
     if len(ep):
-        ax.legend(fontsize=7, loc="upper left", ncol=4)
-    fig.tight_layout()
+        ax.legend(fontsize=9, loc="upper left", ncol=4)
     return fig
 
 
@@ -118,6 +123,7 @@ def _field_w(model, x):
     return np.nan_to_num(f[:, 2])
 
 
+@book_style()
 def plot_contours(model, v, title="", levels=15, arc_deg=ca.CALIPER_ARC_DEG, axs=None):
     """Equal-displacement contours of the real shape (Figs 7.19, 7.21): disc, outboard and inboard pad.
 
@@ -130,7 +136,7 @@ def plot_contours(model, v, title="", levels=15, arc_deg=ca.CALIPER_ARC_DEG, axs
     w = _field_w(model, x)
     own = axs is None
     if own:
-        fig, axs = plt.subplots(1, 3, figsize=(10.5, 3.6), gridspec_kw=dict(width_ratios=[1.25, 1, 1]))
+        fig, axs = plt.subplots(1, 3, figsize=(8.4, 3.6), gridspec_kw=dict(width_ratios=[1.25, 1, 1]))
     fig = axs[0].figure
     pos, tris = _disc_tri(model)
     xy = model.mesh.coords
@@ -158,12 +164,12 @@ def plot_contours(model, v, title="", levels=15, arc_deg=ca.CALIPER_ARC_DEG, axs
         ax.set_yticks([])
     if own:
         fig.suptitle(title, fontsize=10)
-        fig.tight_layout()
     else:
         axs[0].set_ylabel(title, fontsize=9)
     return fig
 
 
+@book_style()
 def plot_mode_shape(model, v, title="", ax=None):
     """Real part of a complex mode, developed around the disc (Figs 7.10-7.15).
 
@@ -201,28 +207,30 @@ def plot_mode_shape(model, v, title="", ax=None):
     ax.set_xlim(0, 360)
     ax.set_xlabel("angle (deg)")
     ax.set_ylabel("w / max |w| shown")
-    ax.legend(fontsize=6, ncol=3, loc="lower right")
+    ax.legend(fontsize=9, ncol=3, loc="lower right")
     ax.set_title(title, fontsize=10)
-    fig.tight_layout()
     return fig
 
 
-def animate_mode(model, s, v, frames=24, title="", dpi=60):
+@book_style()
+def animate_mode(model, s, v, frames=24, title="", dpi=80):
     """One cycle of a complex mode (eq 7.6 without the growth), as a small FuncAnimation.
 
-    Left: disc transverse displacement ``Re(v e^{j omega t})`` (fixed colour
-    scale); right: the same on the outer edge against angle, with both pads'
-    friction-face outer rows.  Use ``anim.to_jshtml()`` in a notebook.
+    Left: disc transverse displacement ``Re(v e^{j omega t})`` on the disc's own colour
+    scale (colorbar; the pads usually move more and would wash the disc out on a
+    shared scale); right: the same on the disc's outer edge (left axis, disc scale)
+    with both pads' friction-face outer rows (right axis, pad scale) against angle.
+    Show it with :func:`animation_html` (an offline player).
     """
     v = np.asarray(v, complex)
     F = np.nan_to_num(model.nodal_field(v, frame="global")[:, 2])
     pos, tris = _disc_tri(model)
     xy = model.mesh.coords
     tri = mtri.Triangulation(xy[:, 0], xy[:, 1], tris)
-    lim = np.abs(F).max()
     r, th, _ = model.mesh.cylindrical()
     dn = model.component_nodes()["disc"]
     dp = model.mesh.index_of(dn)
+    lim = np.abs(F[dp]).max()
     outer = dp[np.isclose(r[dp], r[dp].max())]
     o = outer[np.argsort(np.degrees(th[outer]) % 360)]
     ang = np.degrees(th[o]) % 360
@@ -233,21 +241,28 @@ def animate_mode(model, s, v, frames=24, title="", dpi=60):
         rr = r[p]
         sel = p[np.isclose(rr, rr.max(), atol=1.5e-3)]
         pads[side] = sel[np.argsort(th[sel])]
-    fig, (a0, a1) = plt.subplots(1, 2, figsize=(6.4, 2.9), dpi=dpi,
-                                 gridspec_kw=dict(width_ratios=[1, 1.4]))
+    lim_pad = max(np.abs(F[p]).max() for p in pads.values()) or 1.0
+    fig, (a0, a1) = plt.subplots(1, 2, figsize=(8.4, 3.4), dpi=dpi,
+                                 gridspec_kw=dict(width_ratios=[1, 1.5]))
     a0.set_aspect("equal")
     a0.set_axis_off()
-    line, = a1.plot(ang, np.real(F[o]), color=_STABLE, lw=1.2, label="disc, r = 120 mm")
-    pl = {sd: a1.plot(np.degrees(th[p]) % 360, np.real(F[p]), "o", ms=3, label=f"{sd} pad")[0]
-          for sd, p in pads.items()}
-    a1.set_ylim(-1.05 * lim, 1.05 * lim)
+    sm = plt.cm.ScalarMappable(norm=plt.Normalize(-1.0, 1.0), cmap="RdBu_r")
+    fig.colorbar(sm, ax=a0, shrink=0.8, label="disc w / max |w| (disc)")
+    a1b = a1.twinx()
+    line, = a1.plot(ang, np.real(F[o]) / lim, color=_STABLE, lw=1.4, label="disc, r = 120 mm (left)")
+    pl = {sd: a1b.plot(np.degrees(th[p]) % 360, np.real(F[p]) / lim_pad, "o", ms=3.5, color=c,
+                       label=f"{sd} pad (right)")[0]
+          for (sd, p), c in zip(pads.items(), (OKABE_ITO[1], OKABE_ITO[3]))}
+    a1.set_ylim(-1.05, 1.05)
+    a1b.set_ylim(-1.05, 1.05)
     a1.set_xlim(0, 360)
     a1.set_xlabel("angle (deg)")
-    a1.set_yticks([])
-    a1.legend(fontsize=6, loc="upper right")
+    a1.set_ylabel("disc w / max |w| (disc)")
+    a1b.set_ylabel("pad w / max |w| (pads)")
+    hs = [line, *pl.values()]
+    a1.legend(hs, [h.get_label() for h in hs], fontsize=9, loc="lower right")
     a1.axvspan(30 - ca.CALIPER_ARC_DEG / 2, 30 + ca.CALIPER_ARC_DEG / 2, color="0.9", zorder=0)
-    fig.suptitle(title or f"{s.imag / _TWO_PI:.0f} Hz, sigma/2pi = {s.real / _TWO_PI:.1f} 1/s",
-                 fontsize=9)
+    fig.suptitle(title or f"{s.imag / _TWO_PI:.0f} Hz, sigma/2pi = {s.real / _TWO_PI:.1f} 1/s")
     holder = {}
 
     def draw(k):
@@ -255,10 +270,10 @@ def animate_mode(model, s, v, frames=24, title="", dpi=60):
         wk = np.real(F * ph)
         if "c" in holder:
             holder["c"].remove()
-        holder["c"] = a0.tripcolor(tri, wk, cmap="RdBu_r", vmin=-lim, vmax=lim, shading="gouraud")
-        line.set_ydata(wk[o])
+        holder["c"] = a0.tripcolor(tri, wk / lim, cmap="RdBu_r", vmin=-1.0, vmax=1.0, shading="gouraud")
+        line.set_ydata(wk[o] / lim)
         for sd, p in pads.items():
-            pl[sd].set_ydata(wk[p])
+            pl[sd].set_ydata(wk[p] / lim_pad)
         return [line, holder["c"], *pl.values()]
 
     draw(0)
@@ -267,6 +282,29 @@ def animate_mode(model, s, v, frames=24, title="", dpi=60):
     return anim
 
 
+#: Player buttons of matplotlib's HTML writer (FontAwesome icons) -> plain text glyphs.
+_PLAYER_GLYPHS = {"fa-minus": "\u2212", "fa-fast-backward": "|\u25c0", "fa-step-backward": "\u25c0|",
+                  "fa-play fa-flip-horizontal": "\u25c0", "fa-pause": "\u275a\u275a", "fa-play": "\u25b6",
+                  "fa-step-forward": "|\u25b6", "fa-fast-forward": "\u25b6|", "fa-plus": "+"}
+
+
+def animation_html(anim) -> str:
+    """``anim.to_jshtml()`` made offline: no stylesheet from a CDN, text glyphs for the icons.
+
+    matplotlib's player links the FontAwesome stylesheet from a CDN for its button
+    icons; a book read offline would show empty buttons.  The link is removed and
+    each icon replaced by a Unicode glyph (the buttons keep their handlers).
+    """
+    html = anim.to_jshtml()
+    html = re.sub(r'<link rel="stylesheet"\s+href="https?://[^"]*"\s*/?>', "", html)
+    for cls, glyph in _PLAYER_GLYPHS.items():
+        html = html.replace(f'<i class="fa {cls}"></i>', glyph)
+    if re.search(r'(?:href|src)="https?://', html) or "fa fa-" in html:
+        raise RuntimeError("animation_html: the matplotlib player still references online assets")
+    return html
+
+
+@book_style()
 def plot_phase(ph, thesis=None, ax=None, title=""):
     """Phase folds of the normal displacements and the real part against K_c (Fig 7.16).
 
@@ -287,12 +325,12 @@ def plot_phase(ph, thesis=None, ax=None, title=""):
     ax2 = ax.twinx()
     ax2.plot(kc, ph["sigma_ansys"], "k:", lw=1.5, label=r"ours: $\sigma/2\pi$")
     ax2.set_ylabel(r"real part $\sigma/2\pi$ (1/s), dotted")
-    ax.legend(fontsize=7, loc="upper left", ncol=2)
+    ax.legend(fontsize=9, loc="upper left", ncol=2)
     ax.set_title(title, fontsize=10)
-    fig.tight_layout()
     return fig
 
 
+@book_style()
 def plot_pressure_frequency(curves, experiment=None, ax=None, title=""):
     """Line pressure against frequency of unstable modes (Fig 7.17).
 
@@ -306,15 +344,15 @@ def plot_pressure_frequency(curves, experiment=None, ax=None, title=""):
         ax.plot(u["f_hz"], u["p_bar"], "o-", color=f"C{i}", ms=3, lw=2, label=f"{name} (unstable)")
     for j, (lab, f) in enumerate((experiment or {}).items()):
         ax.axvline(f, color="k", ls="--", lw=1)
-        ax.text(f, ax.get_ylim()[1] * 0.95, " " + lab, fontsize=7, va="top")
+        ax.text(f, ax.get_ylim()[1] * 0.95, " " + lab, fontsize=9, va="top")
     ax.set_xlabel("frequency (Hz)")
     ax.set_ylabel("line pressure (bar)")
-    ax.legend(fontsize=7, loc="lower right")
+    ax.legend(fontsize=9, loc="lower right")
     ax.set_title(title, fontsize=10)
-    fig.tight_layout()
     return fig
 
 
+@book_style()
 def plot_participation(shares, ax=None, title=""):
     """Stacked bars of the kinetic-energy share of disc / inboard / outboard per mode.
 
@@ -327,7 +365,6 @@ def plot_participation(shares, ax=None, title=""):
         bottom += shares[c].to_numpy()
     ax.set_ylabel("kinetic-energy share")
     ax.set_ylim(0, 1)
-    ax.legend(fontsize=7, ncol=3, loc="upper center", bbox_to_anchor=(0.5, 1.18))
+    ax.legend(fontsize=9, ncol=3, loc="upper center", bbox_to_anchor=(0.5, 1.18))
     ax.set_title(title, fontsize=10, pad=22)
-    fig.tight_layout()
     return fig

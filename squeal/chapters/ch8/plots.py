@@ -12,6 +12,7 @@ import matplotlib.pyplot as plt
 import matplotlib.tri as mtri
 import numpy as np
 
+from squeal.chapters.style import OKABE_ITO, book_style, use_book_style  # noqa: F401 (pages call it)
 from squeal.thesis.components import disc_thickness_m
 
 __all__ = [
@@ -37,9 +38,9 @@ def _draw_locus(res, ax, ax2, boxes=None, names=None, min_sigma_ansys=10.0, onse
         dx = 0.015 * (res.values.max() - res.values.min()) * sc
         ax.add_patch(plt.Rectangle((x0 - dx, f0 - 40), x1 - x0 + 2 * dx, f1 - f0 + 80, color=_GREY,
                                    zorder=0, lw=0))
-        ax.text(x0, f1 + 60, name, fontsize=7, color="0.35", va="bottom")
+        ax.text(x0, f1 + 60, name, fontsize=9, color="0.35", va="bottom")
     for i, (_, e) in enumerate(ep.iterrows()):
-        c = plt.cm.tab10(i % 10)
+        c = OKABE_ITO[i % len(OKABE_ITO)]
         fmid = 0.5 * (e["f_first_hz"] + e["f_last_hz"]) / 1e3
         lab = (names or {}).get(int(e["episode"]), f"{fmid:.1f} kHz")
         for b, lw in ((int(e["branch"]), 1.0), (int(e["partner"]), 0.6)):
@@ -59,9 +60,10 @@ def _draw_locus(res, ax, ax2, boxes=None, names=None, min_sigma_ansys=10.0, onse
     ax2.axhline(0, color="0.6", lw=0.6)
     ax2.set_xlabel(xlabel)
     if len(ep):
-        ax.legend(fontsize=6, loc="lower right", ncol=2, handlelength=1.2, framealpha=0.8)
+        ax.legend(fontsize=9, loc="lower right", ncol=2, handlelength=1.2, framealpha=0.8)
 
 
+@book_style()
 def plot_loci(results, titles=None, boxes=None, names=None, min_sigma_ansys=10.0, ylim=(2000, 11000)):
     """Root loci of several cases side by side (Figs 8.1-8.12, 8.17 in the Fig 7.7 style).
 
@@ -80,10 +82,10 @@ def plot_loci(results, titles=None, boxes=None, names=None, min_sigma_ansys=10.0
                     min_sigma_ansys)
         axs[0, j].set_title((titles or [res.name] * n)[j], fontsize=9)
         axs[0, j].set_ylim(*ylim)
-    fig.tight_layout()
     return fig
 
 
+@book_style()
 def plot_onsets(res, thesis=None, ax=None):
     """sigma/2pi of the significant episodes against mu near their onsets (Figs 8.1-8.3).
 
@@ -92,22 +94,26 @@ def plot_onsets(res, thesis=None, ax=None):
     fig, ax = (ax.figure, ax) if ax is not None else plt.subplots(figsize=(5.6, 2.8))
     ep = res.significant()
     for i, (_, e) in enumerate(ep.iterrows()):
-        c = plt.cm.tab10(i % 10)
+        c = OKABE_ITO[i % len(OKABE_ITO)]
         g = res.branch(int(e["branch"]))
         ax.plot(g["param"], g["sigma_ansys"], "o-", color=c, ms=3, lw=1,
                 label=f"{0.5 * (e['f_first_hz'] + e['f_last_hz']):.0f} Hz, onset {e['p_onset']:.3f}")
         if np.isfinite(e["p_onset"]):
             ax.axvline(e["p_onset"], color=c, lw=0.8)
-    for lab, mu in (thesis or {}).items():
+    y0, y1 = ax.get_ylim()
+    for k, (lab, mu) in enumerate(sorted((thesis or {}).items(), key=lambda x: x[1])):
         ax.axvline(mu, color="0.4", ls="--", lw=0.8)
-        ax.text(mu, ax.get_ylim()[1] * 0.95, f" thesis {lab}", fontsize=7, color="0.3", va="top")
+        # staggered heights: onsets a few hundredths apart must not print on top of each other
+        ax.text(mu, y1 - (0.06 + 0.11 * (k % 3)) * (y1 - y0), f" thesis {lab}", fontsize=9, color="0.3",
+                va="top", bbox=dict(facecolor="white", edgecolor="none", alpha=0.8, pad=0.5))
     ax.axhline(0, color="0.6", lw=0.6)
     ax.set_xlabel(r"friction coefficient $\mu$")
     ax.set_ylabel(r"$\sigma/2\pi$ (1/s)")
-    ax.legend(fontsize=7, loc="upper left")
+    ax.legend(fontsize=9, loc="upper left")
     return fig
 
 
+@book_style()
 def plot_slot_splits(ours: dict, thesis: dict, orders=range(2, 9), variant: dict | None = None):
     """Doublet separation f2 - f1 against the number of slots for each order (Fig 8.13).
 
@@ -117,7 +123,7 @@ def plot_slot_splits(ours: dict, thesis: dict, orders=range(2, 9), variant: dict
     fig, ax = plt.subplots(figsize=(7.0, 3.4))
     ns = sorted(ours)
     for i, k in enumerate(orders):
-        c = plt.cm.tab10(i % 10)
+        c = OKABE_ITO[i % len(OKABE_ITO)]
         y = [float(ours[n].set_index("order").loc[k, "split_hz"]) for n in ns]
         yt = [float(thesis[n].set_index("order").loc[k, "split_hz"]) for n in ns]
         ax.plot(ns, y, "-", color=c, lw=1.2, label=f"{k}D")
@@ -128,12 +134,12 @@ def plot_slot_splits(ours: dict, thesis: dict, orders=range(2, 9), variant: dict
     ax.set_xlabel("number of slots")
     ax.set_ylabel("f2 - f1 (Hz)")
     ax.set_xticks(ns)
-    ax.legend(fontsize=7, ncol=1, title="lines: ours\ncircles: thesis" + ("\ndotted: variant" if variant else ""),
+    ax.legend(fontsize=9, ncol=1, title="lines: ours\ncircles: thesis" + ("\ndotted: variant" if variant else ""),
               title_fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
-    fig.tight_layout()
     return fig
 
 
+@book_style()
 def plot_slotted_modes(disc, freqs_hz, slots=6, titles=None, levels=15):
     """Equal-displacement contours of free slotted-disc modes with the slots shaded (Figs 8.14-8.16)."""
     n = len(freqs_hz)
@@ -159,10 +165,10 @@ def plot_slotted_modes(disc, freqs_hz, slots=6, titles=None, levels=15):
         ax.set_xticks([])
         ax.set_yticks([])
         ax.set_title((titles or [f"{md.freq_hz[k]:.0f} Hz"] * n)[j], fontsize=9)
-    fig.tight_layout()
     return fig
 
 
+@book_style()
 def plot_rotation(rs, thesis_peaks=None, offset_deg=3.0):
     """Max real part of M, N (a) and O, P (b) against the rotation angle (Figs 8.18a/b).
 
@@ -184,13 +190,13 @@ def plot_rotation(rs, thesis_peaks=None, offset_deg=3.0):
         ax.set_ylabel(r"max $\sigma/2\pi$ (1/s)")
         ax.set_xticks(range(0, 61, 12))
         ax.set_title(t, fontsize=9)
-        ax.legend(fontsize=7)
+        ax.legend(fontsize=9)
         top = ax.secondary_xaxis("top", functions=(lambda v: v + offset_deg, lambda v: v - offset_deg))
-        top.set_xlabel("thesis angle (deg)", fontsize=8)
-    fig.tight_layout()
+        top.set_xlabel("thesis angle (deg)", fontsize=9)
     return fig
 
 
+@book_style()
 def plot_max_real_parts(rows, thesis=None):
     """Bar chart of the largest real part of each case (sigma/2pi) with the thesis's values.
 
@@ -203,8 +209,7 @@ def plot_max_real_parts(rows, thesis=None):
     th = [np.nan if (thesis or {}).get(k) is None else thesis[k] for k in labels]
     ax.bar(x + 0.18, th, 0.36, color="#bdc3c7", label="thesis")
     ax.set_xticks(x)
-    ax.set_xticklabels(labels, rotation=20, fontsize=8, ha="right")
+    ax.set_xticklabels(labels, rotation=20, fontsize=9, ha="right")
     ax.set_ylabel(r"largest $\sigma/2\pi$ (1/s)")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
+    ax.legend(fontsize=9)
     return fig
