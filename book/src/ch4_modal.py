@@ -40,11 +40,20 @@
 # percentage points on a relative difference from the experiment, exact for counts and
 # yes/no claims.
 
+# %% tags=["parameters"]
+# The page's parameters (papermill's "parameters" cell). Section 1b (the models at these
+# parameters) follows them; Sections 2-8 compare with the thesis and always use its mesh,
+# band and pad (they say so when these differ).
+n_segments = 60              # disc segments around the circumference (§4.3.1: 60 of 6 deg)
+band_hz = [1000.0, 14000.0]  # modal band, Hz (§4.3.2, §4.4.2: 1-14 kHz)
+pad_side = "inboard"         # pad deck: "inboard" (SUBPAD1) or "outboard" (SUBPAD2)
+
 # %% tags=["remove-cell"]
 # %matplotlib inline
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
+from IPython.display import Markdown
 
 from squeal import ccx_available, declared_deviations
 from squeal.chapters.ch4 import plots as pm
@@ -56,6 +65,18 @@ pm.use_book_style()  # the book style: 100 dpi, >= 9 pt, Okabe-Ito colours, cons
 disc = mt.thesis_disc()
 pad = mt.thesis_pad()
 exp = mt._exp_series()
+
+
+THESIS = dict(n_segments=60, band_hz=[1000.0, 14000.0], pad_side="inboard")
+PAGE = dict(n_segments=n_segments, band_hz=[float(b) for b in band_hz], pad_side=pad_side)
+CHANGED = {k: v for k, v in PAGE.items() if v != THESIS[k]}
+
+
+def thesis_parameters_note():
+    """One line, printed only when the parameters cell differs from the thesis."""
+    if CHANGED:
+        print("Comparison with the thesis: this section runs at the thesis's parameters (60 disc segments, 1-14 kHz, inboard pad), "
+              "not at the page's (" + ", ".join(f"{k} = {v}" for k, v in CHANGED.items()) + ").")
 
 # %% [markdown]
 # ## 1 The models
@@ -81,6 +102,25 @@ dev = declared_deviations("4")
 dev[["id", "item", "thesis", "replication", "effect"]]
 
 # %% [markdown]
+# ### 1b The models at the page's parameters
+#
+# The disc with the parameters cell's number of segments (the thesis mesh's radii) and the
+# chosen pad, solved in the chosen band (by default the thesis's: 60 segments, 1–14 kHz,
+# the inboard pad). Exploration, not comparison: the sections after this one use the
+# thesis's mesh, band and pad.
+
+# %%
+disc_page = mt.thesis_disc(n_segments=n_segments)
+pad_page = mt.thesis_pad(side=pad_side)
+print(f"disc, {n_segments} segments: {disc_page.n_dof} DOFs; {pad_side} pad: {pad_page.n_dof} DOFs; "
+      f"band {band_hz[0]:g}-{band_hz[1]:g} Hz")
+f_page = mt.diametral_frequencies(disc_page, band_hz=tuple(band_hz))
+pad_feat = pad_page.mode_features(*band_hz)
+display(pd.DataFrame({"order": [f"{n}D" for n in f_page.index], "disc frequency (Hz)": f_page.round(1).to_numpy()}
+                     ).set_index("order").T)
+pad_feat[["label", "freq_hz"]].round(1).set_index("label").T
+
+# %% [markdown]
 # ## 2 The disc on the thesis mesh (§4.3.2, Fig 4.7)
 #
 # **Thesis.** Seven diametral modes lie in 1–14 kHz, from the 2nd (1145 Hz) to the 8th
@@ -90,6 +130,9 @@ dev[["id", "item", "thesis", "replication", "effect"]]
 # **Ours.** The same mesh, classified by the circumferential Fourier content of the transverse
 # displacement ring by ring (`squeal.solve.modal.disc_mode_order`): the frequency of nD is the
 # lowest doublet with n nodal diameters and no nodal circle.
+
+# %% tags=["remove-input"]
+thesis_parameters_note()
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.7 (ours). Equal-displacement contours of the transverse displacement of the diametral modes 2D-8D on the thesis mesh (one mode of each doublet, scaled to a largest magnitude of 1). The heavy lines are the nodal lines (the thesis's lines marked E): 2n of them, equally spaced, as in Fig 4.7.", "name": "fig-ch4-disc-modes"}}
 fig, axes = plt.subplots(2, 4, figsize=(8.4, 4.6))
@@ -121,6 +164,9 @@ mt.disc_reduced_table()
 # **Ours.** The same study, and a second one that refines both directions together well beyond
 # the thesis (each deck ring split in q, 60 q segments, up to q = 4: 1.5°, 20 rings, 29 520
 # DOFs), with a Richardson extrapolation from the two finest meshes.
+
+# %% tags=["remove-input"]
+thesis_parameters_note()
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.3 (ours). Left: difference of each diametral frequency from the experiment (Table 4.2) against the angular definition, four elements across the rubbing surface (the study of Fig 4.3); crosses: the thesis's 6 degree values. Right: difference from the extrapolated frequency against the number of DOFs when both directions are refined (q = 1, 2, 4); the dashed line is the O(h^2) rate.", "name": "fig-ch4-angular"}}
 fig, (a1, a2) = plt.subplots(1, 2, figsize=(8.4, 3.2))
@@ -170,6 +216,9 @@ mt.convergence_table()
 # 5 %. The thesis attributes the low-order errors to the boundary model, and finds that a
 # full brick model of the disc with its top hat (1380 bricks) reduces the 8D error to 253 Hz
 # (2.38 %).
+
+# %% tags=["remove-input"]
+thesis_parameters_note()
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.6 (ours). Diametral frequencies against the experiment (Table 4.2), as in Fig 4.6: the thesis's simplified model, ours on the same mesh, ours converged, and the pinned and clamped limits of the inner edge on the thesis mesh.", "name": "fig-ch4-disc-exp"}}
 var = mt.disc_variants()
@@ -228,6 +277,9 @@ var.round(1)
 # is why they are excluded from the bending/twisting decision and only count nodal lines.
 # The rule's quantities for our full model:
 
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
 # %% tags=["hide-input"]
 mt.pad_modes("full").round(2)
 
@@ -250,6 +302,9 @@ plt.show()
 # printed 60° stiffens B2 by 3.8 % and B3 by 5.4 %).
 # Since the thesis solved the pad reduced onto the deck's masters, the like-for-like
 # comparison is with our Guyan reduction onto the same 247 master DOFs:
+
+# %% tags=["remove-input"]
+thesis_parameters_note()
 
 # %% tags=["hide-input"]
 mt.pad_pairing().round(1)
@@ -332,6 +387,9 @@ mt.pad_variants().round(0)
 # (201 s real time) with the reduced Householder method; the full brick disc, 1380 elements
 # and 25 920 DOFs, took 8124.5 s of CPU (5 h 28 min) with subspace iteration.
 
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
 # %% tags=["hide-input"]
 mt.problem_sizes()
 
@@ -343,7 +401,7 @@ mt.sizes_table()
 # on the machine). `benchmarks/bench_modal.py` measures the same solves.
 
 # %% tags=["hide-input"]
-mt.solve_timings(repeats=3).round(3)
+mt.solve_timings(repeats=3).round(3).astype(object).fillna("\u2014")  # no thesis value: a dash
 
 # %% [markdown]
 # ## CalculiX cross-check
@@ -352,19 +410,24 @@ mt.solve_timings(repeats=3).round(3)
 # wedges) through `squeal.io.export`, solved by `ccx` if it is installed (this cell is not
 # checked: a build machine may lack CalculiX). CalculiX expands S4 into one layer of 3-D
 # incompatible-mode bricks, so its disc includes the transverse shear that our Kirchhoff
-# shell and STIF63 leave out. Its diametral frequencies come out 4–9 % below ours, the gap
-# growing with the order as shear would make it; but the gap is already 4 % in 2D, where
-# shear is negligible, so part of it is how the expanded layer carries the pinned edge — a
-# cross-check of the trend, not of the digits. Its pad modes lie 1–5 % below ours (MAC ≥ 0.9
-# for every pair), the stiffer ones (B3, B4) most.
+# shell and STIF63 leave out. What the comparison shows is written from the run below.
 
 # %% tags=["hide-input"]
 if ccx_available():
     cc = mt.calculix_crosscheck()
     display(cc["disc"].round(1))
     display(cc["pad"].round(3))
+    dd, dp = cc["disc"]["diff_pct"].dropna(), cc["pad"]["diff_pct"]
+    display(Markdown(
+        f"CalculiX's diametral frequencies differ from ours by {dd.min():+.1f} to {dd.max():+.1f} % "
+        f"(2D {dd.iloc[0]:+.1f} %, 8D {dd.iloc[-1]:+.1f} %). A gap growing with the order is what the "
+        "transverse shear of the expanded brick layer would give; a gap already present in 2D, where "
+        "shear is negligible, points to how the expanded layer carries the pinned edge: a cross-check "
+        f"of the trend, not of the digits. Its pad modes differ from ours by {dp.min():+.1f} to "
+        f"{dp.max():+.1f} % (MAC {cc['pad']['mac'].min():.2f} or more for every pair)."))
 else:
-    print("ccx not on PATH: cross-check skipped")
+    display(Markdown("CalculiX (`ccx`) is not installed on the machine that built this page, so the "
+                     "cross-check was not run here and no CalculiX numbers are quoted."))
 
 # %% [markdown]
 # ## 8 What differs and why
@@ -390,3 +453,6 @@ else:
 #   8950 Hz instead of Table 4.3's 8770 Hz, and Table 4.3 and §4.5.2 disagree on T2b
 #   (9667 / 10 595 Hz).
 # * **Not rebuilt.** The full brick disc (Fig 4.1's top-hat geometry is lost with the figure).
+# %% tags=["remove-input"]
+thesis_parameters_note()
+

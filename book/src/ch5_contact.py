@@ -41,6 +41,15 @@
 # the peak for the node-by-node symmetry of the frictionless case, 1 percentage point for
 # differences between abutment cases, exact for the yes/no claims.
 
+# %% tags=["parameters"]
+# The page's parameters (papermill's "parameters" cell). Section 1b (the contact solution at
+# these parameters) follows them; Sections 2-8 compare with the thesis and always use its
+# load cases (they say so when these differ).
+mu = 0.4              # friction coefficient (§5.2.3: 0 and 0.4)
+pressure_bar = 10.0   # line pressure, bar (§5.4.1: 10)
+side = "inboard"      # "inboard" (piston-loaded) or "outboard" (paw-loaded) pad
+abutment = "both"     # "both", "leading" or "trailing" abutment held (§5.4.3)
+
 # %% tags=["remove-cell"]
 # %matplotlib inline
 import matplotlib.pyplot as plt
@@ -55,6 +64,18 @@ from squeal.chapters.ch5 import tables as ct5
 pd.set_option("display.precision", 3)
 pd.set_option("display.max_colwidth", None)
 pc.use_book_style()  # the book style: 100 dpi, >= 9 pt, Okabe-Ito colours, constrained layout
+
+
+THESIS = dict(mu=0.4, pressure_bar=10.0, side="inboard", abutment="both")
+PAGE = dict(mu=mu, pressure_bar=pressure_bar, side=side, abutment=abutment)
+CHANGED = {k: v for k, v in PAGE.items() if v != THESIS[k]}
+
+
+def thesis_parameters_note():
+    """One line, printed only when the parameters cell differs from the thesis."""
+    if CHANGED:
+        print("Comparison with the thesis: this section runs at the thesis's parameters (mu = 0.4, 10 bar, inboard pad, both abutments), "
+              "not at the page's (" + ", ".join(f"{k} = {v}" for k, v in CHANGED.items()) + ").")
 
 # %% [markdown]
 # ## 1 The model
@@ -99,6 +120,21 @@ print(f"baseline solve: {r.result.method}, {r.result.iterations} iterations, {r.
       f"held by contact alone, complementarity residual {r.result.complementarity_residual:.0e}")
 
 # %% [markdown]
+# ### 1b The contact solution at the page's parameters
+#
+# The pad, friction coefficient, line pressure and abutment case of the parameters cell (by
+# default the thesis's baseline: inboard pad, μ = 0.4, 10 bar, both abutments). Exploration,
+# not comparison: the sections after this one use the thesis's load cases.
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 5.C (ours, at the page's parameters). Nodal contact forces over the friction face for the parameters cell's pad, mu, line pressure and abutment case.", "name": "fig-ch5-page-parameters"}}
+r_page = ct5.solve(side, mu, pressure_bar, abutment)
+sm = ct5.summary(r_page)
+print(f"{side} pad, mu = {mu:g}, {pressure_bar:g} bar, abutment {abutment}: {sm['n_contact']} nodes in contact, "
+      f"largest force {sm['max_n']:.1f} N, total {sm['sum_n']:.1f} N")
+pc.force_bars(r_page, title=f"{side}, mu = {mu:g}, {pressure_bar:g} bar, {abutment}")
+plt.show()
+
+# %% [markdown]
 # ## 2 Friction, piston and paw (§5.4.1)
 #
 # **Thesis claim (§5.4.1).** At 10 bar the nodal forces are far from uniform, and without
@@ -109,6 +145,9 @@ print(f"baseline solve: {r.result.method}, {r.result.iterations} iterations, {r.
 # touch without friction; with friction 38 of 53 do (50 without). The Appendix II forces are
 # the $\mu = 0.4$ case of both pads: 39 (piston) and 38 (paw) nodes in contact, peaks
 # 109.5 N and 123.0 N.
+
+# %% tags=["remove-input"]
+thesis_parameters_note()
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Figs 5.5-5.6 (ours). Nodal contact forces at 10 bar over the friction face (thesis Figs 5.5 and 5.6). Left and middle: ours without and with friction; right: the thesis's forces from the Appendix II deck (mu = 0.4; its mu = 0 figures are lost). Crosses: nodes out of contact. Top row: inboard pad, piston load; bottom row: outboard pad, paw load. The disc moves towards larger theta.", "name": "fig-ch5-bars"}}
 fig = plt.figure(figsize=(8.4, 6.2))
@@ -216,6 +255,9 @@ ct5.nodewise_table()
 # ends curl away from the disc symmetrically. The pad is held normal to the disc only by the
 # contact, so its tilt is free: friction tips it onto the leading edge.
 
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 5.7 (ours). Displaced shape of the piston-loaded pad (thesis Fig 5.7), side view of the elements at r >= 104 mm (the outer band and the ears), displacements x 500 (grey: undeformed); the disc face is the black line. Left: mu = 0; right: mu = 0.4. Bottom: gap between each friction-face node and the disc, coloured by radius (mm).", "name": "fig-ch5-displaced"}}
 fig = plt.figure(figsize=(8.4, 6))
 for i, mu in enumerate((0.0, 0.4)):
@@ -251,6 +293,9 @@ plt.show()
 # (`tests/test_contact_variants.py`). A non-uniform gap (a warped pad or disc), a pre-loaded
 # support, or a nonlinear contact stiffness would make the contact patch grow with the load.
 
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 5.8 (ours). Specific reaction force along the outer arc (nodes at r >= 116 mm) for 1, 5 and 10 bar (thesis Fig 5.8). Left: mu = 0 (symmetric); right: mu = 0.4 (shifted to the leading edge). Inset numbers: the trapezoidal area under each curve, N.", "name": "fig-ch5-fig58"}}
 fig, ax = plt.subplots(1, 2, figsize=(8.4, 3.6), sharey=True)
 for a, mu in zip(ax, (0.0, 0.4)):
@@ -280,6 +325,9 @@ ct5.pressure_table()
 # 3.4 N (3.1 %) and the standard deviations by 1.307 N (3.9 %), trailing-edge abutment
 # highest (Table 5.1).
 
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 5.9 (ours). Nodal forces for the three abutment arrangements, piston load, mu = 0.4, 10 bar (thesis Fig 5.9).", "name": "fig-ch5-abutments"}}
 fig = plt.figure(figsize=(8.4, 3.5))
 for i, ab in enumerate(("leading", "trailing", "both")):
@@ -307,6 +355,9 @@ ct5.abutment_table()
 # 125 % of the baseline), the pattern stays the same but a softer friction material brings more
 # nodes into contact (43 at 1500 MPa, 39 at 10 000 MPa), lowers the peak and evens out the
 # forces: the standard deviation rises with the modulus, though not linearly (Fig 5.11).
+
+# %% tags=["remove-input"]
+thesis_parameters_note()
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 5.10 (ours). Nodal forces for the four friction-material moduli, piston load, mu = 0.4, 10 bar, both abutments (thesis Fig 5.10).", "name": "fig-ch5-modulus-bars"}}
 fig = plt.figure(figsize=(8.4, 3.2))
@@ -343,6 +394,9 @@ ct5.modulus_table()
 # gap elements with a finite stiffness $k$, in multiples of the axial stiffness of the friction
 # material under one node, $k_0 = E A_0/(53\,t) = 39$ MN/m (one with a 10 µm initial gap);
 # and the ears held through the backplate thickness. None is tuned to a thesis number.
+
+# %% tags=["remove-input"]
+thesis_parameters_note()
 
 # %%
 vf = ct5.variants_frame()

@@ -38,6 +38,12 @@
 # computed, the ~1 % graph-reading uncertainty of the program when exact values are compared
 # with the program's, and 1 % for values the thesis read off its own figures.
 
+# %% tags=["parameters"]
+# The page's parameters (papermill's "parameters" cell). Section 1b (the interface at this
+# line pressure) follows them; Sections 2-7 compare with the thesis and always use its
+# inputs (they say so when these differ).
+pressure_bar = 10.0   # line pressure, bar (§6.4.5: 10)
+
 # %% tags=["remove-cell"]
 # %matplotlib inline
 import matplotlib.pyplot as plt
@@ -52,6 +58,18 @@ from squeal.chapters.ch6 import tables as gt
 
 pd.set_option("display.precision", 4)
 use_book_style()  # the book style: 100 dpi, >= 9 pt, Okabe-Ito colours, constrained layout
+
+
+THESIS = dict(pressure_bar=10.0)
+PAGE = dict(pressure_bar=pressure_bar)
+CHANGED = {k: v for k, v in PAGE.items() if v != THESIS[k]}
+
+
+def thesis_parameters_note():
+    """One line, printed only when the parameters cell differs from the thesis."""
+    if CHANGED:
+        print("Comparison with the thesis: this section runs at the thesis's parameters (10 bar), "
+              "not at the page's (" + ", ".join(f"{k} = {v}" for k, v in CHANGED.items()) + ").")
 
 # %% [markdown]
 # ## 1 The Greenwood–Williamson integrals
@@ -117,6 +135,19 @@ print(f"at P/c = 1e-5: h_graph - h_exact                 = {ap.appendix_separati
 # graphs drift further, which does not matter for any thesis number.
 
 # %% [markdown]
+# ### 1b The interface at the page's line pressure
+#
+# The thesis's baseline interface (Table 6.1 roughness, §6.4.4 bandwidths, Table 6.2
+# materials) at the parameters cell's line pressure (by default the thesis's 10 bar), by the
+# exact functions. Exploration, not comparison: the sections after this one use the
+# thesis's inputs and pressures.
+
+# %%
+print(f"line pressure {pressure_bar:g} bar: pad load {interface_stiffness.line_force(pressure_bar):.1f} N, "
+      f"total contact stiffness K = {interface_stiffness.thesis_contact_stiffness(pressure_bar) / 1e6:.1f} MN/m "
+      "(exact functions)")
+
+# %% [markdown]
 # ## 2 Inputs (Tables 6.1–6.3)
 #
 # **Thesis claim (§6.4.3–6.4.4).** The measured roughness (Talysurf profiles, digitised) is
@@ -127,6 +158,9 @@ print(f"at P/c = 1e-5: h_graph - h_exact                 = {ap.appendix_separati
 #
 # The Appendix I program uses the same numbers, with the disc rms to one more digit
 # (11.384 µm) and — unused — the two variances, whose square roots confirm Table 6.1.
+
+# %% tags=["remove-input"]
+thesis_parameters_note()
 
 # %%
 s = load_table("ch6_surfaces")
@@ -162,6 +196,9 @@ gt.inputs_table()
 # This "reconstructed" rule is an inference from the outputs (target: the printed $\Omega$);
 # it is labelled as such wherever it is used (Table 6.4 and the sensitivity studies, which
 # need $\Omega$ from the materials). The baseline uses the printed $\Omega$ themselves.
+
+# %% tags=["remove-input"]
+thesis_parameters_note()
 
 # %% tags=["hide-input"]
 om = gt.omega_paths()
@@ -211,6 +248,9 @@ gt.table_6_2()
 #
 # The program's load loop, re-run with the thesis's inputs (printed $\Omega$), beside the
 # exact functions:
+
+# %% tags=["remove-input"]
+thesis_parameters_note()
 
 # %% tags=["hide-input"]
 run = gt.program_run()
@@ -297,6 +337,9 @@ except ValueError as err:
 # one unit of the last digit. The printed pad density of the measured column, 0.415, is a
 # decimal slip for Table 6.2's 0.0415.
 
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
 # %% tags=["nbval-check-output"]
 gt.table_6_4()
 
@@ -314,6 +357,9 @@ gt.table_6_4()
 # The figure values themselves are not printed, so the checks are the stated numbers and the
 # stated trends (counted as pairs out of order). The moduli named are 10 000, 8 000, 2 000 and
 # 1 000 MPa (at $E/\sigma_y = 400$, declared deviation `ch6-modulus-ratio`).
+
+# %% tags=["remove-input"]
+thesis_parameters_note()
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Figs 6.13-6.15 recomputed (exact functions, Omega from the materials by the reconstructed rule; points: program path). Left: friction-material modulus at E/sigma_y = 400. Middle: disc materials of Table 6.3. Right: disc rms roughness.", "name": "fig-ch6-sensitivity"}}
 cur = gt.sensitivity_curves()
@@ -365,6 +411,9 @@ gt.sensitivity_table("eq6.30")
 # deck — is $\pi/4\times(47.0\ \text{mm})^2\times1$ MPa. We use 1734.9 N at 10 bar
 # (`interface_stiffness.line_force`, declared deviation `ch6-piston-force`); with 1723.2 N the stiffness at
 # 10 bar would be 0.6 % lower.
+
+# %% tags=["remove-input"]
+thesis_parameters_note()
 
 # %% tags=["hide-input"]
 gt.piston_force().round(2)

@@ -169,16 +169,18 @@ pd.DataFrame(rows)
 #
 # The model of Section 1 at the parameters cell's $K_c$, μ, $K_s$ and band (at the thesis's
 # values by default: μ = 0.4, $K_c$ = 350 MN/m, $K_s$ = 24 MN/m, 2–11 kHz), solved directly:
-# every mode in the band on the s-plane and the unstable ones listed, and the unstable
-# branches over the thesis's $K_c$ grid at the same μ and $K_s$. This part is exploration,
-# not comparison: the thesis prints no eigenvalue list at $K_c$ = 350 MN/m.
+# every mode in the band on the s-plane, the unstable and least damped ones listed, and the
+# unstable branches over the thesis's $K_c$ grid at the same μ and $K_s$. This part is
+# exploration, not comparison: the thesis prints no eigenvalue list at $K_c$ = 350 MN/m.
 
 # %%
 s_page, _ = model.complex_modes(fmin_hz=band_hz[0], fmax_hz=band_hz[1], vectors=False)
 unst = s_page[s_page.real > 1e-6 * np.abs(s_page)]
 print(f"eigenvalues at mu = {mu:g}, Kc = {kc_mn:g} MN/m, Ks = {ks_mn:g} MN/m ({components} components), "
       f"{band_hz[0] / 1e3:g}-{band_hz[1] / 1e3:g} kHz: {len(s_page)} modes, {len(unst)} unstable")
-pd.DataFrame({"f (Hz)": np.round(unst.imag / TWO_PI, 1), "sigma/2pi (1/s)": np.round(unst.real / TWO_PI, 2)})
+top = s_page[np.argsort(-s_page.real)][:max(6, len(unst))]  # the unstable modes and the least damped
+pd.DataFrame({"f (Hz)": np.round(top.imag / TWO_PI, 1), "sigma/2pi (1/s)": np.round(top.real / TWO_PI, 2),
+              "unstable": top.real > 1e-6 * np.abs(top)})
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 7.A (ours, at the page's parameters). Left: eigenvalues in the band at the parameters cell's Kc, mu and Ks (unstable: vermillion diamonds). Right: frequency of the unstable branches over the thesis's Kc grid at the same mu and Ks (thick where unstable).", "name": "fig-ch7-page-parameters"}}
 sw_page = ca.sweep_kc(ca.THESIS_KC_N_PER_M, model=model)

@@ -46,6 +46,15 @@
 # row about it is counted as "differs"; rows that only show our nearest stable branch
 # ("stand-in") are for reading and are not counted.
 
+# %% tags=["parameters"]
+# The page's parameters (papermill's "parameters" cell). Section 1b (a friction sweep at
+# these parameters) follows them; Sections 2-11 compare with the thesis and always run its
+# studies at its baseline (they say so when these differ).
+kc_mn = 300.0     # contact stiffness of the friction sweep, MN/m (§8.3: 300)
+ks_mn = 24.0      # support stiffness per pad, MN/m (§8.2: 24)
+mu_max = 0.7      # friction sweep 0 .. mu_max (§8.3: 0-0.7)
+mu_step = 0.05    # its step (§8.3 prints onsets to 0.05)
+
 # %% tags=["remove-cell"]
 # %matplotlib inline
 import time
@@ -65,6 +74,18 @@ pd.set_option("display.precision", 1)
 pd.set_option("display.width", 140)
 pp.use_book_style()  # the book style: 100 dpi, >= 9 pt, Okabe-Ito colours, constrained layout
 TWO_PI = 2 * np.pi
+
+
+THESIS = dict(kc_mn=300.0, ks_mn=24.0, mu_max=0.7, mu_step=0.05)
+PAGE = dict(kc_mn=kc_mn, ks_mn=ks_mn, mu_max=mu_max, mu_step=mu_step)
+CHANGED = {k: v for k, v in PAGE.items() if v != THESIS[k]}
+
+
+def thesis_parameters_note():
+    """One line, printed only when the parameters cell differs from the thesis."""
+    if CHANGED:
+        print("Comparison with the thesis: this section runs at the thesis's parameters (Kc = 300 MN/m, Ks = 24 MN/m, mu 0-0.7), "
+              "not at the page's (" + ", ".join(f"{k} = {v}" for k, v in CHANGED.items()) + ").")
 
 
 def episodes(name, cols=("p_first", "p_last", "f_first_hz", "f_last_hz", "max_sigma_ansys",
@@ -99,7 +120,7 @@ cases = pm.study_cases()
 print(len(cases), "cases:", ", ".join(c.name for c in cases))
 t0 = time.perf_counter()
 with ProcessPoolExecutor(max_workers=2) as ex:
-    res = pm.run_cases(cases, executor=ex, progress=True)
+    res = pm.run_cases(cases, executor=ex)
 wall = time.perf_counter() - t0
 print(f"wall time {wall:.0f} s on 2 processes; CPU time of the cases {sum(r.seconds for r in res.values()):.0f} s")
 
@@ -111,11 +132,32 @@ print(f"wall time {wall:.0f} s on 2 processes; CPU time of the cases {sum(r.seco
 tables = pt.all_tables(res)
 
 # %% [markdown]
+# ### 1b A friction sweep at the page's parameters
+#
+# One more case, outside the thesis's studies: μ from 0 to the parameters cell's `mu_max` at
+# its $K_c$ and $K_s$ (by default the thesis's §8.3 sweep: 300 MN/m, 24 MN/m, 0–0.7, on a
+# 0.05 grid with exact onsets). Exploration, not comparison: Sections 2–11 run the thesis's
+# cases.
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 8.D (ours, at the page's parameters). Real part sigma/2pi of the significant unstable branches against mu at the parameters cell's Kc and Ks, with our exact onsets (solid vertical lines).", "name": "fig-ch8-page-parameters"}}
+mus = tuple(np.round(np.arange(0.0, mu_max + 1e-9, mu_step), 6))
+page = pm.run_cases([pm.Case.make("page", param="mu", values=mus, kc=kc_mn * 1e6, onsets=True,
+                                  ks=ks_mn * 1e6)])["page"]
+sig = page.significant()
+print(f"mu 0-{mu_max:g} at Kc = {kc_mn:g} MN/m, Ks = {ks_mn:g} MN/m: {len(sig)} significant unstable modes"
+      + ("; onsets " + ", ".join(f"{o:.3f}" for o in sig["p_onset"]) if len(sig) else ""))
+pp.plot_onsets(page)
+plt.show()
+
+# %% [markdown]
 # ## 2 The baseline (§8.2)
 #
 # **Thesis.** The baseline is the Chapter 7 model at $K_s$ = 24 MN/m with both abutments,
 # μ = 0.4 and the leading-edge-biased contact stiffness; its $K_c$ sweep (Fig 7.7) has five
 # unstable modes.
+
+# %% tags=["remove-input"]
+thesis_parameters_note()
 
 # %% tags=["nbval-check-output"]
 tables["setup"]
@@ -145,6 +187,9 @@ tables["setup"]
 # where the largest σ among the eigenvalues near the coalescing pair crosses the instability
 # threshold (in this undamped system σ is exactly zero before coalescence and grows like
 # $\sqrt{\mu-\mu_c}$ after it).
+
+# %% tags=["remove-input"]
+thesis_parameters_note()
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Figs 8.1-8.4 (ours). Friction coefficient study at Kc = 300 MN/m (left) and 250 MN/m (right): frequency (top, thick where unstable) and real part sigma/2pi (bottom) of each significant unstable branch and its coalescing partner against mu (cf. thesis Figs 8.1-8.4). Triangles: exact onsets.", "name": "fig-ch8-mu"}}
 fig = pp.plot_loci([res["mu_kc300"], res["mu_kc250"]], titles=["Kc = 300 MN/m", "Kc = 250 MN/m"])
@@ -191,6 +236,9 @@ display(tables["mu"])
 # the unstable $K_c$ ranges narrow, the real parts grow and mode F sets in at 300 instead of
 # 400 MN/m. (Per node and direction our springs are half the per-end value.)
 
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 8.5 (ours). Root loci for abutment stiffness 0.0024, 2.4 (baseline) and 2400 MN/m per pad end (cf. thesis Figs 8.5, 7.7, 8.6). Grey: the thesis's band of mode F (10.1-10.6 kHz) from its stated onset.", "name": "fig-ch8-abutment"}}
 boxF = {"F": (400, 600, 10100, 10600)}
 fig = pp.plot_loci([res["abutment_low"], res["baseline"], res["abutment_high"]],
@@ -234,6 +282,9 @@ display(tables["abutment"])
 #
 # We also run our own Chapter 5 contact forces (μ = 0.4, 10 bar, both abutments) as a fourth
 # distribution; the thesis has no such case.
+
+# %% tags=["remove-input"]
+thesis_parameters_note()
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 8.B (ours). Root loci for the leading-edge-biased baseline, the uniform and the trailing-edge-biased contact stiffness, and our own Chapter 5 forces (cf. thesis Figs 7.7, 8.7, 8.8). Grey: the thesis's stated Kc ranges at the Table 7.1 frequencies of the lettered modes.", "name": "fig-ch8-distribution"}}
 p7 = {m: (pt._ch7_mid_f(m) - 100, pt._ch7_mid_f(m) + 100) for m in "CDEF"}
@@ -289,6 +340,9 @@ display(tables["distribution"])
 # pads therefore stabilise. We multiply both moduli by 10³ (the lowest flexible pad mode moves
 # to about 80 kHz; 10⁹ would only spoil the conditioning — declared `ch7-rigid-pads`).
 
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 8.9 (ours). Root loci with rigid pads (cf. thesis Fig 8.9; the flexible-pad baseline is the first panel of the distribution figure). Grey: the thesis's two unstable frequencies (Kc not stated).", "name": "fig-ch8-rigid-pads"}}
 fig = pp.plot_loci([res["rigid_pads"]], titles=["rigid pads"],
                    boxes=[{"4227 Hz": (50, 600, 4200, 4250), "6253-6387 Hz": (50, 600, 6253, 6387)}])
@@ -320,6 +374,9 @@ display(tables["rigid_pads"])
 # The free-disc tables first (our disc of Chapter 4 with the deck's density 7520 kg/m³; the
 # thesis's tables are exact scalings of its plain disc by $\sqrt{E/\rho}$ with that density,
 # see `ch8-disc-density-evidence`):
+
+# %% tags=["remove-input"]
+thesis_parameters_note()
 
 # %% tags=["nbval-check-output"]
 tables["free_disc"]
@@ -373,6 +430,9 @@ display(tables["material"])
 # $k \cdot 360°/n$ to be a multiple of 180°, i.e. $2k \equiv 0 \pmod n$: then one member puts
 # its antinodes on the slots (lower frequency), the other its nodes. The thesis's own Table 8.4
 # obeys this exactly (4 slots: 2, 4, 6, 8; 5 and 10 slots: 5; 6 slots: 3 and 6; 12 slots: 6).
+
+# %% tags=["remove-input"]
+thesis_parameters_note()
 
 # %% tags=["nbval-check-output"]
 tables["slots"]
@@ -436,6 +496,9 @@ tables["slots_variant"]
 # puts the slot axes 27° and 33° from the pad centreline (6° sectors cannot be centred on the
 # 30° node line), so our angle $a$ is the thesis's $a + 3°$.
 
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 8.17 (ours). Root loci of the six-slot disc at our rotation angles 0, 12 and 24 deg (25 MN/m grid; cf. thesis Fig 8.17 at 0 deg). Grey: the thesis's M and N ranges at 0 deg near the free 6D doublet.", "name": "fig-ch8-rot-loci"}}
 fig = pp.plot_loci([res["rot_0"], res["rot_12"], res["rot_24"]],
                    titles=["rotation 0 deg (thesis 3)", "12 deg (thesis 15)", "24 deg (thesis 27)"],
@@ -494,6 +557,9 @@ print(f"correlation of M and N over angle: {np.corrcoef(a['M'], a['N'])[0, 1]:+.
 # finite-element model, as a check of which conclusions depend on the reduction. The
 # friction study in full, then the status counts of both forms side by side.
 
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
 # %%
 with ProcessPoolExecutor(max_workers=2) as ex:
     res_full = pm.run_cases(pm.study_cases(components="full"), executor=ex)
@@ -528,6 +594,9 @@ print(both.to_string())
 # ## 11 Summary
 #
 # Status counts of every Chapter 8 comparison on this page (the as-run model):
+
+# %% tags=["remove-input"]
+thesis_parameters_note()
 
 # %% tags=["nbval-check-output"]
 summary = pd.DataFrame({k: t.counts() for k, t in tables.items()}).T

@@ -64,3 +64,10 @@ def test_one_liner_from_another_directory(installed, tmp_path):
     got = np.array(out.strip().strip("[]").split(), float)
     np.testing.assert_allclose(got, squeal.disc_model().natural_frequencies()[:3],
                                rtol=1e-6)
+
+
+def test_installed_package_ships_the_book_style(installed, tmp_path):
+    py, site = installed
+    where = _run(py, "from squeal.chapters import style; print(style.STYLE); print(style.STYLE.is_file())",
+                 tmp_path).split()
+    assert Path(where[0]).is_relative_to(site) and where[1] == "True"
