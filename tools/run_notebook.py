@@ -5,7 +5,7 @@ Usage: python tools/run_notebook.py book/ch6_contact_stiffness.ipynb [...]
 Cells tagged ``strip-stored-output`` (e.g. complex-mode animations, several MB
 of embedded frames) are executed but saved without outputs: the book build
 re-executes every notebook and renders them, while the stored notebook that
-nbval compares stays small.  Such cells must not carry ``# NBVAL_CHECK_OUTPUT``.
+nbval compares stays small.  Such cells must not be tagged ``nbval-check-output``.
 """
 
 import os

@@ -53,7 +53,7 @@ pad_side = "inboard"         # pad deck: "inboard" (SUBPAD1) or "outboard" (SUBP
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
-from IPython.display import Markdown
+from IPython.display import HTML, Markdown
 
 from squeal import ccx_available, declared_deviations
 from squeal.chapters.ch4 import plots as pm
@@ -99,7 +99,7 @@ def thesis_parameters_note():
 
 # %% tags=["hide-input"]
 dev = declared_deviations("4")
-dev[["id", "item", "thesis", "replication", "effect"]]
+HTML(dev[["id", "item", "thesis", "replication", "effect"]].to_html(index=False, na_rep="\u2014"))
 
 # %% [markdown]
 # ### 1b The models at the page's parameters

@@ -104,7 +104,7 @@ def thesis_parameters_note():
 # * the standard deviation of a force distribution is the population one over all 53 nodes
 #   (`ch5-std-definition`, section 2).
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 5.3 (ours). The reconstructed load and support of the two pads (thesis Fig 5.3, figure lost), in the deck's cylindrical coordinates. Red: load nodes (support-spring nodes of SUBPAD1 / SUBPAD2); squares: ear nodes held in the leading- and trailing-edge abutment cases; circles: the 53 friction-face nodes that may touch the disc.", "name": "fig-ch5-model"}}
+# %% mystnb={"figure": {"caption": "Fig 5.3 (ours). The reconstructed load and support of the two pads (thesis Fig 5.3, figure lost), in the deck's cylindrical coordinates. Red: load nodes (support-spring nodes of SUBPAD1 / SUBPAD2); squares: ear nodes held in the leading- and trailing-edge abutment cases; circles: the 53 friction-face nodes that may touch the disc.", "name": "fig-ch5-model"}} tags=["hide-input"]
 fig, ax = plt.subplots(1, 2, figsize=(8.4, 3.6), sharey=True)
 for a, side, load in zip(ax, ("inboard", "outboard"), ("piston", "paw")):
     pc.model_plan(side, ax=a)
@@ -126,7 +126,7 @@ print(f"baseline solve: {r.result.method}, {r.result.iterations} iterations, {r.
 # default the thesis's baseline: inboard pad, μ = 0.4, 10 bar, both abutments). Exploration,
 # not comparison: the sections after this one use the thesis's load cases.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 5.C (ours, at the page's parameters). Nodal contact forces over the friction face for the parameters cell's pad, mu, line pressure and abutment case.", "name": "fig-ch5-page-parameters"}}
+# %% mystnb={"figure": {"caption": "Fig 5.C (ours, at the page's parameters). Nodal contact forces over the friction face for the parameters cell's pad, mu, line pressure and abutment case.", "name": "fig-ch5-page-parameters"}} tags=["hide-input"]
 r_page = ct5.solve(side, mu, pressure_bar, abutment)
 sm = ct5.summary(r_page)
 print(f"{side} pad, mu = {mu:g}, {pressure_bar:g} bar, abutment {abutment}: {sm['n_contact']} nodes in contact, "
@@ -149,7 +149,7 @@ plt.show()
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Figs 5.5-5.6 (ours). Nodal contact forces at 10 bar over the friction face (thesis Figs 5.5 and 5.6). Left and middle: ours without and with friction; right: the thesis's forces from the Appendix II deck (mu = 0.4; its mu = 0 figures are lost). Crosses: nodes out of contact. Top row: inboard pad, piston load; bottom row: outboard pad, paw load. The disc moves towards larger theta.", "name": "fig-ch5-bars"}}
+# %% mystnb={"figure": {"caption": "Figs 5.5-5.6 (ours). Nodal contact forces at 10 bar over the friction face (thesis Figs 5.5 and 5.6). Left and middle: ours without and with friction; right: the thesis's forces from the Appendix II deck (mu = 0.4; its mu = 0 figures are lost). Crosses: nodes out of contact. Top row: inboard pad, piston load; bottom row: outboard pad, paw load. The disc moves towards larger theta.", "name": "fig-ch5-bars"}} tags=["hide-input"]
 fig = plt.figure(figsize=(8.4, 6.2))
 k = 1
 for side, load in (("inboard", "piston"), ("outboard", "paw")):
@@ -161,7 +161,7 @@ for side, load in (("inboard", "piston"), ("outboard", "paw")):
         k += 1
 plt.show()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 5.A (ours). The same forces as a map of the face (N, size and colour), ours at mu = 0.4 beside the thesis's. Under the piston, ours loads the inner and outer edge rows (r = 80.5 and 116.5 mm) much more than the thesis, and the 98.5 and 107.5 mm rows less; under the paw, ours peaks at the trailing finger where the thesis peaks at the leading one.", "name": "fig-ch5-maps"}}
+# %% mystnb={"figure": {"caption": "Fig 5.A (ours). The same forces as a map of the face (N, size and colour), ours at mu = 0.4 beside the thesis's. Under the piston, ours loads the inner and outer edge rows (r = 80.5 and 116.5 mm) much more than the thesis, and the 98.5 and 107.5 mm rows less; under the paw, ours peaks at the trailing finger where the thesis peaks at the leading one.", "name": "fig-ch5-maps"}} tags=["hide-input"]
 fig, ax = plt.subplots(2, 2, figsize=(8.4, 6.4), sharex=True, sharey=True)
 for i, side in enumerate(("inboard", "outboard")):
     pc.force_map(ct5.solve(side, 0.4), vmax=125, title=f"{side}: ours, mu = 0.4", ax=ax[i, 0])
@@ -229,7 +229,7 @@ ct5.friction_table()
 # exactly (eq 3.2a); the thesis's piston-pad forces add up to 7.9 N less than the FTOT of
 # its own deck, more than their printed rounding explains (the paw-pad forces balance).
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 5.B (ours). Our nodal forces against the thesis's (Appendix II), mu = 0.4, 10 bar, one point per friction-face node; the line is equality. Piston: the points well above the line are the inner and outer edge rows (r = 80.5 and 116.5 mm), those well below it mostly the 98.5 mm row and the 42 deg line.", "name": "fig-ch5-scatter"}}
+# %% mystnb={"figure": {"caption": "Fig 5.B (ours). Our nodal forces against the thesis's (Appendix II), mu = 0.4, 10 bar, one point per friction-face node; the line is equality. Piston: the points well above the line are the inner and outer edge rows (r = 80.5 and 116.5 mm), those well below it mostly the 98.5 mm row and the 42 deg line.", "name": "fig-ch5-scatter"}} tags=["hide-input"]
 fig, ax = plt.subplots(1, 2, figsize=(8.4, 4))
 for a, side, load in zip(ax, ("inboard", "outboard"), ("piston", "paw")):
     st = ct5.nodewise_stats(side)
@@ -258,7 +258,7 @@ ct5.nodewise_table()
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 5.7 (ours). Displaced shape of the piston-loaded pad (thesis Fig 5.7), side view of the elements at r >= 104 mm (the outer band and the ears), displacements x 500 (grey: undeformed); the disc face is the black line. Left: mu = 0; right: mu = 0.4. Bottom: gap between each friction-face node and the disc, coloured by radius (mm).", "name": "fig-ch5-displaced"}}
+# %% mystnb={"figure": {"caption": "Fig 5.7 (ours). Displaced shape of the piston-loaded pad (thesis Fig 5.7), side view of the elements at r >= 104 mm (the outer band and the ears), displacements x 500 (grey: undeformed); the disc face is the black line. Left: mu = 0; right: mu = 0.4. Bottom: gap between each friction-face node and the disc, coloured by radius (mm).", "name": "fig-ch5-displaced"}} tags=["hide-input"]
 fig = plt.figure(figsize=(8.4, 6))
 for i, mu in enumerate((0.0, 0.4)):
     res = ct5.solve("inboard", mu)
@@ -296,7 +296,7 @@ plt.show()
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 5.8 (ours). Specific reaction force along the outer arc (nodes at r >= 116 mm) for 1, 5 and 10 bar (thesis Fig 5.8). Left: mu = 0 (symmetric); right: mu = 0.4 (shifted to the leading edge). Inset numbers: the trapezoidal area under each curve, N.", "name": "fig-ch5-fig58"}}
+# %% mystnb={"figure": {"caption": "Fig 5.8 (ours). Specific reaction force along the outer arc (nodes at r >= 116 mm) for 1, 5 and 10 bar (thesis Fig 5.8). Left: mu = 0 (symmetric); right: mu = 0.4 (shifted to the leading edge). Inset numbers: the trapezoidal area under each curve, N.", "name": "fig-ch5-fig58"}} tags=["hide-input"]
 fig, ax = plt.subplots(1, 2, figsize=(8.4, 3.6), sharey=True)
 for a, mu in zip(ax, (0.0, 0.4)):
     res = {p: ct5.solve("inboard", mu, p) for p in (1.0, 5.0, 10.0)}
@@ -328,7 +328,7 @@ ct5.pressure_table()
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 5.9 (ours). Nodal forces for the three abutment arrangements, piston load, mu = 0.4, 10 bar (thesis Fig 5.9).", "name": "fig-ch5-abutments"}}
+# %% mystnb={"figure": {"caption": "Fig 5.9 (ours). Nodal forces for the three abutment arrangements, piston load, mu = 0.4, 10 bar (thesis Fig 5.9).", "name": "fig-ch5-abutments"}} tags=["hide-input"]
 fig = plt.figure(figsize=(8.4, 3.5))
 for i, ab in enumerate(("leading", "trailing", "both")):
     ax = fig.add_subplot(1, 3, i + 1, projection="3d")
@@ -359,14 +359,14 @@ ct5.abutment_table()
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 5.10 (ours). Nodal forces for the four friction-material moduli, piston load, mu = 0.4, 10 bar, both abutments (thesis Fig 5.10).", "name": "fig-ch5-modulus-bars"}}
+# %% mystnb={"figure": {"caption": "Fig 5.10 (ours). Nodal forces for the four friction-material moduli, piston load, mu = 0.4, 10 bar, both abutments (thesis Fig 5.10).", "name": "fig-ch5-modulus-bars"}} tags=["hide-input"]
 fig = plt.figure(figsize=(8.4, 3.2))
 for i, E in enumerate(ct5.MODULI_PA):
     ax = fig.add_subplot(1, 4, i + 1, projection="3d")
     pc.force_bars(ct5.solve("inboard", 0.4, 10.0, "both", E), zmax=125, title=f"E = {E / 1e6:.0f} MPa", ax=ax)
 plt.show()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 5.11 (ours). Standard deviation of the nodal forces (population, 53 nodes) and nodes in contact against the friction-material modulus (thesis Fig 5.11; the thesis's two printed counts as open squares). The thesis's std at 8000 MPa (Table 5.1, both abutments) is the open circle.", "name": "fig-ch5-fig511"}}
+# %% mystnb={"figure": {"caption": "Fig 5.11 (ours). Standard deviation of the nodal forces (population, 53 nodes) and nodes in contact against the friction-material modulus (thesis Fig 5.11; the thesis's two printed counts as open squares). The thesis's std at 8000 MPa (Table 5.1, both abutments) is the open circle.", "name": "fig-ch5-fig511"}} tags=["hide-input"]
 E = np.array(ct5.MODULI_PA)
 sums = [ct5.summary(ct5.solve("inboard", 0.4, 10.0, "both", e)) for e in E]
 pub = published(5)["value"]

@@ -125,7 +125,7 @@ print("max |K - K^T - (K_f - K_f^T)| / max |K| =",
 
 # %% tags=["hide-input"]
 dev = declared_deviations("7")
-HTML(dev[["id", "item", "replication", "effect"]].to_html(index=False))
+HTML(dev[["id", "item", "replication", "effect"]].to_html(index=False, na_rep="\u2014"))
 
 # %% [markdown]
 # ## 2 Solving it: direct and projected

@@ -622,4 +622,4 @@ print(summary.to_string())
 
 # %% tags=["hide-input"]
 dev = declared_deviations("8")
-HTML(dev[["id", "item", "replication", "effect"]].to_html(index=False))
+HTML(dev[["id", "item", "replication", "effect"]].to_html(index=False, na_rep="\u2014"))

@@ -26,7 +26,7 @@ from squeal import declared_deviations
 
 pd.set_option("display.max_colwidth", None)
 dev = declared_deviations()
-HTML(dev.to_html(index=False))
+HTML(dev.to_html(index=False, na_rep="\u2014"))
 
 # %% [markdown]
 # The ids by chapter (checked by the test suite, so a deviation cannot disappear unnoticed):

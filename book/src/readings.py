@@ -45,7 +45,7 @@ pd.set_option("display.max_colwidth", None)
 tab = pd.DataFrame([{"reading": r.key, "what": r.label, "primary": r.primary_text,
                      "variant": r.variant_text, "evidence": r.evidence, "decided": r.decided}
                     for r in rd.READINGS])
-HTML(tab.to_html(index=False))
+HTML(tab.to_html(index=False, na_rep="\u2014"))
 
 # %% [markdown]
 # ### Node 838: a copying slip
@@ -92,9 +92,9 @@ view.columns = [c.replace("_kc_mn", ": Kc range") for c in view.columns]
 first = ["reading", "role", "Ks 24: families", "Ks 24: significant"] + [f"{x}: Kc range" for x in "ABCDEF"]
 second = ["reading", "role", "Ks 2.4: families", "Ks 240: families", "min critical mu (300 MN/m)",
           "6D split, 4 slots", "6D split, 6 slots", "6D split, 12 slots"] + (["error"] if study["error"].any() else [])
-HTML("<p><b>Table 7.1 families at Ks = 24 MN/m (Kc in MN/m)</b></p>" + view[first].to_html(index=False)
+HTML("<p><b>Table 7.1 families at Ks = 24 MN/m (Kc in MN/m)</b></p>" + view[first].to_html(index=False, na_rep="\u2014")
      + "<p><b>Sec 7.3.2 families, Sec 8.3 critical mu, Table 8.4 6D splits (Hz)</b></p>"
-     + view[second].to_html(index=False))
+     + view[second].to_html(index=False, na_rep="\u2014"))
 
 # %% tags=["remove-cell", "nbval-check-output"]
 cols = ["reading", "role", "families_ks24", "n_significant_ks24", "A_kc_mn", "B_kc_mn", "C_kc_mn",

@@ -60,4 +60,4 @@ from IPython.display import HTML
 from squeal import load_table
 
 pd.set_option("display.max_colwidth", None)
-HTML(load_table("tolerances").fillna("").to_html(index=False))
+HTML(load_table("tolerances").fillna("").to_html(index=False, na_rep="\u2014"))

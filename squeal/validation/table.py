@@ -2,7 +2,8 @@
 
 Every published number the book tests gets one row: the quantity, the thesis
 value, our value, the deviation, the tolerance, a status and a reason.  The
-same rows are printed in the notebooks (cells marked ``# NBVAL_CHECK_OUTPUT``)
+same rows are displayed in the notebooks (cells tagged ``nbval-check-output``; the
+text/plain form is :meth:`ComparisonTable.to_text`, the book renders the HTML form)
 and checked against the rules below in ``tests/test_verdicts.py``.
 
 Tolerances (:mod:`squeal.validation.tolerances`)

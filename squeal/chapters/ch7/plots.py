@@ -360,11 +360,11 @@ def plot_participation(shares, ax=None, title=""):
     """
     fig, ax = (ax.figure, ax) if ax is not None else plt.subplots(figsize=(5.5, 3.2))
     bottom = np.zeros(len(shares))
-    for c, col in zip(("disc", "inboard", "outboard"), ("#7f8c8d", "#2980b9", "#e67e22")):
+    for c, col in zip(("disc", "inboard", "outboard"), ("0.55", OKABE_ITO[0], OKABE_ITO[1])):
         ax.bar(shares.index.astype(str), shares[c], bottom=bottom, color=col, label=c)
         bottom += shares[c].to_numpy()
     ax.set_ylabel("kinetic-energy share")
     ax.set_ylim(0, 1)
-    ax.legend(fontsize=9, ncol=3, loc="upper center", bbox_to_anchor=(0.5, 1.18))
-    ax.set_title(title, fontsize=10, pad=22)
+    ax.legend(fontsize=9, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # beside the axes, clear of the title
+    ax.set_title(title, fontsize=10)
     return fig
