@@ -197,7 +197,7 @@ a1.set_xlabel(r"contact stiffness $K_c$ (MN/m)")
 a1.set_ylabel("frequency (Hz)")
 a1.set_title(f"unstable branches, mu = {mu:g}, Ks = {ks_mn:g} MN/m")
 if len(ep_page):
-    a1.legend(fontsize=9, ncol=2, loc="best")
+    a1.legend(fontsize=9, loc="upper left", bbox_to_anchor=(1.01, 1.0))
 plt.show()
 
 # %% [markdown]

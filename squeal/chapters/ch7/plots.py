@@ -157,7 +157,7 @@ def plot_contours(model, v, title="", levels=15, arc_deg=ca.CALIPER_ARC_DEG, axs
         lp = max(np.abs(w[p]).max(), 1e-30)
         ax.tricontourf(t, w[p], levels=np.linspace(-lp, lp, levels), cmap="RdBu_r")
         ax.tricontour(t, w[p], levels=levels, colors="k", linewidths=0.3)
-        ax.set_title(f"{side} pad (back face; leading edge left)", fontsize=9)
+        ax.set_title(f"{side} pad, back face", fontsize=9)
     for ax in axs:
         ax.set_aspect("equal")
         ax.set_xticks([])
@@ -207,7 +207,7 @@ def plot_mode_shape(model, v, title="", ax=None):
     ax.set_xlim(0, 360)
     ax.set_xlabel("angle (deg)")
     ax.set_ylabel("w / max |w| shown")
-    ax.legend(fontsize=9, ncol=3, loc="lower right")
+    ax.legend(fontsize=9, ncol=3, loc="upper center", bbox_to_anchor=(0.5, -0.22))  # below, off the data
     ax.set_title(title, fontsize=10)
     return fig
 
@@ -325,7 +325,7 @@ def plot_phase(ph, thesis=None, ax=None, title=""):
     ax2 = ax.twinx()
     ax2.plot(kc, ph["sigma_ansys"], "k:", lw=1.5, label=r"ours: $\sigma/2\pi$")
     ax2.set_ylabel(r"real part $\sigma/2\pi$ (1/s), dotted")
-    ax.legend(fontsize=9, loc="upper left", ncol=2)
+    ax.legend(fontsize=9, ncol=3, loc="upper center", bbox_to_anchor=(0.5, -0.16))  # below, off the data
     ax.set_title(title, fontsize=10)
     return fig
 
