@@ -60,7 +60,7 @@ def _draw_locus(res, ax, ax2, boxes=None, names=None, min_sigma_ansys=10.0, onse
     ax2.axhline(0, color="0.6", lw=0.6)
     ax2.set_xlabel(xlabel)
     if len(ep):
-        ax.legend(fontsize=9, loc="lower right", ncol=2, handlelength=1.2, framealpha=0.8)
+        ax.legend(fontsize=9, loc="best", ncol=2, handlelength=1.2, framealpha=0.8)
 
 
 @book_style()
@@ -75,13 +75,23 @@ def plot_loci(results, titles=None, boxes=None, names=None, min_sigma_ansys=10.0
     """
     results = list(results)
     n = len(results)
-    fig, axs = plt.subplots(2, n, figsize=(max(3.0 * n + 0.6, 4.6), 4.4), sharex="col", squeeze=False,
-                            gridspec_kw=dict(height_ratios=[1.6, 1]))
-    for j, res in enumerate(results):
-        _draw_locus(res, axs[0, j], axs[1, j], (boxes or [None] * n)[j], (names or [None] * n)[j],
-                    min_sigma_ansys)
-        axs[0, j].set_title((titles or [res.name] * n)[j], fontsize=9)
-        axs[0, j].set_ylim(*ylim)
+    # at most two cases per row, so that a figure fits the book's 8.4 in column at full size
+    ncol = min(n, 2)
+    nrow = -(-n // ncol)
+    fig, axs = plt.subplots(2 * nrow, ncol, figsize=(8.4 if n > 1 else 4.6, 4.4 * nrow), squeeze=False,
+                            gridspec_kw=dict(height_ratios=[1.6, 1] * nrow))
+    for j in range(nrow * ncol):
+        a, a2 = axs[2 * (j // ncol), j % ncol], axs[2 * (j // ncol) + 1, j % ncol]
+        if j >= n:
+            a.set_visible(False)
+            a2.set_visible(False)
+            continue
+        res = results[j]
+        a2.sharex(a)
+        _draw_locus(res, a, a2, (boxes or [None] * n)[j], (names or [None] * n)[j], min_sigma_ansys)
+        a.tick_params(labelbottom=False)
+        a.set_title((titles or [res.name] * n)[j], fontsize=9)
+        a.set_ylim(*ylim)
     return fig
 
 
@@ -204,7 +214,7 @@ def plot_max_real_parts(rows, thesis=None):
     """
     labels = list(rows)
     x = np.arange(len(labels))
-    fig, ax = plt.subplots(figsize=(max(5.0, 0.8 * len(labels) + 1.5), 3.0))
+    fig, ax = plt.subplots(figsize=(min(8.4, max(5.0, 0.8 * len(labels) + 1.5)), 3.4))
     ax.bar(x - 0.18, [rows[k] for k in labels], 0.36, color="#2c3e50", label="ours")
     th = [np.nan if (thesis or {}).get(k) is None else thesis[k] for k in labels]
     ax.bar(x + 0.18, th, 0.36, color="#bdc3c7", label="thesis")
