@@ -191,7 +191,7 @@ mt.angular_table()
 # and 2.4 % in 6D — most of the thesis's 8D error against the experiment is discretisation:
 
 # %% tags=["hide-input"]
-mt.convergence_study().round(1)
+mt.convergence_study().round(1).astype(object).fillna("\u2014")
 
 # %% [markdown]
 # **Kirchhoff reference.** The analytical annular plate (`squeal.physics.analytic`, simply supported at
@@ -307,7 +307,7 @@ plt.show()
 thesis_parameters_note()
 
 # %% tags=["hide-input"]
-mt.pad_pairing().round(1)
+mt.pad_pairing().round(1).astype(object).fillna("\u2014")
 
 # %% tags=["nbval-check-output"]
 mt.pad_fe_table("guyan")

@@ -179,7 +179,7 @@ plt.show()
 sf = ct5.summary_frame()
 sf["centre_r_mm"] = 1e3 * sf.pop("centre_r_m")
 sf["trailing_lift_um"] = 1e6 * sf.pop("trailing_lift_m")
-sf.round(3)
+sf.round(3).astype(object).fillna("\u2014")
 
 # %% [markdown]
 # **Which standard deviation?** The thesis does not say. Its Appendix II forces are the
@@ -400,7 +400,7 @@ thesis_parameters_note()
 
 # %%
 vf = ct5.variants_frame()
-vf.round(3)
+vf.round(3).astype(object).fillna("\u2014")
 
 # %% [markdown]
 # No variant brings the node-by-node pattern close to the thesis's (the correlation stays at

@@ -532,7 +532,7 @@ def families(ks):
     return pd.DataFrame(rows).pivot(index="letter", columns="model").swaplevel(axis=1).sort_index(axis=1)
 
 
-families(24.0)
+families(24.0).astype(object).fillna("\u2014")
 
 # %% tags=["nbval-check-output"]
 FULL = st.all_tables("full")

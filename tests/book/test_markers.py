@@ -35,4 +35,5 @@ def test_no_nan_or_progress_log_in_stored_outputs(path):
             if o.output_type == "stream":
                 assert o.name != "stderr" or "cases:" not in o.text, f"{path.name}: progress log"
             html = o.get("data", {}).get("text/html", "")
-            assert ">NaN<" not in html, f"{path.name}: NaN cell in cell {c.get('id')}"
+            for bad in (">NaN<", ">nan<", ">None<"):
+                assert bad not in html, f"{path.name}: {bad[1:-1]} cell in cell {c.get('id')}"
