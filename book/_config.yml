@@ -38,3 +38,8 @@ html:
 launch_buttons:
   notebook_interface: classic
   thebe: false
+
+# sphinx-jupyterbook-latex forces numfig on for every builder (also HTML); the book's figure
+# numbers are in the captions, so the HTML build does without it
+latex:
+  use_jupyterbook_latex: false

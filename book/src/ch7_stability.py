@@ -176,13 +176,13 @@ pd.DataFrame(rows)
 # %%
 s_page, _ = model.complex_modes(fmin_hz=band_hz[0], fmax_hz=band_hz[1], vectors=False)
 unst = s_page[s_page.real > 1e-6 * np.abs(s_page)]
-print(f"eigenvalues at mu = {mu:g}, Kc = {kc_mn:g} MN/m, Ks = {ks_mn:g} MN/m ({components} components), "
-      f"{band_hz[0] / 1e3:g}-{band_hz[1] / 1e3:g} kHz: {len(s_page)} modes, {len(unst)} unstable")
+print(f"eigenvalues at mu = {mu:g}, Kc = {kc_mn:g} MN/m, Ks = {ks_mn:g} MN/m ({components} components),\n"
+      f"  {band_hz[0] / 1e3:g}-{band_hz[1] / 1e3:g} kHz: {len(s_page)} modes, {len(unst)} unstable")
 top = s_page[np.argsort(-s_page.real)][:max(6, len(unst))]  # the unstable modes and the least damped
 pd.DataFrame({"f (Hz)": np.round(top.imag / TWO_PI, 1), "sigma/2pi (1/s)": np.round(top.real / TWO_PI, 2),
-              "unstable": top.real > 1e-6 * np.abs(top)})
+              "unstable": top.real > 1e-6 * np.abs(top)}).set_index("f (Hz)")
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 7.A (ours, at the page's parameters). Left: eigenvalues in the band at the parameters cell's Kc, mu and Ks (unstable: vermillion diamonds). Right: frequency of the unstable branches over the thesis's Kc grid at the same mu and Ks (thick where unstable).", "name": "fig-ch7-page-parameters"}}
+# %% mystnb={"figure": {"caption": "Fig 7.A (ours, at the page's parameters). Left: eigenvalues in the band at the parameters cell's Kc, mu and Ks (unstable: vermillion diamonds). Right: frequency of the unstable branches over the thesis's Kc grid at the same mu and Ks (thick where unstable).", "name": "fig-ch7-page-parameters"}} tags=["hide-input"]
 sw_page = ca.sweep_kc(ca.THESIS_KC_N_PER_M, model=model)
 ep_page = ca.unstable_episodes(sw_page, band_hz=tuple(band_hz))
 fig, (a0, a1) = plt.subplots(1, 2, figsize=(8.4, 3.4))
@@ -217,7 +217,7 @@ matches = st.mode_matches(24.0)
 letters = {m: int(e["branch"]) for m, e in matches.items() if e is not None}
 print("our branches matched to the thesis letters:", letters)
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Figs 7.5-7.6 (ours; cf. thesis Figs 7.5-7.6). Our eigenvalues in 2-11 kHz at Kc = 100, 150 and 200 MN/m (Ks = 24 MN/m). Unstable modes are red diamonds; the letters mark the branches matched to the thesis's modes.", "name": "fig-ch7-splane"}}
+# %% mystnb={"figure": {"caption": "Figs 7.5-7.6 (ours; cf. thesis Figs 7.5-7.6). Our eigenvalues in 2-11 kHz at Kc = 100, 150 and 200 MN/m (Ks = 24 MN/m). Unstable modes are red diamonds; the letters mark the branches matched to the thesis's modes.", "name": "fig-ch7-splane"}} tags=["hide-input"]
 fig, axs = plt.subplots(1, 3, figsize=(8.4, 3.8), sharey=True)
 for ax, kc in zip(axs, (100e6, 150e6, 200e6)):
     pt = int(np.argmin(np.abs(sw24.values - kc)))
@@ -276,7 +276,7 @@ BOXES = {24.0: dict(A=(100, 250, 8917, 9236), B=(150, 150, 4799, 4799), C=(150, 
          2.4: dict(A=(125, 250, 8977, 9394), C=(200, 600, 7833, 7833), F=(350, 600, 10053, 10053)),
          240.0: dict(G=(200, 250, 3500, 3600), F=(400, 600, 9262, 9496))}
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 7.7 (ours). Ks = 24 MN/m: frequency (top) and real part sigma/2pi (bottom) of our unstable branches and their coalescing partners against Kc (cf. thesis Fig 7.7). Letters: our episodes matched to the thesis modes; grey boxes: the thesis's unstable Kc and frequency ranges.", "name": "fig-ch7-locus-24"}}
+# %% mystnb={"figure": {"caption": "Fig 7.7 (ours). Ks = 24 MN/m: frequency (top) and real part sigma/2pi (bottom) of our unstable branches and their coalescing partners against Kc (cf. thesis Fig 7.7). Letters: our episodes matched to the thesis modes; grey boxes: the thesis's unstable Kc and frequency ranges.", "name": "fig-ch7-locus-24"}} tags=["hide-input"]
 ps.plot_root_locus(fine[24.0], fine_ep[24.0], names=named(24.0), thesis_boxes=BOXES[24.0],
                    min_sigma_ansys=st.SIGNIFICANT_SIGMA_ANSYS, title="Ks = 24 MN/m")
 plt.show()
@@ -317,12 +317,12 @@ st.table_7_1()
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 7.8 (ours). Root loci for Ks = 2.4 MN/m, as in the previous figure (cf. thesis Fig 7.8).", "name": "fig-ch7-locus-ks2"}}
+# %% mystnb={"figure": {"caption": "Fig 7.8 (ours). Root loci for Ks = 2.4 MN/m, as in the previous figure (cf. thesis Fig 7.8).", "name": "fig-ch7-locus-ks2"}} tags=["hide-input"]
 ps.plot_root_locus(fine[2.4], fine_ep[2.4], names=named(2.4), thesis_boxes=BOXES[2.4],
                    min_sigma_ansys=st.SIGNIFICANT_SIGMA_ANSYS, title="Ks = 2.4 MN/m")
 plt.show()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 7.9 (ours). Root loci for Ks = 240 MN/m, as in the previous figures (cf. thesis Fig 7.9).", "name": "fig-ch7-locus-ks240"}}
+# %% mystnb={"figure": {"caption": "Fig 7.9 (ours). Root loci for Ks = 240 MN/m, as in the previous figures (cf. thesis Fig 7.9).", "name": "fig-ch7-locus-ks240"}} tags=["hide-input"]
 ps.plot_root_locus(fine[240.0], fine_ep[240.0], names=named(240.0), thesis_boxes=BOXES[240.0],
                    min_sigma_ansys=st.SIGNIFICANT_SIGMA_ANSYS, title="Ks = 240 MN/m")
 plt.show()
@@ -368,7 +368,7 @@ def shape_of(letter, kc_ref):
 SHAPES = {m: shape_of(m, kc) for m, kc in (("A", 150), ("C", 150), ("D", 350), ("E", 500), ("F", 500))
           if matches.get(m) is not None}
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 7.B (ours). Real shapes of our unstable modes matched to A, C, D, E and F, developed around the disc: transverse displacement of the disc's outer edge and mid-radius and of the pads' friction-face rows against angle (grey: caliper arc). Cf. thesis Figs 7.10-7.15.", "name": "fig-ch7-shapes"}}
+# %% mystnb={"figure": {"caption": "Fig 7.B (ours). Real shapes of our unstable modes matched to A, C, D, E and F, developed around the disc: transverse displacement of the disc's outer edge and mid-radius and of the pads' friction-face rows against angle (grey: caliper arc). Cf. thesis Figs 7.10-7.15.", "name": "fig-ch7-shapes"}} tags=["hide-input"]
 fig, axs = plt.subplots(len(SHAPES), 1, figsize=(7.5, 2.5 * len(SHAPES)), sharex=True)
 for ax, (m, (mdl, s, v, kc)) in zip(np.atleast_1d(axs), SHAPES.items()):
     h = ca.disc_harmonics(mdl, v)
@@ -379,7 +379,7 @@ for ax, (m, (mdl, s, v, kc)) in zip(np.atleast_1d(axs), SHAPES.items()):
         ax.get_legend().remove()
 plt.show()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 7.C (ours). Equal-displacement contours of the real shape of our mode C (cf. thesis Fig 7.19a-c) and mode F (Fig 7.21a-c): disc with the caliper arc (bold lines), outboard and inboard pad back faces (developed, leading edge left). Each panel has its own colour scale.", "name": "fig-ch7-contours"}}
+# %% mystnb={"figure": {"caption": "Fig 7.C (ours). Equal-displacement contours of the real shape of our mode C (cf. thesis Fig 7.19a-c) and mode F (Fig 7.21a-c): disc with the caliper arc (bold lines), outboard and inboard pad back faces (developed, leading edge left). Each panel has its own colour scale.", "name": "fig-ch7-contours"}} tags=["hide-input"]
 cf = [m for m in ("C", "F") if m in SHAPES]
 fig, axs = plt.subplots(len(cf), 3, figsize=(8.4, 3.4 * len(cf)), squeeze=False,
                         gridspec_kw=dict(width_ratios=[1.25, 1, 1]))
@@ -405,7 +405,7 @@ display_cols
 # %% tags=["hide-input"]
 top.round(2)
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 7.D (ours). Kinetic-energy share of disc, inboard pad and outboard pad in each of our matched unstable modes.", "name": "fig-ch7-participation"}}
+# %% mystnb={"figure": {"caption": "Fig 7.D (ours). Kinetic-energy share of disc, inboard pad and outboard pad in each of our matched unstable modes.", "name": "fig-ch7-participation"}} tags=["hide-input"]
 ps.plot_participation(shares, title="energy shares of the unstable modes")
 plt.show()
 
@@ -440,7 +440,7 @@ st.shapes_table()
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 7.16 (ours). Phase folds of the normal displacements at nodes 4430 / 20520 / 14430 in our mode C against Kc (circles) and the thesis's Table 7.2 recomputed with atan2 (crosses), with our real part (dotted). Cf. thesis Fig 7.16.", "name": "fig-ch7-phase"}}
+# %% mystnb={"figure": {"caption": "Fig 7.16 (ours). Phase folds of the normal displacements at nodes 4430 / 20520 / 14430 in our mode C against Kc (circles) and the thesis's Table 7.2 recomputed with atan2 (crosses), with our real part (dotted). Cf. thesis Fig 7.16.", "name": "fig-ch7-phase"}} tags=["hide-input"]
 kcs = np.array([100, 150, 200, 250, 300, 350, 425.0])
 sw_ph = st.thesis_sweep(24.0, st.PHASE_GRID_MN)
 eC = st.mode_matches(24.0, st.PHASE_GRID_MN)["C"]
@@ -476,7 +476,7 @@ st.phase_table()
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 7.17 (ours). Line pressure against frequency of our modes C and F (Ks = 24 MN/m; thick: unstable), converted with the exact Chapter 6 relation (solid) and with eq 6.49 (dashed, thin); dashed vertical line: the experimental low-pressure squeal frequency (cf. thesis Fig 7.17).", "name": "fig-ch7-pressure"}}
+# %% mystnb={"figure": {"caption": "Fig 7.17 (ours). Line pressure against frequency of our modes C and F (Ks = 24 MN/m; thick: unstable), converted with the exact Chapter 6 relation (solid) and with eq 6.49 (dashed, thin); dashed vertical line: the experimental low-pressure squeal frequency (cf. thesis Fig 7.17).", "name": "fig-ch7-pressure"}} tags=["hide-input"]
 lab24 = named(24.0)
 inv = {v: k for k, v in lab24.items()}
 curves = {}
