@@ -74,7 +74,7 @@ def plot_root_locus(sw, episodes=None, names=None, thesis_boxes=None, title="",
     """
     ep = ca.unstable_episodes(sw) if episodes is None else episodes
     ep = ep[ep["max_sigma_ansys"] >= min_sigma_ansys]
-    fig, (ax, ax2) = plt.subplots(2, 1, figsize=(7.0, 5.6), sharex=True,
+    fig, (ax, ax2) = plt.subplots(2, 1, figsize=(8.2, 5.6), sharex=True,
                                   gridspec_kw=dict(height_ratios=[1.6, 1]))
     for name, (k0, k1, f0, f1) in (thesis_boxes or {}).items():
         ax.add_patch(plt.Rectangle((k0 - 8, f0 - 40), k1 - k0 + 16, f1 - f0 + 80, color="0.85",
@@ -101,7 +101,7 @@ def plot_root_locus(sw, episodes=None, names=None, thesis_boxes=None, title="",
     ax2.set_xlabel(r"contact stiffness $K_c$ (MN/m)")
     ax.set_title(title, fontsize=10)
     if len(ep):
-        ax.legend(fontsize=9, loc="upper left", ncol=4)
+        ax.legend(fontsize=9, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # beside, off the data
     return fig
 
 
