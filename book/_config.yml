@@ -21,6 +21,10 @@ sphinx:
     html_show_copyright: false
     suppress_warnings: ["mystnb.unknown_mime_type"]
     bibtex_reference_style: author_year
+    # Figure numbers are in the captions, by chapter ("Fig 7.7 (ours)" beside the thesis's Fig 7.7)
+    numfig: false
+    # Comparison tables and wide frames that fit the content column (book/_static/squeal.css)
+    html_css_files: ["squeal.css"]
   extra_extensions:
     - sphinx-mathjax-offline
   # book/_ext/offline_assets.py: no thebe scripts (declared twice by Jupyter Book) and no CDN scripts.
@@ -42,3 +46,8 @@ html:
 launch_buttons:
   notebook_interface: classic
   thebe: false
+
+# sphinx-jupyterbook-latex forces numfig on for every builder (also HTML); the book's figure
+# numbers are in the captions, so the HTML build does without it
+latex:
+  use_jupyterbook_latex: false

@@ -40,11 +40,20 @@
 # percentage points on a relative difference from the experiment, exact for counts and
 # yes/no claims.
 
+# %% tags=["parameters"]
+# The page's parameters (papermill's "parameters" cell). Section 1b (the models at these
+# parameters) follows them; Sections 2-8 compare with the thesis and always use its mesh,
+# band and pad (they say so when these differ).
+n_segments = 60              # disc segments around the circumference (§4.3.1: 60 of 6 deg)
+band_hz = [1000.0, 14000.0]  # modal band, Hz (§4.3.2, §4.4.2: 1-14 kHz)
+pad_side = "inboard"         # pad deck: "inboard" (SUBPAD1) or "outboard" (SUBPAD2)
+
 # %% tags=["remove-cell"]
 # %matplotlib inline
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
+from IPython.display import HTML, Markdown
 
 from squeal import ccx_available, declared_deviations
 from squeal.chapters.ch4 import plots as pm
@@ -52,10 +61,22 @@ from squeal.chapters.ch4 import tables as mt
 
 pd.set_option("display.precision", 1)
 pd.set_option("display.max_colwidth", None)
-plt.rcParams.update({"figure.dpi": 64, "savefig.dpi": 64, "font.size": 8})
+pm.use_book_style()  # the book style: 100 dpi, >= 9 pt, Okabe-Ito colours, constrained layout
 disc = mt.thesis_disc()
 pad = mt.thesis_pad()
 exp = mt._exp_series()
+
+
+THESIS = dict(n_segments=60, band_hz=[1000.0, 14000.0], pad_side="inboard")
+PAGE = dict(n_segments=n_segments, band_hz=[float(b) for b in band_hz], pad_side=pad_side)
+CHANGED = {k: v for k, v in PAGE.items() if v != THESIS[k]}
+
+
+def thesis_parameters_note():
+    """One line, printed only when the parameters cell differs from the thesis."""
+    if CHANGED:
+        print("Comparison with the thesis: this section runs at the thesis's parameters (60 disc segments, 1-14 kHz, inboard pad), "
+              "not at the page's (" + ", ".join(f"{k} = {v}" for k, v in CHANGED.items()) + ").")
 
 # %% [markdown]
 # ## 1 The models
@@ -78,7 +99,26 @@ exp = mt._exp_series()
 
 # %% tags=["hide-input"]
 dev = declared_deviations("4")
-dev[["id", "item", "thesis", "replication", "effect"]]
+HTML(dev[["id", "item", "thesis", "replication", "effect"]].to_html(index=False, na_rep="\u2014"))
+
+# %% [markdown]
+# ### 1b The models at the page's parameters
+#
+# The disc with the parameters cell's number of segments (the thesis mesh's radii) and the
+# chosen pad, solved in the chosen band (by default the thesis's: 60 segments, 1–14 kHz,
+# the inboard pad). Exploration, not comparison: the sections after this one use the
+# thesis's mesh, band and pad.
+
+# %%
+disc_page = mt.thesis_disc(n_segments=n_segments)
+pad_page = mt.thesis_pad(side=pad_side)
+print(f"disc, {n_segments} segments: {disc_page.n_dof} DOFs; {pad_side} pad: {pad_page.n_dof} DOFs; "
+      f"band {band_hz[0]:g}-{band_hz[1]:g} Hz")
+f_page = mt.diametral_frequencies(disc_page, band_hz=tuple(band_hz))
+pad_feat = pad_page.mode_features(*band_hz)
+display(pd.DataFrame({"order": [f"{n}D" for n in f_page.index], "disc frequency (Hz)": f_page.round(1).to_numpy()}
+                     ).set_index("order").T)
+pad_feat[["label", "freq_hz"]].round(1).set_index("label").T
 
 # %% [markdown]
 # ## 2 The disc on the thesis mesh (§4.3.2, Fig 4.7)
@@ -91,15 +131,17 @@ dev[["id", "item", "thesis", "replication", "effect"]]
 # displacement ring by ring (`squeal.solve.modal.disc_mode_order`): the frequency of nD is the
 # lowest doublet with n nodal diameters and no nodal circle.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Equal-displacement contours of the transverse displacement of the diametral modes 2D-8D on the thesis mesh (one mode of each doublet, scaled to a largest magnitude of 1). The heavy lines are the nodal lines (the thesis's lines marked E): 2n of them, equally spaced, as in Fig 4.7.", "name": "fig-ch4-disc-modes"}}
-fig, axes = plt.subplots(2, 4, figsize=(9, 4.6))
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.7 (ours). Equal-displacement contours of the transverse displacement of the diametral modes 2D-8D on the thesis mesh (one mode of each doublet, scaled to a largest magnitude of 1). The heavy lines are the nodal lines (the thesis's lines marked E): 2n of them, equally spaced, as in Fig 4.7.", "name": "fig-ch4-disc-modes"}}
+fig, axes = plt.subplots(2, 4, figsize=(8.4, 4.6))
 pm.disc_mode_shapes(disc, axes=axes)
 fig.colorbar(axes.flat[0].collections[0], ax=axes, shrink=0.6, label="w / max |w|")
 plt.show()
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(mt.disc_fe_table())
+# %% tags=["nbval-check-output"]
+mt.disc_fe_table()
 
 # %% [markdown]
 # Every diametral frequency is within 1.4 % of the thesis's: our 4-node shell and STIF63
@@ -109,9 +151,8 @@ print(mt.disc_fe_table())
 # eqs 4.7 and 4.11) changes nothing visible — a plate's diametral modes live in its
 # transverse DOFs:
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(mt.disc_reduced_table())
+# %% tags=["nbval-check-output"]
+mt.disc_reduced_table()
 
 # %% [markdown]
 # ## 3 Angular definition and mesh convergence (§4.3.1, Fig 4.3)
@@ -124,20 +165,21 @@ print(mt.disc_reduced_table())
 # the thesis (each deck ring split in q, 60 q segments, up to q = 4: 1.5°, 20 rings, 29 520
 # DOFs), with a Richardson extrapolation from the two finest meshes.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Left: difference of each diametral frequency from the experiment (Table 4.2) against the angular definition, four elements across the rubbing surface (the study of Fig 4.3); crosses: the thesis's 6 degree values. Right: difference from the extrapolated frequency against the number of DOFs when both directions are refined (q = 1, 2, 4); the dashed line is the O(h^2) rate.", "name": "fig-ch4-angular"}}
-fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.2))
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.3 (ours). Left: difference of each diametral frequency from the experiment (Table 4.2) against the angular definition, four elements across the rubbing surface (the study of Fig 4.3); crosses: the thesis's 6 degree values. Right: difference from the extrapolated frequency against the number of DOFs when both directions are refined (q = 1, 2, 4); the dashed line is the O(h^2) rate.", "name": "fig-ch4-angular"}}
+fig, (a1, a2) = plt.subplots(1, 2, figsize=(8.4, 3.2))
 thesis_fe = mt.disc_frequency_frame()["thesis_fe_hz"]
 pm.angular_study_plot(mt.angular_study()[exp.index], exp, thesis_fe, ax=a1)
 pm.convergence_plot(mt.convergence_study(), ax=a2)
-fig.tight_layout()
 plt.show()
 
 # %% tags=["hide-input"]
 mt.angular_study().round(0)
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(mt.angular_table())
+# %% tags=["nbval-check-output"]
+mt.angular_table()
 
 # %% [markdown]
 # Our frequencies fall monotonically as the angle is refined, for every order: the shell
@@ -149,7 +191,7 @@ print(mt.angular_table())
 # and 2.4 % in 6D — most of the thesis's 8D error against the experiment is discretisation:
 
 # %% tags=["hide-input"]
-mt.convergence_study().round(1)
+mt.convergence_study().round(1).astype(object).fillna("\u2014")
 
 # %% [markdown]
 # **Kirchhoff reference.** The analytical annular plate (`squeal.physics.analytic`, simply supported at
@@ -162,9 +204,8 @@ mt.convergence_study().round(1)
 # %% tags=["hide-input"]
 mt.kirchhoff_reference().round(2)
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(mt.convergence_table())
+# %% tags=["nbval-check-output"]
+mt.convergence_table()
 
 # %% [markdown]
 # ## 4 The disc against the experiment (§4.5.1, Table 4.2, §4.6, Fig 4.6)
@@ -176,7 +217,10 @@ print(mt.convergence_table())
 # full brick model of the disc with its top hat (1380 bricks) reduces the 8D error to 253 Hz
 # (2.38 %).
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Diametral frequencies against the experiment (Table 4.2), as in Fig 4.6: the thesis's simplified model, ours on the same mesh, ours converged, and the pinned and clamped limits of the inner edge on the thesis mesh.", "name": "fig-ch4-disc-exp"}}
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.6 (ours). Diametral frequencies against the experiment (Table 4.2), as in Fig 4.6: the thesis's simplified model, ours on the same mesh, ours converged, and the pinned and clamped limits of the inner edge on the thesis mesh.", "name": "fig-ch4-disc-exp"}}
 var = mt.disc_variants()
 conv = mt.convergence_study().loc["extrapolated", exp.index]
 fig, ax = plt.subplots(figsize=(6, 3.2))
@@ -189,9 +233,8 @@ pm.frequency_comparison(list(exp.index), {
 ax.set_ylim(-30, 60)
 plt.show()
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(mt.disc_experiment_table())
+# %% tags=["nbval-check-output"]
+mt.disc_experiment_table()
 
 # %% [markdown]
 # We reproduce the thesis's offsets from the experiment order by order (within 1.2
@@ -234,11 +277,14 @@ var.round(1)
 # is why they are excluded from the bending/twisting decision and only count nodal lines.
 # The rule's quantities for our full model:
 
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
 # %% tags=["hide-input"]
 mt.pad_modes("full").round(2)
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Equal-displacement contours of the transverse displacement of our pad modes in 1-14 kHz (full model), over the back face unrolled along the pad (the ears at both upper corners), scaled to 1 on the central part of the pad so that the ears saturate; heavy lines: nodal lines. Labels by the rule above.", "name": "fig-ch4-pad-modes"}}
-fig, axes = plt.subplots(4, 3, figsize=(9, 7.5), constrained_layout=True)
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.10 (ours; cf. thesis Fig 4.10). Equal-displacement contours of the transverse displacement of our pad modes in 1-14 kHz (full model), over the back face unrolled along the pad (the ears at both upper corners), scaled to 1 on the central part of the pad so that the ears saturate; heavy lines: nodal lines. Labels by the rule above.", "name": "fig-ch4-pad-modes"}}
+fig, axes = plt.subplots(4, 3, figsize=(8.4, 7.5), constrained_layout=True)
 pm.pad_mode_shapes(pad, axes=axes)
 plt.show()
 
@@ -257,16 +303,17 @@ plt.show()
 # Since the thesis solved the pad reduced onto the deck's masters, the like-for-like
 # comparison is with our Guyan reduction onto the same 247 master DOFs:
 
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
 # %% tags=["hide-input"]
-mt.pad_pairing().round(1)
+mt.pad_pairing().round(1).astype(object).fillna("\u2014")
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(mt.pad_fe_table("guyan"))
+# %% tags=["nbval-check-output"]
+mt.pad_fe_table("guyan")
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(mt.pad_fe_table("full"))
+# %% tags=["nbval-check-output"]
+mt.pad_fe_table("full")
 
 # %% [markdown]
 # **Full against reduced (§4.6).** The thesis compared its reduced solution with a full
@@ -283,18 +330,17 @@ print(mt.pad_fe_table("full"))
 # the Guyan modes mix our full in-plane and ear modes (MAC about 0.5 each), so reduced and
 # full partners of TE and T3 need not be the same mode.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Transverse displacement of our in-plane mode in the full model and in the Guyan-reduced model (expanded), beside the first ear mode (full). Seen through w alone, as in the thesis's contour plots, the in-plane mode looks like a twisting mode.", "name": "fig-ch4-pad-ip"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.A (ours). Transverse displacement of our in-plane mode in the full model and in the Guyan-reduced model (expanded), beside the first ear mode (full). Seen through w alone, as in the thesis's contour plots, the in-plane mode looks like a twisting mode.", "name": "fig-ch4-pad-ip"}}
 full_m = pad.modes(1000, 14000)
 red_m = pad.guyan_modes(pad.master_dofs(), 1000, 14000)
-fig, axes = plt.subplots(1, 3, figsize=(10, 2.6), constrained_layout=True)
+fig, axes = plt.subplots(1, 3, figsize=(8.4, 2.6), constrained_layout=True)
 pm.pad_mode_contour(pad, full_m.shapes[:, 4], f"IP, full  {full_m.freq_hz[4]:.0f} Hz", ax=axes[0])
 pm.pad_mode_contour(pad, red_m.shapes[:, 4], f"IP, Guyan  {red_m.freq_hz[4]:.0f} Hz", ax=axes[1])
 pm.pad_mode_contour(pad, full_m.shapes[:, 5], f"TE, full  {full_m.freq_hz[5]:.0f} Hz", ax=axes[2])
 plt.show()
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(mt.pad_reduction_table())
+# %% tags=["nbval-check-output"]
+mt.pad_reduction_table()
 
 # %% [markdown]
 # The master set decides how much an in-plane mode is stiffened. Without the face's UY masters
@@ -305,7 +351,7 @@ print(mt.pad_reduction_table())
 # %% tags=["hide-input"]
 mt.pad_master_variants()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Pad frequencies against the experiment of Table 4.3, as in Fig 4.13: the thesis FE (reduced) and ours (Guyan-reduced and full), each paired with the measured mode through the thesis's labels. BE (7615 Hz) has no FE partner in the thesis or in ours.", "name": "fig-ch4-pad-exp"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.13 (ours). Pad frequencies against the experiment of Table 4.3, as in Fig 4.13: the thesis FE (reduced) and ours (Guyan-reduced and full), each paired with the measured mode through the thesis's labels. BE (7615 Hz) has no FE partner in the thesis or in ours.", "name": "fig-ch4-pad-exp"}}
 pp = mt.pad_pairing()
 pe = pp[pp["exp_label"].notna()]
 fig, ax = plt.subplots(figsize=(6, 3.2))
@@ -316,9 +362,8 @@ pm.frequency_comparison(pe["thesis_label"].tolist(), {
 }, reference=pe["exp_hz"].to_numpy(), ax=ax)
 plt.show()
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(mt.pad_experiment_table())
+# %% tags=["nbval-check-output"]
+mt.pad_experiment_table()
 
 # %% [markdown]
 # **Variants.** The text's materials (205 GPa, 7750 and 2250 kg/m³) and its 5 mm backplate
@@ -342,19 +387,21 @@ mt.pad_variants().round(0)
 # (201 s real time) with the reduced Householder method; the full brick disc, 1380 elements
 # and 25 920 DOFs, took 8124.5 s of CPU (5 h 28 min) with subspace iteration.
 
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
 # %% tags=["hide-input"]
 mt.problem_sizes()
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(mt.sizes_table())
+# %% tags=["nbval-check-output"]
+mt.sizes_table()
 
 # %% [markdown]
 # Timings of this machine (median of repeated runs on fresh models; not checked, they depend
 # on the machine). `benchmarks/bench_modal.py` measures the same solves.
 
 # %% tags=["hide-input"]
-mt.solve_timings(repeats=3).round(3)
+mt.solve_timings(repeats=3).round(3).astype(object).fillna("\u2014")  # no thesis value: a dash
 
 # %% [markdown]
 # ## CalculiX cross-check
@@ -363,19 +410,24 @@ mt.solve_timings(repeats=3).round(3)
 # wedges) through `squeal.io.export`, solved by `ccx` if it is installed (this cell is not
 # checked: a build machine may lack CalculiX). CalculiX expands S4 into one layer of 3-D
 # incompatible-mode bricks, so its disc includes the transverse shear that our Kirchhoff
-# shell and STIF63 leave out. Its diametral frequencies come out 4–9 % below ours, the gap
-# growing with the order as shear would make it; but the gap is already 4 % in 2D, where
-# shear is negligible, so part of it is how the expanded layer carries the pinned edge — a
-# cross-check of the trend, not of the digits. Its pad modes lie 1–5 % below ours (MAC ≥ 0.9
-# for every pair), the stiffer ones (B3, B4) most.
+# shell and STIF63 leave out. What the comparison shows is written from the run below.
 
 # %% tags=["hide-input"]
 if ccx_available():
     cc = mt.calculix_crosscheck()
     display(cc["disc"].round(1))
     display(cc["pad"].round(3))
+    dd, dp = cc["disc"]["diff_pct"].dropna(), cc["pad"]["diff_pct"]
+    display(Markdown(
+        f"CalculiX's diametral frequencies differ from ours by {dd.min():+.1f} to {dd.max():+.1f} % "
+        f"(2D {dd.iloc[0]:+.1f} %, 8D {dd.iloc[-1]:+.1f} %). A gap growing with the order is what the "
+        "transverse shear of the expanded brick layer would give; a gap already present in 2D, where "
+        "shear is negligible, points to how the expanded layer carries the pinned edge: a cross-check "
+        f"of the trend, not of the digits. Its pad modes differ from ours by {dp.min():+.1f} to "
+        f"{dp.max():+.1f} % (MAC {cc['pad']['mac'].min():.2f} or more for every pair)."))
 else:
-    print("ccx not on PATH: cross-check skipped")
+    display(Markdown("CalculiX (`ccx`) is not installed on the machine that built this page, so the "
+                     "cross-check was not run here and no CalculiX numbers are quoted."))
 
 # %% [markdown]
 # ## 8 What differs and why
@@ -401,3 +453,6 @@ else:
 #   8950 Hz instead of Table 4.3's 8770 Hz, and Table 4.3 and §4.5.2 disagree on T2b
 #   (9667 / 10 595 Hz).
 # * **Not rebuilt.** The full brick disc (Fig 4.1's top-hat geometry is lost with the figure).
+# %% tags=["remove-input"]
+thesis_parameters_note()
+

@@ -41,6 +41,15 @@
 # the peak for the node-by-node symmetry of the frictionless case, 1 percentage point for
 # differences between abutment cases, exact for the yes/no claims.
 
+# %% tags=["parameters"]
+# The page's parameters (papermill's "parameters" cell). Section 1b (the contact solution at
+# these parameters) follows them; Sections 2-8 compare with the thesis and always use its
+# load cases (they say so when these differ).
+mu = 0.4              # friction coefficient (§5.2.3: 0 and 0.4)
+pressure_bar = 10.0   # line pressure, bar (§5.4.1: 10)
+side = "inboard"      # "inboard" (piston-loaded) or "outboard" (paw-loaded) pad
+abutment = "both"     # "both", "leading" or "trailing" abutment held (§5.4.3)
+
 # %% tags=["remove-cell"]
 # %matplotlib inline
 import matplotlib.pyplot as plt
@@ -54,7 +63,19 @@ from squeal.chapters.ch5 import tables as ct5
 
 pd.set_option("display.precision", 3)
 pd.set_option("display.max_colwidth", None)
-plt.rcParams.update({"figure.dpi": 64, "savefig.dpi": 64, "font.size": 8})
+pc.use_book_style()  # the book style: 100 dpi, >= 9 pt, Okabe-Ito colours, constrained layout
+
+
+THESIS = dict(mu=0.4, pressure_bar=10.0, side="inboard", abutment="both")
+PAGE = dict(mu=mu, pressure_bar=pressure_bar, side=side, abutment=abutment)
+CHANGED = {k: v for k, v in PAGE.items() if v != THESIS[k]}
+
+
+def thesis_parameters_note():
+    """One line, printed only when the parameters cell differs from the thesis."""
+    if CHANGED:
+        print("Comparison with the thesis: this section runs at the thesis's parameters (mu = 0.4, 10 bar, inboard pad, both abutments), "
+              "not at the page's (" + ", ".join(f"{k} = {v}" for k, v in CHANGED.items()) + ").")
 
 # %% [markdown]
 # ## 1 The model
@@ -83,13 +104,12 @@ plt.rcParams.update({"figure.dpi": 64, "savefig.dpi": 64, "font.size": 8})
 # * the standard deviation of a force distribution is the population one over all 53 nodes
 #   (`ch5-std-definition`, section 2).
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The reconstructed load and support of the two pads (thesis Fig 5.3, figure lost), in the deck's cylindrical coordinates. Red: load nodes (support-spring nodes of SUBPAD1 / SUBPAD2); squares: ear nodes held in the leading- and trailing-edge abutment cases; circles: the 53 friction-face nodes that may touch the disc.", "name": "fig-ch5-model"}}
-fig, ax = plt.subplots(1, 2, figsize=(10, 3.6), sharey=True)
+# %% mystnb={"figure": {"caption": "Fig 5.3 (ours). The reconstructed load and support of the two pads (thesis Fig 5.3, figure lost), in the deck's cylindrical coordinates. Red: load nodes (support-spring nodes of SUBPAD1 / SUBPAD2); squares: ear nodes held in the leading- and trailing-edge abutment cases; circles: the 53 friction-face nodes that may touch the disc.", "name": "fig-ch5-model"}} tags=["hide-input"]
+fig, ax = plt.subplots(1, 2, figsize=(8.4, 3.6), sharey=True)
 for a, side, load in zip(ax, ("inboard", "outboard"), ("piston", "paw")):
     pc.model_plan(side, ax=a)
     a.set_title(f"{side} pad ({load} load)", fontsize=9)
-ax[0].legend(fontsize=6.5, loc="lower left")
-fig.tight_layout()
+ax[0].legend(fontsize=9, loc="lower left")
 plt.show()
 
 # %%
@@ -98,6 +118,21 @@ print(f"piston area A = {1e6 * piston_area():.1f} mm^2 (diameter {2e3 * np.sqrt(
 r = ct5.solve("inboard", 0.4)
 print(f"baseline solve: {r.result.method}, {r.result.iterations} iterations, {r.result.n_rigid_modes} rigid modes "
       f"held by contact alone, complementarity residual {r.result.complementarity_residual:.0e}")
+
+# %% [markdown]
+# ### 1b The contact solution at the page's parameters
+#
+# The pad, friction coefficient, line pressure and abutment case of the parameters cell (by
+# default the thesis's baseline: inboard pad, μ = 0.4, 10 bar, both abutments). Exploration,
+# not comparison: the sections after this one use the thesis's load cases.
+
+# %% mystnb={"figure": {"caption": "Fig 5.C (ours, at the page's parameters). Nodal contact forces over the friction face for the parameters cell's pad, mu, line pressure and abutment case.", "name": "fig-ch5-page-parameters"}} tags=["hide-input"]
+r_page = ct5.solve(side, mu, pressure_bar, abutment)
+sm = ct5.summary(r_page)
+print(f"{side} pad, mu = {mu:g}, {pressure_bar:g} bar, abutment {abutment}: {sm['n_contact']} nodes in contact, "
+      f"largest force {sm['max_n']:.1f} N, total {sm['sum_n']:.1f} N")
+pc.force_bars(r_page, title=f"{side}, mu = {mu:g}, {pressure_bar:g} bar, {abutment}")
+plt.show()
 
 # %% [markdown]
 # ## 2 Friction, piston and paw (§5.4.1)
@@ -111,8 +146,11 @@ print(f"baseline solve: {r.result.method}, {r.result.iterations} iterations, {r.
 # the $\mu = 0.4$ case of both pads: 39 (piston) and 38 (paw) nodes in contact, peaks
 # 109.5 N and 123.0 N.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Nodal contact forces at 10 bar over the friction face (thesis Figs 5.5 and 5.6). Left and middle: ours without and with friction; right: the thesis's forces from the Appendix II deck (mu = 0.4; its mu = 0 figures are lost). Crosses: nodes out of contact. Top row: inboard pad, piston load; bottom row: outboard pad, paw load. The disc moves towards larger theta.", "name": "fig-ch5-bars"}}
-fig = plt.figure(figsize=(10.5, 6.2))
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
+# %% mystnb={"figure": {"caption": "Figs 5.5-5.6 (ours). Nodal contact forces at 10 bar over the friction face (thesis Figs 5.5 and 5.6). Left and middle: ours without and with friction; right: the thesis's forces from the Appendix II deck (mu = 0.4; its mu = 0 figures are lost). Crosses: nodes out of contact. Top row: inboard pad, piston load; bottom row: outboard pad, paw load. The disc moves towards larger theta.", "name": "fig-ch5-bars"}} tags=["hide-input"]
+fig = plt.figure(figsize=(8.4, 6.2))
 k = 1
 for side, load in (("inboard", "piston"), ("outboard", "paw")):
     panels = [(ct5.solve(side, 0.0), f"ours, mu = 0"), (ct5.solve(side, 0.4), f"ours, mu = 0.4"),
@@ -121,11 +159,10 @@ for side, load in (("inboard", "piston"), ("outboard", "paw")):
         ax = fig.add_subplot(2, 3, k, projection="3d")
         pc.force_bars(f, zmax=125, title=f"{load}: {title}", ax=ax)
         k += 1
-fig.tight_layout()
 plt.show()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The same forces as a map of the face (N, size and colour), ours at mu = 0.4 beside the thesis's. Under the piston, ours loads the inner and outer edge rows (r = 80.5 and 116.5 mm) much more than the thesis, and the 98.5 and 107.5 mm rows less; under the paw, ours peaks at the trailing finger where the thesis peaks at the leading one.", "name": "fig-ch5-maps"}}
-fig, ax = plt.subplots(2, 2, figsize=(10, 6.4), sharex=True, sharey=True)
+# %% mystnb={"figure": {"caption": "Fig 5.A (ours). The same forces as a map of the face (N, size and colour), ours at mu = 0.4 beside the thesis's. Under the piston, ours loads the inner and outer edge rows (r = 80.5 and 116.5 mm) much more than the thesis, and the 98.5 and 107.5 mm rows less; under the paw, ours peaks at the trailing finger where the thesis peaks at the leading one.", "name": "fig-ch5-maps"}} tags=["hide-input"]
+fig, ax = plt.subplots(2, 2, figsize=(8.4, 6.4), sharex=True, sharey=True)
 for i, side in enumerate(("inboard", "outboard")):
     pc.force_map(ct5.solve(side, 0.4), vmax=125, title=f"{side}: ours, mu = 0.4", ax=ax[i, 0])
     pc.force_map(ct5.thesis_forces(side), vmax=125, title=f"{side}: thesis (App. II)", ax=ax[i, 1])
@@ -142,7 +179,7 @@ plt.show()
 sf = ct5.summary_frame()
 sf["centre_r_mm"] = 1e3 * sf.pop("centre_r_m")
 sf["trailing_lift_um"] = 1e6 * sf.pop("trailing_lift_m")
-sf.round(3)
+sf.round(3).astype(object).fillna("\u2014")
 
 # %% [markdown]
 # **Which standard deviation?** The thesis does not say. Its Appendix II forces are the
@@ -180,9 +217,8 @@ for side in ("inboard", "outboard"):
                      "implied load centre theta (deg)": m["inferred_load_centre_theta_deg"]})
 pd.DataFrame(rows).round(3)
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(ct5.friction_table())
+# %% tags=["nbval-check-output"]
+ct5.friction_table()
 
 # %% [markdown]
 # ### Node by node against the Appendix II forces
@@ -193,13 +229,12 @@ print(ct5.friction_table())
 # exactly (eq 3.2a); the thesis's piston-pad forces add up to 7.9 N less than the FTOT of
 # its own deck, more than their printed rounding explains (the paw-pad forces balance).
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Our nodal forces against the thesis's (Appendix II), mu = 0.4, 10 bar, one point per friction-face node; the line is equality. Piston: the points well above the line are the inner and outer edge rows (r = 80.5 and 116.5 mm), those well below it mostly the 98.5 mm row and the 42 deg line.", "name": "fig-ch5-scatter"}}
+# %% mystnb={"figure": {"caption": "Fig 5.B (ours). Our nodal forces against the thesis's (Appendix II), mu = 0.4, 10 bar, one point per friction-face node; the line is equality. Piston: the points well above the line are the inner and outer edge rows (r = 80.5 and 116.5 mm), those well below it mostly the 98.5 mm row and the 42 deg line.", "name": "fig-ch5-scatter"}} tags=["hide-input"]
 fig, ax = plt.subplots(1, 2, figsize=(8.4, 4))
 for a, side, load in zip(ax, ("inboard", "outboard"), ("piston", "paw")):
     st = ct5.nodewise_stats(side)
     pc.scatter_vs_thesis(ct5.solve(side, 0.4), ct5.thesis_forces(side), ax=a)
     a.set_title(f"{side} ({load}): r = {st['correlation']:.3f}, rms {st['rms_diff_n']:.1f} N", fontsize=9)
-fig.tight_layout()
 plt.show()
 
 # %%
@@ -208,9 +243,8 @@ nw["r_mm"] = (1e3 * nw.pop("r_m")).round(1)
 print("row means of the piston-pad forces (N), mu = 0.4, by radius:")
 print(nw.groupby("r_mm")[["thesis_n", "ours_n"]].mean().round(1).T.to_string())
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(ct5.nodewise_table())
+# %% tags=["nbval-check-output"]
+ct5.nodewise_table()
 
 # %% [markdown]
 # ## 3 Displaced shape and trailing-edge lift (Fig 5.7)
@@ -221,8 +255,11 @@ print(ct5.nodewise_table())
 # ends curl away from the disc symmetrically. The pad is held normal to the disc only by the
 # contact, so its tilt is free: friction tips it onto the leading edge.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Displaced shape of the piston-loaded pad (thesis Fig 5.7), side view of the elements at r >= 104 mm (the outer band and the ears), displacements x 500 (grey: undeformed); the disc face is the black line. Left: mu = 0; right: mu = 0.4. Bottom: gap between each friction-face node and the disc, coloured by radius (mm).", "name": "fig-ch5-displaced"}}
-fig = plt.figure(figsize=(11, 6))
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
+# %% mystnb={"figure": {"caption": "Fig 5.7 (ours). Displaced shape of the piston-loaded pad (thesis Fig 5.7), side view of the elements at r >= 104 mm (the outer band and the ears), displacements x 500 (grey: undeformed); the disc face is the black line. Left: mu = 0; right: mu = 0.4. Bottom: gap between each friction-face node and the disc, coloured by radius (mm).", "name": "fig-ch5-displaced"}} tags=["hide-input"]
+fig = plt.figure(figsize=(8.4, 6))
 for i, mu in enumerate((0.0, 0.4)):
     res = ct5.solve("inboard", mu)
     ax = fig.add_subplot(2, 2, i + 1)
@@ -232,7 +269,6 @@ for i, mu in enumerate((0.0, 0.4)):
     pc.gap_profile(res, ax=ax)
     ax.set_ylim(-0.3, 7)
 fig.colorbar(ax.collections[-1], ax=fig.axes[-1], label="r (mm)")
-fig.tight_layout()
 plt.show()
 
 # %% [markdown]
@@ -257,16 +293,18 @@ plt.show()
 # (`tests/test_contact_variants.py`). A non-uniform gap (a warped pad or disc), a pre-loaded
 # support, or a nonlinear contact stiffness would make the contact patch grow with the load.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Specific reaction force along the outer arc (nodes at r >= 116 mm) for 1, 5 and 10 bar (thesis Fig 5.8). Left: mu = 0 (symmetric); right: mu = 0.4 (shifted to the leading edge). Inset numbers: the trapezoidal area under each curve, N.", "name": "fig-ch5-fig58"}}
-fig, ax = plt.subplots(1, 2, figsize=(10, 3.6), sharey=True)
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
+# %% mystnb={"figure": {"caption": "Fig 5.8 (ours). Specific reaction force along the outer arc (nodes at r >= 116 mm) for 1, 5 and 10 bar (thesis Fig 5.8). Left: mu = 0 (symmetric); right: mu = 0.4 (shifted to the leading edge). Inset numbers: the trapezoidal area under each curve, N.", "name": "fig-ch5-fig58"}} tags=["hide-input"]
+fig, ax = plt.subplots(1, 2, figsize=(8.4, 3.6), sharey=True)
 for a, mu in zip(ax, (0.0, 0.4)):
     res = {p: ct5.solve("inboard", mu, p) for p in (1.0, 5.0, 10.0)}
     pc.specific_force_curves(res, ax=a)
     areas = [float((q.specific_n_per_m * q.distance_m).sum())
              for q in (ct5.specific_reaction_force(res[p]) for p in (1.0, 5.0, 10.0))]
     a.set_title(f"mu = {mu:g}; areas " + ", ".join(f"{v:.0f}" for v in areas) + " N", fontsize=9)
-    a.legend(fontsize=7)
-fig.tight_layout()
+    a.legend(fontsize=9)
 plt.show()
 
 # %%
@@ -276,9 +314,8 @@ for mu in (0.0, 0.4):
     print(f"mu = {mu:g}: contact counts at 1..10 bar = {sorted(set((sw > 0).sum()))}, "
           f"max |F(p) 10/p - F(10 bar)| / max F = {ratio / sw[10.0].max():.0e}")
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(ct5.pressure_table())
+# %% tags=["nbval-check-output"]
+ct5.pressure_table()
 
 # %% [markdown]
 # ## 5 Abutment arrangement (§5.4.3, Table 5.1)
@@ -288,17 +325,18 @@ print(ct5.pressure_table())
 # 3.4 N (3.1 %) and the standard deviations by 1.307 N (3.9 %), trailing-edge abutment
 # highest (Table 5.1).
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Nodal forces for the three abutment arrangements, piston load, mu = 0.4, 10 bar (thesis Fig 5.9).", "name": "fig-ch5-abutments"}}
-fig = plt.figure(figsize=(11, 3.5))
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
+# %% mystnb={"figure": {"caption": "Fig 5.9 (ours). Nodal forces for the three abutment arrangements, piston load, mu = 0.4, 10 bar (thesis Fig 5.9).", "name": "fig-ch5-abutments"}} tags=["hide-input"]
+fig = plt.figure(figsize=(8.4, 3.5))
 for i, ab in enumerate(("leading", "trailing", "both")):
     ax = fig.add_subplot(1, 3, i + 1, projection="3d")
     pc.force_bars(ct5.solve("inboard", 0.4, 10.0, ab), zmax=125, title=f"{ab} abutment", ax=ax)
-fig.tight_layout()
 plt.show()
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(ct5.abutment_table())
+# %% tags=["nbval-check-output"]
+ct5.abutment_table()
 
 # %% [markdown]
 # Ours follows the thesis's ranking (trailing > both > leading for peak and spread), but it
@@ -318,19 +356,21 @@ print(ct5.abutment_table())
 # nodes into contact (43 at 1500 MPa, 39 at 10 000 MPa), lowers the peak and evens out the
 # forces: the standard deviation rises with the modulus, though not linearly (Fig 5.11).
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Nodal forces for the four friction-material moduli, piston load, mu = 0.4, 10 bar, both abutments (thesis Fig 5.10).", "name": "fig-ch5-modulus-bars"}}
-fig = plt.figure(figsize=(11.5, 3.2))
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
+# %% mystnb={"figure": {"caption": "Fig 5.10 (ours). Nodal forces for the four friction-material moduli, piston load, mu = 0.4, 10 bar, both abutments (thesis Fig 5.10).", "name": "fig-ch5-modulus-bars"}} tags=["hide-input"]
+fig = plt.figure(figsize=(8.4, 3.2))
 for i, E in enumerate(ct5.MODULI_PA):
     ax = fig.add_subplot(1, 4, i + 1, projection="3d")
     pc.force_bars(ct5.solve("inboard", 0.4, 10.0, "both", E), zmax=125, title=f"E = {E / 1e6:.0f} MPa", ax=ax)
-fig.tight_layout()
 plt.show()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Standard deviation of the nodal forces (population, 53 nodes) and nodes in contact against the friction-material modulus (thesis Fig 5.11; the thesis's two printed counts as open squares). The thesis's std at 8000 MPa (Table 5.1, both abutments) is the open circle.", "name": "fig-ch5-fig511"}}
+# %% mystnb={"figure": {"caption": "Fig 5.11 (ours). Standard deviation of the nodal forces (population, 53 nodes) and nodes in contact against the friction-material modulus (thesis Fig 5.11; the thesis's two printed counts as open squares). The thesis's std at 8000 MPa (Table 5.1, both abutments) is the open circle.", "name": "fig-ch5-fig511"}} tags=["hide-input"]
 E = np.array(ct5.MODULI_PA)
 sums = [ct5.summary(ct5.solve("inboard", 0.4, 10.0, "both", e)) for e in E]
 pub = published(5)["value"]
-fig, ax = plt.subplots(1, 2, figsize=(9, 3.2))
+fig, ax = plt.subplots(1, 2, figsize=(8.4, 3.2))
 ax[0].plot(E / 1e6, [s["std_n"] for s in sums], "o-", label="ours")
 ax[0].plot([8000], [pub["t51_std_both"]], "o", mfc="none", color="C3", label="thesis, Table 5.1")
 ax[0].set(xlabel="friction material modulus (MPa)", ylabel="std of nodal forces (N)")
@@ -340,12 +380,10 @@ ax[1].plot([1500, 10000], [pub["n_modulus_1500"], pub["n_modulus_10000"]], "s", 
            label="thesis, §5.4.4")
 ax[1].set(xlabel="friction material modulus (MPa)", ylabel="nodes in contact")
 ax[1].legend()
-fig.tight_layout()
 plt.show()
 
-# %%
-# NBVAL_CHECK_OUTPUT
-print(ct5.modulus_table())
+# %% tags=["nbval-check-output"]
+ct5.modulus_table()
 
 # %% [markdown]
 # ## 7 Variants (labelled; not the faithful model)
@@ -357,9 +395,12 @@ print(ct5.modulus_table())
 # material under one node, $k_0 = E A_0/(53\,t) = 39$ MN/m (one with a 10 µm initial gap);
 # and the ears held through the backplate thickness. None is tuned to a thesis number.
 
+# %% tags=["remove-input"]
+thesis_parameters_note()
+
 # %%
 vf = ct5.variants_frame()
-vf.round(3)
+vf.round(3).astype(object).fillna("\u2014")
 
 # %% [markdown]
 # No variant brings the node-by-node pattern close to the thesis's (the correlation stays at

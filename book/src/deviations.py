@@ -26,12 +26,11 @@ from squeal import declared_deviations
 
 pd.set_option("display.max_colwidth", None)
 dev = declared_deviations()
-HTML(dev.to_html(index=False))
+HTML(dev.to_html(index=False, na_rep="\u2014"))
 
 # %% [markdown]
 # The ids by chapter (checked by the test suite, so a deviation cannot disappear unnoticed):
 
-# %%
-# NBVAL_CHECK_OUTPUT
+# %% tags=["nbval-check-output"]
 for chapter, ids in dev.groupby("chapter")["id"]:
     print(f"Ch {chapter}: {len(ids)} -- " + ", ".join(sorted(ids)))

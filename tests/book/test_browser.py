@@ -11,7 +11,7 @@ the table of contents (``book/_toc.yml``), at a 1400 x 2400 px window:
   ``scrollWidth <= clientWidth + 1`` of the column for every ``table`` element;
 * every animation has a caption. Contract with the chapter pages: an animation
   (``div.animation``, matplotlib's ``to_jshtml`` player) sits inside an element with the
-  CSS class ``squeal-animation`` that also contains a ``figcaption`` or ``.caption``;
+  CSS class ``sq-animation`` that also contains a ``figcaption`` or ``.caption``;
 * no test marker (``NBVAL_CHECK_OUTPUT``, ``NBVAL``) in the visible text;
 * no request leaves ``file://``: every ``Network.requestWillBeSent`` URL of Chrome's
   performance log has scheme file, data, blob or about (the book must work offline);
@@ -124,7 +124,7 @@ def visited(browser):
               wide: tables.filter(t => t.scrollWidth > col + 1).map(t => [t.scrollWidth,
                      (t.innerText || '').slice(0, 60)]),
               animations: [...document.querySelectorAll('div.animation')].map(a => {
-                 const box = a.closest('.squeal-animation');
+                 const box = a.closest('.sq-animation');
                  return !!(box && box.querySelector('figcaption, .caption'));
               }),
               text: document.body.innerText,
@@ -164,7 +164,7 @@ def test_no_table_wider_than_the_column(visited, page):
 def test_every_animation_has_a_caption(visited, page):
     anims = visited[page]["animations"]
     assert all(anims), (f"{anims.count(False)} of {len(anims)} animations are not inside a "
-                        "'.squeal-animation' element with a figcaption/.caption")
+                        "'.sq-animation' element with a figcaption/.caption")
 
 
 @pytest.mark.parametrize("page", PAGES)
