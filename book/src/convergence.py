@@ -46,9 +46,9 @@
 
 # %% tags=["parameters"]
 # Refinement ladder (disc_refine, pad_refine), coarse to fine, and whether to add the pad
-# step (pads split 2 x 2 x 2 on the finest disc; about two minutes more).
+# step (pads split 2 x 2 x 2 on the finest disc, about 24 000 DOF).
 LEVELS = ((1, 1), (2, 1), (4, 1))
-WITH_PADS = False
+WITH_PADS = True
 
 # %% tags=["remove-cell"]
 import time
@@ -141,10 +141,10 @@ display(Markdown(
     f"Of the {len(dep)} results, **{counts.get('physics', 0)} rest on physics** (they survive "
     f"the refinement), **{counts.get('the coarse mesh', 0)} on the coarse mesh** (they vanish "
     f"or change order) and **{counts.get('not settled', 0)} are not settled** (still drifting "
-    "between the two finest levels). The pad mesh matters as well: splitting every pad brick "
-    "2 × 2 × 2 lowers the free pad's frequencies by 2–9 % (the pads are not converged at the "
-    "thesis's mesh); set `WITH_PADS = True` in the parameters cell to add that step to the "
-    "tables above."))
+    "between the two finest levels). "
+    + ("The two finest levels differ in the pad mesh (every pad brick split 2 × 2 × 2), so a "
+       "family that is not converged here is sensitive to the pad discretisation."
+       if WITH_PADS else "The pad mesh is not refined in this run (`WITH_PADS = False`).")))
 display(html(dep))
 
 # %% [markdown]
