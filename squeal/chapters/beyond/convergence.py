@@ -40,13 +40,11 @@ Verdict (:func:`verdict`, between the two finest levels)
     convergence rate is :math:`\log_2(|f_1 - f_0| / |f_2 - f_1|)` over three
     levels refined by 2 each (NaN when it is not defined).
 
-Cost (measured once on the shared 2-core machine, build + 12-point projected
-K_c sweep per level and K_s): disc x1 9 s, x2 16 s, x4 34 s (16 458 DOF);
-disc x4 with pads x2 129 s (24 342 DOF: the interface grows to 370 pairs,
-740 static vectors).  The default ladder (disc x1, x2, x4, pads x1) takes
-about 60 s for Table 7.1 and 95 s more for :func:`support_study` (K_s = 2.4
-and 240) -- within a notebook's 3 minutes; the pad step (``with_pads=True``)
-adds about 130 s per K_s and is offered as an option, not a default.
+Cost (measured on the 2-core machine, build + 12-point projected K_c sweep per
+level and K_s, with the symmetric-ordering basis of :mod:`squeal.solve.projection`):
+the default ladder (disc x1, x2, x4, pads x1) takes about 30 s for Table 7.1 and
+:func:`support_study`; the pad step (``with_pads=True``: disc x4 with pads 2 x 2 x 2,
+24 342 DOF, the interface grows to 370 pairs) about 25 s more.
 Results are cached per (level, K_s, options).
 """
 
