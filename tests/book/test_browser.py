@@ -95,6 +95,9 @@ def browser():
 
 
 _IDS = {}
+#: pydata-sphinx-theme logs this (as an error) when the profile has no stored light/dark mode
+#: yet: on a fresh profile's first page, or late, after the warm-up. It is not the book's.
+_THEME_NOTICE = re.compile(r"pydata-sphinx-theme\.js.*Got invalid theme mode: \. Resetting to auto")
 
 
 def _ids(page):
@@ -131,7 +134,8 @@ def visited(browser):
               links: [...document.querySelectorAll('a[href*="#"]')].map(a => a.getAttribute('href')),
               height: Math.max(document.body.scrollHeight, document.documentElement.scrollHeight),
             };""")
-        res["console"] = [e["message"] for e in browser.get_log("browser") if e["level"] == "SEVERE"]
+        res["console"] = [e["message"] for e in browser.get_log("browser")
+                          if e["level"] == "SEVERE" and not _THEME_NOTICE.search(e["message"])]
         urls = []
         for entry in browser.get_log("performance"):
             msg = json.loads(entry["message"])["message"]
