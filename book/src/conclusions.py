@@ -70,8 +70,7 @@ HTML(cells.to_html(index=False, escape=False, classes="squeal-conclusions")
 # %% [markdown]
 # The same verdicts as text (this is what the tests compare when the notebook is re-run):
 
-# %% tags=["remove-input"]
-# NBVAL_CHECK_OUTPUT
+# %% tags=["nbval-check-output", "remove-input"]
 for r in verdicts.itertuples():
     print(f"{r.ref:<28} {r.verdict:<14} ({r.reproduced} reproduced, {r.close} close, "
           f"{r.differs} differ)")

@@ -55,6 +55,7 @@ import time
 
 import matplotlib.pyplot as plt
 import numpy as np
+import pandas as pd
 from IPython.display import HTML, Markdown, display
 
 from squeal.chapters.beyond import convergence as cv
@@ -77,26 +78,36 @@ def html(df, **kw):
 # disc point beneath each pad node (level 1 of this study). The significant unstable
 # episodes of the Table 7.1 sweep, with the thesis letter our matching rule gives them:
 
-# %% tags=["nbval-check-output"]
+# %% tags=["nbval-check-output", "hide-input"]
 base = cv.baseline_families(24.0)
-show = base[["model", "letter", "f_at_max_hz", "kc_first_mn", "kc_last_mn", "max_sigma_ansys",
-             "order"]].rename(columns={"f_at_max_hz": "f at max σ (Hz)", "kc_first_mn": "Kc from (MN/m)",
-                                       "kc_last_mn": "Kc to (MN/m)", "max_sigma_ansys": "max σ/2π (1/s)",
-                                       "order": "disc order"})
-print(show.round(1).to_string(index=False))
+html(base[["model", "letter", "f_at_max_hz", "kc_first_mn", "kc_last_mn", "max_sigma_ansys", "order"]]
+     .rename(columns={"letter": "thesis letter", "f_at_max_hz": "f at max σ (Hz)",
+                      "kc_first_mn": "Kc from (MN/m)", "kc_last_mn": "Kc to (MN/m)",
+                      "max_sigma_ansys": "max σ/2π (1/s)", "order": "disc order"}).round(1))
 
 # %% [markdown]
 # ## Table 7.1 families against refinement ($K_s$ = 24 MN/m)
 
-# %% tags=["nbval-check-output"]
+# %% tags=["nbval-check-output", "hide-input"]
 table, per_level = cv.convergence_table(24.0, levels=LEVELS, with_pads=WITH_PADS)
 levels = table.attrs["levels"]
 dofs = per_level.groupby(["disc_refine", "pad_refine"])["n_dof"].first()
-print("levels (disc_refine, pad_refine -> DOF):",
-      ", ".join(f"L{k} = ({q}, {p}) -> {dofs[(q, p)]}" for k, (q, p) in enumerate(levels)))
-cols = ["family"] + [c for k in range(len(levels)) for c in (f"f_L{k}_hz", f"re_L{k}")] + \
-       ["rate_f", "df_last", "dre_last", "verdict"]
-print(table[cols].round(3).to_string(index=False))
+heads = [f"L{k}: disc ×{q}, pads ×{p} ({dofs[(q, p)]} DOF)" for k, (q, p) in enumerate(levels)]
+
+
+def cell(f, re):
+    """One level of one family: frequency and largest growth rate, or a dash if stable."""
+    return "—" if not np.isfinite(f) else f"{f:.0f} Hz, {re:.1f} 1/s"
+
+
+fam = pd.DataFrame({"family": table["family"]})
+for k, head in enumerate(heads):
+    fam[head] = [cell(f, r) for f, r in zip(table[f"f_L{k}_hz"], table[f"re_L{k}"])]
+fam["Δf last (%)"] = (100 * table["df_last"]).round(2)
+fam["Δσ last (%)"] = (100 * table["dre_last"]).round(1)
+fam["rate (f)"] = table["rate_f"].round(2)
+fam["verdict"] = table["verdict"]
+html(fam)
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig B.1 (ours, no thesis counterpart). Frequency (left) and largest growth rate (right) of each unstable family against the refinement level; open markers: the family has no unstable episode at that level.", "name": "fig-convergence-families"}}
 fig, (a1, a2) = plt.subplots(1, 2, figsize=(9.5, 3.8), constrained_layout=True)
@@ -121,9 +132,13 @@ plt.show()
 # the as-run model our replication does not reproduce that (Chapter 7). Here the largest
 # σ/2π over the $K_c$ sweep at each support stiffness and level:
 
-# %% tags=["nbval-check-output"]
+# %% tags=["nbval-check-output", "hide-input"]
 support = cv.support_study(levels=LEVELS, with_pads=WITH_PADS)
-print(support.round(2).to_string(index=False))
+html(pd.DataFrame({
+    "level": [f"disc ×{q}, pads ×{p}" for q, p in zip(support.disc_refine, support.pad_refine)],
+    **{f"max σ/2π at Ks {ks} MN/m (1/s)": support[f"re_max_ks{ks}"].round(1) for ks in ("2.4", "24", "240")},
+    **{f"episodes at Ks {ks}": support[f"n_significant_ks{ks}"] for ks in ("2.4", "24", "240")},
+    "stiffer lowers": support["stiffer_lowers"].map({True: "yes", False: "no"})}))
 
 # %% [markdown]
 # ## What rests on physics and what on the mesh
@@ -131,11 +146,8 @@ print(support.round(2).to_string(index=False))
 # Each Table 7.1 family the coarse mesh finds, and the §7.3.2 trend, with what the
 # refinement says about it:
 
-# %% tags=["nbval-check-output"]
+# %% tags=["nbval-check-output", "remove-input"]
 dep = cv.mesh_dependence(table, support)
-print(dep.to_string(index=False))
-
-# %% tags=["remove-input"]
 counts = dep["rests_on"].value_counts()
 display(Markdown(
     f"Of the {len(dep)} results, **{counts.get('physics', 0)} rest on physics** (they survive "

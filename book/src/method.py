@@ -123,8 +123,7 @@ print(parts["force"].to_string())
 print("\nstiffness contribution K^e = -K_r = normal part + friction part:")
 print((parts["normal"] + parts["friction"]).to_string())
 
-# %% tags=["remove-input"]
-# NBVAL_CHECK_OUTPUT
+# %% tags=["nbval-check-output", "remove-input"]
 for side in ("outboard", "inboard"):
     p = mt.element_matrices(k=1.0, mu=0.4, side=side)
     asym = p["stiffness"] - p["stiffness"].T
@@ -178,8 +177,7 @@ for side in ("outboard", "inboard"):
 # parts as $\sigma/2\pi$ and compare the thesis's numbers both ways. The conversion on one of
 # the thesis's printed eigenvalues (7.5 + 8917j, §7.3.1):
 
-# %% tags=["remove-input"]
-# NBVAL_CHECK_OUTPUT
+# %% tags=["nbval-check-output", "remove-input"]
 s = mt.from_ansys(7.5, 8917.0)
 print(f"printed 7.5 + 8917j  ->  s = {s.real:.2f} + {s.imag:.1f}j  (sigma in 1/s, omega in rad/s)")
 re_hz, f_hz = mt.to_ansys(s)
@@ -217,8 +215,7 @@ locus = mt.two_dof_locus(mus, model2)
 print(f"closed-form onset mu_crit = {model2.mu_crit:.4f}, coalescence at omega = "
       f"{model2.omega_crit:.4f} rad/s")
 
-# %% tags=["remove-input"]
-# NBVAL_CHECK_OUTPUT
+# %% tags=["nbval-check-output", "remove-input"]
 dev = np.abs(locus[["sigma", "omega"]].to_numpy() - locus[["sigma_closed", "omega_closed"]].to_numpy())
 unstable = locus[locus["sigma"] > 1e-9]
 print(f"solver vs closed form over {len(mus)} values of mu: max |difference| = {dev.max():.1e}")
@@ -297,8 +294,7 @@ err.rename(columns={"cutoff_khz": "cut-off (kHz)", "interface_vectors": "interfa
                     "basis_size": "basis", "max_dsigma": "max |Δσ| (1/s)",
                     "max_df_hz": "max |Δf| (Hz)", "max_rel_ds": "max |Δs|/|s|"})
 
-# %% tags=["remove-input"]
-# NBVAL_CHECK_OUTPUT
+# %% tags=["nbval-check-output", "remove-input"]
 for _, r in err.iterrows():
     kind = "modes only" if r["interface_vectors"] == 0 else "modes + interface vectors"
     print(f"cut-off {r['cutoff_khz']:.1f} kHz, {kind:>25}: basis {int(r['basis_size']):3d}, "
