@@ -317,9 +317,6 @@ class ComparisonTable:
         reason wraps in its own column.  The same cells as :meth:`to_text`.
         """
         head, body = self._cells()
-        df = pd.DataFrame(body, columns=head)
-        df["reason"] = [r.reason_text for r in self.rows]
-        return f"<p><b>{self.title + modified_banner()}</b></p>" + df.to_html(index=False, escape=True)
         e = html.escape
         out = ['<div class="sq-table-wrap"><table class="sq-comparison">',
                f"<caption>{e(self.title + modified_banner())}</caption>",
