@@ -18,7 +18,7 @@ import pandas as pd
 from scipy.optimize import linear_sum_assignment
 
 __all__ = ["mac_matrix", "track_modes", "branch_summary", "TRACK_MAC_MIN", "TRACK_FREQ_GATE",
-           "link_unstable"]
+           "LINK_MARGIN", "GATE_MARGIN", "gated_assignment", "link_unstable", "link_unstable_points"]
 
 
 def mac_matrix(A, B, M=None):
@@ -195,48 +195,187 @@ def branch_summary(table: pd.DataFrame, *, partner_rel_tol=0.05):
 #: lies in that gap.
 TRACK_MAC_MIN = 0.35
 TRACK_FREQ_GATE = 0.2
+#: Margin of a linking decision, in the units of the linking cost (1 - MAC + 0.5 |df|/f):
+#: a link is *ambiguous* when another admissible partner of either of its two ends costs at
+#: most this much more (or less).  Round-off moves a cost by far less than 1e-4 (a MAC
+#: between eigenvectors of a coalesced pair moves by O(sqrt(eps))), so a decision outside
+#: the margin cannot flip with the BLAS kernel, the thread count or the DOF order.
+LINK_MARGIN = 0.1
+#: Margin on the MAC gate of a link: a link whose MAC lies within this of
+#: :data:`TRACK_MAC_MIN` is ambiguous, and a partner within it counts as an alternative.
+GATE_MARGIN = 0.03
 
 
-def link_unstable(points, reduced, M=None, mac_min=TRACK_MAC_MIN, f_gate=TRACK_FREQ_GATE):
-    """Track id of every unstable point, linking consecutive grid points by mode shape.
+def _assign(cost, ok, unmatched):
+    """Least-cost assignment with every row and column free to stay unmatched at ``unmatched``.
 
-    The Chapter 8 mode of this module (the Ch 7 tables use :func:`track_modes`).
-    It is kept beside :func:`track_modes` rather than merged into it because it links
-    only the unstable eigenvalues of each grid point: :func:`track_modes` labels every
-    eigenpair, and at a coalescence it may swap the two members of the pair, which would
-    split or merge a Ch 8 episode (and change the published-value tables).
-
-    Only the unstable eigenvalues are linked, so the label swaps that a
-    general tracker makes between the two members of a coalesced pair (whose
-    eigenvectors become parallel at the coalescence) cannot split or merge an
-    episode.  Between grid points ``i - 1`` and ``i`` the unstable sets are
-    paired one-to-one (Hungarian) on ``1 - MAC + 0.5 |df|/f``, a link allowed if
-    ``MAC >= mac_min`` (:data:`TRACK_MAC_MIN`) and ``|df|/f <= f_gate``; MAC of
-    the reduced vectors (the basis is M-orthonormal).  Unlinked points start a
-    new track.
+    Returns (total cost, chosen real pairs).
     """
-    track = np.full(len(points), -1)
-    if not len(points):
-        return track
+    a, b = cost.shape
+    big = 1e6
+    aug = np.full((a + b, b + a), big)
+    aug[:a, :b] = np.where(ok, cost, big)
+    aug[np.arange(a), b + np.arange(a)] = unmatched
+    aug[a + np.arange(b), np.arange(b)] = unmatched
+    aug[a:, b:] = 0.0
+    r, c = linear_sum_assignment(aug)
+    pairs = [(int(i), int(j)) for i, j in zip(r, c) if i < a and j < b and ok[i, j]]
+    return float(aug[r, c].sum()), pairs
+
+
+def gated_assignment(cost, allowed, margin=0.0, candidates=None, sure=None, unmatched=0.5):
+    """One-to-one assignment on ``cost`` among ``allowed`` pairs, each pair flagged if ambiguous.
+
+    The Hungarian algorithm (``scipy.optimize.linear_sum_assignment``) pairs rows
+    with columns at least total cost, using only ``allowed`` entries; a row or a
+    column left unmatched costs ``unmatched`` (so a pair is made whenever its
+    cost is below ``2 * unmatched``).  A chosen pair ``(i, j)`` is *ambiguous*
+    when a second reading of the same numbers is within ``margin``: the best
+    assignment without that pair (over ``candidates``, default ``allowed``)
+    costs at most ``margin`` more than the best one; or when the pair is not in
+    ``sure`` (it passes its gates by less than their margins).
+
+    The rule that makes a decision independent of round-off: a caller never
+    acts on *which* of two near-equal readings the solver chose; it takes an
+    ambiguous pair's canonical action (do not link, mark the row ambiguous),
+    which is the same whichever of them was chosen.
+
+    Parameters
+    ----------
+    cost : (a, b) array_like of float
+    allowed : (a, b) array_like of bool
+        Pairs that may be chosen.
+    margin : float
+        Decision margin, in the units of ``cost``.
+    candidates : (a, b) array_like of bool, optional
+        Pairs an alternative reading may use (e.g. ``allowed`` with the gates
+        widened by their margins).
+    sure : (a, b) array_like of bool, optional
+        Pairs clear of their gates; a chosen pair outside it is ambiguous.
+    unmatched : float
+        Cost of leaving a row or a column unmatched.
+
+    Returns
+    -------
+    list of (int, int, bool)
+        ``(row, column, ambiguous)`` of each chosen pair, by row.
+
+    Raises
+    ------
+    ValueError
+        ``cost`` and ``allowed`` not 2-D of one shape; a negative or non-finite margin.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> c = np.array([[0.10, 0.15], [0.90, 0.80]])
+    >>> gated_assignment(c, np.ones((2, 2), bool), margin=0.2)
+    [(0, 0, True), (1, 1, True)]
+    >>> gated_assignment(c, np.ones((2, 2), bool), margin=0.1)
+    [(0, 0, False), (1, 1, False)]
+    """
+    cost = np.asarray(cost, float)
+    allowed = np.asarray(allowed, bool)
+    if cost.ndim != 2 or cost.shape != allowed.shape:
+        raise ValueError(f"cost and allowed must be 2-D of one shape, got {cost.shape} and {allowed.shape}")
+    if not (np.isfinite(margin) and margin >= 0):
+        raise ValueError(f"margin must be finite and >= 0, got {margin!r}")
+    cand = allowed if candidates is None else (np.asarray(candidates, bool) | allowed)
+    sure = allowed if sure is None else np.asarray(sure, bool)
+    if not allowed.any():
+        return []
+    total, pairs = _assign(cost, allowed, unmatched)
+    out = []
+    for i, j in sorted(pairs):
+        alt = cand.copy()
+        alt[i, j] = False
+        amb = (_assign(cost, alt, unmatched)[0] <= total + margin) or not sure[i, j]
+        out.append((i, j, bool(amb)))
+    return out
+
+
+def link_unstable_points(points, reduced, M=None, mac_min=TRACK_MAC_MIN, f_gate=TRACK_FREQ_GATE,
+                         margin=LINK_MARGIN, gate_margin=GATE_MARGIN):
+    """Track id of every unstable point, and whether each track starts / ends at an ambiguous link.
+
+    Between grid points ``i - 1`` and ``i`` the unstable sets are paired
+    one-to-one (:func:`gated_assignment`) on ``1 - MAC + 0.5 |df|/f``, a link
+    allowed if ``MAC >= mac_min`` and ``|df|/f <= f_gate``; MAC of the reduced
+    vectors (the basis is M-orthonormal).  A link is made only if it is
+    unambiguous (no alternative within ``margin``, MAC not within
+    ``gate_margin`` of ``mac_min``): where two readings of the same numbers
+    are that close, the track ends and a new one starts, and both ends are
+    flagged, so the outcome does not depend on round-off.  Unlinked points
+    start a new track.  Tracks are numbered in order of (point, frequency),
+    independent of the mode order within a point.
+
+    Parameters
+    ----------
+    points : DataFrame
+        One row per unstable point: ``point`` (grid index), ``f_hz``.
+    reduced : dict
+        ``{point: vectors}``, the columns in the order of that point's rows.
+    M : optional weighting matrix of the MAC.
+
+    Returns
+    -------
+    (track, ambiguous_start, ambiguous_end) : int ndarray, bool ndarray, bool ndarray
+        Per row of ``points``: the track, and whether an ambiguous link was cut
+        just before (start) or after (end) this point.
+    """
+    n = len(points)
+    track = np.full(n, -1)
+    amb_start = np.zeros(n, bool)
+    amb_end = np.zeros(n, bool)
+    if not n:
+        return track, amb_start, amb_end
     nxt = 0
+    pt_col = points["point"].to_numpy()
+    f_all = points["f_hz"].to_numpy(float)
     prev_idx, prev_pt = np.zeros(0, int), None
-    for pt in sorted(points["point"].unique()):
-        idx = np.flatnonzero(points["point"].to_numpy() == pt)
+    for pt in sorted(np.unique(pt_col)):
+        idx = np.flatnonzero(pt_col == pt)
+        order = np.argsort(f_all[idx], kind="stable")
+        idx_sorted = idx[order]
         Y = reduced[int(pt)]
         if prev_pt is not None and pt == prev_pt + 1 and prev_idx.size:
             Yp = reduced[int(prev_pt)]
-            mac = mac_matrix(Yp, Y, M)
-            fp = points["f_hz"].to_numpy()[prev_idx][:, None]
-            fc = points["f_hz"].to_numpy()[idx][None, :]
+            pos_prev = {k: q for q, k in enumerate(np.flatnonzero(pt_col == prev_pt))}
+            pos_cur = {k: q for q, k in enumerate(idx)}
+            mac = mac_matrix(Yp, Y, M)[np.ix_([pos_prev[k] for k in prev_idx],
+                                              [pos_cur[k] for k in idx_sorted])]
+            fp = f_all[prev_idx][:, None]
+            fc = f_all[idx_sorted][None, :]
             df = np.abs(fc - fp) / fp
-            cost = np.where((mac >= mac_min) & (df <= f_gate), 1 - mac + 0.5 * df, 1e6)
-            r, c = linear_sum_assignment(cost)
-            for i, j in zip(r, c):
-                if cost[i, j] < 1e6:
-                    track[idx[j]] = track[prev_idx[i]]
-        for j in idx:
+            cost = 1 - mac + 0.5 * df
+            allowed = (mac >= mac_min) & (df <= f_gate)
+            cand = (mac >= mac_min - gate_margin) & (df <= f_gate)
+            sure = (mac >= mac_min + gate_margin) & (df <= f_gate)
+            for i, j, amb in gated_assignment(cost, allowed, margin, cand, sure):
+                if amb:   # cut, and flag every end an alternative reading would link
+                    lim = cost[i, j] + margin
+                    amb_end[prev_idx[cand[:, j] & (cost[:, j] <= lim)]] = True
+                    amb_start[idx_sorted[cand[i] & (cost[i] <= lim)]] = True
+                    amb_end[prev_idx[i]] = True
+                    amb_start[idx_sorted[j]] = True
+                else:
+                    track[idx_sorted[j]] = track[prev_idx[i]]
+        for j in idx_sorted:
             if track[j] < 0:
                 track[j] = nxt
                 nxt += 1
-        prev_idx, prev_pt = idx, pt
-    return track
+        prev_idx, prev_pt = idx_sorted, pt
+    return track, amb_start, amb_end
+
+
+def link_unstable(points, reduced, M=None, mac_min=TRACK_MAC_MIN, f_gate=TRACK_FREQ_GATE,
+                  margin=LINK_MARGIN):
+    """Track id of every unstable point (:func:`link_unstable_points` without the flags).
+
+    The Chapter 7 and 8 episodes are runs of one track.  It is kept beside
+    :func:`track_modes` rather than merged into it because it links only the
+    unstable eigenvalues of each grid point: :func:`track_modes` labels every
+    eigenpair, and at a coalescence it may swap the two members of the pair,
+    which would split or merge an episode.
+    """
+    return link_unstable_points(points, reduced, M, mac_min, f_gate, margin)[0]

@@ -42,6 +42,7 @@ from squeal.io import checks
 from squeal.io.data import load_table
 from squeal.solve.modal import guyan, solve_modes
 from squeal.solve.sweeps import SweepResult, sweep
+from squeal.solve.tracking import link_unstable_points
 from squeal.thesis.components import pad_model
 from squeal.thesis.coupled import CoupledModel, coupled_model
 from squeal.thesis.interface_stiffness import thesis_contact_stiffness
@@ -57,6 +58,8 @@ __all__ = [
     "CoupledSweep",
     "sweep_kc",
     "sweep_mu",
+    "EPISODE_COLUMNS",
+    "unstable_points",
     "unstable_episodes",
     "principal_real",
     "disc_harmonics",
@@ -210,46 +213,86 @@ def sweep_mu(mu_values, *, model=None, method="projected", executor=None, progre
     return _run(model, "mu", mu_values, method, executor, progress, cutoff_factor, band_hz)
 
 
+#: Columns of :func:`unstable_episodes`.
+EPISODE_COLUMNS = ["episode", "track", "branch", "p_first", "p_last", "n_points", "f_first_hz",
+                   "f_last_hz", "f_min_hz", "f_max_hz", "max_sigma", "max_sigma_ansys", "p_at_max",
+                   "f_at_max_hz", "point_at_max", "mode_at_max", "partner", "ambiguous_start",
+                   "ambiguous_end"]
+
+
+def unstable_points(sw: CoupledSweep, band_hz=BAND_HZ) -> pd.DataFrame:
+    """The unstable eigenvalues in the band, linked into tracks between consecutive grid points.
+
+    One row per unstable (point, mode) with ``sigma`` above the threshold of
+    :func:`squeal.solve.cea.instability_threshold` and ``band_hz[0] <= f <=
+    band_hz[1]``: the sweep table's columns plus ``track``, ``ambiguous_start``
+    and ``ambiguous_end`` of :func:`squeal.solve.tracking.link_unstable_points`
+    (MAC of the basis coordinates, which are M-orthonormal, or M-weighted for a
+    direct sweep).  Rows ordered by point, then frequency.
+    """
+    t = sw.table
+    inband = (t["f_hz"] >= band_hz[0]) & (t["f_hz"] <= band_hz[1])
+    u = t[t["unstable"] & inband].sort_values(["point", "f_hz"], kind="stable").reset_index(drop=True)
+    reduced = {int(pt): sw.result.modes[int(pt)][1][:, g["mode"].to_numpy()]
+               for pt, g in u.groupby("point")} if len(u) else {}
+    if len(u) and any(v is None for v in (sw.result.modes[p][1] for p in reduced)):
+        raise ValueError("the sweep was run without eigenvectors (keep_vectors=True)")
+    M = None if sw.basis is not None else sw.model.M
+    track, a0, a1 = link_unstable_points(u, reduced, M)
+    u["track"], u["ambiguous_start"], u["ambiguous_end"] = track, a0, a1
+    return u
+
+
 def unstable_episodes(sw: CoupledSweep, band_hz=BAND_HZ) -> pd.DataFrame:
-    """Contiguous runs of unstable points of each branch inside the band.
+    """Unstable episodes: the runs of one track of unstable points inside the band (Table 7.1).
+
+    The unstable eigenvalues of consecutive grid points are linked by mode shape
+    (:func:`unstable_points`); an episode is one track.  Only unstable
+    eigenvalues are linked, so the label swaps a general tracker makes between
+    the two members of a coalesced pair cannot split or merge an episode, and a
+    link within the decision margin of another reading is never made: the
+    episode ends there and the next starts, both marked ``ambiguous_end`` /
+    ``ambiguous_start`` (the outcome is the same whichever reading round-off
+    favours).
 
     Returns
     -------
     DataFrame
-        One row per episode, sorted by the first unstable parameter value:
-        ``episode, branch, p_first, p_last, n_points, f_first_hz, f_last_hz,
-        f_min_hz, f_max_hz, max_sigma, max_sigma_ansys (= sigma/2pi), p_at_max,
-        f_at_max_hz, partner`` (branch nearest the mirror image
-        ``-sigma + j omega`` at the point of largest sigma; -1 if none within 5 %).
-        ``p_*`` in the sweep's units (N/m for K_c).
+        One row per episode, sorted by the first unstable parameter value and
+        frequency: :data:`EPISODE_COLUMNS` -- ``track``; ``branch``: the general
+        tracker's branch (:func:`squeal.solve.tracking.track_modes`) of the
+        point of largest sigma, used to draw loci; ``p_first, p_last,
+        n_points``; frequencies; ``max_sigma, max_sigma_ansys (= sigma/2pi),
+        p_at_max, f_at_max_hz, point_at_max, mode_at_max``; ``partner`` (branch
+        nearest the mirror image ``-sigma + j omega`` at the point of largest
+        sigma; -1 if none within 5 %); ``ambiguous_start / _end``.  ``p_*`` in
+        the sweep's units (N/m for K_c).
     """
     t = sw.table
-    inband = (t["f_hz"] >= band_hz[0]) & (t["f_hz"] <= band_hz[1])
-    u = t[t["unstable"] & inband]
+    u = unstable_points(sw, band_hz)
     rows = []
-    for b, g in u.groupby("branch"):
-        g = g.sort_values("point")
-        run_id = np.cumsum(np.r_[1, np.diff(g["point"].to_numpy()) > 1])
-        for _, r in g.groupby(run_id):
-            imax = r["sigma"].idxmax()
-            pm = r.loc[imax]
-            at = t[(t["point"] == pm["point"]) & (t["branch"] != b)]
-            mirror = -pm["sigma"] + 1j * pm["omega"]
-            d = np.abs(at["sigma"].to_numpy() + 1j * at["omega"].to_numpy() - mirror)
-            partner = int(at["branch"].iloc[int(np.argmin(d))]) if len(d) and d.min() <= 0.05 * abs(mirror) else -1
-            rows.append(dict(branch=int(b), p_first=r["param"].iloc[0], p_last=r["param"].iloc[-1],
-                             n_points=len(r), f_first_hz=r["f_hz"].iloc[0], f_last_hz=r["f_hz"].iloc[-1],
-                             f_min_hz=r["f_hz"].min(), f_max_hz=r["f_hz"].max(),
-                             max_sigma=pm["sigma"], max_sigma_ansys=pm["sigma_ansys"],
-                             p_at_max=pm["param"], f_at_max_hz=pm["f_hz"], partner=partner))
-    cols = ["episode", "branch", "p_first", "p_last", "n_points", "f_first_hz", "f_last_hz",
-            "f_min_hz", "f_max_hz", "max_sigma", "max_sigma_ansys", "p_at_max", "f_at_max_hz",
-            "partner"]
+    for tr, r in u.groupby("track"):
+        r = r.sort_values("point")
+        imax = r["sigma"].idxmax()
+        pm = r.loc[imax]
+        at = t[(t["point"] == pm["point"]) & (t["mode"] != pm["mode"])]
+        mirror = -pm["sigma"] + 1j * pm["omega"]
+        d = np.abs(at["sigma"].to_numpy() + 1j * at["omega"].to_numpy() - mirror)
+        partner = int(at["branch"].iloc[int(np.argmin(d))]) if len(d) and d.min() <= 0.05 * abs(mirror) else -1
+        rows.append(dict(track=int(tr), branch=int(pm["branch"]), p_first=r["param"].iloc[0],
+                         p_last=r["param"].iloc[-1], n_points=len(r), f_first_hz=r["f_hz"].iloc[0],
+                         f_last_hz=r["f_hz"].iloc[-1], f_min_hz=r["f_hz"].min(),
+                         f_max_hz=r["f_hz"].max(), max_sigma=pm["sigma"],
+                         max_sigma_ansys=pm["sigma_ansys"], p_at_max=pm["param"],
+                         f_at_max_hz=pm["f_hz"], point_at_max=int(pm["point"]),
+                         mode_at_max=int(pm["mode"]), partner=partner,
+                         ambiguous_start=bool(r["ambiguous_start"].iloc[0]),
+                         ambiguous_end=bool(r["ambiguous_end"].iloc[-1])))
     if not rows:
-        return pd.DataFrame(columns=cols)
-    df = pd.DataFrame(rows).sort_values(["p_first", "f_first_hz"]).reset_index(drop=True)
+        return pd.DataFrame(columns=EPISODE_COLUMNS)
+    df = pd.DataFrame(rows).sort_values(["p_first", "f_first_hz"], kind="stable").reset_index(drop=True)
     df.insert(0, "episode", np.arange(len(df)))
-    return df[cols]
+    return df[EPISODE_COLUMNS]
 
 
 # ----------------------------------------------------------------------------- shapes

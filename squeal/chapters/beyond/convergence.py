@@ -56,13 +56,14 @@ from functools import lru_cache
 import numpy as np
 import pandas as pd
 
-from squeal.chapters.ch7.tables import MATCH_FREQ_GATE, SIGNIFICANT_SIGMA_ANSYS, label_episodes
 from squeal.thesis import coupled_analysis as ca
+from squeal.thesis import letters
 from squeal.thesis.coupled import coupled_model
+from squeal.thesis.letters import MATCH_FREQ_GATE
 
 __all__ = ["DISC_LADDER", "PAD_STEP", "FREQ_TOL", "REAL_TOL", "LEVEL_SECONDS", "level_families",
            "convergence_table", "summarise", "verdict", "observed_rate", "baseline_families", "support_study",
-           "mesh_dependence"]
+           "mesh_dependence", "ORDER_MARGIN", "dominant_order"]
 
 #: Refinement levels (disc_refine, pad_refine) of the default study: the disc x1, x2, x4.
 DISC_LADDER = ((1, 1), (2, 1), (4, 1))
@@ -117,6 +118,26 @@ def verdict(freq_hz, real_part, order=None, freq_tol=FREQ_TOL, real_tol=REAL_TOL
     return "converged" if df <= freq_tol and dre <= real_tol else "drifting"
 
 
+#: Two circumferential orders whose harmonic shares differ by less than this are a tie:
+#: the dominant order is then unknown (-1) rather than the argmax of round-off.
+ORDER_MARGIN = 0.02
+
+
+def dominant_order(shares, margin=ORDER_MARGIN) -> int:
+    """Order with the largest harmonic share, or -1 when the two largest are within ``margin``.
+
+    Examples
+    --------
+    >>> dominant_order([0.1, 0.2, 0.6, 0.1]), dominant_order([0.0, 0.39, 0.38])
+    (2, -1)
+    """
+    x = np.asarray(shares, float)
+    if x.size < 2:
+        return int(np.argmax(x)) if x.size else -1
+    top = np.sort(x)[-2:]
+    return -1 if top[1] - top[0] < margin else int(np.argmax(x))
+
+
 def _model(level, ks, **options):
     q, p = level
     kw = dict(components="full", disc_points="beneath", disc_refine=q, pad_refine=p, ks=ks)
@@ -154,34 +175,47 @@ def _level_families(level, ks_mn=24.0, **options) -> pd.DataFrame:
             "kc_first_mn", "kc_last_mn", "max_sigma_ansys", "order", "seconds"]
     if ep.empty:
         return pd.DataFrame(columns=cols)
-    lab = {j: m_ for m_, j in label_episodes(ep, ks_mn).items() if j is not None}
+    lab = {x.row: m_ for m_, x in letters.label_episodes(ep, ks_mn).items() if x.row is not None}
     rows = []
     for j, e in ep.iterrows():
-        if e["max_sigma_ansys"] < SIGNIFICANT_SIGMA_ANSYS:
+        if letters.significance(e["max_sigma_ansys"]) != "yes":
             continue
-        _, v = sw.mode(int(e["branch"]), value=e["p_at_max"])
-        order = int(np.argmax(ca.disc_harmonics(m, v)))
+        v = sw.vectors(int(e["point_at_max"]))[:, int(e["mode_at_max"])]
         rows.append(dict(disc_refine=level[0], pad_refine=level[1], n_dof=m.n_dof,
                          letter=lab.get(j, ""), f_at_max_hz=e["f_at_max_hz"],
                          f_mid_hz=0.5 * (e["f_first_hz"] + e["f_last_hz"]),
                          kc_first_mn=e["p_first"] / 1e6, kc_last_mn=e["p_last"] / 1e6,
-                         max_sigma_ansys=e["max_sigma_ansys"], order=order, seconds=seconds))
+                         max_sigma_ansys=e["max_sigma_ansys"],
+                         order=dominant_order(ca.disc_harmonics(m, v)), seconds=seconds))
     return pd.DataFrame(rows, columns=cols)
 
 
 def _track(levels_df: list[pd.DataFrame]) -> pd.DataFrame:
-    """Families over the levels: same dominant order, nearest frequency within the 8 % gate.
+    """Families over the levels: the thesis letters first, then the other episodes.
 
-    The families are the episodes of the coarsest level (named by their thesis
-    letter there, else by frequency); at each finer level every family takes
-    the unused episode of its order nearest to its last frequency (strongest
-    family first); episodes left over start new families from that level on.
+    A thesis letter is given at every level by the one labelling rule
+    (:func:`squeal.thesis.letters.label_episodes`), so family "C" is the
+    episode called C at each level, on this page as on Ch 7.  The remaining
+    (unlettered) episodes of the coarsest level at which they appear start
+    families named by their frequency; at each finer level such a family takes
+    the unused unlettered episode of its order nearest to its last frequency
+    within the 8 % gate (strongest family first).
     """
-    fams = []                                     # [name, last f, order, {level: row}]
+    fams = []                                     # [name, last f, order, {level: row}, lettered]
     for k, d in enumerate(levels_df):
         d = d.reset_index(drop=True)
         used = set()
-        for fam in sorted(fams, key=lambda x: -max(r["max_sigma_ansys"] for r in x[3].values())):
+        for j, r in d.iterrows():
+            if not r["letter"]:
+                continue
+            fam = next((f for f in fams if f[4] and f[0] == r["letter"]), None)
+            if fam is None:
+                fam = [r["letter"], r["f_at_max_hz"], r["order"], {}, True]
+                fams.append(fam)
+            fam[3][k] = r
+            used.add(j)
+        for fam in sorted((f for f in fams if not f[4]),
+                          key=lambda x: -max(r["max_sigma_ansys"] for r in x[3].values())):
             cand = [(abs(r["f_at_max_hz"] - fam[1]) / fam[1], j) for j, r in d.iterrows()
                     if j not in used and r["order"] == fam[2]
                     and abs(r["f_at_max_hz"] - fam[1]) / fam[1] <= MATCH_FREQ_GATE]
@@ -192,18 +226,19 @@ def _track(levels_df: list[pd.DataFrame]) -> pd.DataFrame:
                 fam[1] = d.loc[j, "f_at_max_hz"]
         for j, r in d.iterrows():
             if j not in used:
-                name = r["letter"] or f"{r['f_at_max_hz'] / 1e3:.2f} kHz"
+                name = f"{r['f_at_max_hz'] / 1e3:.2f} kHz"
                 if any(f[0] == name for f in fams):
                     name = f"{name} (from level {k})"
-                fams.append([name, r["f_at_max_hz"], r["order"], {k: r}])
+                fams.append([name, r["f_at_max_hz"], r["order"], {k: r}, False])
+    fams.sort(key=lambda f: (not f[4], f[0] if f[4] else ""))
     rows = []
-    for name, _, order, hits in fams:
+    for name, _, order, hits, _ in fams:
         for k in range(len(levels_df)):
             r = hits.get(k)
             rows.append(dict(family=name, level=k, letter="" if r is None else r["letter"],
                              f_hz=np.nan if r is None else r["f_at_max_hz"],
                              max_sigma_ansys=np.nan if r is None else r["max_sigma_ansys"],
-                             order=order if r is not None else -1))
+                             order=int(r["order"]) if r is not None else -1))
     return pd.DataFrame(rows)
 
 

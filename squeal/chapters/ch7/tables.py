@@ -41,9 +41,9 @@ from functools import lru_cache, partial
 
 import numpy as np
 import pandas as pd
-from scipy.optimize import linear_sum_assignment
 
 from squeal.thesis import coupled_analysis as ca
+from squeal.thesis import letters
 from squeal.thesis.components import disc_model
 from squeal.validation.published import published, published_value
 from squeal.validation.table import NO_COUNTERPART, ComparisonTable, Row, compare, row
@@ -55,6 +55,7 @@ __all__ = [
     "thesis_sweep",
     "thesis_episodes",
     "label_episodes",
+    "match_flags",
     "model_form",
     "current_form",
     "mode_matches",
@@ -71,12 +72,9 @@ __all__ = [
     "all_tables",
 ]
 
-MATCH_FREQ_GATE = 0.08
-#: Episodes with max sigma/2pi below this (1/s) are not counted as "significant"
-#: (the thesis sets aside mode B, 13, as of minor importance but counts G, 15).
-SIGNIFICANT_SIGMA_ANSYS = 10.0
+MATCH_FREQ_GATE = letters.MATCH_FREQ_GATE
+SIGNIFICANT_SIGMA_ANSYS = letters.SIGNIFICANT_SIGMA_ANSYS
 _TWO_PI = 2 * np.pi
-_MODES_AT = {24.0: "ABCDEF", 2.4: "ACF", 240.0: "GF"}
 
 
 def _sig(x, digits: int = 6):
@@ -145,49 +143,20 @@ def thesis_episodes(ks_mn: float = 24.0, kc_mn: tuple | None = None) -> pd.DataF
     return _episodes(float(ks_mn), kc_mn, current_form())
 
 
-def _thesis_modes(ks_mn):
-    """Reference K_c and frequency (mid-points of what is printed) per thesis mode."""
-    p = published(7)
-    out = {}
-    for m in _MODES_AT[ks_mn]:
-        sel = p[(p["mode"] == m) & np.isclose(p["ks_mn_per_m"], ks_mn)
-                & p["group"].isin(["table71", "ks"])]
-        kc = sel[sel["unit"] == "MN/m"]["value"].to_numpy()
-        f = sel[sel["unit"] == "Hz"]["value"].to_numpy()
-        out[m] = (float(np.mean(kc)), float(np.mean(f)))
-    return out
-
-
 def label_episodes(ep: pd.DataFrame, ks_mn: float = 24.0) -> dict:
-    """Thesis mode letter -> row position in ``ep`` (or ``None``) by the matching rule.
+    """Thesis mode letter -> row position in ``ep`` (or ``None``): :func:`squeal.thesis.letters.label_episodes`.
 
-    ``ep``: unstable episodes with K_c in MN/m (columns ``kc_first, kc_last,
-    f_first_hz, f_last_hz``) or in N/m (``p_first, p_last``).  One-to-one
-    assignment on ``|df|/f + 0.5 |dkc| / 550`` with the 8 % frequency gate,
-    among the significant episodes (max sigma/2pi >= ``SIGNIFICANT_SIGMA_ANSYS``;
-    module docstring).
+    The one labelling rule of the book (significant episodes, 8 % frequency gate,
+    Hungarian assignment with a decision margin); :func:`match_flags` tells which
+    matches are ambiguous.
     """
-    ref = _thesis_modes(float(ks_mn))
-    letters = list(ref)
-    if ep.empty:
-        return {m: None for m in letters}
-    if "kc_first" in ep:
-        k_o = 0.5 * (ep["kc_first"] + ep["kc_last"]).to_numpy()
-    else:
-        k_o = 0.5e-6 * (ep["p_first"] + ep["p_last"]).to_numpy()
-    f_o = 0.5 * (ep["f_first_hz"] + ep["f_last_hz"]).to_numpy()
-    strong = ep["max_sigma_ansys"].to_numpy() >= SIGNIFICANT_SIGMA_ANSYS
-    cost = np.full((len(letters), len(ep)), 1e6)
-    for i, m in enumerate(letters):
-        kt, ft = ref[m]
-        df = np.abs(f_o - ft) / ft
-        cost[i] = np.where((df <= MATCH_FREQ_GATE) & strong, df + 0.5 * np.abs(k_o - kt) / 550.0, 1e6)
-    r, c = linear_sum_assignment(cost)
-    out = {m: None for m in letters}
-    for i, j in zip(r, c):
-        if cost[i, j] < 1e6:
-            out[letters[i]] = int(j)
-    return out
+    return {m: x.row for m, x in letters.label_episodes(ep, ks_mn).items()}
+
+
+def match_flags(ks_mn: float = 24.0, kc_mn: tuple | None = None) -> dict:
+    """Thesis letter -> True where its match is within the decision margin of another reading."""
+    ep = _episodes(float(ks_mn), kc_mn, current_form())
+    return {m: x.ambiguous for m, x in letters.label_episodes(ep, ks_mn).items()}
 
 
 @lru_cache(maxsize=16)

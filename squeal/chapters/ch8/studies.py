@@ -59,14 +59,15 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
-from scipy.optimize import brentq, linear_sum_assignment
+from scipy.optimize import brentq
 
 from squeal.fe.assembly import assemble, cylindrical_frames
 from squeal.solve.cea import complex_modes, instability_threshold
 from squeal.solve.modal import solve_modes
-from squeal.solve.tracking import link_unstable
+from squeal.solve.tracking import link_unstable_points
 from squeal.thesis import coupled as _coupled
 from squeal.thesis import coupled_analysis as ca
+from squeal.thesis import letters
 from squeal.thesis.components import DiscModel, disc_mesh, disc_radii_m, disc_thickness_m
 from squeal.thesis.coupled import CoupledOptions, coupled_model
 
@@ -115,7 +116,7 @@ DISC_MATERIALS = {
     "rigid_disc": dict(disc_E_pa=120e12, disc_rho=None, allow_extreme=True),
 }
 #: Episodes with max sigma/2pi below this are not counted as unstable modes (as Ch 7).
-SIGNIFICANT_SIGMA_ANSYS = 10.0
+SIGNIFICANT_SIGMA_ANSYS = letters.SIGNIFICANT_SIGMA_ANSYS
 _TWO_PI = 2 * np.pi
 
 
@@ -306,7 +307,7 @@ _DESC = ["disc_order", "disc_share", "e_disc", "e_inboard", "e_outboard", "disc_
 
 _EP_COLS = ["episode", "track", "branch", "p_first", "p_last", "n_points", "f_first_hz", "f_last_hz",
             "f_min_hz", "f_max_hz", "max_sigma", "max_sigma_ansys", "p_at_max", "f_at_max_hz",
-            "partner", "significant"] + _DESC
+            "partner", "significant", "ambiguous_start", "ambiguous_end"] + _DESC
 
 
 def _track_episodes(points, table):
@@ -332,7 +333,9 @@ def _track_episodes(points, table):
                    f_min_hz=float(g["f_hz"].min()), f_max_hz=float(g["f_hz"].max()),
                    max_sigma=float(pm_["sigma"]), max_sigma_ansys=float(pm_["sigma_ansys"]),
                    p_at_max=float(pm_["param"]), f_at_max_hz=float(pm_["f_hz"]), partner=partner,
-                   significant=bool(pm_["sigma_ansys"] >= SIGNIFICANT_SIGMA_ANSYS))
+                   significant=bool(letters.significance(pm_["sigma_ansys"]) == "yes"),
+                   ambiguous_start=bool(g["ambiguous_start"].iloc[0]),
+                   ambiguous_end=bool(g["ambiguous_end"].iloc[-1]))
         row.update({c: pm_[c] for c in _DESC})
         rows.append(row)
     if not rows:
@@ -371,7 +374,8 @@ def run_case(case: Case) -> CaseResult:
     cols = ["param", "point", "mode", "branch", "f_hz", "sigma", "sigma_ansys"] + _DESC
     points = (pd.concat(rows).sort_values(["point", "mode"]).reset_index(drop=True)
               if rows else pd.DataFrame(columns=cols))
-    points["track"] = link_unstable(points, reduced, None if sw.basis is not None else model.M)
+    points["track"], points["ambiguous_start"], points["ambiguous_end"] = link_unstable_points(
+        points, reduced, None if sw.basis is not None else model.M)
     ep = _track_episodes(points, t)
     if case.onsets:
         ep["p_onset"], ep["f_onset_hz"] = np.nan, np.nan
@@ -726,17 +730,18 @@ def assign(episodes: pd.DataFrame, refs: dict, gate=0.08, kc_weight=0.5, kc_span
     out = {m: None for m in labels}
     if ep.empty or not labels:
         return out
-    cost = np.full((len(labels), len(ep)), 1e6)
-    for i, m in enumerate(labels):
-        r = refs[m]
-        first = r.get("at", "mid") == "first"
-        f_o = (ep["f_first_hz"] if first else 0.5 * (ep["f_first_hz"] + ep["f_last_hz"])).to_numpy()
-        p_o = (ep["p_first"] if first else 0.5 * (ep["p_first"] + ep["p_last"])).to_numpy()
-        df = np.abs(f_o - r["f"]) / r["f"]
-        c = df + (0.0 if r.get("p") is None else kc_weight * np.abs(p_o - r["p"]) / kc_span)
-        cost[i] = np.where(df <= gate, c, 1e6)
-    ri, ci = linear_sum_assignment(cost)
-    for i, j in zip(ri, ci):
-        if cost[i, j] < 1e6:
-            out[labels[i]] = ep.index[j]
+    mid_f = 0.5 * (ep["f_first_hz"] + ep["f_last_hz"]).to_numpy(float)
+    mid_p = 0.5 * (ep["p_first"] + ep["p_last"]).to_numpy(float)
+    first_f, first_p = ep["f_first_hz"].to_numpy(float), ep["p_first"].to_numpy(float)
+    groups = {}
+    for m in labels:    # references compared at the onset and at the mid-point: one rule each
+        groups.setdefault(refs[m].get("at", "mid") == "first", []).append(m)
+    if len(groups) > 1:
+        raise ValueError("refs: compare every label at the same point ('mid' or 'first')")
+    first = next(iter(groups))
+    f_o, p_o = (first_f, first_p) if first else (mid_f, mid_p)
+    ref = {m: (refs[m].get("p"), refs[m]["f"]) for m in labels}
+    for m, x in letters.match_references(f_o, p_o, ref, gate=gate, p_weight=kc_weight,
+                                         p_span=kc_span).items():
+        out[m] = None if x.row is None else ep.index[x.row]
     return out
