@@ -214,16 +214,16 @@ thesis_parameters_note()
 # %%
 sw24 = st.thesis_sweep(24.0)
 matches = st.mode_matches(24.0)
-letters = {m: int(e["branch"]) for m, e in matches.items() if e is not None}
-print("our branches matched to the thesis letters:", letters)
+print("our episodes matched to the thesis letters (K_c range, MN/m):",
+      {m: f"{e.kc_first:g}-{e.kc_last:g}" for m, e in matches.items() if e is not None})
 
 # %% mystnb={"figure": {"caption": "Figs 7.5-7.6 (ours; cf. thesis Figs 7.5-7.6). Our eigenvalues in 2-11 kHz at Kc = 100, 150 and 200 MN/m (Ks = 24 MN/m). Unstable modes are red diamonds; the letters mark the branches matched to the thesis's modes.", "name": "fig-ch7-splane"}} tags=["hide-input"]
 fig, axs = plt.subplots(1, 3, figsize=(8.4, 3.8), sharey=True)
 for ax, kc in zip(axs, (100e6, 150e6, 200e6)):
     pt = int(np.argmin(np.abs(sw24.values - kc)))
     s = sw24.result.modes[pt][0]
-    g = sw24.table[(sw24.table["point"] == pt) & sw24.table["unstable"]].set_index("branch")
-    lab = {m: complex(g.loc[b, "sigma"], g.loc[b, "omega"]) for m, b in letters.items() if b in g.index}
+    lab = {m: ca.episode_eig(sw24, e, kc)[0] for m, e in matches.items()
+           if e is not None and e.kc_first <= kc / 1e6 <= e.kc_last}
     ps.plot_splane(s, ax=ax, title=f"Kc = {kc / 1e6:.0f} MN/m", labels=lab)
 plt.show()
 
@@ -266,9 +266,8 @@ t_fine = time.perf_counter() - t0
 
 
 def named(ks):
-    ep = fine_ep[ks]
-    lab = st.label_episodes(ep, ks)
-    return {int(ep.iloc[j]["episode"]): m for m, j in lab.items() if j is not None}
+    """Letters of the thesis-grid matching, carried to the fine grid (never decided anew)."""
+    return st.letters_on(fine[ks], ks)
 
 
 BOXES = {24.0: dict(A=(100, 250, 8917, 9236), B=(150, 150, 4799, 4799), C=(150, 350, 7753, 8301),

@@ -61,6 +61,8 @@ __all__ = [
     "EPISODE_COLUMNS",
     "unstable_points",
     "unstable_episodes",
+    "episode_points",
+    "episode_eig",
     "principal_real",
     "disc_harmonics",
     "disc_nodal_pattern",
@@ -293,6 +295,35 @@ def unstable_episodes(sw: CoupledSweep, band_hz=BAND_HZ) -> pd.DataFrame:
     df = pd.DataFrame(rows).sort_values(["p_first", "f_first_hz"], kind="stable").reset_index(drop=True)
     df.insert(0, "episode", np.arange(len(df)))
     return df[EPISODE_COLUMNS]
+
+
+def episode_points(sw: CoupledSweep, episode, band_hz=BAND_HZ) -> pd.DataFrame:
+    """The unstable points of one episode (a row of :func:`unstable_episodes`), by point."""
+    u = unstable_points(sw, band_hz)
+    return u[u["track"] == int(episode["track"])].sort_values("point")
+
+
+def episode_eig(sw: CoupledSweep, episode, value, band_hz=BAND_HZ):
+    """``(s, point, mode)`` of an episode's mode at the grid point nearest ``value``, or None.
+
+    Inside the episode's K_c (or mu) range: its own unstable eigenvalue.
+    Before its first point (after its last): the general tracker's branch of
+    that first (last) point followed to ``value`` (stable or not; None where
+    that branch has no eigenvalue, e.g. outside the solved band).
+    """
+    pt = int(np.argmin(np.abs(np.asarray(sw.values, float) - value)))
+    g = episode_points(sw, episode, band_hz)
+    t = sw.table
+    own = g[g["point"] == pt]
+    if len(own):
+        r = own.iloc[0]
+    else:
+        end = g.iloc[0] if pt < int(g["point"].iloc[0]) else g.iloc[-1]
+        at = t[(t["point"] == pt) & (t["branch"] == int(end["branch"]))]
+        if at.empty:
+            return None
+        r = at.iloc[0]
+    return complex(r["sigma"], r["omega"]), pt, int(r["mode"])
 
 
 # ----------------------------------------------------------------------------- shapes

@@ -32,7 +32,7 @@ from squeal.solve.tracking import gated_assignment
 
 __all__ = ["SIGNIFICANT_SIGMA_ANSYS", "SIGNIFICANCE_MARGIN", "MATCH_FREQ_GATE", "MATCH_MARGIN",
            "GATE_MARGIN_REL", "MODES_AT", "KC_SPAN_MN", "Match", "significance", "thesis_references",
-           "match_references", "label_episodes"]
+           "match_references", "label_episodes", "carry"]
 
 #: Episodes with max sigma/2pi below this (1/s) are not "significant" (§7.3.1: B, 13, minor).
 SIGNIFICANT_SIGMA_ANSYS = 10.0
@@ -149,3 +149,37 @@ def label_episodes(ep: pd.DataFrame, ks_mn: float = 24.0) -> dict:
     f_o = 0.5 * (ep["f_first_hz"] + ep["f_last_hz"]).to_numpy(float)
     strong = significance(ep["max_sigma_ansys"]) == "yes"
     return match_references(f_o, k_o, ref, strong)
+
+
+def carry(letter_tracks: dict, points_from: pd.DataFrame, points_to: pd.DataFrame, rtol=1e-6) -> dict:
+    """Letters given on one grid carried to another sweep of the same model: ``{track: letter}``.
+
+    A letter is decided once, on the thesis's 50 MN/m grid (:func:`label_episodes`);
+    a finer sweep of the same model (e.g. the 10 MN/m grid of the root-locus
+    figures) holds the same eigenvalues at the shared grid values, so a track of
+    ``points_to`` that passes through an unstable point of the lettered track of
+    ``points_from`` (same parameter, frequency equal to ``rtol``) carries its
+    letter; no other track does.  A track reached by two letters carries both
+    (``'A/C'``).
+
+    Parameters
+    ----------
+    letter_tracks : dict
+        ``{letter: track of points_from}``.
+    points_from, points_to : DataFrame
+        :func:`squeal.thesis.coupled_analysis.unstable_points` tables (``param,
+        f_hz, track``).
+    """
+    out: dict = {}
+    pt = points_to["param"].to_numpy(float)
+    ft = points_to["f_hz"].to_numpy(float)
+    tt = points_to["track"].to_numpy()
+    for m, tr in letter_tracks.items():
+        src = points_from[points_from["track"] == tr]
+        hit = set()
+        for p, f in zip(src["param"].to_numpy(float), src["f_hz"].to_numpy(float)):
+            same = np.isclose(pt, p, rtol=1e-12, atol=0.0) & (np.abs(ft - f) <= rtol * f)
+            hit |= {int(t) for t in tt[same]}
+        for t in sorted(hit):
+            out[t] = m if t not in out else f"{out[t]}/{m}"
+    return out

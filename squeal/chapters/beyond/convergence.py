@@ -56,6 +56,7 @@ from functools import lru_cache
 import numpy as np
 import pandas as pd
 
+from squeal.solve.tracking import gated_assignment
 from squeal.thesis import coupled_analysis as ca
 from squeal.thesis import letters
 from squeal.thesis.coupled import coupled_model
@@ -63,7 +64,7 @@ from squeal.thesis.letters import MATCH_FREQ_GATE
 
 __all__ = ["DISC_LADDER", "PAD_STEP", "FREQ_TOL", "REAL_TOL", "LEVEL_SECONDS", "level_families",
            "convergence_table", "summarise", "verdict", "observed_rate", "baseline_families", "support_study",
-           "mesh_dependence", "ORDER_MARGIN", "dominant_order"]
+           "mesh_dependence", "ORDER_MARGIN", "dominant_order", "level_model", "families_of"]
 
 #: Refinement levels (disc_refine, pad_refine) of the default study: the disc x1, x2, x4.
 DISC_LADDER = ((1, 1), (2, 1), (4, 1))
@@ -138,7 +139,9 @@ def dominant_order(shares, margin=ORDER_MARGIN) -> int:
     return -1 if top[1] - top[0] < margin else int(np.argmax(x))
 
 
-def _model(level, ks, **options):
+def level_model(level, ks_mn=24.0, **options):
+    """The coupled model of one refinement level ``(disc_refine, pad_refine)`` on the study's baseline."""
+    ks = float(ks_mn) * 1e6
     q, p = level
     kw = dict(components="full", disc_points="beneath", disc_refine=q, pad_refine=p, ks=ks)
     kw.update(options)
@@ -162,17 +165,28 @@ def _level_families(level, ks_mn=24.0, **options) -> pd.DataFrame:
     Columns: ``disc_refine, pad_refine, n_dof, letter`` (thesis mode or ''),
     ``f_at_max_hz, f_mid_hz, kc_first_mn, kc_last_mn, max_sigma_ansys, order``
     (dominant circumferential order of the disc motion at the episode's
-    maximum, :func:`squeal.thesis.coupled_analysis.disc_harmonics`),
+    maximum, :func:`squeal.thesis.coupled_analysis.disc_harmonics`; -1 where
+    two orders tie within :data:`ORDER_MARGIN`), ``cut`` (the episode was cut
+    at an ambiguous link, :func:`squeal.thesis.coupled_analysis.unstable_episodes`),
     ``seconds`` (build + sweep).
     """
     t0 = time.perf_counter()
-    m = _model(level, ks_mn * 1e6, **options)
+    m = level_model(level, ks_mn, **options)
     sw = ca.sweep_kc(model=m)
-    ep = ca.unstable_episodes(sw)
     seconds = time.perf_counter() - t0
     LEVEL_SECONDS[(tuple(level), float(ks_mn))] = seconds
+    return families_of(m, sw, level, ks_mn, seconds)
+
+
+def families_of(m, sw, level, ks_mn=24.0, seconds=float("nan")) -> pd.DataFrame:
+    """The rows of :func:`level_families` from a level's model and its K_c sweep.
+
+    Separated from the sweep so that the same decisions can be rebuilt from a
+    perturbed sweep (:func:`squeal.thesis.perturb.perturbed_sweep`).
+    """
+    ep = ca.unstable_episodes(sw)
     cols = ["disc_refine", "pad_refine", "n_dof", "letter", "f_at_max_hz", "f_mid_hz",
-            "kc_first_mn", "kc_last_mn", "max_sigma_ansys", "order", "seconds"]
+            "kc_first_mn", "kc_last_mn", "max_sigma_ansys", "order", "cut", "seconds"]
     if ep.empty:
         return pd.DataFrame(columns=cols)
     lab = {x.row: m_ for m_, x in letters.label_episodes(ep, ks_mn).items() if x.row is not None}
@@ -186,59 +200,97 @@ def _level_families(level, ks_mn=24.0, **options) -> pd.DataFrame:
                          f_mid_hz=0.5 * (e["f_first_hz"] + e["f_last_hz"]),
                          kc_first_mn=e["p_first"] / 1e6, kc_last_mn=e["p_last"] / 1e6,
                          max_sigma_ansys=e["max_sigma_ansys"],
-                         order=dominant_order(ca.disc_harmonics(m, v)), seconds=seconds))
+                         order=dominant_order(ca.disc_harmonics(m, v)),
+                         cut=bool(e["ambiguous_start"] or e["ambiguous_end"]), seconds=seconds))
     return pd.DataFrame(rows, columns=cols)
 
 
-def _track(levels_df: list[pd.DataFrame]) -> pd.DataFrame:
-    """Families over the levels: the thesis letters first, then the other episodes.
+#: The models before the ladder, through which the Ch 7 letters are carried to level 0:
+#: the as-run model of Ch 7 (reduced, deck pairs), then the full model with deck pairs.
+CHAIN = (("as run (reduced, deck pairs)", dict(components="reduced", disc_points="deck")),
+         ("full, deck pairs", dict(components="full", disc_points="deck")))
+#: The thesis's mode letters (family names that are letters).
+THESIS_LETTERS = tuple("ABCDEFG")
+#: Decision margin of following a family from one model to the next (cost units).
+FOLLOW_MARGIN = 0.005
+#: Weight of the K_c term in following a family (a K_c range moves more with the mesh than a
+#: frequency does), and the cost of leaving a family or an episode unmatched (a link is made
+#: only when it costs less than twice this).
+FOLLOW_KC_WEIGHT, FOLLOW_UNMATCHED = 0.1, 0.05
 
-    A thesis letter is given at every level by the one labelling rule
-    (:func:`squeal.thesis.letters.label_episodes`), so family "C" is the
-    episode called C at each level, on this page as on Ch 7.  The remaining
-    (unlettered) episodes of the coarsest level at which they appear start
-    families named by their frequency; at each finer level such a family takes
-    the unused unlettered episode of its order nearest to its last frequency
-    within the 8 % gate (strongest family first).
+
+def _follow_cost(fam, d):
+    """Cost and gates of following family ``fam`` to the episodes ``d`` of the next model."""
+    f = d["f_at_max_hz"].to_numpy(float)
+    k = 0.5 * (d["kc_first_mn"] + d["kc_last_mn"]).to_numpy(float)
+    o = d["order"].to_numpy(float)
+    df = np.abs(f - fam["f"]) / fam["f"]
+    same = (o == fam["order"]) | (o < 0) | (fam["order"] < 0)
+    cost = df + FOLLOW_KC_WEIGHT * np.abs(k - fam["kc"]) / letters.KC_SPAN_MN
+    g, gm = MATCH_FREQ_GATE, letters.GATE_MARGIN_REL
+    return cost, same & (df <= g), same & (df <= g + gm), same & (df <= g - gm)
+
+
+def follow_families(chain: list[pd.DataFrame]) -> pd.DataFrame:
+    """Families followed along a chain of models (coarse first): one name per physical mode.
+
+    The families are the episodes of the first model, named by their thesis
+    letter there (the Ch 7 letters when the chain starts from the as-run model,
+    :data:`CHAIN`), else by their frequency.  From each model to the next,
+    the families seen last are assigned one-to-one to the next model's episodes
+    (:func:`squeal.solve.tracking.gated_assignment`) on
+    ``|df|/f + 0.1 |dkc|/550 MN/m`` (a link only below 0.1), allowed within the 8 % frequency gate and
+    only between episodes of the same dominant order (or an unknown one).  A
+    link within :data:`FOLLOW_MARGIN` of another reading is not made: the
+    family ends there, marked ``ambiguous``, and the episode starts a new one.
+    Episodes left over start new families named by their frequency.  The
+    letters a model's own matching would give (``letter``) are kept for
+    reference, never used as names.
+
+    Returns
+    -------
+    DataFrame
+        ``family, level, letter, f_hz, max_sigma_ansys, order, ambiguous``, one
+        row per family and model (NaN frequency where the family has no episode;
+        ``ambiguous``: the link to this model was not made for want of margin,
+        or the episode itself was cut at an ambiguous link).
     """
-    fams = []                                     # [name, last f, order, {level: row}, lettered]
-    for k, d in enumerate(levels_df):
+    fams = []
+    for k, d in enumerate(chain):
         d = d.reset_index(drop=True)
         used = set()
-        for j, r in d.iterrows():
-            if not r["letter"]:
-                continue
-            fam = next((f for f in fams if f[4] and f[0] == r["letter"]), None)
-            if fam is None:
-                fam = [r["letter"], r["f_at_max_hz"], r["order"], {}, True]
-                fams.append(fam)
-            fam[3][k] = r
-            used.add(j)
-        for fam in sorted((f for f in fams if not f[4]),
-                          key=lambda x: -max(r["max_sigma_ansys"] for r in x[3].values())):
-            cand = [(abs(r["f_at_max_hz"] - fam[1]) / fam[1], j) for j, r in d.iterrows()
-                    if j not in used and r["order"] == fam[2]
-                    and abs(r["f_at_max_hz"] - fam[1]) / fam[1] <= MATCH_FREQ_GATE]
-            if cand:
-                j = min(cand)[1]
+        live = [f for f in fams if f["last"] == k - 1]
+        if live and len(d):
+            parts = [_follow_cost(f, d) for f in live]
+            cost, allowed, cand, sure = (np.vstack([p[i] for p in parts]) for i in range(4))
+            for i, j, amb in gated_assignment(cost, allowed, FOLLOW_MARGIN, cand, sure,
+                                                 unmatched=FOLLOW_UNMATCHED):
+                if amb:
+                    live[i]["amb"].add(k)
+                    continue
+                r = d.loc[j]
+                live[i].update(f=float(r["f_at_max_hz"]), kc=0.5 * (r["kc_first_mn"] + r["kc_last_mn"]),
+                               order=int(r["order"]) if r["order"] >= 0 else live[i]["order"], last=k)
+                live[i]["hits"][k] = r
                 used.add(j)
-                fam[3][k] = d.loc[j]
-                fam[1] = d.loc[j, "f_at_max_hz"]
         for j, r in d.iterrows():
-            if j not in used:
-                name = f"{r['f_at_max_hz'] / 1e3:.2f} kHz"
-                if any(f[0] == name for f in fams):
-                    name = f"{name} (from level {k})"
-                fams.append([name, r["f_at_max_hz"], r["order"], {k: r}, False])
-    fams.sort(key=lambda f: (not f[4], f[0] if f[4] else ""))
+            if j in used:
+                continue
+            name = (r["letter"] if k == 0 and r["letter"] else f"{r['f_at_max_hz'] / 1e3:.2f} kHz")
+            if any(f["name"] == name for f in fams):
+                name = f"{name} (from level {k})"
+            fams.append(dict(name=name, f=float(r["f_at_max_hz"]), kc=0.5 * (r["kc_first_mn"] + r["kc_last_mn"]),
+                             order=int(r["order"]), last=k, hits={k: r}, amb=set(), lettered=k == 0 and bool(r["letter"])))
+    fams.sort(key=lambda f: (not f["lettered"], f["name"] if f["lettered"] else ""))
     rows = []
-    for name, _, order, hits, _ in fams:
-        for k in range(len(levels_df)):
-            r = hits.get(k)
-            rows.append(dict(family=name, level=k, letter="" if r is None else r["letter"],
+    for f in fams:
+        for k in range(len(chain)):
+            r = f["hits"].get(k)
+            rows.append(dict(family=f["name"], level=k, letter="" if r is None else r["letter"],
                              f_hz=np.nan if r is None else r["f_at_max_hz"],
                              max_sigma_ansys=np.nan if r is None else r["max_sigma_ansys"],
-                             order=int(r["order"]) if r is not None else -1))
+                             order=int(r["order"]) if r is not None else -1,
+                             ambiguous=k in f["amb"] or (r is not None and bool(r.get("cut", False)))))
     return pd.DataFrame(rows)
 
 
@@ -267,32 +319,48 @@ def convergence_table(ks_mn=24.0, levels=DISC_LADDER, with_pads=False, **options
     """
     levels = list(levels) + ([PAD_STEP] if with_pads else [])
     per = [level_families(lv, ks_mn, **options) for lv in levels]
-    return summarise(per, levels), pd.concat(per, ignore_index=True)
+    chain = [level_families((1, 1), ks_mn, **kw) for _, kw in CHAIN]
+    return summarise(per, levels, chain), pd.concat(per, ignore_index=True)
 
 
-def summarise(per_level, levels) -> pd.DataFrame:
+def summarise(per_level, levels, chain=()) -> pd.DataFrame:
     """The family table of :func:`convergence_table` from per-level episode tables (coarse first).
 
     ``per_level``: one DataFrame per level with columns ``letter``,
-    ``f_at_max_hz``, ``max_sigma_ansys``, ``order`` (as :func:`level_families`).
+    ``f_at_max_hz``, ``kc_first_mn``, ``kc_last_mn``, ``max_sigma_ansys``,
+    ``order`` (as :func:`level_families`); ``chain``: the same for the models
+    through which the families are named before level 0 (:data:`CHAIN`; empty:
+    named by the level-0 letters).  A family of the chain that reaches no
+    level has the verdict ``'no counterpart'``; one whose following is cut at
+    an ambiguous link on the ladder ``'ambiguous'``.
     """
     if len(per_level) != len(levels) or len(levels) < 2:
         raise ValueError("need one episode table per level and at least two levels")
-    tr = _track(list(per_level))
+    n0 = len(chain)
+    tr = follow_families(list(chain) + list(per_level))
     rows = []
     for fam, g in tr.groupby("family", sort=False):
         g = g.sort_values("level")
-        f, re, o = (g[c].to_numpy(float) for c in ("f_hz", "max_sigma_ansys", "order"))
+        lad = g[g["level"] >= n0]
+        f, re, o = (lad[c].to_numpy(float) for c in ("f_hz", "max_sigma_ansys", "order"))
+        if not np.isfinite(f).any() and not (n0 and g["level"].iloc[0] == 0 and
+                                             np.isfinite(g["f_hz"].iloc[0]) and g["letter"].iloc[0]):
+            continue                        # a family of an intermediate model only
         row = {"family": fam}
         for k in range(len(levels)):
             row[f"f_L{k}_hz"], row[f"re_L{k}"], row[f"order_L{k}"] = f[k], re[k], int(o[k])
-            row[f"letter_L{k}"] = g["letter"].iloc[k]
+            row[f"letter_L{k}"] = lad["letter"].iloc[k]
         disc_only = [k for k, lv in enumerate(levels) if lv[1] == levels[0][1]]
         row["rate_f"] = observed_rate(f[disc_only])
         row["rate_re"] = observed_rate(re[disc_only])
         row["df_last"] = abs(f[-1] - f[-2]) / f[-1] if np.isfinite(f[-2:]).all() else np.nan
         row["dre_last"] = abs(re[-1] - re[-2]) / abs(re[-1]) if np.isfinite(re[-2:]).all() else np.nan
-        row["verdict"] = verdict(f, re, np.where(o < 0, np.nan, o))
+        if not np.isfinite(f).any():
+            row["verdict"] = "no counterpart"
+        elif lad["ambiguous"].any() or (n0 and g[g["level"] < n0]["ambiguous"].any()):
+            row["verdict"] = "ambiguous"
+        else:
+            row["verdict"] = verdict(f, re, np.where(o < 0, np.nan, o))
         rows.append(row)
     table = pd.DataFrame(rows)
     table.attrs["levels"] = [tuple(lv) for lv in levels]
@@ -333,7 +401,8 @@ def support_study(levels=DISC_LADDER, with_pads=False) -> pd.DataFrame:
 
 
 #: What each family verdict means for the thesis conclusion that rests on that family.
-_RESTS_ON = {"converged": "physics", "artefact": "the coarse mesh", "drifting": "not settled"}
+_RESTS_ON = {"converged": "physics", "artefact": "the coarse mesh", "drifting": "not settled",
+             "ambiguous": "not settled", "no counterpart": "the as-run model only"}
 
 
 def mesh_dependence(table: pd.DataFrame, support: pd.DataFrame) -> pd.DataFrame:
@@ -351,17 +420,19 @@ def mesh_dependence(table: pd.DataFrame, support: pd.DataFrame) -> pd.DataFrame:
     DataFrame
         ``result, coarse mesh, finest mesh, verdict, rests_on``.
     """
-    if not {"family", "verdict", "letter_L0"} <= set(table.columns):
+    if not {"family", "verdict", "f_L0_hz"} <= set(table.columns):
         raise ValueError("table must be a convergence_table() result")
     last = max(int(c[3:-3]) for c in table.columns if c.startswith("f_L") and c.endswith("_hz"))
     rows = []
     for _, r in table.iterrows():
-        if not r["letter_L0"]:
+        if r["family"] not in THESIS_LETTERS:
             continue
         fine = (f"{r[f'f_L{last}_hz']:.0f} Hz, {r[f're_L{last}']:.1f} 1/s"
                 if np.isfinite(r[f"f_L{last}_hz"]) else "no unstable episode")
-        rows.append({"result": f"Table 7.1 mode {r['letter_L0']}",
-                     "coarse mesh": f"{r['f_L0_hz']:.0f} Hz, {r['re_L0']:.1f} 1/s",
+        coarse = (f"{r['f_L0_hz']:.0f} Hz, {r['re_L0']:.1f} 1/s" if np.isfinite(r["f_L0_hz"])
+                  else "no unstable episode")
+        rows.append({"result": f"Table 7.1 mode {r['family']}",
+                     "coarse mesh": coarse,
                      "finest mesh": fine, "verdict": r["verdict"],
                      "rests_on": _RESTS_ON[r["verdict"]]})
     trend = support["stiffer_lowers"].astype(bool)

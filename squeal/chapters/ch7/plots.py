@@ -90,11 +90,9 @@ def plot_root_locus(sw, episodes=None, names=None, thesis_boxes=None, title="",
             kc = g["param"].to_numpy() / 1e6
             ax.plot(kc, g["f_hz"], color=c, lw=lw)
             ax2.plot(kc, g["sigma_ansys"], color=c, lw=lw)
-        g = sw.branch(int(e["branch"]))
-        kc = g["param"].to_numpy() / 1e6
-        un = (g["unstable"].to_numpy() & (kc >= e["p_first"] / 1e6 - 1e-9)
-              & (kc <= e["p_last"] / 1e6 + 1e-9))
-        ax.plot(np.where(un, kc, np.nan), np.where(un, g["f_hz"], np.nan), color=c, lw=3.2, label=lab)
+        g = ca.episode_points(sw, e)             # the episode's own unstable points
+        ax.plot(g["param"].to_numpy() / 1e6, g["f_hz"], color=c, lw=3.2, label=lab,
+                marker="o", ms=3.5)
     ax.set_ylabel("frequency (Hz)")
     ax2.set_ylabel(r"$\sigma/2\pi$ (1/s)")
     ax2.axhline(0, color="0.6", lw=0.6)

@@ -56,6 +56,7 @@ __all__ = [
     "thesis_episodes",
     "label_episodes",
     "match_flags",
+    "letters_on",
     "model_form",
     "current_form",
     "mode_matches",
@@ -151,6 +152,22 @@ def label_episodes(ep: pd.DataFrame, ks_mn: float = 24.0) -> dict:
     matches are ambiguous.
     """
     return {m: x.row for m, x in letters.label_episodes(ep, ks_mn).items()}
+
+
+def letters_on(sw: ca.CoupledSweep, ks_mn: float = 24.0) -> dict:
+    """``{episode: letter}`` of another sweep of the same model (e.g. the 10 MN/m root-locus grid).
+
+    The letters are those of the thesis-grid matching (:func:`mode_matches`),
+    carried by shared eigenvalues (:func:`squeal.thesis.letters.carry`), so a
+    figure never names an episode that the tables do not.
+    """
+    mm = mode_matches(ks_mn)
+    coarse = ca.unstable_points(thesis_sweep(ks_mn))
+    fine = ca.unstable_points(sw)
+    by_track = letters.carry({m: int(e["track"]) for m, e in mm.items() if e is not None}, coarse, fine)
+    ep = ca.unstable_episodes(sw)
+    return {int(e["episode"]): by_track[int(e["track"])] for _, e in ep.iterrows()
+            if int(e["track"]) in by_track}
 
 
 def match_flags(ks_mn: float = 24.0, kc_mn: tuple | None = None) -> dict:
@@ -263,7 +280,8 @@ def _splane_values(sw, e, kc, items):
     if e is None:
         return {i: (None, _NO_MODE) for i in items}
     out = {}
-    own = _branch_eig(sw, int(e["branch"]), kc)
+    hit = ca.episode_eig(sw, e, kc * 1e6)
+    own = None if hit is None else hit[0]
     why = "our matched branch has no eigenvalue at this K_c"
     out["f"] = (None if own is None else own.imag / _TWO_PI, why)
     out["re"] = (None if own is None else own.real / _TWO_PI, why)
@@ -436,11 +454,10 @@ def unstable_point(ks_mn, letter, kc_mn):
     e = mode_matches(ks_mn).get(letter)
     if e is None:
         return sw, None, kc_mn
-    t = sw.table
-    g = t[(t["branch"] == int(e["branch"])) & t["unstable"]]
-    kcs = g["param"].to_numpy() / 1e6
-    kc = kcs[np.argmin(np.abs(kcs - kc_mn))] if kcs.size else kc_mn
-    return sw, int(e["branch"]), float(kc)
+    g = ca.episode_points(sw, e)            # the episode's own unstable points
+    kcs = g["param"].to_numpy(float) / 1e6
+    k = int(np.argmin(np.abs(kcs - kc_mn)))   # the first of two equally near points
+    return sw, int(g["branch"].iloc[k]), float(kcs[k])
 
 
 def _r_shape(kind, q, key, ours, reason, unit, **flags):
