@@ -37,6 +37,7 @@ from squeal.chapters.ch8 import studies as pm
 from squeal.io.data import load_table
 from squeal.io.deck import unpaired_back_face_nodes
 from squeal.thesis import coupled_analysis as ca
+from squeal.validation import claims
 
 __all__ = [
     "unpaired_back_face_nodes",
@@ -125,6 +126,11 @@ READINGS = (
             "left out (SUBDISC masters are UZ only)", "kept, with the disc-side friction row",
             "deck M commands of SUBDISC (lines 3566-3570); exists only in the full model",
             context={"components": "full"}),
+    Reading("disc_points", "interface pairing rule", "disc_points", "deck", "beneath",
+            "the deck's node-to-node pairs (each friction-face node to its disc node)",
+            "each friction-face node to the disc point beneath it (bilinear interpolation)",
+            "the STABILITY deck couples pad and disc by MATRIX27 elements between node pairs "
+            "(Appendix II lines 4503-4529); the deck's pairs are the model as run"),
     Reading("slot_extent", "radial extent of the slots (Table 8.4)", "slot_r_min_m", None, 0.0895,
             "every ring of the rubbing annulus (r >= 78.5 mm)", "only the rings under the pad face "
             "(r >= 89.5 mm)", "§8.8: slots 'in the disc surface', rings not stated",
@@ -174,6 +180,7 @@ def _families(opts: dict, ks_mn: float) -> dict:
             out[m] = (float(e["p_first"]) / 1e6, float(e["p_last"]) / 1e6,
                       float(e["max_sigma_ansys"]))
     out["n_significant"] = int(np.sum(ep["max_sigma_ansys"] >= pm.SIGNIFICANT_SIGMA_ANSYS))
+    out["re_max"] = float(ep["max_sigma_ansys"].max()) if len(ep) else 0.0
     return out
 
 
@@ -243,6 +250,9 @@ def _row(key, role, m, splits):
     row["n_significant_ks24"] = k24["n_significant"]
     row["families_ks2.4"] = "".join(x for x in "ACF" if m["ks2.4"][x] is not None)
     row["families_ks240"] = "".join(x for x in "GF" if m["ks240"][x] is not None)
+    for ks in ("2.4", "24", "240"):
+        row[f"re_max_ks{ks}"] = round(m[f"ks{ks}"]["re_max"], 1)
+    row["support_trend"] = claims.trend(m["ks24"]["re_max"], m["ks240"]["re_max"])
     row["mu_crit_min_kc300"] = round(m["mu_crit_min"], 3)
     for n, v in splits.items():
         row[f"split_6d_{n}slots_hz"] = round(v, 1)
@@ -259,6 +269,10 @@ def thesis_row() -> dict:
         row[f"{x}_kc_mn"] = f"{p7[f'{x}_kc_lo']:g}-{p7[f'{x}_kc_hi']:g}"
     row["n_significant_ks24"] = int(p7["n_significant_ks24"])
     row["families_ks2.4"], row["families_ks240"] = "ACF", "GF"
+    for ks in ("2.4", "24", "240"):
+        keys = {"2.4": [], "24": [f"{x}_re_max" for x in "ABCDEF"], "240": ["ks240_re_max"]}[ks]
+        row[f"re_max_ks{ks}"] = max(float(p7[k]) for k in keys) if keys else float("nan")
+    row["support_trend"] = "lower"
     row["mu_crit_min_kc300"] = float(p8.loc["mu_crit_min", "value"])
     for n in SPLIT_SLOTS:
         f1 = float(p8.loc[f"t84_s{n}_o6_f1", "value"])
@@ -287,7 +301,10 @@ def readings_study(executor=None, keys=None) -> pd.DataFrame:
         ``context`` also gets its own context row, ``role`` 'context').
         Columns: ``families_ks24`` (thesis letters with an unstable
         counterpart), ``<X>_kc_mn`` (their K_c range), ``n_significant_ks24``,
-        ``families_ks2.4``, ``families_ks240``, ``mu_crit_min_kc300``,
+        ``families_ks2.4``, ``families_ks240``, ``re_max_ks<K>`` (the largest
+        sigma/2pi at K_s = 2.4, 24, 240 MN/m), ``support_trend``
+        (:func:`squeal.validation.claims.trend` from 24 to 240: the §9.1 (v)
+        claim), ``mu_crit_min_kc300``,
         ``split_6d_<n>slots_hz``, ``error``.
     """
     keys = [r.key for r in READINGS] if keys is None else list(keys)

@@ -61,10 +61,12 @@ from squeal.thesis import coupled_analysis as ca
 from squeal.thesis import letters
 from squeal.thesis.coupled import coupled_model
 from squeal.thesis.letters import MATCH_FREQ_GATE
+from squeal.validation import claims
 
 __all__ = ["DISC_LADDER", "PAD_STEP", "FREQ_TOL", "REAL_TOL", "LEVEL_SECONDS", "level_families",
            "convergence_table", "summarise", "verdict", "observed_rate", "baseline_families", "support_study",
-           "mesh_dependence", "ORDER_MARGIN", "dominant_order", "level_model", "families_of"]
+           "mesh_dependence", "ORDER_MARGIN", "dominant_order", "level_model", "families_of",
+           "mesh_verdicts", "follow_families", "CHAIN", "THESIS_LETTERS"]
 
 #: Refinement levels (disc_refine, pad_refine) of the default study: the disc x1, x2, x4.
 DISC_LADDER = ((1, 1), (2, 1), (4, 1))
@@ -385,7 +387,9 @@ def support_study(levels=DISC_LADDER, with_pads=False) -> pd.DataFrame:
     """§7.3.2 at each level: the largest max sigma/2pi at K_s = 2.4, 24, 240 MN/m and the trend.
 
     Columns ``disc_refine, pad_refine``, ``re_max_ks<K>`` (1/s), ``n_significant_ks<K>``,
-    ``stiffer_lowers`` (max at 240 < max at 24, the thesis's claim).
+    ``support_trend`` (:func:`squeal.validation.claims.trend` from 24 to 240 MN/m: a
+    difference within the real-part tolerance is no trend), ``stiffer_lowers``
+    (``support_trend == 'lower'``, the thesis's claim).
     """
     levels = list(levels) + ([PAD_STEP] if with_pads else [])
     rows = []
@@ -395,7 +399,8 @@ def support_study(levels=DISC_LADDER, with_pads=False) -> pd.DataFrame:
             d = level_families(lv, ks)
             row[f"re_max_ks{ks:g}"] = float(d["max_sigma_ansys"].max()) if len(d) else 0.0
             row[f"n_significant_ks{ks:g}"] = len(d)
-        row["stiffer_lowers"] = row["re_max_ks240"] < row["re_max_ks24"]
+        row["support_trend"] = claims.trend(row["re_max_ks24"], row["re_max_ks240"])
+        row["stiffer_lowers"] = row["support_trend"] == "lower"
         rows.append(row)
     return pd.DataFrame(rows)
 
@@ -435,10 +440,33 @@ def mesh_dependence(table: pd.DataFrame, support: pd.DataFrame) -> pd.DataFrame:
                      "coarse mesh": coarse,
                      "finest mesh": fine, "verdict": r["verdict"],
                      "rests_on": _RESTS_ON[r["verdict"]]})
-    trend = support["stiffer_lowers"].astype(bool)
-    rows.append({"result": "§7.3.2: stiffer support (240 MN/m) lowers the largest growth rate",
-                 "coarse mesh": "holds" if trend.iloc[0] else "fails",
-                 "finest mesh": "holds" if trend.iloc[-1] else "fails",
-                 "verdict": "same at every level" if trend.nunique() == 1 else "changes with the mesh",
-                 "rests_on": "physics" if trend.nunique() == 1 else "the coarse mesh"})
+    words = support["support_trend"] if "support_trend" in support else \
+        support["stiffer_lowers"].map({True: "lower", False: "higher"})
+    same = words.nunique() == 1
+    rows.append({"result": "§7.3.2, §9.1 (v): stiffer support (240 MN/m) lowers the largest growth rate",
+                 "coarse mesh": words.iloc[0], "finest mesh": words.iloc[-1],
+                 "verdict": "same at every level" if same else "changes with the mesh",
+                 "rests_on": ("physics" if same and words.iloc[0] != "within tolerance"
+                              else "not settled" if same else "the coarse mesh")})
     return pd.DataFrame(rows)
+
+
+def mesh_verdicts(ks_mn=24.0, levels=DISC_LADDER, with_pads=False) -> pd.DataFrame:
+    """Each thesis letter's mesh verdict, for the chapter pages and the conclusions.
+
+    One row per family of :func:`convergence_table` that is named by a thesis
+    letter (the Ch 7 letters carried along :data:`CHAIN`): ``letter``,
+    ``verdict`` (converged / drifting / artefact / ambiguous / no counterpart),
+    ``rests_on`` (physics / the coarse mesh / not settled / the as-run model
+    only) and ``finest`` (frequency and max sigma/2pi on the finest level).
+    """
+    table, _ = convergence_table(ks_mn, levels=levels, with_pads=with_pads)
+    last = len(table.attrs["levels"]) - 1
+    rows = []
+    for _, r in table.iterrows():
+        if r["family"] not in THESIS_LETTERS:
+            continue
+        f, re = r[f"f_L{last}_hz"], r[f"re_L{last}"]
+        rows.append({"letter": r["family"], "verdict": r["verdict"], "rests_on": _RESTS_ON[r["verdict"]],
+                     "finest": "no unstable episode" if not np.isfinite(f) else f"{f:.0f} Hz, {re:.1f} 1/s"})
+    return pd.DataFrame(rows, columns=["letter", "verdict", "rests_on", "finest"])

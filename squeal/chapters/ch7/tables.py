@@ -45,6 +45,7 @@ import pandas as pd
 from squeal.thesis import coupled_analysis as ca
 from squeal.thesis import letters
 from squeal.thesis.components import disc_model
+from squeal.validation import claims
 from squeal.validation.published import published, published_value
 from squeal.validation.table import NO_COUNTERPART, ComparisonTable, Row, compare, row
 from squeal.validation.tolerances import round_sig
@@ -57,6 +58,9 @@ __all__ = [
     "label_episodes",
     "match_flags",
     "letters_on",
+    "largest_growth",
+    "support_trend",
+    "support_sentence",
     "model_form",
     "current_form",
     "mode_matches",
@@ -438,13 +442,33 @@ def support_table() -> ComparisonTable:
     ep240 = thesis_episodes(240.0)
     rows.append(_r_real("Ks = 240: largest real part (sigma/2pi)", "ks240_re_max",
                         ep240["max_sigma_ansys"].max() if len(ep240) else 0.0, _WHY_RE))
-    ep24 = thesis_episodes(24.0)
-    holds = float(ep240["max_sigma_ansys"].max() < ep24["max_sigma_ansys"].max())
+    w = support_trend()
     v, src = _pv("ks_trend")
-    rows.append(Row("largest real part lower at Ks = 240 than at 24 (1 = holds)", v, holds, kind="claim",
-                    source=src, reason={"reproduced": "stiffer supports lower the largest growth rate",
-                                        "differs": "the largest growth rate does not fall with Ks"}, unit="-"))
+    why = {"lower": "stiffer supports lower the largest growth rate",
+           "higher": "the largest growth rate rises with Ks",
+           "within tolerance": "the two largest growth rates differ by less than the real-part tolerance: "
+                               "no evidence of a trend either way"}[w]
+    rows.append(Row("largest real part lower at Ks = 240 than at 24 (1 = holds)", v, float(w == "lower"),
+                    kind="claim", source=src, reason={"*": why}, unit="-"))
     return compare("Sec 7.3.2, Figs 7.8-7.9: support stiffness Ks = 2.4 and 240 MN/m", rows)
+
+
+def largest_growth(ks_mn: float) -> float:
+    """Largest sigma/2pi (1/s) of any unstable episode in 2-11 kHz over the K_c sweep at ``ks_mn``."""
+    ep = thesis_episodes(ks_mn)
+    return float(ep["max_sigma_ansys"].max()) if len(ep) else 0.0
+
+
+def support_trend() -> str:
+    """§7.3.2 / §9.1 (v) on the current form: :func:`squeal.validation.claims.trend` from 24 to 240 MN/m."""
+    return claims.trend(largest_growth(24.0), largest_growth(240.0))
+
+
+def support_sentence() -> str:
+    """The §9.1 (v) statement on the current form (:func:`squeal.validation.claims.support_statement`)."""
+    model = ("the as-run model (reduced, the deck's node-to-node pairs)" if current_form() == "reduced"
+             else "the full model (the deck's node-to-node pairs)")
+    return claims.support_statement(largest_growth(24.0), largest_growth(240.0), model)
 
 
 # ----------------------------------------------------------------------------- shapes
