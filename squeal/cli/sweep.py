@@ -12,16 +12,20 @@ pool (``--workers N``) or on a dask cluster (``--scheduler ADDRESS``), all throu
 
 from __future__ import annotations
 
+import re
+import ssl
 import warnings
 from concurrent.futures import ProcessPoolExecutor
 
 import click
 import distributed
+import distributed.security
 
 from squeal.cli.common import MN, Band, Values, info, one_line, package_errors, progress_bar, write_table
 from squeal.cli.model_options import coupled_kwargs, model_options
 from squeal.cli.plot import root_locus_figure
 from squeal.cli.points import KsPoint
+from squeal.solve.cluster import InsecureClusterWarning, plaintext_warning
 from squeal.solve.sweeps import sweep as run_sweep
 from squeal.thesis.coupled import CoupledOptions, coupled_model
 
@@ -52,15 +56,86 @@ def _swept(kc, ks, mu):
     return ranges[0] if ranges else "kc"
 
 
-def _client(address, connect_timeout):
-    """A dask client on the scheduler at ``address`` (a clear error if it does not answer)."""
-    if not address.strip():
-        raise click.BadParameter("empty scheduler address", param_hint="--scheduler")
+#: The command line's way to secure a plain connection (appended to the warning).
+CLI_FIX = ("use its tls:// address with --tls-ca-file, --tls-cert and --tls-key (README: "
+           "'On a cluster, securely')")
+_TLS_OPTIONS = "--tls-ca-file, --tls-cert and --tls-key"
+
+
+def _security(address, ca_file, cert, key):
+    """The client's ``distributed.security.Security`` for ``address``, checked before connecting.
+
+    Certificates given on the command line (all of them ``tls://`` only), else
+    dask's configuration (``distributed.comm.tls.*``, also read from
+    ``DASK_DISTRIBUTED__COMM__TLS__*``).  A ``tls://`` address without a client
+    certificate, or a certificate or key that does not load, is a usage error.
+    """
+    scheme = address.partition("://")[0].lower() if "://" in address else "tcp"
+    given = [name for name, v in (("--tls-ca-file", ca_file), ("--tls-cert", cert),
+                                  ("--tls-key", key)) if v]
+    if given:
+        if scheme != "tls":
+            raise click.BadParameter(f"{', '.join(given)} need a tls:// scheduler address, "
+                                     f"got {address!r}", param_hint="--scheduler")
+        if not (ca_file and cert):
+            raise click.BadParameter("give --tls-ca-file and --tls-cert together (and --tls-key "
+                                     "unless the key is in the certificate file)",
+                                     param_hint="--tls-ca-file/--tls-cert")
+        security = distributed.security.Security(tls_ca_file=ca_file, tls_client_cert=cert,
+                                                 tls_client_key=key, require_encryption=True)
+    else:
+        security = distributed.security.Security()     # the dask configuration
+    if scheme == "tls":
+        try:
+            context = security.get_connection_args("client")["ssl_context"]
+        except (OSError, ValueError) as e:              # ssl.SSLError is an OSError
+            raise click.BadParameter(f"cannot load the TLS certificate or key ({one_line(e)})",
+                                     param_hint="--tls-cert/--tls-key") from e
+        if context is None:
+            raise click.BadParameter(
+                f"a tls:// scheduler needs this client's certificate: give {_TLS_OPTIONS} (or set "
+                "distributed.comm.tls.ca-file and distributed.comm.tls.client.cert/key in the dask "
+                "configuration)", param_hint="--scheduler")
+    elif security.require_encryption:
+        raise click.BadParameter(f"the dask configuration requires encryption "
+                                 f"(distributed.comm.require-encryption): {address!r} is not a "
+                                 "tls:// address", param_hint="--scheduler")
+    return security
+
+
+def _refusal(address, error, connect_timeout):
+    """One line saying why the scheduler at ``address`` could not be used (TLS refusal, closed, silent)."""
+    chain = [error]
+    while len(chain) < 10 and (chain[-1].__cause__ or chain[-1].__context__) is not None:
+        chain.append(chain[-1].__cause__ or chain[-1].__context__)
+    for e in chain:
+        if isinstance(e, ssl.SSLCertVerificationError):
+            return (f"the dask scheduler at {address!r} has a certificate that --tls-ca-file does not "
+                    f"verify ({e.verify_message or e.reason}): not the cluster's CA, or not its "
+                    "scheduler")
+    text = " ".join(str(e) for e in chain)
+    reason = re.search(r"\[SSL: \w+\] ([^(]+?) \(", text)
+    closed = isinstance(error, distributed.comm.CommClosedError)
+    if closed or reason:
+        cause = next((e for e in chain[1:] if isinstance(e, OSError) and e.strerror), None)
+        why = reason.group(1) if reason else cause.strerror if cause is not None else "closed"
+        why = re.sub(r"\s*\(_ssl\.c:\d+\)", "", why)
+        if address.lower().startswith("tls://"):
+            return (f"the dask scheduler at {address!r} refused the TLS connection ({why.lower()}): "
+                    "it accepts only a --tls-cert signed by the CA of the cluster's certificates")
+        return (f"the dask scheduler at {address!r} closed the connection ({why.lower()}); if it "
+                f"requires TLS, use its tls:// address with {_TLS_OPTIONS}")
+    return (f"cannot reach the dask scheduler at {address!r} within {connect_timeout:g} s "
+            f"({type(error).__name__})")
+
+
+def _client(address, connect_timeout, security):
+    """A dask client on the scheduler at ``address`` (a clear one-line error if it does not answer or refuses)."""
     try:
-        return distributed.Client(address, set_as_default=False, timeout=connect_timeout)
+        return distributed.Client(address, set_as_default=False, timeout=connect_timeout,
+                                  security=security)
     except (OSError, TimeoutError, ValueError) as e:
-        raise click.BadParameter(f"cannot reach the dask scheduler at {address!r} within "
-                                 f"{connect_timeout:g} s ({type(e).__name__})",
+        raise click.BadParameter(_refusal(address, e, connect_timeout),
                                  param_hint="--scheduler") from e
 
 
@@ -82,7 +157,17 @@ def _client(address, connect_timeout):
 @click.option("--workers", type=click.IntRange(min=1), default=None, metavar="N",
               help="Run the points on a pool of N local processes.")
 @click.option("--scheduler", default=None, metavar="ADDRESS",
-              help="Run the points on a dask distributed cluster (e.g. tcp://10.0.0.5:8786).")
+              help="Run the points on a dask distributed cluster (e.g. tls://10.0.0.5:8786; a "
+                   "tcp:// address to another host is unencrypted and unauthenticated: warned).")
+@click.option("--tls-ca-file", type=click.Path(exists=True, dir_okay=False), default=None,
+              metavar="CA", help="With a tls:// --scheduler: the CA certificate (PEM) that signed "
+                                  "the cluster's certificates (default: dask's configuration).")
+@click.option("--tls-cert", type=click.Path(exists=True, dir_okay=False), default=None,
+              metavar="CERT", help="With a tls:// --scheduler: this client's certificate (PEM), "
+                                    "signed by that CA.")
+@click.option("--tls-key", type=click.Path(exists=True, dir_okay=False), default=None,
+              metavar="KEY", help="With a tls:// --scheduler: the private key of --tls-cert "
+                                   "(PEM; not needed if it is in the certificate file).")
 @click.option("--connect-timeout", type=float, default=10.0, show_default=True, metavar="SECONDS",
               help="With --scheduler: seconds to wait for the scheduler to answer.")
 @click.option("--timeout", type=float, default=None, metavar="SECONDS",
@@ -94,8 +179,8 @@ def _client(address, connect_timeout):
               help="CSV file (default: stdout).")
 @click.pass_context
 @package_errors
-def sweep(ctx, kc, ks, mu, method, band, workers, scheduler, connect_timeout, timeout, png, output,
-          **model):
+def sweep(ctx, kc, ks, mu, method, band, workers, scheduler, tls_ca_file, tls_cert, tls_key,
+          connect_timeout, timeout, png, output, **model):
     """Complex modes over a range of K_c, K_s or mu, tracked into branches.
 
     Writes one row per (point, mode): the swept parameter (kc_mn_per_m in
@@ -112,29 +197,43 @@ def sweep(ctx, kc, ks, mu, method, band, workers, scheduler, connect_timeout, ti
     point = dict(kc=float(kc[0] * MN), ks=float(ks[0] * MN), mu=float(mu[0]))
     for v in values:                                   # the package's checks, before any work
         CoupledOptions(**dict(point, **{param: float(v)}), **options).validate()
-    with progress_bar(ctx, "building the coupled model", total=len(values)) as bar:
-        if param == "ks":
-            method = method or "direct"
-            fn, kind = KsPoint(point["kc"], point["mu"], tuple(band), method, options), "modes"
-        else:
-            method = method or "projected"
-            m = coupled_model(**point, **options)
-            fn = m.reduced_family(param, max(band[1], 11000.0)) if method == "projected" \
-                else m.family(param)
-            kind = "system"
-        bar.label(f"sweep over {param} ({method})")
-        pool = ProcessPoolExecutor(workers) if workers else None
-        client = _client(scheduler, connect_timeout) if scheduler else None
-        try:
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore", RuntimeWarning)  # failures are reported below
-                res = run_sweep(fn, values, kind=kind, fmin_hz=band[0], fmax_hz=band[1],
-                                executor=pool or client, progress=bar.update, timeout=timeout)
-        finally:
-            if pool is not None:
-                pool.shutdown(wait=False, cancel_futures=True)
-            if client is not None:
-                client.close()
+    client = None
+    if scheduler is not None:   # connect first: a refused certificate costs no model build
+        if not scheduler.strip():
+            raise click.BadParameter("empty scheduler address", param_hint="--scheduler")
+        security = _security(scheduler, tls_ca_file, tls_cert, tls_key)
+        insecure = plaintext_warning(scheduler, fix=CLI_FIX)
+        if insecure:
+            click.echo(f"{ctx.command_path}: warning: {insecure}", err=True)
+        client = _client(scheduler, connect_timeout, security)
+    elif tls_ca_file or tls_cert or tls_key:
+        raise click.UsageError(f"{_TLS_OPTIONS} secure a --scheduler connection: give --scheduler "
+                               "tls://HOST:PORT")
+    try:
+        with progress_bar(ctx, "building the coupled model", total=len(values)) as bar:
+            if param == "ks":
+                method = method or "direct"
+                fn, kind = KsPoint(point["kc"], point["mu"], tuple(band), method, options), "modes"
+            else:
+                method = method or "projected"
+                m = coupled_model(**point, **options)
+                fn = m.reduced_family(param, max(band[1], 11000.0)) if method == "projected" \
+                    else m.family(param)
+                kind = "system"
+            bar.label(f"sweep over {param} ({method})")
+            pool = ProcessPoolExecutor(workers) if workers else None
+            try:
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore", RuntimeWarning)  # failures are reported below
+                    warnings.simplefilter("ignore", InsecureClusterWarning)  # warned above
+                    res = run_sweep(fn, values, kind=kind, fmin_hz=band[0], fmax_hz=band[1],
+                                    executor=pool or client, progress=bar.update, timeout=timeout)
+            finally:
+                if pool is not None:
+                    pool.shutdown(wait=False, cancel_futures=True)
+    finally:
+        if client is not None:
+            client.close()
     table = sweep_table(res, param)
     write_table(table, output)
     if png:

@@ -30,6 +30,7 @@ import pandas as pd
 
 from squeal.io import checks
 from squeal.solve.cea import complex_modes, instability_threshold
+from squeal.solve.cluster import warn_if_plaintext
 from squeal.solve.modal import TWO_PI
 from squeal.solve.tracking import branch_summary, track_modes
 
@@ -110,6 +111,7 @@ def _open_executor(executor):
                         "pass distributed.Client(address) (the command line's --scheduler "
                         "does this)")
     if _is_client(executor):
+        warn_if_plaintext(executor, stacklevel=3)      # tcp:// to another host: anyone may connect
         return executor.get_executor(pure=False), executor
     if not callable(getattr(executor, "submit", None)):
         raise TypeError("executor must be None, a concurrent.futures Executor (an object with "
@@ -194,8 +196,10 @@ def sweep(build_system: Callable, values: Sequence, *, kind="system", fmin_hz=0.
         ``ProcessPoolExecutor`` or ``distributed.Client.get_executor()``.  A
         ``distributed.Client``: the sweep's solver is scattered once to every
         worker and each point is one task (open it with
-        ``distributed.Client('tcp://host:8786')``).  Results are in the order
-        of ``values``.
+        ``distributed.Client('tls://host:8786', security=...)``; a plain
+        ``tcp://`` scheduler on another host gets an
+        :class:`squeal.solve.cluster.InsecureClusterWarning`).  Results are in
+        the order of ``values``.
     progress : bool or callable
         ``True``: print ``sweep: i/n points`` to stderr as points finish; a
         callable is called as ``progress(done, total)`` after each point
