@@ -1,8 +1,9 @@
 """A sweep cluster only its owner can use: a ``dask scheduler`` and two workers with mutual TLS.
 
-The test makes its own certificates with ``openssl`` (into a temporary
-directory): a CA whose certificates the cluster (``node``) and its owner hold,
-and another CA with a stranger's certificate.  The scheduler and two workers
+The test makes its own certificates with ``openssl``, running the README's
+commands (section "On a cluster, securely") twice into a temporary directory:
+a CA whose certificates the cluster (``node``) and its owner hold, and another
+CA with a stranger's certificate.  The scheduler and two workers
 are started on 127.0.0.1 (free ports) with ``--tls-ca-file/--tls-cert/--tls-key``.
 With the owner's certificate a sweep through Python
 (``Client(..., security=Security(...))``), through ``squeal sweep --scheduler
@@ -56,36 +57,33 @@ ENV = {k: v for k, v in ENV.items() if not k.startswith("DASK_")}   # no inherit
 REFUSED_WITHIN = 8.0
 
 
-def _openssl(*args, cwd):
-    subprocess.run(["openssl", *args], cwd=cwd, check=True, capture_output=True, timeout=60)
+README = Path(__file__).resolve().parents[2] / "README.md"
 
 
-def _make_ca(d, name):
-    _openssl("req", "-x509", "-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-nodes",
-             "-keyout", f"{name}.key", "-out", f"{name}.pem", "-days", "2", "-subj", f"/CN={name}",
-             cwd=d)
+def _readme_certificate_commands():
+    """The README's commands that make a CA and its certificates (section "On a cluster, securely")."""
+    section = README.read_text().split("**On a cluster, securely.**", 1)[1]
+    block = section.split("```bash\n", 1)[1].split("```", 1)[0].splitlines()
+    upto = next(i for i, line in enumerate(block) if line.startswith("done"))
+    return "\n".join(block[:upto + 1]) + "\n"
 
 
-def _make_cert(d, name, ca):
-    """A key and a certificate for ``name`` (valid for 127.0.0.1), signed by ``ca``."""
-    (d / "ext.cnf").write_text("subjectAltName=IP:127.0.0.1,DNS:localhost\n"
-                               "extendedKeyUsage=serverAuth,clientAuth\n")
-    _openssl("req", "-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-nodes",
-             "-keyout", f"{name}.key", "-out", f"{name}.csr", "-subj", f"/CN={name}", cwd=d)
-    _openssl("x509", "-req", "-in", f"{name}.csr", "-CA", f"{ca}.pem", "-CAkey", f"{ca}.key",
-             "-CAcreateserial", "-out", f"{name}.pem", "-days", "2", "-extfile", "ext.cnf", cwd=d)
-    return dict(ca=str(d / f"{ca}.pem"), cert=str(d / f"{name}.pem"), key=str(d / f"{name}.key"))
+def _make_pki(d):
+    """Run the README's commands in ``d``: ``ca.pem``, and ``node`` and ``me`` certificates it signed."""
+    d.mkdir()
+    subprocess.run(["bash", "-euo", "pipefail", "-c", _readme_certificate_commands()], cwd=d,
+                   check=True, capture_output=True, timeout=60)
+    return {name: dict(ca=str(d / "ca.pem"), cert=str(d / f"{name}.pem"),
+                       key=str(d / f"{name}.key")) for name in ("node", "me")}
 
 
 @pytest.fixture(scope="module")
 def certs(tmp_path_factory):
-    """Certificates: ``node`` (scheduler, workers) and ``owner`` from one CA, ``stranger`` from another."""
+    """``node`` (scheduler, workers) and ``owner`` from one CA; ``stranger`` from another CA."""
     assert shutil.which("openssl"), "the test makes its certificates with openssl (Debian: openssl)"
     d = tmp_path_factory.mktemp("pki")
-    _make_ca(d, "ca")
-    _make_ca(d, "other-ca")
-    return dict(node=_make_cert(d, "node", "ca"), owner=_make_cert(d, "owner", "ca"),
-                stranger=_make_cert(d, "stranger", "other-ca"))
+    ours, theirs = _make_pki(d / "ours"), _make_pki(d / "theirs")
+    return dict(node=ours["node"], owner=ours["me"], stranger=theirs["me"])
 
 
 def _tls_args(c):
@@ -107,15 +105,16 @@ def _wait_for(path, proc, timeout):
         time.sleep(0.1)
 
 
-def _stop(procs):
-    """SIGTERM each process by its pid, then SIGKILL any still running after 15 s."""
+def _stop(procs, grace=5.0):
+    """SIGTERM each process by its pid; SIGKILL those still running ``grace`` seconds later."""
     for p in reversed(procs):
         if p.poll() is None:
             os.kill(p.pid, signal.SIGTERM)
+    deadline = time.monotonic() + grace
     for p in procs:
         try:
-            p.wait(15)
-        except subprocess.TimeoutExpired:
+            p.wait(max(0.1, deadline - time.monotonic()))
+        except subprocess.TimeoutExpired:   # a dask scheduler can linger after "End scheduler"
             os.kill(p.pid, signal.SIGKILL)
             p.wait()
 
