@@ -8,6 +8,15 @@ point (:class:`squeal.cli.points.KsPoint`).  Points run serially, on a process
 pool (``--workers N``) or on a dask cluster (``--scheduler ADDRESS``), all through
 :func:`squeal.solve.sweeps.sweep`; a point that failed or was lost is reported
 (stderr, exit status 1), never dropped silently.
+
+A cluster only its owner can use: ``--scheduler tls://HOST:PORT --tls-ca-file CA
+--tls-cert CERT --tls-key KEY`` connects with mutual TLS (dask's
+``distributed.security.Security``; without the options, dask's configuration
+``distributed.comm.tls.*``).  The client connects before the model is built, so
+a refusal (no certificate, one from another CA, a scheduler whose certificate
+the CA did not sign) ends the command at once with one line (exit status 2).  A
+plain ``tcp://`` address to another host is warned about on stderr
+(:func:`squeal.solve.cluster.plaintext_warning`), not refused.
 """
 
 from __future__ import annotations
