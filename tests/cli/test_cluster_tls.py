@@ -181,6 +181,7 @@ def _same_table(a, b):
 
 def test_cluster_speaks_tls_only(cluster):
     assert cluster["address"].startswith("tls://127.0.0.1:")
+    assert cluster["client"].scheduler.address == cluster["address"]   # what the warning reads
     workers = cluster["client"].scheduler_info(n_workers=-1)["workers"]
     assert sorted(w["name"] for w in workers.values()) == ["w1", "w2"]
     assert all(a.startswith("tls://127.0.0.1:") for a in workers)
@@ -292,6 +293,8 @@ def test_the_cluster_still_works_after_the_refusals(cluster, family, serial):
 
 #: Bad TLS arguments, found before any connection: (arguments, fragment of the one-line error).
 BAD = [
+    (["--scheduler", ""], "empty scheduler address"),
+    (["--scheduler", "  "], "empty scheduler address"),
     (["--tls-cert", "{owner[cert]}"], "secure a --scheduler connection"),
     (["--scheduler", "tcp://127.0.0.1:9", "--tls-ca-file", "{owner[ca]}", "--tls-cert",
       "{owner[cert]}"], "--tls-ca-file, --tls-cert need a tls:// scheduler address"),
