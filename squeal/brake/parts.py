@@ -3,9 +3,13 @@
 Units SI (m, Pa, kg/m^3).  The disc axis is the global z axis, the disc's
 mid-plane a plane z = const; its nodes get cylindrical nodal axes (UX radial,
 UY tangential) as in the thesis (NROTAT, Appendix II).  A pad file gives the
-pad already placed: its friction face lies on the disc's mid-plane side it
-rubs (the thesis's models couple the pad face to the disc mid-plane nodes,
-§7.2), inboard pad at smaller z than outboard.
+pad already placed: its friction face lies on the disc surface it rubs
+(mid-plane +/- half the shell thickness); the coupled model pairs each
+friction-face node with the disc point beneath it (the thesis's model couples
+the pad face to the disc mid-plane nodes, §7.2; a shell's surface moves
+axially with its mid-plane).  Which side a pad is on (inboard: -z,
+outboard: +z) follows from the coordinates (:mod:`squeal.brake.build`); a
+``side`` label, if given, is checked against them.
 
 Mesh files are read with meshio (Abaqus ``.inp``, VTU, any format meshio reads):
 cells ``quad`` (disc shells), ``hexahedron`` and ``wedge`` (pad bricks; a wedge
@@ -18,7 +22,7 @@ name the friction face, the supports and the abutments; element sets
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import meshio
 import numpy as np
@@ -27,7 +31,7 @@ from squeal.fe.mesh import Mesh, annulus_shell_mesh
 from squeal.io.export import inp_text
 
 __all__ = ["INNER_EDGES", "DiscPart", "PadPart", "disc_from_geometry", "disc_from_mesh_file",
-           "pad_from_mesh_file", "write_pad_inp"]
+           "pad_from_mesh_file", "write_pad_inp", "transformed"]
 
 #: Inner-edge conditions of the disc: DOFs fixed at the inner periphery (nodal axes).
 INNER_EDGES = {"clamped": ("uz", "rx", "ry"), "pinned": ("uz",), "free": ()}
@@ -45,7 +49,7 @@ class DiscPart:
 
 @dataclass
 class PadPart:
-    """A pad: brick mesh, side and named node sets (ids of ``mesh``)."""
+    """A pad: brick mesh, side label (None: from the geometry) and named node sets (ids of ``mesh``)."""
 
     mesh: Mesh
     side: str
@@ -172,8 +176,10 @@ def pad_from_mesh_file(path, side, *, friction_face="FRICTION_FACE", supports="S
     ----------
     path : str or path-like
         A file meshio reads (``.inp``, ``.vtu`` ...).
-    side : {'inboard', 'outboard'}
-        Which face of the disc it rubs (sign of the friction term, eqs 3.17 / 3.18).
+    side : {'inboard', 'outboard'} or None
+        Which face of the disc it rubs: a label checked against the geometry
+        when the brake is built (inboard: the -z face, outboard: +z); None:
+        taken from the geometry.
     friction_face, supports, abutments : str or None
         Node-set names: friction-face nodes (paired with the disc), support nodes
         (UZ springs sharing K_s) and abutment nodes (UX, UY springs); None: none.
@@ -203,8 +209,8 @@ def pad_from_mesh_file(path, side, *, friction_face="FRICTION_FACE", supports="S
     >>> pad.friction_face.size, pad.supports.size, pad.mesh.blocks[0].n_el
     (9, 9, 4)
     """
-    if side not in ("inboard", "outboard"):
-        raise ValueError(f"side must be 'inboard' or 'outboard', got {side!r}")
+    if side not in ("inboard", "outboard", None):
+        raise ValueError(f"side must be 'inboard', 'outboard' or None (from the geometry), got {side!r}")
     if (material is None) == (materials is None):
         raise ValueError("give one of material=(E_pa, nu, rho) or materials={element set: (...)}")
     m = _read(path)
@@ -244,7 +250,7 @@ def pad_from_mesh_file(path, side, *, friction_face="FRICTION_FACE", supports="S
         if np.any(got != 1):
             raise ValueError(f"mesh file {path!r}: {int(np.sum(got != 1))} bricks are in no or "
                              f"several of the element sets {sorted(materials)}")
-    mesh.add_block("hex8", ids[conn], name=f"pad_{side}", E=props[:, 0], nu=props[:, 1],
+    mesh.add_block("hex8", ids[conn], name=f"pad_{side or 'pad'}", E=props[:, 0], nu=props[:, 1],
                    rho=props[:, 2])
     sets = [ids[_set(m, s, path)] for s in (friction_face, supports, abutments)]
     if sets[0].size == 0:
@@ -267,3 +273,32 @@ def write_pad_inp(path, mesh, node_sets, element_sets=None):
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
     return path
+
+
+def transformed(part, matrix=None, shift_m=(0.0, 0.0, 0.0)):
+    r"""A copy of a disc or pad part with its nodes moved: :math:`x' = A x + b`.
+
+    ``matrix`` A (3x3, default identity) may be a rotation or a reflection
+    (det = -1; the bricks are integrated with :math:`|\det J|`, so the
+    reflected element has the matrices of the re-ordered one), ``shift_m`` b
+    (m).  Ids, sets and properties are kept.  Used to place a pad file on the
+    disc surface and in the rotation and mirror tests of the coupled model.
+
+    Examples
+    --------
+    >>> d = disc_from_geometry(0.068, 0.12, 0.0102, n_radial=2, n_segments=16,
+    ...                        E_pa=120e9, nu=0.3, rho=7520.0)
+    >>> float(transformed(d, shift_m=(0, 0, 0.01)).mesh.coords[:, 2].max())
+    0.01
+    """
+    A = np.eye(3) if matrix is None else np.asarray(matrix, float)
+    b = np.asarray(shift_m, float)
+    if A.shape != (3, 3) or not np.allclose(A @ A.T, np.eye(3), atol=1e-12):
+        raise ValueError("matrix must be an orthogonal 3x3 matrix (rotation or reflection)")
+    if b.shape != (3,) or not np.all(np.isfinite(b)):
+        raise ValueError(f"shift_m must be a finite 3-vector (m), got {shift_m!r}")
+    old = part.mesh
+    mesh = Mesh(old.node_ids, old.coords @ A.T + b)
+    for blk in old.blocks:
+        mesh.add_block(blk.kind, blk.conn, ids=blk.ids, name=blk.name, **blk.options, **blk.props)
+    return replace(part, mesh=mesh)

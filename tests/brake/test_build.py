@@ -6,6 +6,7 @@ import pytest
 
 from squeal.brake.build import brake_model
 from squeal.brake.parts import disc_from_geometry, pad_from_mesh_file, write_pad_inp
+from squeal.fe.mesh import Mesh
 from squeal.io import deck
 from squeal.thesis.components import disc_radii_m, disc_thickness_m, pad_mesh
 from squeal.thesis.coupled import ABUTMENT_NODES, coupled_model, interface_forces
@@ -13,9 +14,27 @@ from squeal.thesis.coupled import ABUTMENT_NODES, coupled_model, interface_force
 BAND = (2000.0, 11000.0)
 
 
-def _thesis_pad_file(tmp_path, side):
+def _on_disc_surface(mesh, side):
+    """The deck's pad mesh moved along z so that its friction face lies on the disc surface.
+
+    The decks place both pads above the disc (inboard face at z = 17.25 mm, outboard at
+    42.75 mm, disc mid-plane 5.255 mm) and couple them to the mid-plane nodes; the own-brake
+    path checks the geometry, so the pads are moved to the faces they rub (thickness 10.2 mm
+    beneath them, r >= 78.5 mm).
+    """
+    face = mesh.coords_of(deck.friction_face_nodes(side))
+    assert np.hypot(face[:, 0], face[:, 1]).min() > 0.0785
+    z_mid = float(deck.disc_deck().nodes["z_m"].iloc[0])
+    target = z_mid + (0.0051 if side == "outboard" else -0.0051)
+    moved = Mesh(mesh.node_ids, mesh.coords + [0.0, 0.0, target - face[0, 2]])
+    for b in mesh.blocks:
+        moved.add_block(b.kind, b.conn, ids=b.ids, name=b.name, **b.props)
+    return moved
+
+
+def _thesis_pad_file(tmp_path, side, placed=True):
     """The thesis pad written as Abaqus .inp with its node sets and the two material sets."""
-    mesh = pad_mesh(side)
+    mesh = _on_disc_surface(pad_mesh(side), side) if placed else pad_mesh(side)
     d = deck.pad_deck(side)
     sup = d.springs[d.springs["role"].str.startswith("support")]["pad_node"].to_numpy()
     off = 10000 if side == "outboard" else 0
@@ -50,8 +69,9 @@ def thesis_as_own(tmp_path_factory):
         F = interface_forces(side, "thesis")
         forces[i] = pd.Series(F.to_numpy(), index=[new_id[n] for n in F.index])
         pads.append(pad)
+    # the deck's reading: friction-face nodes not rotated, friction along global Y
     return brake_model(disc, pads, kc=250e6, mu=0.4, ks=24e6, abutment_stiffness=1.2e6,
-                       distribution=forces, ftot=1734.9)
+                       distribution=forces, ftot=1734.9, friction_direction=(0.0, 1.0, 0.0))
 
 
 def test_pad_read_from_inp_reproduces_the_thesis_pad_modes(tmp_path):
@@ -78,6 +98,20 @@ def test_own_brake_with_the_thesis_geometry_is_the_thesis_model(thesis_as_own):
     np.testing.assert_allclose(s_own.imag, s_th.imag, rtol=1e-8)
     np.testing.assert_allclose(s_own.real, s_th.real, atol=1e-3 + 1e-6 * np.abs(s_th.real).max())
     assert np.isclose(thesis_as_own.pairs["k_n_per_m"].sum(), th.pairs["k_n_per_m"].sum())
+
+
+def test_thesis_model_with_sliding_friction_is_the_tangential_reading(thesis_as_own):
+    own = thesis_as_own.with_(friction_direction="sliding")
+    th = coupled_model(kc=250e6, components="full", disc_points="beneath",
+                       pad_friction_frame="tangential")
+    s_own, _ = own.complex_modes(2000.0, 11000.0)
+    s_th, _ = th.complex_modes(2000.0, 11000.0)
+    s_own, s_th = np.sort_complex(s_own), np.sort_complex(s_th)
+    assert s_own.size == s_th.size > 20
+    np.testing.assert_allclose(s_own.imag, s_th.imag, rtol=1e-8)
+    np.testing.assert_allclose(s_own.real, s_th.real, atol=1e-3 + 1e-6 * np.abs(s_th.real).max())
+    lit, _ = thesis_as_own.complex_modes(2000.0, 11000.0)
+    assert np.max(np.abs(np.sort_complex(lit).real - s_own.real)) > 0.1   # the readings differ
 
 
 def test_own_brake_kc_sweep_runs_through_squeal_sweep(thesis_as_own):
