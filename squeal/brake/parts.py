@@ -21,13 +21,17 @@ name the friction face, the supports and the abutments; element sets
 
 from __future__ import annotations
 
+import contextlib
+import io
 import os
 from dataclasses import dataclass, replace
 
 import meshio
 import numpy as np
 
+from squeal.fe.elements.brick import hex8_jacobian
 from squeal.fe.mesh import Mesh, annulus_shell_mesh
+from squeal.io import checks
 from squeal.io.export import inp_text
 
 __all__ = ["INNER_EDGES", "DiscPart", "PadPart", "disc_from_geometry", "disc_from_mesh_file",
@@ -59,23 +63,21 @@ class PadPart:
     source: str = ""
 
 
-def _pos(name, v):
-    v = float(v)
-    if not (np.isfinite(v) and v > 0):
-        raise ValueError(f"{name} must be finite and > 0, got {v!r}")
-    return v
+def _material(prefix, E_pa, nu, rho, ext):
+    """Checked (E_pa, nu, rho) of one material (names prefixed for a tuple entry)."""
+    return (checks.quantity("modulus", f"{prefix}E_pa", E_pa, allow_extreme=ext),
+            checks.quantity("poisson", f"{prefix}nu", nu, allow_extreme=ext),
+            checks.quantity("density", f"{prefix}rho", rho, allow_extreme=ext))
 
 
-def _count(name, v, lo, hi):
-    if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or not lo <= v <= hi:
-        raise ValueError(f"{name} must be an integer in [{lo}, {hi}], got {v!r}")
-    return int(v)
+def _material_tuple(name, mat, ext):
+    if isinstance(mat, (str, bytes)) or not hasattr(mat, "__len__") or len(mat) != 3:
+        raise TypeError(f"{name} must be a tuple (E_pa, nu, rho), got {mat!r}")
+    return _material(f"{name}: ", *mat, ext)
 
 
 def _edge(inner_edge):
-    if inner_edge not in INNER_EDGES:
-        raise ValueError(f"inner_edge must be one of {sorted(INNER_EDGES)}, got {inner_edge!r}")
-    return inner_edge
+    return checks.choice("inner_edge", inner_edge, sorted(INNER_EDGES))
 
 
 def _inner(mesh):
@@ -85,7 +87,7 @@ def _inner(mesh):
 
 def disc_from_geometry(inner_radius_m, outer_radius_m, thickness_m, *, inner_edge="clamped",
                        n_radial=5, n_segments=60, E_pa, nu, rho, z_m=0.0, radii_m=None,
-                       first_id=1) -> DiscPart:
+                       first_id=1, allow_extreme=False) -> DiscPart:
     """A flat annular disc of 4-node shells (the thesis's disc model, §4.3.1, for any geometry).
 
     Parameters
@@ -105,6 +107,16 @@ def disc_from_geometry(inner_radius_m, outer_radius_m, thickness_m, *, inner_edg
         Mid-plane level (m).
     radii_m : array_like, optional
         Explicit radial stations (then ``n_radial = len - 1``).
+    first_id : int
+        Id of the first node.
+    allow_extreme : bool
+        Accept implausible values (unit-slip checks of :mod:`squeal.io.checks`:
+        radii 5 mm-1 m, thickness 0.1 mm-0.1 m, E 0.1-1000 GPa, rho 500-25 000 kg/m^3).
+
+    Raises
+    ------
+    TypeError, ValueError
+        A parameter of the wrong type, out of range or implausible (named).
 
     Examples
     --------
@@ -113,32 +125,143 @@ def disc_from_geometry(inner_radius_m, outer_radius_m, thickness_m, *, inner_edg
     >>> d.mesh.n_nodes, d.inner_nodes.size
     (360, 60)
     """
-    a, b = _pos("inner_radius_m", inner_radius_m), _pos("outer_radius_m", outer_radius_m)
+    ext = checks.flag("allow_extreme", allow_extreme)
+    a = checks.quantity("radius", "inner_radius_m", inner_radius_m, allow_extreme=ext)
+    b = checks.quantity("radius", "outer_radius_m", outer_radius_m, allow_extreme=ext)
     if not a < b:
         raise ValueError(f"need inner_radius_m < outer_radius_m, got {a!r}, {b!r}")
-    n_r = _count("n_radial", n_radial, 1, 40) if radii_m is None else len(radii_m) - 1
-    n_t = _count("n_segments", n_segments, 8, 720)
-    t = np.asarray(thickness_m, float)
-    if not (np.all(np.isfinite(t)) and np.all(t > 0) and np.all(t < b - a)):
-        raise ValueError(f"thickness_m must be > 0 and smaller than the radial width, got {thickness_m!r}")
-    mesh = annulus_shell_mesh(a, b, n_r, n_t, E=_pos("E_pa", E_pa), nu=float(nu), rho=_pos("rho", rho),
-                              thickness=t, z=float(z_m), radii=radii_m, first_id=first_id)
+    if radii_m is None:
+        n_r = checks.integer("n_radial", n_radial, 1, 40)
+    else:
+        radii_m = checks.quantity("radius", "radii_m", radii_m, allow_extreme=ext, array=True, ndim=1)
+        if radii_m.size < 2 or np.any(np.diff(radii_m) <= 0) or not (
+                np.isclose(radii_m[0], a) and np.isclose(radii_m[-1], b)):
+            raise ValueError("radii_m must hold at least two increasing stations from "
+                             f"inner_radius_m to outer_radius_m, got {radii_m.tolist()!r}")
+        n_r = radii_m.size - 1
+    n_t = checks.integer("n_segments", n_segments, 8, 720)
+    t = checks.quantity("thickness", "thickness_m", thickness_m, allow_extreme=ext, array=True)
+    if t.ndim > 1 or (t.ndim == 1 and t.size != n_r):
+        raise ValueError(f"thickness_m must be one value or one per ring ({n_r}), got shape {t.shape}")
+    if np.any(t >= b - a):
+        raise ValueError(f"thickness_m must be smaller than the radial width {b - a:g} m, got "
+                         f"{np.max(t):g} m")
+    E, nu, rho = _material("", E_pa, nu, rho, ext)
+    mesh = annulus_shell_mesh(a, b, n_r, n_t, E=E, nu=nu, rho=rho, thickness=t,
+                              z=checks.real("z_m", z_m, unit="m"), radii=radii_m,
+                              first_id=checks.integer("first_id", first_id, 1, 10**9))
     return DiscPart(mesh, _inner(mesh), _edge(inner_edge))
 
 
+def _scan_inp(path):
+    """Problems meshio passes over in an Abaqus ``.inp``: (message or None).
+
+    Reads the ``*NODE`` and ``*NSET`` blocks line by line: a node line that is
+    not ``id, x, y[, z]`` (a truncated file), a node id given twice, and a node
+    set naming ids that are not nodes, each with its line number.
+    """
+    nodes, where, sets = {}, {}, []
+    block = None
+    with open(path, errors="replace") as f:
+        for lineno, raw in enumerate(f, 1):
+            line = raw.strip()
+            if not line or line.startswith("**"):
+                continue
+            if line.startswith("*"):
+                words = [w.strip() for w in line[1:].split(",")]
+                key = words[0].upper()
+                opts = {w.split("=")[0].strip().upper(): w.partition("=")[2].strip() for w in words[1:]}
+                block = None
+                if key == "NODE":
+                    block = ("node", None)
+                elif key == "NSET":
+                    block = ("nset", opts.get("NSET", "?"), "GENERATE" in opts)
+                continue
+            if block is None:
+                continue
+            tok = [t.strip() for t in line.split(",") if t.strip()]
+            if block[0] == "node":
+                try:
+                    nid, xyz = int(tok[0]), [float(t) for t in tok[1:]]
+                except (ValueError, IndexError):
+                    return f"line {lineno}: node line {line[:60]!r} is not 'id, x, y, z'"
+                if len(xyz) not in (2, 3):
+                    return (f"line {lineno}: node {nid} has {len(xyz)} coordinates "
+                            "(truncated file?)")
+                if nid in nodes:
+                    return (f"line {lineno}: node id {nid} given twice (first at line "
+                            f"{where[nid]}): duplicated node ids")
+                nodes[nid], where[nid] = xyz, lineno
+            else:
+                try:
+                    ids = [int(t) for t in tok]
+                except ValueError:
+                    continue                                  # a set of sets: meshio's business
+                if block[2] and len(ids) >= 2:
+                    ids = list(range(ids[0], ids[1] + 1, ids[2] if len(ids) > 2 else 1))
+                sets.append((block[1], lineno, ids))
+    for name, lineno, ids in sets:
+        bad = [i for i in ids if i not in nodes]
+        if bad:
+            return (f"line {lineno}: node set {name!r} names {len(bad)} ids that are no nodes "
+                    f"(e.g. {bad[:3]})")
+    return None
+
+
 def _read(path):
+    """Meshio's reading of ``path``, every failure a ``ValueError`` naming the file (and line).
+
+    meshio ends the process (``sys.exit``) when no reader succeeds (e.g. a
+    truncated file); that is caught here together with its printed reason.
+    """
+    if not isinstance(path, (str, os.PathLike)):
+        raise TypeError(f"path must be a file path (str or path-like), got {type(path).__name__}")
     path = os.fspath(path)
     if not os.path.isfile(path):
         raise ValueError(f"mesh file {path!r} does not exist")
+    problem = _scan_inp(path) if path.lower().endswith(".inp") else None
+    if problem:
+        raise ValueError(f"mesh file {path!r}: {problem}")
+    out = io.StringIO()
     try:
-        return meshio.read(path)
+        with contextlib.redirect_stdout(out):
+            return meshio.read(path)
+    except SystemExit:
+        said = " ".join(out.getvalue().split())
+        raise ValueError(f"mesh file {path!r}: meshio cannot read it"
+                         f"{' (' + said + ')' if said else ''}; truncated or not a mesh file?") from None
     except Exception as exc:                      # meshio raises many kinds; name the file
-        raise ValueError(f"mesh file {path!r}: meshio cannot read it ({exc})") from None
+        raise ValueError(f"mesh file {path!r}: meshio cannot read it ({type(exc).__name__}: "
+                         f"{exc}); truncated or not a mesh file?") from None
+
+
+def _degenerate_quads(path, X):
+    """Refuse quads of zero or negative area in the xy plane (named by position in the file)."""
+    d1, d2 = X[:, 2] - X[:, 0], X[:, 3] - X[:, 1]
+    area = 0.5 * (d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0])
+    size = np.ptp(X.reshape(-1, 3), axis=0).max()
+    bad = np.flatnonzero(np.abs(area) <= 1e-12 * size ** 2)
+    if bad.size:
+        raise ValueError(f"mesh file {path!r}: quad cell {int(bad[0])} (0-based, in file order) has "
+                         f"zero area: degenerate element ({bad.size} in all)")
 
 
 def disc_from_mesh_file(path, thickness_m, *, E_pa, nu, rho, inner_edge="clamped",
-                        first_id=1) -> DiscPart:
-    """A disc from a shell mesh file (``quad`` cells, flat, normal along z): see :func:`disc_from_geometry`."""
+                        first_id=1, allow_extreme=False) -> DiscPart:
+    """A disc from a shell mesh file (``quad`` cells, flat, normal along z): see :func:`disc_from_geometry`.
+
+    Raises
+    ------
+    TypeError, ValueError
+        A parameter of the wrong type, out of range or implausible (named); an
+        unreadable or truncated file, no quad cells, a disc that is not flat,
+        coincident or duplicated nodes, or a degenerate quad (the file named).
+    """
+    ext = checks.flag("allow_extreme", allow_extreme)
+    t = checks.quantity("thickness", "thickness_m", thickness_m, allow_extreme=ext)
+    E, nu, rho = _material("", E_pa, nu, rho, ext)
+    edge = _edge(inner_edge)
+    first = checks.integer("first_id", first_id, 1, 10**9)
     m = _read(path)
     quads = [c.data for c in m.cells if c.type == "quad"]
     if not quads:
@@ -148,12 +271,50 @@ def disc_from_mesh_file(path, thickness_m, *, E_pa, nu, rho, inner_edge="clamped
         pts = np.column_stack([pts, np.zeros(len(pts))])
     if np.ptp(pts[:, 2]) > 1e-9 * np.ptp(pts[:, 0]):
         raise ValueError(f"mesh file {path!r}: the disc must be flat (z = const)")
-    ids = first_id + np.arange(len(pts))
+    conn = np.vstack(quads)
+    _coincident(path, pts, np.unique(conn))
+    _degenerate_quads(path, pts[conn])
+    ids = first + np.arange(len(pts))
     mesh = Mesh(ids, pts)
-    conn = ids[np.vstack(quads)]
-    mesh.add_block("shell4", conn, name="disc", E=_pos("E_pa", E_pa), nu=float(nu),
-                   rho=_pos("rho", rho), thickness=_pos("thickness_m", thickness_m))
-    return DiscPart(mesh, _inner(mesh), _edge(inner_edge))
+    mesh.add_block("shell4", ids[conn], name="disc", E=E, nu=nu, rho=rho, thickness=t)
+    return DiscPart(mesh, _inner(mesh), edge)
+
+
+#: 2 x 2 x 2 Gauss points and the centre, where a brick's Jacobian must keep its sign.
+_JAC_POINTS = np.vstack([np.array(np.meshgrid(*[[-1.0, 1.0]] * 3)).reshape(3, -1).T / np.sqrt(3),
+                         np.zeros((1, 3))])
+
+
+def _degenerate_bricks(path, X):
+    """Refuse bricks whose Jacobian vanishes or changes sign (named by position in the file)."""
+    try:
+        hex8_jacobian(X, _JAC_POINTS)
+        return
+    except ValueError:
+        pass
+    bad = []
+    for k in range(len(X)):
+        try:
+            hex8_jacobian(X[k:k + 1], _JAC_POINTS)
+        except ValueError:
+            bad.append(k)
+    raise ValueError(f"mesh file {path!r}: brick cell {bad[0]} (0-based, in file order; "
+                     f"{len(bad)} in all) is degenerate: its Jacobian vanishes or changes sign "
+                     "(zero volume, self-intersecting or wrongly collapsed)")
+
+
+def _coincident(path, pts, used):
+    """Refuse two used nodes at one point (an unmerged, duplicated node: the mesh falls apart)."""
+    P = pts[used]
+    scale = max(np.ptp(P, axis=0).max(), 1e-30)
+    key = np.round(P / (1e-9 * scale)).astype(np.int64)
+    _, first, count = np.unique(key, axis=0, return_index=True, return_counts=True)
+    if np.any(count > 1):
+        k = first[np.flatnonzero(count > 1)[0]]
+        twins = np.flatnonzero(np.all(key == key[k], axis=1))
+        raise ValueError(f"mesh file {path!r}: nodes {[int(used[j]) + 1 for j in twins]} (1-based, "
+                         f"in file order) coincide at {np.round(P[k], 9).tolist()} m: duplicated "
+                         "nodes; merge them")
 
 
 def _set(m, name, path, required=True):
@@ -169,7 +330,7 @@ def _set(m, name, path, required=True):
 
 def pad_from_mesh_file(path, side, *, friction_face="FRICTION_FACE", supports="SUPPORTS",
                        abutments="ABUTMENTS", material=None, materials=None,
-                       first_id=1) -> PadPart:
+                       first_id=1, allow_extreme=False) -> PadPart:
     """A pad from a hexahedral mesh file with named node sets.
 
     Parameters
@@ -190,12 +351,18 @@ def pad_from_mesh_file(path, side, *, friction_face="FRICTION_FACE", supports="S
         material); every brick must be in exactly one of the sets.
     first_id : int
         Id of the first node (nodes numbered in file order).
+    allow_extreme : bool
+        Accept implausible material values (unit-slip checks, :mod:`squeal.io.checks`).
 
     Raises
     ------
-    ValueError
-        Missing file, unreadable file, missing node or element set (named with
-        the file), no brick cells, or neither/both of ``material``/``materials``.
+    TypeError, ValueError
+        A parameter of the wrong type, out of range or implausible (named);
+        missing, unreadable or truncated file (with the line where it can be
+        told), duplicated node ids, coincident nodes, a node set naming ids that
+        are no nodes or no brick's, missing node or element set (named with the
+        file), cells other than hexahedra / wedges, a degenerate brick, or
+        neither/both of ``material``/``materials``.
 
     Examples
     --------
@@ -209,14 +376,35 @@ def pad_from_mesh_file(path, side, *, friction_face="FRICTION_FACE", supports="S
     >>> pad.friction_face.size, pad.supports.size, pad.mesh.blocks[0].n_el
     (9, 9, 4)
     """
-    if side not in ("inboard", "outboard", None):
-        raise ValueError(f"side must be 'inboard', 'outboard' or None (from the geometry), got {side!r}")
+    if side is not None:
+        checks.choice("side", side, ("inboard", "outboard"))
+    ext = checks.flag("allow_extreme", allow_extreme)
     if (material is None) == (materials is None):
         raise ValueError("give one of material=(E_pa, nu, rho) or materials={element set: (...)}")
+    if material is not None:
+        material = _material_tuple("material", material, ext)
+    else:
+        if not isinstance(materials, dict) or not materials:
+            raise TypeError("materials must be a non-empty dict {element set name: (E_pa, nu, rho)}")
+        materials = {k: _material_tuple(f"materials[{k!r}]", v, ext) for k, v in materials.items()}
+    for nm, v in (("friction_face", friction_face), ("supports", supports),
+                  ("abutments", abutments)):
+        if v is not None and not isinstance(v, str):
+            raise TypeError(f"{nm} must be a node-set name (str) or None, got {type(v).__name__}")
+    if friction_face is None:
+        raise ValueError("friction_face must name the node set of the friction face")
+    first = checks.integer("first_id", first_id, 1, 10**9)
     m = _read(path)
     if len(m.points) > _MAX_NODES:
         raise ValueError(f"mesh file {path!r}: {len(m.points)} nodes, more than {_MAX_NODES}")
     conn, where = [], []
+    other = {c.type: 0 for c in m.cells if c.type not in ("hexahedron", "wedge", "vertex")}
+    for c in m.cells:
+        if c.type in other:
+            other[c.type] += len(c.data)
+    if other:
+        raise ValueError(f"mesh file {path!r}: cells {other} are not pad bricks: a pad is "
+                         "meshed with 8-node hexahedra (wedges allowed as collapsed bricks)")
     for bi, c in enumerate(m.cells):
         if c.type == "hexahedron":
             conn.append(c.data)
@@ -229,8 +417,12 @@ def pad_from_mesh_file(path, side, *, friction_face="FRICTION_FACE", supports="S
         raise ValueError(f"mesh file {path!r}: no hexahedron or wedge cells")
     conn = np.vstack(conn)
     pts = np.asarray(m.points, float)
+    if pts.shape[1] != 3:
+        raise ValueError(f"mesh file {path!r}: a pad needs 3-D node coordinates")
     used = np.unique(conn)
-    ids = first_id + np.arange(len(pts))
+    _coincident(path, pts, used)
+    _degenerate_bricks(path, pts[conn])
+    ids = first + np.arange(len(pts))
     mesh = Mesh(ids[used], pts[used])
     props = np.empty((len(conn), 3))
     if material is not None:
@@ -252,7 +444,16 @@ def pad_from_mesh_file(path, side, *, friction_face="FRICTION_FACE", supports="S
                              f"several of the element sets {sorted(materials)}")
     mesh.add_block("hex8", ids[conn], name=f"pad_{side or 'pad'}", E=props[:, 0], nu=props[:, 1],
                    rho=props[:, 2])
-    sets = [ids[_set(m, s, path)] for s in (friction_face, supports, abutments)]
+    sets = []
+    for nm, s_name in (("friction_face", friction_face), ("supports", supports),
+                       ("abutments", abutments)):
+        pos = _set(m, s_name, path)
+        loose = pos[~np.isin(pos, used)]
+        if loose.size:
+            raise ValueError(f"mesh file {path!r}: node set {s_name!r} ({nm}) names "
+                             f"{loose.size} nodes that no brick uses (e.g. node "
+                             f"{int(loose[0]) + 1} in file order)")
+        sets.append(ids[pos])
     if sets[0].size == 0:
         raise ValueError(f"mesh file {path!r}: the friction-face node set is empty")
     return PadPart(mesh, side, *sets, source=os.fspath(path))
