@@ -8,8 +8,11 @@ work: a per-case time guard (``_quick``) fails a case that takes longer than
 """
 
 import collections
+import dataclasses
+import functools
 import re
 import shutil
+import tempfile
 import time
 from pathlib import Path
 
@@ -18,6 +21,8 @@ import pytest
 import scipy.sparse as sp
 
 import squeal
+import squeal.brake.build
+import squeal.brake.parts
 import squeal.io.data as data
 from squeal.io import checks
 from squeal.io.data import MalformedTableError, ModifiedDataError
@@ -271,6 +276,197 @@ for kind, setup, call, exc, pattern in DATA_CASES:
 
 # ----------------------------------------------------------------------------- the rest of the API
 add("published", "choice", lambda: squeal.published(9), ValueError, r"chapter must be one of \(4, 5, 6, 7, 8\)")
+
+
+# ----------------------------------------------------------------------------- own brake (issue 20)
+@functools.lru_cache(maxsize=1)
+def _own_dir():
+    return Path(tempfile.mkdtemp(prefix="squeal-bad-"))
+
+
+def _pad_box(side="outboard", nx=2):
+    from squeal.fe.mesh import box_brick_mesh
+    z0 = 0.0055 if side == "outboard" else -0.0055 - 0.015
+    return box_brick_mesh(0.04, 0.05, 0.015, nx, 2, 1, E=10e9, nu=0.3, rho=2500.0,
+                          origin=(0.08, -0.025, z0), first_id=1)
+
+
+def _pad_file(name, edit=None, side="outboard"):
+    """A small pad .inp (FRICTION_FACE on the disc surface), optionally edited: name -> path."""
+    from squeal.brake.parts import write_pad_inp
+    box = _pad_box(side)
+    face = box.node_ids[np.isclose(box.coords[:, 2], 0.0055 if side == "outboard" else -0.0055)]
+    path = _own_dir() / f"{name}.inp"
+    write_pad_inp(path, box, {"FRICTION_FACE": face, "SUPPORTS": face, "ABUTMENTS": face[:2]})
+    if edit:
+        path.write_text(edit(path.read_text()))
+    return path
+
+
+def _truncate_in_keyword(text):
+    return text[:text.index("*ELEMENT") + len("*ELEMENT, TY")] + "\n"
+
+
+def _truncate_in_type(text):                  # meshio: ReadError, then sys.exit(1)
+    return text[:text.index("*ELEMENT") + len("*ELEMENT, TYPE=C3")] + "\n"
+
+
+def _truncate_in_node(text):
+    lines = text.splitlines()
+    k = next(i for i, ln in enumerate(lines) if ln.startswith("*NODE")) + 3
+    return "\n".join(lines[:k] + [lines[k][:12]]) + "\n"
+
+
+def _duplicate_node(text):
+    lines = text.splitlines()
+    k = next(i for i, ln in enumerate(lines) if ln.startswith("*NODE")) + 2
+    return "\n".join(lines[:k + 1] + [lines[k]] + lines[k + 1:]) + "\n"
+
+
+def _bow_tie(text):                         # the first brick with two nodes swapped
+    lines = text.splitlines()
+    k = next(i for i, ln in enumerate(lines) if ln.startswith("*ELEMENT")) + 1
+    f = lines[k].split(", ")
+    f[3], f[4] = f[4], f[3]
+    lines[k] = ", ".join(f)
+    return "\n".join(lines) + "\n"
+
+
+def _tetra_vtu():
+    import meshio
+    path = _own_dir() / "tetra.vtu"
+    meshio.write_points_cells(path, np.eye(4, 3), [("tetra", np.array([[0, 1, 2, 3]]))])
+    return path
+
+
+def _unmerged_pad():
+    box = _pad_box()
+    import meshio
+    pts, hexes = box.coords, box.index_of(box.blocks[0].conn)
+    pts = np.vstack([pts, pts[hexes[1]]])                       # second brick on its own nodes
+    hexes[1] = len(box.coords) + np.arange(8)
+    path = _own_dir() / "unmerged.vtu"
+    meshio.write_points_cells(path, pts, [("hexahedron", hexes)])
+    return path
+
+
+def _flat_quad_vtu():
+    import meshio
+    path = _own_dir() / "flatquad.vtu"
+    pts = np.array([[0.07, 0, 0], [0.08, 0, 0], [0.08, 0.01, 0], [0.07, 0.01, 0], [0.075, 0.02, 0]])
+    meshio.write_points_cells(path, pts, [("quad", np.array([[0, 1, 2, 3], [0, 1, 1, 0]]))])
+    return path
+
+
+@functools.lru_cache(maxsize=1)
+def _own():
+    """A small disc and two pads on its surfaces (node ids 1xxxxx / 2xxxxx)."""
+    from squeal.brake.parts import PadPart
+    from squeal.fe.mesh import Mesh
+    disc = squeal.disc_from_geometry(0.066, 0.13, 0.011, n_radial=3, n_segments=24, E_pa=110e9,
+                                     nu=0.28, rho=7200.0)
+    pads = []
+    for i, side in enumerate(("inboard", "outboard")):
+        box, off = _pad_box(side), 100000 * (i + 1)
+        m = Mesh(box.node_ids + off, box.coords)
+        b = box.blocks[0]
+        m.add_block(b.kind, b.conn + off, ids=b.ids, name=b.name, **b.props)
+        face = m.node_ids[np.isclose(m.coords[:, 2], -0.0055 if side == "inboard" else 0.0055)]
+        pads.append(PadPart(m, side, face, face, face[:2]))
+    return disc, pads
+
+
+def _bm(**kw):
+    disc, pads = _own()
+    return squeal.brake_model(disc, pads, **kw)
+
+
+@functools.lru_cache(maxsize=1)
+def _own_model():
+    return _bm()
+
+
+add("brake_model", "string", lambda: _bm(kc="3e8"), TypeError, r"kc must be a real number.*got str")
+add("brake_model", "unit", lambda: _bm(kc=300.0), ValueError, r"kc = 300 N/m is below the plausible 1e\+06 N/m: probably MN/m")
+add("brake_model", "type", lambda: _bm(kc=True), TypeError, r"kc must be a real number.*got bool")
+add("brake_model", "negative", lambda: _bm(kc=-1e8), ValueError, r"kc must be >= 0")
+add("brake_model", "nan/inf", lambda: _bm(kc=np.inf), ValueError, r"kc must be finite")
+add("brake_model", "string", lambda: _bm(mu="0.4"), TypeError, r"mu must be a real number.*got str")
+add("brake_model", "range", lambda: _bm(mu=5.0), ValueError, r"mu must lie in \[0, 1\)")
+add("brake_model", "unit", lambda: _bm(ks=24.0), ValueError, r"ks = 24 N/m is below the plausible")
+add("brake_model", "unit", lambda: _bm(abutment_stiffness=1.2), ValueError, r"abutment_stiffness = 1.2 N/m")
+add("brake_model", "unit", lambda: _bm(contact_load_n=0.5), ValueError, r"contact_load_n = 0.5 N is below")
+add("brake_model", "choice", lambda: _bm(distribution="even"), ValueError, r"distribution must be one of \['uniform', 'contact'\]")
+add("brake_model", "type", lambda: _bm(distribution=3), TypeError, r"distribution must be one of")
+add("brake_model", "range", lambda: _bm(rotation_axis=(1.0, 0.0, 0.0)), ValueError, r"rotation_axis must be \(0, 0, \+1\) or \(0, 0, -1\)")
+add("brake_model", "string", lambda: _bm(rotation_axis="z"), TypeError, r"rotation_axis must be a real number or an array")
+add("brake_model", "range", lambda: _bm(friction_direction=(0.0, 0.0, 1.0)), ValueError, r"friction_direction must be 'sliding' or a non-zero 3-vector perpendicular")
+add("brake_model", "choice", lambda: _bm(friction_direction="radial"), ValueError, r"friction_direction must be one of \['sliding'\]")
+add("brake_model", "range", lambda: _bm(gap_tolerance_mm=-1.0), ValueError, r"gap_tolerance_mm must lie in \[0, 10\] mm, got -1")
+add("brake_model", "type", lambda: squeal.brake_model("disc", _own()[1]), TypeError, r"disc must be a DiscPart")
+add("brake_model", "type", lambda: squeal.brake_model(_own()[0], []), TypeError, r"pads must be one or more PadPart")
+add("brake_model", "geometry", lambda: squeal.brake_model(_own()[0], [squeal.brake.parts.transformed(
+    _own()[1][1], shift_m=(0.0, 0.0, 0.005))]), ValueError,
+    r"pad 0: friction-face node \d+ is \+5\.000 mm from the disc surface .*gap_tolerance_mm = 0\.1 mm")
+add("brake_model", "geometry", lambda: squeal.brake_model(_own()[0], [dataclasses.replace(_own()[1][1], side="inboard")]),
+    ValueError, r"pad 0: labelled side='inboard' but it lies on the \+z side of the disc, the outboard side \(friction-face node \d+")
+add("brake_model", "geometry", lambda: squeal.brake_model(_own()[0], [squeal.brake.parts.transformed(
+    _own()[1][1], shift_m=(0.04, 0.0, 0.0))]), ValueError, r"pad 0: friction-face node \d+ at r = .* has no disc point beneath it")
+add("brake_model", "option", lambda: _own_model().with_(colour="red"), ValueError, r"with_: unknown options \['colour'\]")
+add("own family", "unit", lambda: squeal.sweep(_own_model().family("kc"), [350.0]), ValueError, r"kc = 350 N/m is below the plausible 1e\+06 N/m: probably MN/m")
+add("own family", "negative", lambda: squeal.sweep(_own_model().family("kc"), [1e8, -1e8]), ValueError, r"kc must be >= 0")
+add("own family", "range", lambda: squeal.sweep(_own_model().family("mu"), [0.2, 5.0]), ValueError, r"mu must lie in \[0, 1\)")
+add("own family", "range", lambda: _own_model().family("mu")(5.0), ValueError, r"mu must lie in \[0, 1\)")
+add("own family", "string", lambda: _own_model().family("kc")("3e8"), TypeError, r"kc must be a real number")
+add("pad_contact_forces", "range", lambda: squeal.brake.build.pad_contact_forces(_own()[1][0], mu=1.5), ValueError, r"mu must lie in \[0, 1\)")
+add("pad_contact_forces", "type", lambda: squeal.brake.build.pad_contact_forces("pad"), TypeError, r"pad must be a PadPart")
+
+g = squeal.disc_from_geometry
+G = dict(E_pa=110e9, nu=0.28, rho=7200.0)
+add("disc_from_geometry", "unit", lambda: g(66, 130, 11, **G), ValueError, r"inner_radius_m = 66 m is above the plausible 1 m: probably mm given as m")
+add("disc_from_geometry", "unit", lambda: g(0.066, 0.13, 11.0, **G), ValueError, r"thickness_m = 11 m .*probably mm given as m")
+add("disc_from_geometry", "string", lambda: g(0.066, 0.13, 0.011, E_pa="110e9", nu=0.28, rho=7200.0), TypeError, r"E_pa must be a real number .*got str")
+add("disc_from_geometry", "unit", lambda: g(0.066, 0.13, 0.011, E_pa=110, nu=0.28, rho=7200.0), ValueError, r"E_pa = 110 Pa is below the plausible 1e\+08 Pa")
+add("disc_from_geometry", "unit", lambda: g(0.066, 0.13, 0.011, E_pa=110e9, nu=0.28, rho=7.2), ValueError, r"rho = 7.2 kg/m\^3 .*probably g/cm\^3")
+add("disc_from_geometry", "range", lambda: g(0.066, 0.13, 0.011, E_pa=110e9, nu=0.5, rho=7200.0), ValueError, r"nu must lie in \(-1, 0.5\)")
+add("disc_from_geometry", "type", lambda: g(0.066, 0.13, 0.011, n_segments=36.0, **G), TypeError, r"n_segments must be an integer, got float")
+add("disc_from_geometry", "choice", lambda: g(0.066, 0.13, 0.011, inner_edge="glued", **G), ValueError, r"inner_edge must be one of \['clamped', 'free', 'pinned'\]")
+add("disc_from_geometry", "type", lambda: g(0.066, 0.13, 0.011, first_id=1.5, **G), TypeError, r"first_id must be an integer, got float")
+add("disc_from_geometry", "range", lambda: g(0.066, 0.13, 0.011, radii_m=[0.066, 0.1, 0.09, 0.13], **G), ValueError, r"radii_m must hold at least two increasing stations")
+add("disc_from_geometry", "range", lambda: g(0.066, 0.13, [0.011, 0.01], n_radial=3, **G), ValueError, r"thickness_m must be one value or one per ring \(3\)")
+d_mf = squeal.brake.parts.disc_from_mesh_file
+add("disc_from_mesh_file", "string", lambda: d_mf(_flat_quad_vtu(), 0.011, E_pa="1", nu=0.3, rho=7200.0), TypeError, r"E_pa must be a real number")
+add("disc_from_mesh_file", "degenerate", lambda: d_mf(_flat_quad_vtu(), 0.011, **G), ValueError, r"flatquad\.vtu.*: quad cell 1 .* has zero area: degenerate element")
+add("disc_from_mesh_file", "missing file", lambda: d_mf(_own_dir() / "nope.vtu", 0.011, **G), ValueError, r"nope\.vtu' does not exist")
+
+pf = squeal.pad_from_mesh_file
+M = (10e9, 0.3, 2500.0)
+add("pad_from_mesh_file", "unit", lambda: pf(_pad_file("ok"), "outboard", material=(10, 0.3, 2.5)), ValueError, r"material: E_pa = 10 Pa is below the plausible")
+add("pad_from_mesh_file", "unit", lambda: pf(_pad_file("ok"), "outboard", material=(10e9, 0.3, 2.5)), ValueError, r"material: rho = 2.5 kg/m\^3 .*probably g/cm\^3")
+add("pad_from_mesh_file", "type", lambda: pf(_pad_file("ok"), "outboard", material=10e9), TypeError, r"material must be a tuple \(E_pa, nu, rho\)")
+add("pad_from_mesh_file", "type", lambda: pf(_pad_file("ok"), "outboard", material=M, first_id=1.5), TypeError, r"first_id must be an integer, got float")
+add("pad_from_mesh_file", "choice", lambda: pf(_pad_file("ok"), "middle", material=M), ValueError, r"side must be one of \['inboard', 'outboard'\]")
+add("pad_from_mesh_file", "type", lambda: pf(_pad_file("ok"), "outboard", material=M, supports=3), TypeError, r"supports must be a node-set name")
+add("pad_from_mesh_file", "type", lambda: pf(3.0, "outboard", material=M), TypeError, r"path must be a file path")
+add("pad_from_mesh_file", "truncated file", lambda: pf(_pad_file("trunc_kw", _truncate_in_keyword), "outboard", material=M),
+    ValueError, r"trunc_kw\.inp': meshio cannot read it .*truncated or not a mesh file")
+add("pad_from_mesh_file", "truncated file", lambda: pf(_pad_file("trunc_type", _truncate_in_type), "outboard", material=M),
+    ValueError, r"trunc_type\.inp': meshio cannot read it \(Element type not available: C3\); truncated or not a mesh file")
+add("pad_from_mesh_file", "truncated file", lambda: pf(_pad_file("trunc_node", _truncate_in_node), "outboard", material=M),
+    ValueError, r"trunc_node\.inp': line 6: node 3 has 1 coordinates \(truncated file\?\)")
+add("pad_from_mesh_file", "duplicated node", lambda: pf(_pad_file("dup", _duplicate_node), "outboard", material=M),
+    ValueError, r"dup\.inp': line 6: node id 2 given twice \(first at line 5\): duplicated node ids")
+add("pad_from_mesh_file", "missing nodes", lambda: pf(_pad_file("miss", lambda t: t + "*NSET, NSET=EARS\n1, 2, 999\n"), "outboard",
+                                                      material=M, abutments="EARS"),
+    ValueError, r"miss\.inp': line \d+: node set 'EARS' names 1 ids that are no nodes \(e\.g\. \[999\]\)")
+add("pad_from_mesh_file", "non-hex", lambda: pf(_tetra_vtu(), "outboard", material=M), ValueError,
+    r"tetra\.vtu': cells \{'tetra': 1\} are not pad bricks")
+add("pad_from_mesh_file", "degenerate", lambda: pf(_pad_file("bowtie", _bow_tie), "outboard", material=M), ValueError,
+    r"bowtie\.inp': brick cell 0 \(0-based, in file order; 1 in all\) is degenerate")
+add("pad_from_mesh_file", "duplicated node", lambda: pf(_unmerged_pad(), "outboard", friction_face=None, material=M), ValueError,
+    r"friction_face must name the node set")
+add("pad_from_mesh_file", "duplicated node", lambda: pf(_unmerged_pad(), "outboard", material=M), ValueError,
+    r"unmerged\.vtu': nodes \[\d+, \d+\] \(1-based, in file order\) coincide at .*duplicated nodes; merge them")
 
 
 # ----------------------------------------------------------------------------- the tests

@@ -100,6 +100,10 @@ def pad_contact_forces(pad: PadPart, mu=0.4, load_n=1734.9,
     (thesis §5.2; :func:`squeal.brake.interface.sliding_directions` of
     ``rotation_axis``, default e_theta).
     """
+    if not isinstance(pad, PadPart):
+        raise TypeError(f"pad must be a PadPart (squeal.brake.parts), got {type(pad).__name__}")
+    mu = checks.quantity("friction", "mu", mu)
+    load_n = checks.quantity("force", "load_n", load_n)
     if pad.supports.size == 0:
         raise ValueError("distribution='contact' needs support nodes (where the load acts)")
     asm = assemble(pad.mesh)

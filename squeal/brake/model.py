@@ -23,6 +23,8 @@ Attributes a subclass sets
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 import scipy.sparse as sp
 
@@ -99,14 +101,23 @@ class BrakeModel:
         return self.stiffness()
 
     def family(self, param="kc") -> LinearFamily:
-        """``K(p) = K0 + p K1`` for a sweep of ``'kc'`` (N/m, mu fixed) or ``'mu'`` (kc fixed)."""
+        """``K(p) = K0 + p K1`` for a sweep of ``'kc'`` (N/m, mu fixed) or ``'mu'`` (kc fixed).
+
+        Each parameter value is checked (:mod:`squeal.io.checks`: K_c >= 0 N/m and
+        plausible unless the model was built with ``allow_extreme=True``;
+        0 <= mu < 1) when the family is called and, by :func:`squeal.sweep`,
+        before any point is solved.
+        """
         o = self.options
         if param == "kc":
             return LinearFamily(self.K_struct, self.K_normal_unit + o.mu * self.K_friction_unit,
-                                self.M)
+                                self.M, check=functools.partial(
+                                    checks.quantity, "contact_stiffness", "kc",
+                                    allow_extreme=getattr(o, "allow_extreme", False)))
         if param == "mu":
             return LinearFamily(self.K_struct + o.kc * self.K_normal_unit,
-                                o.kc * self.K_friction_unit, self.M)
+                                o.kc * self.K_friction_unit, self.M,
+                                check=functools.partial(checks.quantity, "friction", "mu"))
         raise ValueError(f"param must be 'kc' or 'mu', got {param!r}")
 
     def basis(self, fmax_hz=11000.0, cutoff_factor=3.0):

@@ -208,15 +208,19 @@ def _scan_inp(path):
     return None
 
 
+def _path(path) -> str:
+    if not isinstance(path, (str, os.PathLike)):
+        raise TypeError(f"path must be a file path (str or path-like), got {type(path).__name__}")
+    return os.fspath(path)
+
+
 def _read(path):
     """Meshio's reading of ``path``, every failure a ``ValueError`` naming the file (and line).
 
     meshio ends the process (``sys.exit``) when no reader succeeds (e.g. a
     truncated file); that is caught here together with its printed reason.
     """
-    if not isinstance(path, (str, os.PathLike)):
-        raise TypeError(f"path must be a file path (str or path-like), got {type(path).__name__}")
-    path = os.fspath(path)
+    path = _path(path)
     if not os.path.isfile(path):
         raise ValueError(f"mesh file {path!r} does not exist")
     problem = _scan_inp(path) if path.lower().endswith(".inp") else None
@@ -231,8 +235,9 @@ def _read(path):
         raise ValueError(f"mesh file {path!r}: meshio cannot read it"
                          f"{' (' + said + ')' if said else ''}; truncated or not a mesh file?") from None
     except Exception as exc:                      # meshio raises many kinds; name the file
+        said = " ".join(str(exc).split())
         raise ValueError(f"mesh file {path!r}: meshio cannot read it ({type(exc).__name__}: "
-                         f"{exc}); truncated or not a mesh file?") from None
+                         f"{said}); truncated or not a mesh file?") from None
 
 
 def _degenerate_quads(path, X):
@@ -257,6 +262,7 @@ def disc_from_mesh_file(path, thickness_m, *, E_pa, nu, rho, inner_edge="clamped
         unreadable or truncated file, no quad cells, a disc that is not flat,
         coincident or duplicated nodes, or a degenerate quad (the file named).
     """
+    path = _path(path)
     ext = checks.flag("allow_extreme", allow_extreme)
     t = checks.quantity("thickness", "thickness_m", thickness_m, allow_extreme=ext)
     E, nu, rho = _material("", E_pa, nu, rho, ext)
@@ -376,6 +382,7 @@ def pad_from_mesh_file(path, side, *, friction_face="FRICTION_FACE", supports="S
     >>> pad.friction_face.size, pad.supports.size, pad.mesh.blocks[0].n_el
     (9, 9, 4)
     """
+    path = _path(path)
     if side is not None:
         checks.choice("side", side, ("inboard", "outboard"))
     ext = checks.flag("allow_extreme", allow_extreme)

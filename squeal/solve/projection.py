@@ -92,7 +92,7 @@ class ModalBasis:
         """The reduced family ``Phi^T K(p) Phi`` (each term projected once)."""
         Mr = self.Mr if (family.M is self.M or family.M is None) else self.reduce(family.M)
         return LinearFamily(self.reduce(family.K0), self.reduce(family.K1), Mr,
-                            self.reduce(family.C))
+                            self.reduce(family.C), family.check)
 
 
 def _sym_check(name, A):
@@ -510,13 +510,20 @@ class LinearFamily:
     sweep is ``K0 = K_struct + normal part``, ``K1 = friction part at mu = 1``.
     Instances are picklable, so they work with a ``ProcessPoolExecutor``.
     Calling it returns ``(K, M)`` or ``(K, M, C)`` for :func:`sweep`.
+    ``check`` (optional, picklable): ``check(p)`` validates a parameter value
+    and returns it as a float (e.g. :func:`squeal.io.checks.quantity` of the
+    contact stiffness); :func:`squeal.solve.sweeps.sweep` applies it to every
+    value before solving any point.
     """
 
     K0: Any
     K1: Any
     M: Any
     C: Any = None
+    check: Any = None
 
     def __call__(self, p):
+        if self.check is not None:
+            p = self.check(p)
         K = self.K0 + p * self.K1
         return (K, self.M) if self.C is None else (K, self.M, self.C)

@@ -258,6 +258,9 @@ def sweep(build_system: Callable, values: Sequence, *, kind="system", fmin_hz=0.
     values = list(values)
     if not values:
         raise ValueError("values must not be empty")
+    check = getattr(build_system, "check", None)
+    if callable(check):                       # a family's own parameter check, before any point
+        values = [check(v) for v in values]
     checks.choice("kind", kind, ("system", "modes"))
     if kind == "system":   # a bad band would fail every point: refuse it before the sweep
         if fmax_hz is None:
