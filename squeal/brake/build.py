@@ -49,6 +49,7 @@ from squeal.brake.interface import (
     locate_in_quads,
     sliding_directions,
 )
+from squeal.brake.modal import RealModes, coupled_real_modes
 from squeal.brake.model import BrakeModel
 from squeal.brake.parts import INNER_EDGES, DiscPart, PadPart
 from squeal.fe.assembly import assemble, cylindrical_frames
@@ -272,6 +273,14 @@ class OwnBrakeModel(BrakeModel):
         self.K_normal_unit, self.K_friction_unit = directional_interface_matrices(
             self.interface_operators, pairs["unit"].to_numpy())
         self.pairs = pairs.drop(columns=["_nodes", "_w", "unit", "side_sign"])
+
+    def modes(self, fmin_hz=0.0, fmax_hz=10000.0) -> RealModes:
+        """Real modes of the coupled brake at mu = 0 (:func:`squeal.brake.modal.coupled_real_modes`)."""
+        return coupled_real_modes(self, fmin_hz, fmax_hz)
+
+    def natural_frequencies(self, fmin_hz=0.0, fmax_hz=10000.0) -> np.ndarray:
+        """Natural frequencies (Hz) of the coupled brake at mu = 0, ascending."""
+        return self.modes(fmin_hz, fmax_hz).freq_hz
 
     def grounded(self) -> bool:
         """Supports and abutments present and the disc's inner edge held."""
