@@ -58,7 +58,7 @@ import time
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
-from IPython.display import HTML
+from IPython.display import HTML, Markdown, display
 
 from squeal import complex_modes, coupled_model, declared_deviations, match_modes
 from squeal.chapters.ch7 import analysis as ca
@@ -291,6 +291,14 @@ show[["episode", "letter", "kc_first", "kc_last", "f_first_hz", "f_last_hz", "ma
 st.table_7_1()
 
 # %% [markdown]
+# **Does each family survive a finer mesh?** The page {doc}`convergence` refines disc and
+# pads and follows every family, by the letter it carries here, from this as-run model to
+# the full model and up the refinement ladder. Its verdict for each thesis letter:
+
+# %% tags=["nbval-check-output"]
+st.mesh_verdict_table(24.0)
+
+# %% [markdown]
 # What holds: four of the thesis's six modes are found, each a coalescence of two branches,
 # with the thesis's $K_c$ limits to within one grid step for A, B and C and its frequencies
 # to within 3 % (C's onset +3.2 %): A at 9.07–9.08 kHz (150–200 MN/m), B at 4.75 kHz
@@ -328,6 +336,12 @@ plt.show()
 
 # %% tags=["nbval-check-output"]
 st.support_table()
+
+# %% tags=["nbval-check-output"]
+st.support_by_model()
+
+# %% tags=["nbval-check-output", "remove-input"]
+display(Markdown("**§9.1 (v), stated once for the book.** " + st.support_sentence()))
 
 # %% [markdown]
 # Half of the $K_s$ picture holds. At 240 MN/m the low-$K_c$ modes A, B and C vanish, as in

@@ -128,9 +128,13 @@ plt.show()
 # %% [markdown]
 # ## The §7.3.2 trend against refinement
 #
-# The thesis found that a stiffer support (240 MN/m against 24) lowers the instability. On
-# the as-run model our replication does not reproduce that (Chapter 7). Here the largest
-# σ/2π over the $K_c$ sweep at each support stiffness and level:
+# The thesis found that a stiffer support (240 MN/m against 24) lowers the instability
+# (§7.3.2, §9.1 (v)). Chapter 7 states the claim once for the book, on four models: the
+# as-run model (reduced, the deck's node-to-node pairs) contradicts it, and the three
+# other combinations of model form and pairing rule leave the difference within the 25 %
+# real-part tolerance, no evidence either way. The study baseline here pairs each pad node
+# with the disc point beneath it. The largest σ/2π over the $K_c$ sweep at each support
+# stiffness and level, and the trend judged against the same tolerance:
 
 # %% tags=["nbval-check-output", "hide-input"]
 support = cv.support_study(levels=LEVELS, with_pads=WITH_PADS)
@@ -138,7 +142,10 @@ html(pd.DataFrame({
     "level": [f"disc ×{q}, pads ×{p}" for q, p in zip(support.disc_refine, support.pad_refine)],
     **{f"max σ/2π at Ks {ks} MN/m (1/s)": support[f"re_max_ks{ks}"].round(1) for ks in ("2.4", "24", "240")},
     **{f"episodes at Ks {ks}": support[f"n_significant_ks{ks}"] for ks in ("2.4", "24", "240")},
-    "stiffer lowers": support["stiffer_lowers"].map({True: "yes", False: "no"})}))
+    "stiffer support": support["support_trend"]}))
+
+# %% tags=["nbval-check-output", "remove-input"]
+display(Markdown(cv.support_statements(support)))
 
 # %% [markdown]
 # ## What rests on physics and what on the mesh

@@ -66,12 +66,15 @@ from squeal.validation import claims
 __all__ = ["DISC_LADDER", "PAD_STEP", "FREQ_TOL", "REAL_TOL", "LEVEL_SECONDS", "level_families",
            "convergence_table", "summarise", "verdict", "observed_rate", "baseline_families", "support_study",
            "mesh_dependence", "ORDER_MARGIN", "dominant_order", "level_model", "families_of",
-           "mesh_verdicts", "follow_families", "CHAIN", "THESIS_LETTERS"]
+           "mesh_verdicts", "follow_families", "CHAIN", "THESIS_LETTERS", "PAGE_WITH_PADS",
+           "support_statements"]
 
 #: Refinement levels (disc_refine, pad_refine) of the default study: the disc x1, x2, x4.
 DISC_LADDER = ((1, 1), (2, 1), (4, 1))
 #: The pad step added by ``with_pads=True``: pads split 2 x 2 x 2 on the finest disc.
 PAD_STEP = (4, 2)
+#: Whether the book's Convergence page (and the mesh verdicts the chapter pages quote) add the pad step.
+PAGE_WITH_PADS = True
 #: Convergence tolerances between the two finest levels (issue 13): frequency, real part.
 FREQ_TOL, REAL_TOL = 0.01, 0.10
 #: Measured seconds per level (build + 12-point projected K_c sweep), filled by the study run.
@@ -451,7 +454,7 @@ def mesh_dependence(table: pd.DataFrame, support: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def mesh_verdicts(ks_mn=24.0, levels=DISC_LADDER, with_pads=False) -> pd.DataFrame:
+def mesh_verdicts(ks_mn=24.0, levels=DISC_LADDER, with_pads=PAGE_WITH_PADS) -> pd.DataFrame:
     """Each thesis letter's mesh verdict, for the chapter pages and the conclusions.
 
     One row per family of :func:`convergence_table` that is named by a thesis
@@ -470,3 +473,14 @@ def mesh_verdicts(ks_mn=24.0, levels=DISC_LADDER, with_pads=False) -> pd.DataFra
         rows.append({"letter": r["family"], "verdict": r["verdict"], "rests_on": _RESTS_ON[r["verdict"]],
                      "finest": "no unstable episode" if not np.isfinite(f) else f"{f:.0f} Hz, {re:.1f} 1/s"})
     return pd.DataFrame(rows, columns=["letter", "verdict", "rests_on", "finest"])
+
+
+def support_statements(support: pd.DataFrame) -> str:
+    """The §9.1 (v) statement at every level of a :func:`support_study` table, one sentence each.
+
+    The words are those of :func:`squeal.validation.claims.support_statement`.
+    """
+    return " ".join(
+        f"Disc ×{q}, pads ×{p}: " + claims.support_statement(a, b, "this level")
+        for q, p, a, b in zip(support["disc_refine"], support["pad_refine"], support["re_max_ks24"],
+                              support["re_max_ks240"]))

@@ -42,6 +42,7 @@ from functools import lru_cache, partial
 import numpy as np
 import pandas as pd
 
+from squeal.chapters.beyond import convergence
 from squeal.thesis import coupled_analysis as ca
 from squeal.thesis import letters
 from squeal.thesis.components import disc_model
@@ -61,6 +62,9 @@ __all__ = [
     "largest_growth",
     "support_trend",
     "support_sentence",
+    "mesh_verdict_table",
+    "support_by_model",
+    "SUPPORT_MODELS",
     "model_form",
     "current_form",
     "mode_matches",
@@ -464,11 +468,71 @@ def support_trend() -> str:
     return claims.trend(largest_growth(24.0), largest_growth(240.0))
 
 
+#: The models on which §9.1 (v) is stated: (label, coupled-model options).
+SUPPORT_MODELS = (("as run (reduced, deck pairs)", dict(components="reduced", disc_points="deck")),
+                  ("reduced, disc points beneath", dict(components="reduced", disc_points="beneath")),
+                  ("full, deck pairs", dict(components="full", disc_points="deck")),
+                  ("full, disc points beneath", dict(components="full", disc_points="beneath")))
+
+
+@lru_cache(maxsize=4)
+def _support_by_model() -> pd.DataFrame:
+    rows = []
+    for label, kw in SUPPORT_MODELS:
+        mx = {}
+        for ks in (24.0, 240.0):
+            ep = ca.unstable_episodes(ca.sweep_kc(ca.THESIS_KC_N_PER_M, ks=ks * 1e6, **kw))
+            mx[ks] = round_sig(float(ep["max_sigma_ansys"].max()) if len(ep) else 0.0, 6)
+        rows.append({"model": label, "max sigma/2pi at Ks 24 (1/s)": round(mx[24.0], 1),
+                     "max sigma/2pi at Ks 240 (1/s)": round(mx[240.0], 1),
+                     "stiffer support": claims.trend(mx[24.0], mx[240.0])})
+    return pd.DataFrame(rows)
+
+
+def support_by_model() -> pd.DataFrame:
+    """§9.1 (v) on the as-run model and on the three other combinations of form and pairing rule.
+
+    One row per :data:`SUPPORT_MODELS` entry: the largest sigma/2pi over the
+    thesis's K_c grid at K_s = 24 and 240 MN/m and the trend
+    (:func:`squeal.validation.claims.trend`: a difference within the real-part
+    tolerance is no trend).  A copy of a cached table.
+    """
+    return _support_by_model().copy()
+
+
 def support_sentence() -> str:
-    """The §9.1 (v) statement on the current form (:func:`squeal.validation.claims.support_statement`)."""
-    model = ("the as-run model (reduced, the deck's node-to-node pairs)" if current_form() == "reduced"
-             else "the full model (the deck's node-to-node pairs)")
-    return claims.support_statement(largest_growth(24.0), largest_growth(240.0), model)
+    """The §9.1 (v) statement, the same words on every page: as run, then what it rests on."""
+    t = support_by_model().set_index("model")
+    a = t.iloc[0]
+    head = claims.support_statement(a.iloc[0], a.iloc[1], "the as-run model (reduced, the deck's pairs)")
+    others = "; ".join(f"{m}: {r.iloc[0]:.1f} against {r.iloc[1]:.1f} 1/s, {r.iloc[2]}"
+                       for m, r in t.iloc[1:].iterrows())
+    return (f"{head} The trend rests on the model form and the pairing rule ({others}); on the "
+            "refined meshes of the Convergence page the pairing is the disc point beneath each pad node.")
+
+
+def mesh_verdict_table(ks_mn: float = 24.0) -> pd.DataFrame:
+    """Each thesis letter with our episode (as-run model) and its mesh verdict from the Convergence page.
+
+    Columns ``mode``, ``ours (as run)`` (frequency at max sigma, K_c range, or
+    "no counterpart"), ``mesh verdict``, ``rests on`` and ``finest mesh``
+    (:func:`squeal.chapters.beyond.convergence.mesh_verdicts`; a letter the
+    refinement does not reach says so).
+    """
+    mv = convergence.mesh_verdicts(ks_mn).set_index("letter")
+    with model_form("reduced"):
+        mm = mode_matches(ks_mn)
+    rows = []
+    for m, e in mm.items():
+        ours = ("no counterpart" if e is None else
+                f"{e['f_at_max_hz']:.0f} Hz, {e['kc_first']:g}-{e['kc_last']:g} MN/m"
+                + (" (cut at an ambiguous link)" if e["ambiguous_start"] or e["ambiguous_end"] else ""))
+        v = mv.loc[m] if m in mv.index else None
+        rows.append({"mode": m, "ours (as run)": ours,
+                     "mesh verdict": "-" if v is None else v["verdict"],
+                     "rests on": "-" if v is None else v["rests_on"],
+                     "finest mesh": "-" if v is None else v["finest"]})
+    return pd.DataFrame(rows)
 
 
 # ----------------------------------------------------------------------------- shapes

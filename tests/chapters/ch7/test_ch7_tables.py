@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from squeal.chapters.ch7 import tables as st
+from squeal.thesis import letters
 from squeal.validation.published import published
 from squeal.validation.table import STAND_IN
 from squeal.validation.tolerances import STATUSES
@@ -39,10 +40,10 @@ def test_mode_matching_rule():
     for ks in (24.0, 2.4, 240.0):
         m = st.mode_matches(ks)
         ep = st.thesis_episodes(ks)
-        ref = st._thesis_modes(ks)
+        ref = letters.thesis_references(ks)
         matched = {x: e for x, e in m.items() if e is not None}
-        branches = [int(e["branch"]) for e in matched.values()]
-        assert len(set(branches)) == len(branches)
+        tracks = [int(e["track"]) for e in matched.values()]
+        assert len(set(tracks)) == len(tracks)
         for x, e in matched.items():
             f = 0.5 * (e["f_first_hz"] + e["f_last_hz"])
             assert abs(f - ref[x][1]) / ref[x][1] <= st.MATCH_FREQ_GATE
