@@ -301,17 +301,25 @@ st.mesh_verdict_table(24.0)
 # %% [markdown]
 # What holds: four of the thesis's six modes are found, each a coalescence of two branches,
 # with the thesis's $K_c$ limits to within one grid step for A, B and C and its frequencies
-# to within 3 % (C's onset +3.2 %): A at 9.07–9.08 kHz (150–200 MN/m), B at 4.75 kHz
-# (150 MN/m), C at 8.0–8.26 kHz (200–300 MN/m) with the largest real part of the four
-# (84.6 against 107 as $\sigma/2\pi$), F at 10.2 kHz. What differs: the two 6-diametral modes
-# D and E have no counterpart — our branches at their frequencies (6.14–6.34 and
-# 6.66–6.76 kHz, stand-in rows) stay stable on the grid; on the fine grid a 5.9–6.0 kHz
-# pair is unstable at 300–320 MN/m with at most 19 1/s, too weak and too low to be D. Our F
-# is unstable only around 360–420 MN/m, not to the end of the sweep. Three further unstable
-# modes (9.1–9.3 kHz at 200–250 MN/m and 8.5 kHz at 570–600 MN/m) make seven significant
-# modes against five. Read as $\sigma$ rather than $\sigma/2\pi$ our maxima would be 2π times
-# larger and far from the thesis's; as $\sigma/2\pi$ they are of the same order, which
-# supports the ANSYS reading.
+# to within 3 % (C's onset +3.2 %): A at 9.07–9.11 kHz (150–250 MN/m, the thesis's upper
+# limit exactly), B at 4.75 kHz (150 MN/m), C at 8.0–8.26 kHz (200–300 MN/m) with the
+# largest real part of the four (84.6 against 107 as $\sigma/2\pi$), F at 10.2 kHz. An
+# episode is one unstable mode followed from grid point to grid point by its mode shape
+# (only the unstable eigenvalues are linked, so the swap of the two members of a coalesced
+# pair cannot split it); A's unstable points at 150, 200 and 250 MN/m are one such mode,
+# and no link of the book is within the decision margin of another reading here (no
+# episode is marked as cut). What differs: the two 6-diametral modes D and E have no
+# counterpart — our branches at their frequencies (6.14–6.34 and 6.66–6.76 kHz, stand-in
+# rows) stay stable on the grid; the 5.9 kHz pair that is weakly unstable at 300 MN/m
+# (8.3 1/s, below the counting threshold) is too weak to be D, and the figure's letters,
+# carried from this table, do not call it D. Our F is unstable only around 360–420 MN/m,
+# not to the end of the sweep. Two further unstable modes (9.29 kHz at 200 MN/m and 8.5 kHz
+# at 600 MN/m) make six significant modes against five. Read as $\sigma$ rather than
+# $\sigma/2\pi$ our maxima would be 2π times larger and far from the thesis's; as
+# $\sigma/2\pi$ they are of the same order, which supports the ANSYS reading. Refined, no
+# family is converged (table below): B and F vanish on a finer mesh, C's episode is cut at
+# an ambiguous continuation on the refined disc, and A has no counterpart on the full model
+# the refinement starts from.
 
 # %% [markdown]
 # ## 5 Support stiffness (§7.3.2, Figs 7.8–7.9)
@@ -347,11 +355,13 @@ display(Markdown("**§9.1 (v), stated once for the book.** " + st.support_senten
 # Half of the $K_s$ picture holds. At 240 MN/m the low-$K_c$ modes A, B and C vanish, as in
 # the thesis, and F remains (our 8.9–9.2 kHz at 350–600 MN/m against the thesis's
 # 9.3–9.5 kHz at 400–600). But the thesis's conclusion that stiffer supports stabilise does
-# not hold here: our F grows to 114 1/s at 240 MN/m (the largest real part at 24 MN/m is
-# 85), and a 10.4–10.7 kHz mode is unstable from 300 MN/m; G (3.5 kHz) has no counterpart.
-# At 2.4 MN/m A, C and F are found, but C and F restabilise (at 300 and 350 MN/m) instead of
-# persisting to the end of the sweep, and weaker extra modes make seven counted modes
-# against three.
+# not hold on the as-run model: our F grows to 114 1/s at 240 MN/m (the largest real part
+# at 24 MN/m is 85), and a 10.4–10.7 kHz mode is unstable from 300 MN/m; G (3.5 kHz) has no
+# counterpart. On the three other combinations of model form and pairing rule the two
+# largest growth rates differ by less than the real-part tolerance (the table above), so
+# they show no trend either way. At 2.4 MN/m A, C and F are found, but C and F restabilise
+# (at 300 and 350 MN/m) instead of persisting to the end of the sweep, and weaker extra
+# modes make six counted modes against three.
 
 # %% [markdown]
 # ## 6 Mode shapes and diametral content (§7.3.3, §7.4)
@@ -615,8 +625,10 @@ print(f"three fine sweeps (3 x 56 points):    {t_fine:.1f} s")
 # mode C's non-integer (6.7) diametral pattern outside the caliper, 27° between nodes, as in
 # the hologram; stiffer supports remove the low-$K_c$ modes. What does not: the two
 # 6-diametral modes D and E and the 3.5 kHz mode G have no unstable counterpart, extra
-# modes make the counts differ, stiffer supports do *not* lower the largest growth rate, and
-# the outboard pad does not dominate every mode. The full model (Section 9) finds the same
-# four families with slightly different ranges, so these conclusions do not rest on the
-# reduction; the page {doc}`readings` shows which readings they do rest on (above all node
+# modes make the counts differ, on the as-run model stiffer supports raise the largest
+# growth rate (on the other three combinations of form and pairing rule the difference is
+# within tolerance: §9.1 (v) is not reproduced), and the outboard pad does not dominate
+# every mode. The full model (Section 9) finds the same four families with slightly
+# different ranges, so these conclusions do not rest on the reduction; none of the four is
+# converged under mesh refinement (page {doc}`convergence`); the page {doc}`readings` shows which readings they do rest on (above all node
 # 838: its printed 60° brings D and E back and lowers the smallest critical μ to 0.13).

@@ -38,11 +38,19 @@
 # unrefined pads). The first table below shows what these two choices do on the thesis's own
 # mesh. μ = 0.4 and the $K_c$ ladder of Table 7.1 (50–600 MN/m) throughout.
 #
+# **One name per family.** A family keeps the letter it has in Chapter 7: the families
+# start on the as-run model with the Chapter 7 letters and are followed model by model — as
+# run, full model with the deck pairs, full model with disc points beneath (level 0), then
+# each refined level — by dominant disc order and nearest frequency, one-to-one, with a
+# decision margin: where two readings of the same numbers are within the margin the link is
+# not made and the family is marked *ambiguous*. A family met first on a later model is
+# named by its frequency there.
+#
 # **Verdict per family**, between the two finest levels: *converged* (frequency within 1 %
 # and largest σ/2π within 10 %), *drifting* (still changing), *artefact* (vanishes on a
-# finer mesh or changes its circumferential order). Families are followed from level to
-# level by their dominant disc order and nearest frequency, not by the thesis letter the
-# matching rule gives on each level.
+# finer mesh or changes its circumferential order), *ambiguous* (its following, or one of its
+# episodes, was cut at a near-tie), *no counterpart* (a Chapter 7 family not found on the
+# full model the ladder starts from).
 
 # %% tags=["parameters"]
 # Refinement ladder (disc_refine, pad_refine), coarse to fine, and whether to add the pad
@@ -75,13 +83,14 @@ def html(df, **kw):
 #
 # Three models on the unrefined mesh: as run (Guyan superelements, deck pairs — the primary
 # model of Chapter 7), the full model with the deck pairs, and the full model with the
-# disc point beneath each pad node (level 1 of this study). The significant unstable
-# episodes of the Table 7.1 sweep, with the thesis letter our matching rule gives them:
+# disc point beneath each pad node (level 0 of this study). The significant unstable
+# episodes of the Table 7.1 sweep, with the family each belongs to (followed from the as-run
+# model) and, for reference, the letter each model's own matching would give:
 
 # %% tags=["nbval-check-output", "hide-input"]
 base = cv.baseline_families(24.0)
-html(base[["model", "letter", "f_at_max_hz", "kc_first_mn", "kc_last_mn", "max_sigma_ansys", "order"]]
-     .rename(columns={"letter": "thesis letter", "f_at_max_hz": "f at max σ (Hz)",
+html(base[["model", "family", "letter", "f_at_max_hz", "kc_first_mn", "kc_last_mn", "max_sigma_ansys", "order"]]
+     .rename(columns={"letter": "own matching", "f_at_max_hz": "f at max σ (Hz)",
                       "kc_first_mn": "Kc from (MN/m)", "kc_last_mn": "Kc to (MN/m)",
                       "max_sigma_ansys": "max σ/2π (1/s)", "order": "disc order"}).round(1))
 
@@ -150,17 +159,13 @@ display(Markdown(cv.support_statements(support)))
 # %% [markdown]
 # ## What rests on physics and what on the mesh
 #
-# Each Table 7.1 family the coarse mesh finds, and the §7.3.2 trend, with what the
+# Each Chapter 7 family (by its Chapter 7 letter), and the §7.3.2 trend, with what the
 # refinement says about it:
 
 # %% tags=["nbval-check-output", "remove-input"]
 dep = cv.mesh_dependence(table, support)
-counts = dep["rests_on"].value_counts()
 display(Markdown(
-    f"Of the {len(dep)} results, **{counts.get('physics', 0)} rest on physics** (they survive "
-    f"the refinement), **{counts.get('the coarse mesh', 0)} on the coarse mesh** (they vanish "
-    f"or change order) and **{counts.get('not settled', 0)} are not settled** (still drifting "
-    "between the two finest levels). "
+    cv.rests_on_sentence(dep) + " "
     + ("The two finest levels differ in the pad mesh (every pad brick split 2 × 2 × 2), so a "
        "family that is not converged here is sensitive to the pad discretisation."
        if WITH_PADS else "The pad mesh is not refined in this run (`WITH_PADS = False`).")))

@@ -22,21 +22,21 @@ Baseline
     beside level 1 (:func:`baseline_families`), which separates the effect
     of the pairing rule from that of the mesh.
 
-Families are the thesis's mode letters, assigned to our unstable episodes by
-the rule of :func:`squeal.chapters.ch7.tables.label_episodes` (8 % frequency
-gate, significant episodes only), plus every other significant episode
-(named by its frequency at level 1, tracked across levels by the nearest
-frequency within the same gate).
+Families carry the Ch 7 letters: they are the significant episodes of the as-run model
+(named by the letters of :func:`squeal.thesis.letters.label_episodes` there), followed model
+by model -- full model with deck pairs, full model with disc points beneath (level 0), then
+every refined level -- by :func:`follow_families` (same dominant order, nearest frequency,
+one-to-one, a near-tie marked ambiguous, never decided); an episode first met on a later
+model starts a family named by its frequency.
 
 Verdict (:func:`verdict`, between the two finest levels)
     ``converged``: frequency within 1 % and max sigma/2pi within 10 %;
     ``artefact``: the family vanishes at a finer level, or its dominant
     circumferential order changes; ``drifting``: otherwise (also a family that
-    appears only on the finest mesh).  Families are tracked by dominant
-    order and nearest frequency (:func:`_track`), so a thesis letter that the
-    matching rule moves to another episode on a finer mesh is not mistaken
-    for convergence; the letters each level's matching gives are listed per
-    level (``letter_L<k>``).  The observed
+    appears only on the finest mesh); ``ambiguous``: its following or one of its
+    episodes was cut at a near-tie; ``no counterpart``: a Ch 7 family not found on
+    the full model.  The letters each level's own matching gives are listed per
+    level (``letter_L<k>``) for reference.  The observed
     convergence rate is :math:`\log_2(|f_1 - f_0| / |f_2 - f_1|)` over three
     levels refined by 2 each (NaN when it is not defined).
 
@@ -67,7 +67,7 @@ __all__ = ["DISC_LADDER", "PAD_STEP", "FREQ_TOL", "REAL_TOL", "LEVEL_SECONDS", "
            "convergence_table", "summarise", "verdict", "observed_rate", "baseline_families", "support_study",
            "mesh_dependence", "ORDER_MARGIN", "dominant_order", "level_model", "families_of",
            "mesh_verdicts", "follow_families", "CHAIN", "THESIS_LETTERS", "PAGE_WITH_PADS",
-           "support_statements"]
+           "support_statements", "rests_on_sentence"]
 
 #: Refinement levels (disc_refine, pad_refine) of the default study: the disc x1, x2, x4.
 DISC_LADDER = ((1, 1), (2, 1), (4, 1))
@@ -375,12 +375,21 @@ def summarise(per_level, levels, chain=()) -> pd.DataFrame:
 
 
 def baseline_families(ks_mn=24.0) -> pd.DataFrame:
-    """Level-1 families on the as-run model, the full model with deck pairs, and the study baseline."""
+    """Level-1 families on the as-run model, the full model with deck pairs, and the study baseline.
+
+    ``family``: the name :func:`follow_families` gives along this chain (the Ch 7
+    letter where the family starts on the as-run model); ``letter``: what each
+    model's own matching would call it (kept for reference).
+    """
+    names = [name for name, _ in CHAIN] + ["full, disc points beneath (study level 0)"]
+    dfs = [level_families((1, 1), ks_mn, **kw) for _, kw in CHAIN] + [level_families((1, 1), ks_mn)]
+    tr = follow_families(dfs)
     out = []
-    for name, kw in (("as run (reduced, deck pairs)", dict(components="reduced", disc_points="deck")),
-                     ("full, deck pairs", dict(components="full", disc_points="deck")),
-                     ("full, disc points beneath (study level 1)", dict())):
-        d = level_families((1, 1), ks_mn, **kw)
+    for k, (name, d) in enumerate(zip(names, dfs)):
+        at = tr[(tr["level"] == k) & np.isfinite(tr["f_hz"])]
+        fam = {float(f): n for f, n in zip(at["f_hz"], at["family"])}
+        d = d.copy()
+        d.insert(0, "family", [fam.get(float(f), "") for f in d["f_at_max_hz"]])
         d.insert(0, "model", name)
         out.append(d)
     return pd.concat(out, ignore_index=True)
@@ -449,8 +458,9 @@ def mesh_dependence(table: pd.DataFrame, support: pd.DataFrame) -> pd.DataFrame:
     rows.append({"result": "§7.3.2, §9.1 (v): stiffer support (240 MN/m) lowers the largest growth rate",
                  "coarse mesh": words.iloc[0], "finest mesh": words.iloc[-1],
                  "verdict": "same at every level" if same else "changes with the mesh",
-                 "rests_on": ("physics" if same and words.iloc[0] != "within tolerance"
-                              else "not settled" if same else "the coarse mesh")})
+                 "rests_on": ("physics" if same and words.iloc[-1] != "within tolerance"
+                              else "not settled" if words.iloc[-1] == "within tolerance"
+                              else "the coarse mesh")})
     return pd.DataFrame(rows)
 
 
@@ -473,6 +483,23 @@ def mesh_verdicts(ks_mn=24.0, levels=DISC_LADDER, with_pads=PAGE_WITH_PADS) -> p
         rows.append({"letter": r["family"], "verdict": r["verdict"], "rests_on": _RESTS_ON[r["verdict"]],
                      "finest": "no unstable episode" if not np.isfinite(f) else f"{f:.0f} Hz, {re:.1f} 1/s"})
     return pd.DataFrame(rows, columns=["letter", "verdict", "rests_on", "finest"])
+
+
+#: How :func:`rests_on_sentence` words each category of ``rests_on``.
+_RESTS_WORDS = {"physics": "rest on physics (they survive the refinement)",
+                "the coarse mesh": "on the coarse mesh (they vanish or change order)",
+                "not settled": "are not settled (still drifting, cut at an ambiguous link, or a trend "
+                               "within tolerance)",
+                "the as-run model only": "exist on the as-run model only (no counterpart on the "
+                                         "full model the refinement starts from)"}
+
+
+def rests_on_sentence(dep: pd.DataFrame) -> str:
+    """One sentence counting the results of :func:`mesh_dependence` per ``rests_on`` category."""
+    counts = dep["rests_on"].value_counts()
+    parts = [f"**{counts[k]} {w}**" for k, w in _RESTS_WORDS.items() if counts.get(k, 0)]
+    return f"Of the {len(dep)} results, " + ", ".join(parts[:-1]) + (" and " if len(parts) > 1 else "") \
+        + parts[-1] + "."
 
 
 def support_statements(support: pd.DataFrame) -> str:

@@ -532,7 +532,7 @@ def mesh_verdict_table(ks_mn: float = 24.0) -> pd.DataFrame:
                      "mesh verdict": "-" if v is None else v["verdict"],
                      "rests on": "-" if v is None else v["rests_on"],
                      "finest mesh": "-" if v is None else v["finest"]})
-    return pd.DataFrame(rows)
+    return pd.DataFrame(rows).set_index("mode")
 
 
 # ----------------------------------------------------------------------------- shapes

@@ -76,3 +76,11 @@ def test_published_table_is_complete():
     assert p.index.is_unique
     assert {"A_kc_lo", "F_re_max", "ks240_G_f_lo", "p425_out_im", "C_implied_order"} <= set(p.index)
     assert p["provenance"].str.len().min() > 5
+
+
+def test_as_run_episodes_have_no_ambiguous_cut():
+    """The Ch 7 page says so: at K_s = 24 MN/m no episode of the as-run model is cut at a near-tie."""
+    ep = st.thesis_episodes(24.0)
+    assert not (ep["ambiguous_start"] | ep["ambiguous_end"]).any()
+    a = st.mode_matches(24.0)["A"]
+    assert (a["kc_first"], a["kc_last"]) == (150.0, 250.0)
