@@ -359,7 +359,8 @@ display(Markdown("**§9.1 (v), stated once for the book.** " + st.support_senten
 # at 24 MN/m is 85), and a 10.4–10.7 kHz mode is unstable from 300 MN/m; G (3.5 kHz) has no
 # counterpart. On the three other combinations of model form and pairing rule the two
 # largest growth rates differ by less than the real-part tolerance (the table above), so
-# they show no trend either way. At 2.4 MN/m A, C and F are found, but C and F restabilise
+# they show no trend either way; only with pad node 838 at its printed 60° does the stiffer
+# support lower the largest growth rate, as the thesis says. At 2.4 MN/m A, C and F are found, but C and F restabilise
 # (at 300 and 350 MN/m) instead of persisting to the end of the sweep, and weaker extra
 # modes make six counted modes against three.
 
@@ -627,7 +628,7 @@ print(f"three fine sweeps (3 x 56 points):    {t_fine:.1f} s")
 # 6-diametral modes D and E and the 3.5 kHz mode G have no unstable counterpart, extra
 # modes make the counts differ, on the as-run model stiffer supports raise the largest
 # growth rate (on the other three combinations of form and pairing rule the difference is
-# within tolerance: §9.1 (v) is not reproduced), and the outboard pad does not dominate
+# within tolerance; it falls only with node 838 at its printed 60°), and the outboard pad does not dominate
 # every mode. The full model (Section 9) finds the same four families with slightly
 # different ranges, so these conclusions do not rest on the reduction; none of the four is
 # converged under mesh refinement (page {doc}`convergence`); the page {doc}`readings` shows which readings they do rest on (above all node

@@ -138,10 +138,11 @@ plt.show()
 # ## The §7.3.2 trend against refinement
 #
 # The thesis found that a stiffer support (240 MN/m against 24) lowers the instability
-# (§7.3.2, §9.1 (v)). Chapter 7 states the claim once for the book, on four models: the
-# as-run model (reduced, the deck's node-to-node pairs) contradicts it, and the three
-# other combinations of model form and pairing rule leave the difference within the 25 %
-# real-part tolerance, no evidence either way. The study baseline here pairs each pad node
+# (§7.3.2, §9.1 (v)). Chapter 7 states the claim once for the book: the as-run model
+# (reduced, the deck's node-to-node pairs) contradicts it, the three other combinations of
+# model form and pairing rule leave the difference within the 25 % real-part tolerance (no
+# evidence either way), and node 838 at its printed 60° gives the thesis's trend. The
+# study baseline here pairs each pad node
 # with the disc point beneath it. The largest σ/2π over the $K_c$ sweep at each support
 # stiffness and level, and the trend judged against the same tolerance:
 

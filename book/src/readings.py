@@ -32,7 +32,7 @@
 from concurrent.futures import ProcessPoolExecutor
 
 import pandas as pd
-from IPython.display import HTML
+from IPython.display import HTML, Markdown, display
 
 from squeal.chapters import readings as rd
 
@@ -92,14 +92,21 @@ view.columns = [c.replace("_kc_mn", ": Kc range") for c in view.columns]
 first = ["reading", "role", "Ks 24: families", "Ks 24: significant"] + [f"{x}: Kc range" for x in "ABCDEF"]
 second = ["reading", "role", "Ks 2.4: families", "Ks 240: families", "min critical mu (300 MN/m)",
           "6D split, 4 slots", "6D split, 6 slots", "6D split, 12 slots"] + (["error"] if study["error"].any() else [])
+third = ["reading", "role", "max σ/2π, Ks 2.4", "max σ/2π, Ks 24", "max σ/2π, Ks 240", "stiffer support"]
+view = view.rename(columns={"re_max_ks2.4": "max σ/2π, Ks 2.4", "re_max_ks24": "max σ/2π, Ks 24",
+                            "re_max_ks240": "max σ/2π, Ks 240", "support_trend": "stiffer support"})
 HTML("<p><b>Table 7.1 families at Ks = 24 MN/m (Kc in MN/m)</b></p>" + view[first].to_html(index=False, na_rep="\u2014")
      + "<p><b>Sec 7.3.2 families, Sec 8.3 critical mu, Table 8.4 6D splits (Hz)</b></p>"
-     + view[second].to_html(index=False, na_rep="\u2014"))
+     + view[second].to_html(index=False, na_rep="\u2014")
+     + "<p><b>Sec 9.1 (v): the largest growth rate (1/s) at each support stiffness, and the trend from "
+       "24 to 240 MN/m judged against the 25 % real-part tolerance</b></p>"
+     + view[third].to_html(index=False, na_rep="\u2014"))
 
 # %% tags=["remove-cell", "nbval-check-output"]
 cols = ["reading", "role", "families_ks24", "n_significant_ks24", "A_kc_mn", "B_kc_mn", "C_kc_mn",
         "D_kc_mn", "E_kc_mn", "F_kc_mn", "families_ks2.4", "families_ks240", "mu_crit_min_kc300",
-        "split_6d_4slots_hz", "split_6d_6slots_hz", "split_6d_12slots_hz", "error"]
+        "split_6d_4slots_hz", "split_6d_6slots_hz", "split_6d_12slots_hz", "re_max_ks2.4", "re_max_ks24",
+        "re_max_ks240", "support_trend", "error"]
 print(study[cols].to_string(index=False))
 
 # %% [markdown]
@@ -127,5 +134,12 @@ print(study[cols].to_string(index=False))
 #   the pad face brings them from 291 / 411 / 790 Hz to 201 / 288 / 524 Hz, within 3 % of the
 #   thesis's 197 / 283 / 536 Hz. That variant was examined after the primary splits were
 #   seen to be too large, so it is labelled so and is not evidence for the reading.
+# * **The pairing rule** (each pad node coupled to the disc point beneath it instead of the
+#   deck's node-to-node pairs) brings D back and lowers the critical μ to 0.19.
+# * **§9.1 (v), a stiffer support lowers the growth rate**, depends on the readings; the
+#   sentence under this list is computed from the study's growth-rate columns.
 # * **What no single reading gives back** is mode G at 240 MN/m: none of the variants finds
 #   it.
+
+# %% tags=["nbval-check-output", "remove-input"]
+display(Markdown(rd.support_claim_text(study)))

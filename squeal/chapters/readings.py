@@ -50,6 +50,7 @@ __all__ = [
     "readings_study",
     "thesis_row",
     "SPLIT_SLOTS",
+    "support_claim_text",
 ]
 
 #: Slot counts of Table 8.4 whose 6D split the study reports.
@@ -339,3 +340,24 @@ def readings_study(executor=None, keys=None) -> pd.DataFrame:
             row[f"split_6d_{n}slots_hz"] = round(v, 1)
         rows.append(row)
     return pd.DataFrame([thesis_row()] + rows)
+
+
+def support_claim_text(study: pd.DataFrame) -> str:
+    """§9.1 (v) across the readings: which reading, changed alone, gives which trend (from ``study``).
+
+    ``study``: a :func:`readings_study` table.  The trend is
+    :func:`squeal.validation.claims.trend` from K_s = 24 to 240 MN/m (a difference
+    within the real-part tolerance is no trend).
+    """
+    rows = study[study["role"].isin(["primary", "variant"])]
+    rows = rows[rows["error"] == ""] if "error" in rows else rows
+    prim = rows[rows["role"] == "primary"].iloc[0]
+    parts = []
+    for word in ("lower", "within tolerance", "higher"):
+        keys = [f"{r['reading']} ({r['re_max_ks24']:.0f} to {r['re_max_ks240']:.0f} 1/s)"
+                for _, r in rows[rows["role"] == "variant"].iterrows() if r["support_trend"] == word]
+        if keys:
+            parts.append(f"{word}: " + ", ".join(keys))
+    return (f"On the primary model the largest growth rate goes from {prim['re_max_ks24']:.0f} to "
+            f"{prim['re_max_ks240']:.0f} 1/s as K_s rises from 24 to 240 MN/m ({prim['support_trend']}). "
+            "With one reading changed: " + "; ".join(parts) + ".")

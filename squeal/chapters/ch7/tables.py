@@ -472,7 +472,9 @@ def support_trend() -> str:
 SUPPORT_MODELS = (("as run (reduced, deck pairs)", dict(components="reduced", disc_points="deck")),
                   ("reduced, disc points beneath", dict(components="reduced", disc_points="beneath")),
                   ("full, deck pairs", dict(components="full", disc_points="deck")),
-                  ("full, disc points beneath", dict(components="full", disc_points="beneath")))
+                  ("full, disc points beneath", dict(components="full", disc_points="beneath")),
+                  ("as run, node 838 at its printed 60 deg", dict(components="reduced", disc_points="deck",
+                                                                 pad_nodes="literal")))
 
 
 @lru_cache(maxsize=4)
@@ -490,7 +492,7 @@ def _support_by_model() -> pd.DataFrame:
 
 
 def support_by_model() -> pd.DataFrame:
-    """§9.1 (v) on the as-run model and on the three other combinations of form and pairing rule.
+    """§9.1 (v) on the as-run model, the other combinations of form and pairing rule, and node 838.
 
     One row per :data:`SUPPORT_MODELS` entry: the largest sigma/2pi over the
     thesis's K_c grid at K_s = 24 and 240 MN/m and the trend
@@ -507,8 +509,9 @@ def support_sentence() -> str:
     head = claims.support_statement(a.iloc[0], a.iloc[1], "the as-run model (reduced, the deck's pairs)")
     others = "; ".join(f"{m}: {r.iloc[0]:.1f} against {r.iloc[1]:.1f} 1/s, {r.iloc[2]}"
                        for m, r in t.iloc[1:].iterrows())
-    return (f"{head} The trend rests on the model form and the pairing rule ({others}); on the "
-            "refined meshes of the Convergence page the pairing is the disc point beneath each pad node.")
+    return (f"{head} The trend rests on the model form, the pairing rule and the reading of pad "
+            f"node 838 ({others}); the Readings page varies every reading, the Convergence page "
+            "the mesh.")
 
 
 def mesh_verdict_table(ks_mn: float = 24.0) -> pd.DataFrame:
