@@ -118,7 +118,7 @@ for name, a, fd in checks:
 # %% [markdown]
 # Every parameter acts differently on each family. Friction feeds all four, as it must for
 # mode coupling; a stiffer contact (higher $K_c$) weakens A, B and F at their operating points
-# but strengthens C; a stiffer friction material strengthens A, B and F and weakens C. No
+# but strengthens C; a stiffer friction material strengthens B and F and weakens A and C. No
 # single design change stabilises everything, as the thesis concludes from its parametric
 # studies (§8.9).
 #
@@ -141,9 +141,10 @@ print(bias[["family", "side", "region", "sum_per_MN", "n_feeding", "n_nodes"]].t
 # uniform one the most, and reads this as support for moving the centre of pressure away from
 # the leading edge. The sensitivities say that this is not a property of the edges as such:
 # for family C (the strongest, 8 kHz) the *trailing*-edge nodes of the outboard pad feed the
-# instability most, so moving stiffness there would, to first order, make C grow; for A and F
-# the outboard leading edge damps the mode and its trailing edge feeds it; for B both edges
-# of both pads mostly stabilise. The thesis's finding compares whole distributions over the
+# instability most, so moving stiffness there would, to first order, make C grow; for F
+# the outboard leading edge damps the mode and its trailing edge feeds it; for A (at
+# 250 MN/m, its largest growth) and B both edges of both pads mostly stabilise, A's outboard
+# trailing edge most of all. The thesis's finding compares whole distributions over the
 # whole $K_c$ range, in which different modes take the lead; its direction at one operating point
 # depends on the mode. For a chamfer or a slot the map per mode is the relevant datum, not the
 # edge.
