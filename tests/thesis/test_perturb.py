@@ -74,3 +74,17 @@ def test_the_l1_knife_edge_is_marked_ambiguous():
     cut_end = ep[ep["ambiguous_end"] & np.isclose(ep["p_last"], 350e6)]
     cut_start = ep[ep["ambiguous_start"] & np.isclose(ep["p_first"], 400e6)]
     assert len(cut_end) >= 1 and len(cut_start) == 1
+
+
+@pytest.mark.parametrize("ks_mn", [2.4, 24.0, 240.0])
+def test_no_eigenvalue_sits_near_the_instability_threshold(ks_mn):
+    """Stable or unstable is decided far from the threshold: no sigma within a factor 100 of it.
+
+    (The threshold is 1e-6 |s|; a split coalescence under round-off moves sigma by about
+    1e-8 |s|, a genuine instability of the thesis is at least 1.3e-4 |s|.)
+    """
+    t = ca.sweep_kc(model=coupled_model(ks=ks_mn * 1e6)).table
+    r = t["sigma"] / t["sigma_thr"]
+    assert not ((r > 0.01) & (r < 100)).any()
+    ep = ca.unstable_episodes(ca.sweep_kc(model=coupled_model(ks=ks_mn * 1e6)))
+    assert (letters.significance(ep["max_sigma_ansys"]) != "ambiguous").all()
