@@ -46,12 +46,11 @@ import scipy.sparse as sp
 from squeal.brake.interface import (
     directional_interface_matrices,
     directional_operators,
-    locate_in_quads,
     sliding_directions,
 )
 from squeal.brake.modal import RealModes, coupled_real_modes
 from squeal.brake.model import BrakeModel
-from squeal.brake.parts import INNER_EDGES, DiscPart, PadPart
+from squeal.brake.parts import DiscPart, PadPart
 from squeal.fe.assembly import assemble, cylindrical_frames
 from squeal.fe.mesh import Mesh
 from squeal.io import checks
@@ -164,21 +163,18 @@ def pad_on_disc(disc: DiscPart, pad: PadPart, gap_tolerance_mm=0.1, name="pad") 
     """
     tol = checks.real("gap_tolerance_mm", gap_tolerance_mm, 0.0, unit="mm") * 1e-3
     src = f" ({pad.source})" if pad.source else ""
-    blk = disc.mesh.blocks[0]
-    quad = disc.mesh.coords_of(blk.conn)
     face = pad.friction_face
     xyz = pad.mesh.coords_of(face)
-    q, w = locate_in_quads(quad[:, :, :2], xyz[:, :2], missing="mark")
-    if np.any(q < 0):
-        k = int(np.flatnonzero(q < 0)[0])
+    bn = disc.beneath(xyz[:, :2])
+    if not np.all(bn.found):
+        k = int(np.flatnonzero(~bn.found)[0])
         r_disc = np.hypot(disc.mesh.coords[:, 0], disc.mesh.coords[:, 1])
         raise ValueError(
             f"{name}{src}: friction-face node {int(face[k])} at r = {np.hypot(*xyz[k, :2]) * 1e3:.2f}"
             f" mm, theta = {np.degrees(np.arctan2(xyz[k, 1], xyz[k, 0])):.2f} deg has no disc point "
             f"beneath it (the disc spans r = {r_disc.min() * 1e3:.2f}-{r_disc.max() * 1e3:.2f} mm): "
-            f"{int(np.sum(q < 0))} of {face.size} face nodes are off the disc")
-    z_mid = np.einsum("ma,ma->m", w, quad[q][:, :, 2])
-    half = 0.5 * blk.props["thickness"][q]
+            f"{int(np.sum(~bn.found))} of {face.size} face nodes are off the disc")
+    z_mid, half = bn.z_mid, bn.half
     side = np.sign(pad.mesh.coords[:, 2].mean() - z_mid.mean())
     if side == 0:
         raise ValueError(f"{name}{src}: the pad's centroid lies on the disc mid-plane: "
@@ -207,7 +203,7 @@ def pad_on_disc(disc: DiscPart, pad: PadPart, gap_tolerance_mm=0.1, name="pad") 
             f"{name}{src}: pad node {int(pad.mesh.node_ids[j])} lies "
             f"{(level - depth[j]) * 1e3:.3f} mm nearer the disc than the friction face: the "
             "friction face must be the pad's face towards the disc (its normal pointing to the disc)")
-    nodes = blk.conn[q]
+    nodes, w = bn.nodes[int(side > 0)], bn.weights[int(side > 0)]
     return pd.DataFrame({"side": geo, "side_sign": int(side),
                          "disc_node": nodes[np.arange(face.size), w.argmax(1)], "pad_node": face,
                          "gap_mm": gap * 1e3, "_nodes": list(nodes), "_w": list(w)})
@@ -244,10 +240,7 @@ class OwnBrakeModel(BrakeModel):
                     mesh.add_block("spring_ground", p.abutments, name=f"abutment_{i}_{dof}",
                                    dof=dof, k=options.abutment_stiffness)
         asm = assemble(mesh, frames=cylindrical_frames(mesh, disc.mesh.node_ids))
-        fixed = [(disc.mesh.node_ids, ("ux", "uy", "rz"))]
-        if INNER_EDGES[disc.inner_edge]:
-            fixed.append((disc.inner_nodes, INNER_EDGES[disc.inner_edge]))
-        self.mesh, self.system = mesh, asm.constrain(fixed)
+        self.mesh, self.system = mesh, asm.constrain(disc.fixed_dofs())
         node, dof = self.system.parent.dofs.labels()
         labels = (node[self.system.free], dof[self.system.free])
         comp = np.array([comp_of[int(n)] for n in labels[0]])

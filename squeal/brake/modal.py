@@ -31,7 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from squeal.brake.parts import INNER_EDGES, DiscPart, PadPart
+from squeal.brake.parts import DiscPart, PadPart
 from squeal.fe.assembly import assemble, cylindrical_frames
 from squeal.io import checks
 from squeal.io.export import write_vtu
@@ -143,11 +143,8 @@ def part_modes(part, fmin_hz=0.0, fmax_hz=10000.0, *, springs=None) -> RealModes
     if isinstance(part, DiscPart):
         mesh = part.mesh
         asm = assemble(mesh, frames=cylindrical_frames(mesh))
-        fixed = [(mesh.node_ids, ("ux", "uy", "rz"))]
-        if INNER_EDGES[part.inner_edge]:
-            fixed.append((part.inner_nodes, INNER_EDGES[part.inner_edge]))
-        con = asm.constrain(fixed)
-        return _result(con.K, con.M, con, mesh, band, disc_ids=mesh.node_ids)
+        con = asm.constrain(part.fixed_dofs())
+        return _result(con.K, con.M, con, mesh, band, disc_ids=part.label_nodes())
     if not isinstance(part, PadPart):
         raise TypeError(f"part must be a DiscPart or PadPart, got {type(part).__name__}")
     mesh = part.mesh
@@ -178,4 +175,4 @@ def coupled_real_modes(model, fmin_hz=0.0, fmax_hz=10000.0) -> RealModes:
     band = _band(fmin_hz, fmax_hz)
     K = model.stiffness(mu=0.0)
     return _result(K, model.M, model.system, model.mesh, band,
-                   disc_ids=model.disc.mesh.node_ids, disc_dofs=model.component_dofs()["disc"])
+                   disc_ids=model.disc.label_nodes(), disc_dofs=model.component_dofs()["disc"])

@@ -25,21 +25,34 @@ import contextlib
 import io
 import os
 from dataclasses import dataclass, replace
+from typing import NamedTuple
 
 import meshio
 import numpy as np
 
+from squeal.brake.interface import locate_in_quads
 from squeal.fe.elements.brick import hex8_jacobian
 from squeal.fe.mesh import Mesh, annulus_shell_mesh
 from squeal.io import checks
 from squeal.io.export import inp_text
 
-__all__ = ["INNER_EDGES", "DiscPart", "PadPart", "disc_from_geometry", "disc_from_mesh_file",
-           "pad_from_mesh_file", "write_pad_inp", "transformed"]
+__all__ = ["INNER_EDGES", "Beneath", "DiscPart", "PadPart", "disc_from_geometry", "disc_from_mesh_file",
+           "pad_from_mesh_file", "write_pad_inp", "transformed", "mesh_path", "read_mesh_file",
+           "refuse_degenerate_bricks", "refuse_coincident_nodes", "node_set"]
 
 #: Inner-edge conditions of the disc: DOFs fixed at the inner periphery (nodal axes).
 INNER_EDGES = {"clamped": ("uz", "rx", "ry"), "pinned": ("uz",), "free": ()}
 _MAX_NODES = 200_000
+
+
+class Beneath(NamedTuple):
+    """The disc beneath points (m of them): see :meth:`DiscPart.beneath`."""
+
+    found: np.ndarray          # (m,) bool: a disc point lies beneath
+    z_mid: np.ndarray          # (m,) mid-plane level there (m)
+    half: np.ndarray           # (m,) half the thickness there (m)
+    nodes: np.ndarray          # (2, m, k) disc nodes of the surface point, [-z side, +z side]
+    weights: np.ndarray        # (2, m, k) their interpolation weights
 
 
 @dataclass
@@ -49,6 +62,39 @@ class DiscPart:
     mesh: Mesh
     inner_nodes: np.ndarray
     inner_edge: str = "clamped"
+
+    def fixed_dofs(self):
+        """``[(node ids, dofs), ...]`` held fixed (nodal axes): in-plane and drilling DOFs, inner edge.
+
+        The flat shells' in-plane DOFs (UX, UY) and drilling rotation (ROTZ) are
+        not modelled (decoupled from bending, §7.2).
+        """
+        fixed = [(self.mesh.node_ids, ("ux", "uy", "rz"))]
+        if INNER_EDGES[self.inner_edge]:
+            fixed.append((self.inner_nodes, INNER_EDGES[self.inner_edge]))
+        return fixed
+
+    def label_nodes(self) -> np.ndarray:
+        """Nodes whose displacements label the disc modes (Ch 4): every shell node."""
+        return self.mesh.node_ids
+
+    def beneath(self, xy) -> Beneath:
+        r"""The disc point beneath each point ``xy`` (m, 2): mid-plane, thickness, surface nodes.
+
+        The point lies in one shell quad; its bilinear weights :math:`N_a(\xi, \eta)`
+        (:func:`squeal.brake.interface.locate_in_quads`) interpolate the
+        mid-plane level and, for either surface (a shell's surface moves axially
+        with its mid-plane), the displacement from the quad's four nodes.
+        """
+        blk = self.mesh.blocks[0]
+        quad = self.mesh.coords_of(blk.conn)
+        q, w = locate_in_quads(quad[:, :, :2], xy, missing="mark")
+        ok = q >= 0
+        qq = np.where(ok, q, 0)
+        z_mid = np.einsum("ma,ma->m", w, quad[qq][:, :, 2])
+        half = np.where(ok, 0.5 * blk.props["thickness"][qq], 0.0)
+        nodes = blk.conn[qq]
+        return Beneath(ok, z_mid, half, np.stack([nodes, nodes]), np.stack([w, w]))
 
 
 @dataclass
@@ -208,19 +254,20 @@ def _scan_inp(path):
     return None
 
 
-def _path(path) -> str:
+def mesh_path(path) -> str:
+    """``path`` as a string, or ``TypeError`` if it is not a file path."""
     if not isinstance(path, (str, os.PathLike)):
         raise TypeError(f"path must be a file path (str or path-like), got {type(path).__name__}")
     return os.fspath(path)
 
 
-def _read(path):
+def read_mesh_file(path):
     """Meshio's reading of ``path``, every failure a ``ValueError`` naming the file (and line).
 
     meshio ends the process (``sys.exit``) when no reader succeeds (e.g. a
     truncated file); that is caught here together with its printed reason.
     """
-    path = _path(path)
+    path = mesh_path(path)
     if not os.path.isfile(path):
         raise ValueError(f"mesh file {path!r} does not exist")
     problem = _scan_inp(path) if path.lower().endswith(".inp") else None
@@ -262,13 +309,13 @@ def disc_from_mesh_file(path, thickness_m, *, E_pa, nu, rho, inner_edge="clamped
         unreadable or truncated file, no quad cells, a disc that is not flat,
         coincident or duplicated nodes, or a degenerate quad (the file named).
     """
-    path = _path(path)
+    path = mesh_path(path)
     ext = checks.flag("allow_extreme", allow_extreme)
     t = checks.quantity("thickness", "thickness_m", thickness_m, allow_extreme=ext)
     E, nu, rho = _material("", E_pa, nu, rho, ext)
     edge = _edge(inner_edge)
     first = checks.integer("first_id", first_id, 1, 10**9)
-    m = _read(path)
+    m = read_mesh_file(path)
     quads = [c.data for c in m.cells if c.type == "quad"]
     if not quads:
         raise ValueError(f"mesh file {path!r}: no quad (4-node shell) cells")
@@ -278,7 +325,7 @@ def disc_from_mesh_file(path, thickness_m, *, E_pa, nu, rho, inner_edge="clamped
     if np.ptp(pts[:, 2]) > 1e-9 * np.ptp(pts[:, 0]):
         raise ValueError(f"mesh file {path!r}: the disc must be flat (z = const)")
     conn = np.vstack(quads)
-    _coincident(path, pts, np.unique(conn))
+    refuse_coincident_nodes(path, pts, np.unique(conn))
     _degenerate_quads(path, pts[conn])
     ids = first + np.arange(len(pts))
     mesh = Mesh(ids, pts)
@@ -291,7 +338,7 @@ _JAC_POINTS = np.vstack([np.array(np.meshgrid(*[[-1.0, 1.0]] * 3)).reshape(3, -1
                          np.zeros((1, 3))])
 
 
-def _degenerate_bricks(path, X):
+def refuse_degenerate_bricks(path, X):
     """Refuse bricks whose Jacobian vanishes or changes sign (named by position in the file)."""
     try:
         hex8_jacobian(X, _JAC_POINTS)
@@ -309,7 +356,7 @@ def _degenerate_bricks(path, X):
                      "(zero volume, self-intersecting or wrongly collapsed)")
 
 
-def _coincident(path, pts, used):
+def refuse_coincident_nodes(path, pts, used):
     """Refuse two used nodes at one point (an unmerged, duplicated node: the mesh falls apart)."""
     P = pts[used]
     scale = max(np.ptp(P, axis=0).max(), 1e-30)
@@ -323,7 +370,8 @@ def _coincident(path, pts, used):
                          "nodes; merge them")
 
 
-def _set(m, name, path, required=True):
+def node_set(m, name, path, required=True):
+    """Positions (0-based, file order) of node set ``name`` of a meshio mesh read from ``path``."""
     if name is None:
         return np.zeros(0, np.int64)
     if name not in m.point_sets:
@@ -382,7 +430,7 @@ def pad_from_mesh_file(path, side, *, friction_face="FRICTION_FACE", supports="S
     >>> pad.friction_face.size, pad.supports.size, pad.mesh.blocks[0].n_el
     (9, 9, 4)
     """
-    path = _path(path)
+    path = mesh_path(path)
     if side is not None:
         checks.choice("side", side, ("inboard", "outboard"))
     ext = checks.flag("allow_extreme", allow_extreme)
@@ -401,7 +449,7 @@ def pad_from_mesh_file(path, side, *, friction_face="FRICTION_FACE", supports="S
     if friction_face is None:
         raise ValueError("friction_face must name the node set of the friction face")
     first = checks.integer("first_id", first_id, 1, 10**9)
-    m = _read(path)
+    m = read_mesh_file(path)
     if len(m.points) > _MAX_NODES:
         raise ValueError(f"mesh file {path!r}: {len(m.points)} nodes, more than {_MAX_NODES}")
     conn, where = [], []
@@ -427,8 +475,8 @@ def pad_from_mesh_file(path, side, *, friction_face="FRICTION_FACE", supports="S
     if pts.shape[1] != 3:
         raise ValueError(f"mesh file {path!r}: a pad needs 3-D node coordinates")
     used = np.unique(conn)
-    _coincident(path, pts, used)
-    _degenerate_bricks(path, pts[conn])
+    refuse_coincident_nodes(path, pts, used)
+    refuse_degenerate_bricks(path, pts[conn])
     ids = first + np.arange(len(pts))
     mesh = Mesh(ids[used], pts[used])
     props = np.empty((len(conn), 3))
@@ -454,7 +502,7 @@ def pad_from_mesh_file(path, side, *, friction_face="FRICTION_FACE", supports="S
     sets = []
     for nm, s_name in (("friction_face", friction_face), ("supports", supports),
                        ("abutments", abutments)):
-        pos = _set(m, s_name, path)
+        pos = node_set(m, s_name, path)
         loose = pos[~np.isin(pos, used)]
         if loose.size:
             raise ValueError(f"mesh file {path!r}: node set {s_name!r} ({nm}) names "

@@ -33,7 +33,7 @@ import scipy.sparse as sp
 from squeal.fe.elements.brick import hex8_matrices
 from squeal.fe.elements.shell import shell_matrices
 from squeal.fe.elements.spring import dof_spring_matrices, ground_spring_matrices, spring_direction, spring_matrices
-from squeal.fe.mesh import Mesh
+from squeal.fe.mesh import BRICK_FORMULATIONS, Mesh
 from squeal.io.deck import DOF_NAMES
 
 __all__ = ["DOF_NAMES", "DofMap", "Assembly", "Constrained", "assemble",
@@ -285,8 +285,10 @@ def assemble(mesh: Mesh, frames=None, *, shell_options=None, brick_options=None)
             idx = tab[pos].reshape(b.n_el, 24)
         elif b.kind == "hex8":
             deg = np.array([np.unique(c).size < 8 for c in b.conn])
-            Ke, Me = hex8_matrices(X, p["E"], p["nu"], p["rho"], degenerate=deg,
-                                   **brick_options)
+            opts = dict(brick_options)
+            if "brick" in b.options:
+                opts["extra_shapes"] = BRICK_FORMULATIONS[b.options["brick"]]
+            Ke, Me = hex8_matrices(X, p["E"], p["nu"], p["rho"], degenerate=deg, **opts)
             idx = tab[pos][:, :, :3].reshape(b.n_el, 24)
         elif "dof" in b.options:
             dof_springs.append(b)

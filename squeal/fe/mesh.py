@@ -14,6 +14,9 @@ An element block is a set of elements of one kind:
 ``'hex8'``
     8-node brick (ANSYS STIF45 analogue), props ``E``, ``nu``, ``rho``.
     Degenerate prisms are written with repeated ids (``I,J,K,K,M,N,O,O``).
+    Block option ``brick``: the formulation of :func:`squeal.fe.elements.brick.hex8_matrices`
+    (``'taylor'`` incompatible modes, the default of :func:`squeal.fe.assembly.assemble`;
+    ``'plain'`` the fully integrated trilinear brick, CalculiX C3D8).
 ``'spring'``
     two-node spring (ANSYS COMBIN14 analogue), prop ``k``; acts along
     ``direction`` (global Cartesian unit vector per element), or, with the
@@ -35,6 +38,7 @@ import numpy as np
 
 __all__ = [
     "ELEMENT_KINDS",
+    "BRICK_FORMULATIONS",
     "ElementBlock",
     "Mesh",
     "cylindrical_to_cartesian",
@@ -50,6 +54,9 @@ ELEMENT_KINDS = {
     "spring": (2, ("k",)),
     "spring_ground": (1, ("k",)),
 }
+
+#: Brick formulations of a ``hex8`` block (option ``brick``) -> ``extra_shapes`` of hex8_matrices.
+BRICK_FORMULATIONS = {"taylor": "taylor", "wilson": "wilson", "plain": None}
 
 _DOF_NAMES = ("ux", "uy", "uz", "rx", "ry", "rz")
 
@@ -168,7 +175,8 @@ class Mesh:
         return cartesian_to_cylindrical(xyz)
 
     # --------------------------------------------------------------- elements
-    def add_block(self, kind, conn, *, ids=None, name=None, dof=None, **props) -> ElementBlock:
+    def add_block(self, kind, conn, *, ids=None, name=None, dof=None, brick=None,
+                  **props) -> ElementBlock:
         """Add an element block.
 
         Parameters
@@ -182,6 +190,9 @@ class Mesh:
         dof : str, optional
             Springs only: nodal DOF the spring acts on (``'ux'`` ... ``'rz'``),
             in the nodal coordinate system.
+        brick : {'taylor', 'wilson', 'plain'}, optional
+            ``hex8`` only: the brick formulation of this block (default: the
+            assembly's, :func:`squeal.fe.assembly.assemble` ``brick_options``).
         **props
             Per-element properties, scalars or arrays of length n_el:
             ``E`` (Pa), ``nu``, ``rho`` (kg/m^3), ``thickness`` (m), ``k``
@@ -228,6 +239,12 @@ class Mesh:
             options["dof"] = dof
         elif kind == "spring_ground" and "direction" not in out:
             raise ValueError("direction: a ground spring needs a direction or a dof")
+        if brick is not None:
+            if kind != "hex8":
+                raise ValueError("brick: only hex8 blocks take a brick formulation")
+            if brick not in BRICK_FORMULATIONS:
+                raise ValueError(f"brick: must be one of {list(BRICK_FORMULATIONS)}, got {brick!r}")
+            options["brick"] = brick
         if ids is None:
             last = max((int(b.ids.max()) for b in self.blocks if b.n_el), default=0)
             ids = np.arange(last + 1, last + 1 + n_el)

@@ -7,7 +7,8 @@ ours                      CalculiX
 ========================  ===============================================
 ``shell4``                ``S4`` (CalculiX expands it to a C3D8I layer:
                           a Mindlin-type shell, unlike our Kirchhoff DKQ)
-``hex8`` (8 unique nodes) ``C3D8I`` (incompatible modes)
+``hex8`` (8 unique nodes) ``C3D8I`` (incompatible modes); ``C3D8`` for a
+                          block with option ``brick='plain'``
 ``hex8`` prism I,J,K,K,   ``C3D6`` (linear wedge I,J,K,M,N,O: the same
 M,N,O,O                   interpolation as the collapsed trilinear brick)
 other degenerate ``hex8`` ``C3D8`` with repeated nodes
@@ -116,8 +117,9 @@ def inp_text(mesh, fixed=(), *, frames=None, n_modes=20, band_hz=None,
             prism = np.array([_is_prism(c) for c in b.conn])
             full = np.array([np.unique(c).size == 8 for c in b.conn])
             for g, row in enumerate(uniq):
+                hex_type = "C3D8" if b.options.get("brick") == "plain" else brick_type
                 for tag, sel, etype, cols in (
-                        ("H", full, brick_type, slice(None)),
+                        ("H", full, hex_type, slice(None)),
                         ("W", prism, "C3D6", [0, 1, 2, 4, 5, 6]),
                         ("D", ~full & ~prism, "C3D8", slice(None))):
                     s = sel & (inv == g)

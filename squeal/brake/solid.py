@@ -1,0 +1,359 @@
+r"""Thick and solid discs: a disc of 8-node bricks from a hexahedral mesh file, and a generator.
+
+A brake disc that is thick for its radial width, hatted or vented is meshed
+as a solid.  :func:`disc_from_solid_mesh_file` reads one with meshio
+(``hexahedron`` cells; Abaqus ``.inp``, VTU ...): the node set ``mount``
+(bolt holes, the hat flange, the bore) is held fixed in all three
+translations, every other node keeps its three translations -- in-plane and
+out-of-plane motion both, in cylindrical nodal axes (UX radial, UY
+tangential, UZ axial) as the shell disc.  The bricks are those of
+:func:`squeal.fe.elements.brick.hex8_matrices`: by default with the
+Taylor-Beresford-Wilson incompatible modes (``formulation='taylor'``, the
+pads' element, CalculiX C3D8I), or the fully integrated trilinear brick
+(``'plain'``, CalculiX C3D8: the same stiffness and mass on the same mesh).
+
+Friction surfaces
+    The pads rub the disc's outer faces normal to its axis.  The boundary faces
+    of the mesh (faces of one brick only) whose outward normal is within 25 deg
+    of :math:`\pm e_z` form the surfaces facing +z and -z; the disc point beneath
+    a pad node is the point of the outermost such face containing the node's
+    (x, y) (highest +z face, lowest -z face: in a vented disc the vanes' faces
+    lie inside).  Its parent coordinates invert the face's bilinear map and its
+    displacement is :math:`u = \sum_a N_a(\xi, \eta)\,u_a` of the face's four
+    nodes, so the friction force reaches the disc's in-plane DOFs too
+    (:func:`squeal.brake.interface.directional_operators`).  The mid-plane and
+    half-thickness there, :math:`(z_+ + z_-)/2` and :math:`(z_+ - z_-)/2`, decide
+    the side and the gap of each pad (:func:`squeal.brake.build.pad_on_disc`).
+
+Mode labels
+    The disc modes are labelled (nodal diameters, nodal circles, in-plane /
+    out-of-plane, :func:`squeal.solve.modal.disc_mode_order`, as Ch 4) from the
+    nodes of the +z friction surface.
+
+:func:`solid_disc_mesh` generates a generic thick disc (optionally hatted) as
+a revolved structured mesh; :func:`write_solid_disc_inp` writes it with its
+node sets (meshio, Abaqus ``.inp``).
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+
+import meshio
+import numpy as np
+
+from squeal.brake.interface import locate_in_quads
+from squeal.brake.parts import (
+    Beneath,
+    DiscPart,
+    mesh_path,
+    node_set,
+    read_mesh_file,
+    refuse_coincident_nodes,
+    refuse_degenerate_bricks,
+)
+from squeal.fe.mesh import Mesh
+from squeal.io import checks
+
+__all__ = ["SolidDiscPart", "disc_from_solid_mesh_file", "solid_disc_mesh", "write_solid_disc_inp",
+           "boundary_faces", "FORMULATIONS"]
+
+#: Brick formulations of a solid disc (``formulation``) and their CalculiX element.
+FORMULATIONS = {"taylor": "C3D8I", "plain": "C3D8"}
+
+#: Faces of a VTK / ANSYS-ordered hexahedron (corners I..P = 0..7).
+_HEX_FACES = np.array([[0, 3, 2, 1], [4, 5, 6, 7], [0, 1, 5, 4], [1, 2, 6, 5], [2, 3, 7, 6],
+                       [3, 0, 4, 7]])
+_COS_FACE = np.cos(np.radians(25.0))
+
+
+def boundary_faces(conn, coords):
+    """Boundary quads of a hexahedral mesh and their outward unit normals.
+
+    Parameters
+    ----------
+    conn : ndarray (n, 8)
+        Corner indices (positions in ``coords``) of each brick.
+    coords : ndarray (p, 3)
+
+    Returns
+    -------
+    faces : ndarray (f, 4)
+        Corner indices of each face used by one brick only.
+    normals : ndarray (f, 3)
+        Outward unit normals (from the brick's centroid to the face's).
+
+    Examples
+    --------
+    >>> from squeal.fe.mesh import box_brick_mesh
+    >>> b = box_brick_mesh(1.0, 1.0, 1.0, 2, 2, 2, E=1.0, nu=0.3, rho=1.0)
+    >>> f, n = boundary_faces(b.index_of(b.blocks[0].conn), b.coords)
+    >>> len(f), int(np.sum(n[:, 2] > 0.99))
+    (24, 4)
+    """
+    conn = np.asarray(conn, np.int64)
+    X = np.asarray(coords, float)
+    faces = conn[:, _HEX_FACES].reshape(-1, 4)
+    key = np.sort(faces, axis=1)
+    _, inv, count = np.unique(key, axis=0, return_inverse=True, return_counts=True)
+    once = count[inv.ravel()] == 1
+    faces = faces[once]
+    owner = np.repeat(np.arange(len(conn)), 6)[once]
+    P = X[faces]
+    n = np.cross(P[:, 2] - P[:, 0], P[:, 3] - P[:, 1])
+    n /= np.linalg.norm(n, axis=1)[:, None]
+    out = P.mean(axis=1) - X[conn[owner]].mean(axis=1)
+    n *= np.sign(np.einsum("fi,fi->f", n, out))[:, None]
+    return faces, n
+
+
+@dataclass
+class SolidDiscPart(DiscPart):
+    """A solid disc: brick mesh, mounting nodes (``inner_nodes``, held fixed) and friction surfaces.
+
+    ``surfaces``: node ids (f, 4) of the faces facing -z and +z (outermost
+    first); ``source``: the file.  ``inner_edge`` is ``'mounted'``.
+    """
+
+    surfaces: tuple = ()
+    source: str = ""
+
+    def fixed_dofs(self):
+        """``[(mount node ids, ('ux', 'uy', 'uz'))]``: the mounting set held in all translations."""
+        return [(self.inner_nodes, ("ux", "uy", "uz"))]
+
+    def label_nodes(self) -> np.ndarray:
+        """Nodes of the +z friction surface (the mode labels' nodes, module docstring)."""
+        return np.unique(self.surfaces[1])
+
+    def beneath(self, xy) -> Beneath:
+        """The disc point beneath each point ``xy`` on both friction surfaces (module docstring)."""
+        xy = np.asarray(xy, float)
+        nodes, weights, level = [], [], []
+        found = np.ones(len(xy), bool)
+        for faces in self.surfaces:
+            X = self.mesh.coords_of(faces)
+            q, w = locate_in_quads(X[:, :, :2], xy, missing="mark")
+            ok = q >= 0
+            qq = np.where(ok, q, 0)
+            found &= ok
+            nodes.append(faces[qq])
+            weights.append(w)
+            level.append(np.einsum("ma,ma->m", w, X[qq][:, :, 2]))
+        lo, hi = level
+        return Beneath(found, 0.5 * (lo + hi), np.where(found, 0.5 * (hi - lo), 0.0),
+                       np.stack(nodes), np.stack(weights))
+
+
+def _surfaces(mesh):
+    blk = mesh.blocks[0]
+    pos = mesh.index_of(blk.conn)
+    faces, n = boundary_faces(pos, mesh.coords)
+    zc = mesh.coords[faces][:, :, 2].mean(axis=1)
+    out = []
+    for sign in (-1.0, 1.0):
+        sel = np.flatnonzero(sign * n[:, 2] >= _COS_FACE)
+        sel = sel[np.argsort(-sign * zc[sel], kind="stable")]      # outermost first
+        out.append(mesh.node_ids[faces[sel]])
+    return tuple(out)
+
+
+def disc_from_solid_mesh_file(path, *, mount="MOUNT", E_pa, nu, rho, formulation="taylor",
+                              first_id=1, allow_extreme=False) -> SolidDiscPart:
+    """A solid disc from a hexahedral mesh file with a mounting node set (module docstring).
+
+    Parameters
+    ----------
+    path : str or path-like
+        A file meshio reads with ``hexahedron`` cells (8-node bricks); the disc
+        axis is the global z axis.
+    mount : str
+        Node set held fixed in UX, UY, UZ (bolt holes, hat flange, bore).
+    E_pa, nu, rho : float
+        Disc material (Pa, -, kg/m^3).
+    formulation : {'taylor', 'plain'}
+        Brick formulation: incompatible modes (C3D8I) or fully integrated
+        trilinear (C3D8).
+    first_id : int
+        Id of the first node (nodes numbered in file order).
+    allow_extreme : bool
+        Accept implausible material values (:mod:`squeal.io.checks`).
+
+    Returns
+    -------
+    SolidDiscPart
+
+    Raises
+    ------
+    TypeError, ValueError
+        A parameter of the wrong type, out of range or implausible (named); a
+        missing, unreadable or truncated file, cells other than hexahedra, a
+        degenerate brick, coincident nodes, a missing or empty mounting set, or
+        a disc without surfaces facing +z and -z (the file named).
+
+    Examples
+    --------
+    >>> import tempfile, os
+    >>> path = write_solid_disc_inp(os.path.join(tempfile.mkdtemp(), "disc.inp"),
+    ...                             *solid_disc_mesh(0.066, 0.13, 0.011, 3, 24, 2))
+    >>> d = disc_from_solid_mesh_file(path, E_pa=110e9, nu=0.28, rho=7200.0)
+    >>> d.mesh.n_nodes, d.inner_nodes.size, len(d.surfaces[1])
+    (288, 72, 72)
+    """
+    path = mesh_path(path)
+    ext = checks.flag("allow_extreme", allow_extreme)
+    E = checks.quantity("modulus", "E_pa", E_pa, allow_extreme=ext)
+    nu = checks.quantity("poisson", "nu", nu, allow_extreme=ext)
+    rho = checks.quantity("density", "rho", rho, allow_extreme=ext)
+    formulation = checks.choice("formulation", formulation, sorted(FORMULATIONS))
+    if not isinstance(mount, str):
+        raise TypeError(f"mount must be a node-set name (str), got {type(mount).__name__}")
+    first = checks.integer("first_id", first_id, 1, 10**9)
+    m = read_mesh_file(path)
+    other = {c.type: len(c.data) for c in m.cells if c.type not in ("hexahedron", "vertex")}
+    if other:
+        raise ValueError(f"mesh file {path!r}: cells {other} are not 8-node bricks: a solid disc "
+                         "is meshed with hexahedra")
+    conn = [c.data for c in m.cells if c.type == "hexahedron"]
+    if not conn:
+        raise ValueError(f"mesh file {path!r}: no hexahedron cells")
+    conn = np.vstack(conn)
+    pts = np.asarray(m.points, float)
+    if pts.shape[1] != 3:
+        raise ValueError(f"mesh file {path!r}: a solid disc needs 3-D node coordinates")
+    used = np.unique(conn)
+    refuse_coincident_nodes(path, pts, used)
+    refuse_degenerate_bricks(path, pts[conn])
+    ids = first + np.arange(len(pts))
+    mesh = Mesh(ids[used], pts[used])
+    mesh.add_block("hex8", ids[conn], name="disc", E=E, nu=nu, rho=rho, brick=formulation)
+    pos = node_set(m, mount, path)
+    if pos.size == 0:
+        raise ValueError(f"mesh file {path!r}: the mounting node set {mount!r} is empty")
+    loose = pos[~np.isin(pos, used)]
+    if loose.size:
+        raise ValueError(f"mesh file {path!r}: node set {mount!r} (mount) names {loose.size} "
+                         f"nodes that no brick uses (e.g. node {int(loose[0]) + 1} in file order)")
+    if np.any(np.hypot(pts[used, 0], pts[used, 1]) < 1e-9 * np.ptp(pts[used], axis=0).max()):
+        raise ValueError(f"mesh file {path!r}: nodes on the disc axis: a disc needs a bore "
+                         "(cylindrical nodal axes)")
+    surfaces = _surfaces(mesh)
+    for s, faces in zip("-+", surfaces):
+        if len(faces) == 0:
+            raise ValueError(f"mesh file {path!r}: no boundary face faces {s}z: not a disc "
+                             "with its axis along z")
+    return SolidDiscPart(mesh, ids[pos], "mounted", surfaces, os.fspath(path))
+
+
+def solid_disc_mesh(inner_radius_m, outer_radius_m, thickness_m, n_radial, n_segments, n_thick,
+                    *, hat_height_m=0.0, hat_wall_m=None, hat_radius_m=None, n_hat=2, z_m=0.0):
+    """A generic thick disc of 8-node bricks, optionally hatted: points, bricks, node sets.
+
+    The friction ring spans ``inner_radius_m`` to ``outer_radius_m`` and
+    ``z_m -/+ thickness_m / 2`` (``n_radial`` x ``n_thick`` bricks in the
+    r-z section, ``n_segments`` around).  With ``hat_height_m > 0`` a hat rises
+    from the ring's -z face at its inner edge: a cylindrical wall
+    ``hat_wall_m`` thick (default the ring thickness / 2), ``hat_height_m``
+    high, closed by a flange (the wall's thickness) reaching in to
+    ``hat_radius_m`` (default half the inner radius); the mounting set is then
+    the flange's inner edge, otherwise the ring's bore.
+
+    Returns
+    -------
+    points : ndarray (p, 3)
+    hexes : ndarray (n, 8)
+        Point indices (VTK order: -z face counter-clockwise seen from +z, then +z face).
+    node_sets : dict
+        ``MOUNT`` (the mounting nodes), ``FRICTION_TOP`` / ``FRICTION_BOTTOM``
+        (the ring's friction faces), point indices.
+
+    Examples
+    --------
+    >>> p, h, s = solid_disc_mesh(0.066, 0.13, 0.011, 3, 24, 2, hat_height_m=0.03)
+    >>> h.shape[1], sorted(s)
+    (8, ['FRICTION_BOTTOM', 'FRICTION_TOP', 'MOUNT'])
+    """
+    a = checks.quantity("radius", "inner_radius_m", inner_radius_m)
+    b = checks.quantity("radius", "outer_radius_m", outer_radius_m)
+    t = checks.quantity("thickness", "thickness_m", thickness_m)
+    if not a < b:
+        raise ValueError(f"need inner_radius_m < outer_radius_m, got {a!r}, {b!r}")
+    n_r = checks.integer("n_radial", n_radial, 1, 60)
+    n_t = checks.integer("n_segments", n_segments, 8, 720)
+    n_z = checks.integer("n_thick", n_thick, 1, 20)
+    h = checks.real("hat_height_m", hat_height_m, 0.0, 0.3, unit="m")
+    z0 = checks.real("z_m", z_m, unit="m")
+    r_nodes = list(np.linspace(a, b, n_r + 1))
+    z_nodes = list(z0 + np.linspace(-t / 2, t / 2, n_z + 1))
+    hat = h > 0
+    if hat:
+        w = checks.real("hat_wall_m", t / 2 if hat_wall_m is None else hat_wall_m, 0.0, b - a,
+                        unit="m", lo_open=True)
+        c = checks.real("hat_radius_m", a / 2 if hat_radius_m is None else hat_radius_m, 0.0,
+                        a, unit="m", lo_open=True, hi_open=True)
+        nh = checks.integer("n_hat", n_hat, 1, 20)
+        wall_in = a - w
+        if not w < h:
+            raise ValueError(f"hat_height_m = {h:g} m must exceed the hat wall {w:g} m")
+        if not c < wall_in:
+            raise ValueError(f"hat_radius_m = {c:g} m must be inside the hat wall (< {wall_in:g} m)")
+        n_fl = max(1, int(round((wall_in - c) / (b - a) * n_r)))
+        r_nodes = list(np.linspace(c, wall_in, n_fl + 1)) + r_nodes
+        z_bot = z0 - t / 2
+        z_nodes = list(np.linspace(z_bot - h, z_bot - h + w, 2))[:1] + \
+            list(np.linspace(z_bot - h + w, z_bot, nh + 1)) + z_nodes[1:]
+        z_nodes = sorted(set(np.round(z_nodes, 15)))
+    r_nodes, z_nodes = np.array(r_nodes), np.array(z_nodes)
+    rc, zc = 0.5 * (r_nodes[1:] + r_nodes[:-1]), 0.5 * (z_nodes[1:] + z_nodes[:-1])
+    R, Z = np.meshgrid(rc, zc, indexing="ij")
+    solid = (R > a) & (np.abs(Z - z0) < t / 2)                         # the friction ring
+    if hat:
+        z_bot = z0 - t / 2
+        solid |= (R > a - w) & (R < a) & (Z < z_bot + 1e-15) & (Z > z_bot - h)      # wall
+        solid |= (R < a) & (Z < z_bot - h + w) & (Z > z_bot - h)                      # flange
+        solid |= (R > a - w) & (R < a) & (np.abs(Z - z0) < t / 2)                    # joint
+    nr, nz = len(r_nodes), len(z_nodes)
+    used = np.zeros((nr, nz), bool)
+    ci, cj = np.nonzero(solid)
+    for di in (0, 1):
+        for dj in (0, 1):
+            used[ci + di, cj + dj] = True
+    num = -np.ones((nr, nz), np.int64)
+    num[used] = np.arange(used.sum())
+    n2 = int(used.sum())
+    th = np.linspace(0.0, 2 * np.pi, n_t, endpoint=False)
+    ri, zi = np.nonzero(used)
+    pts = np.column_stack([np.outer(np.cos(th), r_nodes[ri]).ravel(),
+                           np.outer(np.sin(th), r_nodes[ri]).ravel(),
+                           np.tile(z_nodes[zi], n_t)])
+    k = np.arange(n_t)[:, None]
+    k1 = (k + 1) % n_t
+
+    def node(i, j, kk):
+        return kk * n2 + num[i, j]
+
+    hexes = np.stack([node(ci, cj, k), node(ci + 1, cj, k), node(ci + 1, cj, k1), node(ci, cj, k1),
+                      node(ci, cj + 1, k), node(ci + 1, cj + 1, k), node(ci + 1, cj + 1, k1),
+                      node(ci, cj + 1, k1)], axis=-1).reshape(-1, 8)
+    pr, pz = np.tile(r_nodes[ri], n_t), np.tile(z_nodes[zi], n_t)
+    tol = 1e-9 * b
+    mount = np.flatnonzero(np.abs(pr - r_nodes[0]) < tol)
+    ring = pr >= a - tol
+    sets = {"MOUNT": mount,
+            "FRICTION_TOP": np.flatnonzero(ring & (np.abs(pz - (z0 + t / 2)) < tol)),
+            "FRICTION_BOTTOM": np.flatnonzero(ring & (np.abs(pz - (z0 - t / 2)) < tol))}
+    return pts, hexes, sets
+
+
+def write_solid_disc_inp(path, points, hexes, node_sets):
+    """Write a solid disc mesh (:func:`solid_disc_mesh`) as Abaqus ``.inp`` with meshio; returns ``path``.
+
+    Node sets become ``*NSET`` blocks (meshio's writer); ids are 1-based in point order.
+    """
+    meshio.write(os.fspath(path), meshio.Mesh(np.asarray(points, float),
+                                               [("hexahedron", np.asarray(hexes))],
+                                               point_sets={k: np.asarray(v) for k, v in
+                                                           node_sets.items()}),
+                 file_format="abaqus")
+    return path
