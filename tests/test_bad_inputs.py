@@ -22,7 +22,9 @@ import scipy.sparse as sp
 
 import squeal
 import squeal.brake.build
+import squeal.brake.modelfile
 import squeal.brake.parts
+import squeal.brake.solid
 import squeal.io.data as data
 from squeal.io import checks
 from squeal.io.data import MalformedTableError, ModifiedDataError
@@ -467,6 +469,65 @@ add("pad_from_mesh_file", "duplicated node", lambda: pf(_unmerged_pad(), "outboa
     r"friction_face must name the node set")
 add("pad_from_mesh_file", "duplicated node", lambda: pf(_unmerged_pad(), "outboard", material=M), ValueError,
     r"unmerged\.vtu': nodes \[\d+, \d+\] \(1-based, in file order\) coincide at .*duplicated nodes; merge them")
+
+
+# ----------------------------------------------------------------------------- model files, solid discs (issue 20)
+@functools.lru_cache(maxsize=1)
+def _example():
+    from squeal.brake.example import write_example_brake
+    return Path(write_example_brake(_own_dir() / "example"))
+
+
+def _toml(name, edit):
+    """The example's model file with ``edit(text)`` applied, written beside its meshes: path."""
+    path = _example().parent / f"{name}.toml"
+    path.write_text(edit(_example().read_text()))
+    return path
+
+
+rmf = squeal.brake.modelfile.read_model_file
+add("read_model_file", "unknown key", lambda: rmf(_toml("kc", lambda t: t.replace("kc_mn_per_m", "kc"))), ValueError,
+    r"kc\.toml: contact\.kc: unknown key \(valid in \[contact\]: .*kc_mn_per_m.*units are part of the key\)")
+add("read_model_file", "unknown key", lambda: rmf(_toml("top", lambda t: "colour = 1\n" + t)), ValueError,
+    r"top\.toml: colour: unknown key")
+add("read_model_file", "missing file", lambda: rmf(_toml("nomesh", lambda t: t.replace("pad_inboard.inp", "pad_x.inp"))), ValueError,
+    r"nomesh\.toml: pads\[1\]\.mesh: file 'pad_x\.inp' does not exist \(paths are relative to the model file's directory")
+add("read_model_file", "missing file", lambda: rmf(_own_dir() / "none.toml"), ValueError, r"model file .*none\.toml' does not exist")
+add("read_model_file", "unit", lambda: rmf(_toml("unit", lambda t: t.replace("kc_mn_per_m = 300.0", "kc_mn_per_m = 3e8"))), ValueError,
+    r"unit\.toml: contact\.kc_mn_per_m: = 300000000\.0: .* is above the plausible 1e\+11 N/m")
+add("read_model_file", "unit", lambda: rmf(_toml("mm", lambda t: t.replace("outer_radius_mm = 130.0", "outer_radius_mm = 0.13"))), ValueError,
+    r"mm\.toml: disc\.outer_radius_mm: = 0\.13: .*below the plausible")
+add("read_model_file", "unit", lambda: rmf(_toml("gpa", lambda t: t.replace("E_gpa = 110.0", "E_gpa = 110e9"))), ValueError,
+    r"gpa\.toml: disc\.E_gpa: = 110000000000\.0: .*above the plausible 1e\+12 Pa")
+add("read_model_file", "string", lambda: rmf(_toml("str", lambda t: t.replace("mu = 0.4", 'mu = "0.4"'))), TypeError,
+    r"str\.toml: contact\.mu: must be a number \(unit in the key\), got '0\.4'")
+add("read_model_file", "syntax", lambda: rmf(_toml("syntax", lambda t: t + "[contact\n")), ValueError, r"syntax\.toml: not valid TOML")
+add("read_model_file", "choice", lambda: rmf(_toml("rot", lambda t: t.replace('rotation = "+z"', 'rotation = "cw"'))), ValueError,
+    r"rot\.toml: contact\.rotation: must be '\+z' or '-z'")
+add("read_model_file", "missing key", lambda: rmf(_toml("nodisc", lambda t: t.replace("[disc]", "[discs]"))), ValueError,
+    r"nodisc\.toml: discs: unknown key")
+add("read_model_file", "geometry", lambda: rmf(_toml("both", lambda t: t.replace("[disc]", '[disc]\nsolid = "pad_inboard.inp"'))), ValueError,
+    r"both\.toml: disc: give one of: .*got \['solid', 'geometry'\]")
+add("read_model_file", "missing key", lambda: rmf(_toml("nomat", lambda t: t.replace("E_gpa = 110.0\n", ""))), ValueError,
+    r"nomat\.toml: disc: missing E_gpa")
+
+
+@functools.lru_cache(maxsize=1)
+def _solid_file():
+    from squeal.brake.solid import solid_disc_mesh, write_solid_disc_inp
+    return write_solid_disc_inp(_own_dir() / "solid.inp", *solid_disc_mesh(0.066, 0.13, 0.011, 2, 16, 1))
+
+
+sdf = squeal.brake.solid.disc_from_solid_mesh_file
+add("disc_from_solid_mesh_file", "unit", lambda: sdf(_solid_file(), E_pa=110, nu=0.28, rho=7200.0), ValueError, r"E_pa = 110 Pa is below the plausible")
+add("disc_from_solid_mesh_file", "choice", lambda: sdf(_solid_file(), formulation="C3D8", **G), ValueError, r"formulation must be one of \['plain', 'taylor'\]")
+add("disc_from_solid_mesh_file", "missing set", lambda: sdf(_solid_file(), mount="BOLTS", **G), ValueError, r"solid\.inp' has no node set 'BOLTS'")
+add("disc_from_solid_mesh_file", "type", lambda: sdf(_solid_file(), mount=3, **G), TypeError, r"mount must be a node-set name")
+add("disc_from_solid_mesh_file", "non-hex", lambda: sdf(_tetra_vtu(), **G), ValueError, r"tetra\.vtu': cells \{'tetra': 1\} are not 8-node bricks")
+add("disc_from_solid_mesh_file", "missing file", lambda: sdf(_own_dir() / "nope.inp", **G), ValueError, r"nope\.inp' does not exist")
+add("solid_disc_mesh", "unit", lambda: squeal.brake.solid.solid_disc_mesh(66, 130, 11, 2, 16, 1), ValueError, r"inner_radius_m = 66 m is above the plausible 1 m")
+add("solid_disc_mesh", "range", lambda: squeal.brake.solid.solid_disc_mesh(0.066, 0.13, 0.011, 2, 16, 1, hat_height_m=0.002), ValueError,
+    r"hat_height_m = 0\.002 m must exceed the hat wall")
 
 
 # ----------------------------------------------------------------------------- the tests

@@ -15,6 +15,7 @@ import pandas as pd
 
 from squeal.cli.common import MN, Band, package_errors, progress_bar, write_table
 from squeal.cli.model_options import coupled_kwargs, model_options
+from squeal.cli.own import MODEL_OPTION, band_of, load, overrides, refuse_thesis_options
 from squeal.solve.cea import is_unstable
 from squeal.solve.modal import TWO_PI
 from squeal.thesis.coupled import coupled_model
@@ -49,19 +50,34 @@ def modes_table(s) -> pd.DataFrame:
 @click.option("--band", type=Band(), default="2000:11000", show_default=True,
               help="Frequency band LO:HI, Hz (the STABILITY deck's MODOPT band).")
 @model_options
+@MODEL_OPTION
 @click.option("-o", "--output", type=click.Path(dir_okay=False, writable=True), default=None,
               help="CSV file (default: stdout).")
 @click.pass_context
 @package_errors
-def cea(ctx, kc, ks, mu, method, band, output, **model):
+def cea(ctx, kc, ks, mu, method, band, model_file, output, **model):
     """Complex eigenvalues of the coupled model at one K_c, K_s, mu.
 
     Writes a CSV of the modes in the band: mode, sigma_per_s (growth rate,
     1/s), f_hz (Hz), sigma_2pi_per_s (sigma/2pi, 1/s: the real part as the
     thesis prints it), zeta (damping ratio, -sigma/|s|), unstable.
 
+    With --model FILE: your own brake (K_c, K_s, mu and the band from the
+    file unless given here).
+
     Example: squeal cea --kc 350 --ks 24 --mu 0.4 --method projected
     """
+    if model_file is not None:
+        refuse_thesis_options(model)
+        with progress_bar(ctx, "building the model", total=2) as bar:
+            mf = load(model_file)
+            m = mf.build(**overrides(ctx, kc=kc, ks=ks, mu=mu))
+            band = band_of(ctx, band, mf, band)
+            bar.step(f"solving ({method}, {m.n_dof} DOFs)")
+            s, _ = m.complex_modes(band[0], band[1], method)
+            bar.step("done")
+        write_table(modes_table(s), output)
+        return
     with progress_bar(ctx, "building the coupled model", total=2) as bar:
         m = coupled_model(kc=kc * MN, ks=ks * MN, mu=mu, **coupled_kwargs(model))
         bar.step(f"solving ({method}, {m.n_dof} DOFs)")

@@ -1,5 +1,8 @@
 """``squeal modal disc|pad``: natural frequencies of the thesis disc or a pad, classified (thesis Ch 4).
 
+``squeal modal --model brake.toml [--part brake|disc|PAD]``: the real modes of
+one's own brake (:mod:`squeal.cli.own`, :mod:`squeal.brake.modal`).
+
 Disc modes are classified by nodal diameters and circles
 (:meth:`squeal.thesis.components.DiscModel.classify`); pad modes get the §4.4.2
 labels (B<k> bending, T<k> twisting, BE/TE ear modes, IP in-plane;
@@ -12,7 +15,8 @@ import click
 import numpy as np
 import pandas as pd
 
-from squeal.cli.common import GPA, Band, package_errors, progress_bar, write_table
+from squeal.cli.common import GPA, Band, info, package_errors, progress_bar, write_table
+from squeal.cli.own import MODEL_OPTION, band_of, given, load, part_of
 from squeal.thesis.components import disc_model, pad_model
 
 __all__ = ["modal"]
@@ -24,9 +28,46 @@ _REDUCED = click.option("--reduced", is_flag=True,
                              "full FE model.")
 
 
-@click.group()
-def modal():
-    """Natural frequencies (Hz) of the disc or a pad, with mode classification (Ch 4)."""
+@click.group(invoke_without_command=True)
+@MODEL_OPTION
+@click.option("--part", default="brake", show_default=True, metavar="NAME",
+              help="With --model: 'brake' (the coupled brake at mu = 0), 'disc' or a pad's name "
+                   "(on its support and abutment springs).")
+@click.option("--band", type=Band(), default=None,
+              help="With --model: frequency band LO:HI, Hz (default the file's [analysis] band_hz, "
+                   "else 0:10000).")
+@click.option("--vtu", type=click.Path(dir_okay=False, writable=True), default=None,
+              help="With --model: also write the mode shapes to this VTU file (ParaView).")
+@_OUT
+@click.pass_context
+@package_errors
+def modal(ctx, model_file, part, band, vtu, output):
+    """Natural frequencies (Hz) of the disc or a pad, with mode classification (Ch 4).
+
+    With --model FILE (no subcommand): the real modes of your own brake at
+    mu = 0, of its disc or of a pad. Columns: mode, f_hz (Hz), nodal_diameters,
+    nodal_circles, plane (in-plane / out-of-plane), dominance and, for the
+    brake, disc_mass_share.
+
+    Example: squeal modal --model brake.toml --part disc
+    """
+    if ctx.invoked_subcommand is not None:
+        if model_file or vtu or band is not None or output or given(ctx, "part"):
+            raise click.UsageError("--model, --part, --band, --vtu and -o of 'squeal modal' go "
+                                   "without a subcommand (disc, pad: the thesis's parts)")
+        return
+    if model_file is None:
+        raise click.UsageError("give a subcommand (disc, pad: the thesis's parts) or --model FILE")
+    with progress_bar(ctx, "reading the model file", total=2) as bar:
+        mf = load(model_file)
+        band = band_of(ctx, band, mf, (0.0, 10000.0))
+        bar.step(f"solving ({part})")
+        modes = mf.build().modes(*band) if part == "brake" else part_of(mf, part, band)
+        bar.step("done")
+    if vtu:
+        modes.write_vtu(vtu)
+        info(ctx, f"wrote {vtu} ({modes.freq_hz.size} mode shapes)")
+    write_table(modes.table, output)
 
 
 def _gpa(x):

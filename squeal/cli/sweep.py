@@ -17,6 +17,8 @@ a refusal (no certificate, one from another CA, a scheduler whose certificate
 the CA did not sign) ends the command at once with one line (exit status 2).  A
 plain ``tcp://`` address to another host is warned about on stderr
 (:func:`squeal.solve.cluster.plaintext_warning`), not refused.
+
+``--model brake.toml``: the sweep runs on one's own brake (:mod:`squeal.cli.own`).
 """
 
 from __future__ import annotations
@@ -32,8 +34,10 @@ import distributed.security
 
 from squeal.cli.common import MN, Band, Values, info, one_line, package_errors, progress_bar, write_table
 from squeal.cli.model_options import coupled_kwargs, model_options
+from squeal.cli.own import MODEL_OPTION, OwnKsPoint, band_of, load, overrides, refuse_thesis_options
 from squeal.cli.plot import root_locus_figure
 from squeal.cli.points import KsPoint
+from squeal.io import checks
 from squeal.solve.cluster import InsecureClusterWarning, plaintext_warning
 from squeal.solve.sweeps import sweep as run_sweep
 from squeal.thesis.coupled import CoupledOptions, coupled_model
@@ -44,6 +48,10 @@ __all__ = ["sweep", "sweep_table", "PARAMS"]
 PARAMS = {"kc": ("kc_mn_per_m", "contact stiffness K_c (MN/m)", MN),
           "ks": ("ks_mn_per_m", "support stiffness K_s (MN/m)", MN),
           "mu": ("mu", "friction coefficient mu", 1.0)}
+
+
+#: Quantity kind (squeal.io.checks) of each swept parameter.
+_KIND = {"kc": "contact_stiffness", "ks": "spring_stiffness", "mu": "friction"}
 
 
 def sweep_table(result, param):
@@ -163,6 +171,7 @@ def _client(address, connect_timeout, security):
 @click.option("--band", type=Band(), default="2000:11000", show_default=True,
               help="Frequency band LO:HI, Hz.")
 @model_options
+@MODEL_OPTION
 @click.option("--workers", type=click.IntRange(min=1), default=None, metavar="N",
               help="Run the points on a pool of N local processes.")
 @click.option("--scheduler", default=None, metavar="ADDRESS",
@@ -188,13 +197,16 @@ def _client(address, connect_timeout, security):
               help="CSV file (default: stdout).")
 @click.pass_context
 @package_errors
-def sweep(ctx, kc, ks, mu, method, band, workers, scheduler, tls_ca_file, tls_cert, tls_key,
-          connect_timeout, timeout, png, output, **model):
+def sweep(ctx, kc, ks, mu, method, band, model_file, workers, scheduler, tls_ca_file, tls_cert,
+          tls_key, connect_timeout, timeout, png, output, **model):
     """Complex modes over a range of K_c, K_s or mu, tracked into branches.
 
     Writes one row per (point, mode): the swept parameter (kc_mn_per_m in
     MN/m, ks_mn_per_m in MN/m or mu), point, mode, branch (tracked label),
     sigma_per_s (1/s), f_hz (Hz), sigma_2pi_per_s (1/s), zeta, unstable.
+
+    With --model FILE: your own brake; the parameters not swept and the band
+    come from the file unless given here.
 
     Example: squeal sweep --kc 50:600:12 --workers 2 --png loci.png -o sweep.csv
     """
@@ -204,8 +216,18 @@ def sweep(ctx, kc, ks, mu, method, band, workers, scheduler, tls_ca_file, tls_ce
     options = coupled_kwargs(model)
     values = {"kc": kc, "ks": ks, "mu": mu}[param] * PARAMS[param][2]
     point = dict(kc=float(kc[0] * MN), ks=float(ks[0] * MN), mu=float(mu[0]))
-    for v in values:                                   # the package's checks, before any work
-        CoupledOptions(**dict(point, **{param: float(v)}), **options).validate()
+    own = None
+    if model_file is not None:
+        refuse_thesis_options(model)
+        own = load(model_file)
+        fixed = {k: v for k, v in overrides(ctx, kc=kc[0], ks=ks[0], mu=mu[0]).items() if k != param}
+        band = band_of(ctx, band, own, band)
+        for v in values:                               # the package's checks, before any work
+            checks.quantity(_KIND[param], param, float(v),
+                            allow_extreme=own.options.get("allow_extreme", False))
+    else:
+        for v in values:                               # the package's checks, before any work
+            CoupledOptions(**dict(point, **{param: float(v)}), **options).validate()
     client = None
     if scheduler is not None:   # connect first: a refused certificate costs no model build
         if not scheduler.strip():
@@ -222,12 +244,20 @@ def sweep(ctx, kc, ks, mu, method, band, workers, scheduler, tls_ca_file, tls_ce
         with progress_bar(ctx, "building the coupled model", total=len(values)) as bar:
             if param == "ks":
                 method = method or "direct"
-                fn, kind = KsPoint(point["kc"], point["mu"], tuple(band), method, options), "modes"
+                if own is not None:
+                    fn = OwnKsPoint(own.path, tuple(band), method, tuple(sorted(fixed.items())))
+                else:
+                    fn = KsPoint(point["kc"], point["mu"], tuple(band), method, options)
+                kind = "modes"
             else:
                 method = method or "projected"
-                m = coupled_model(**point, **options)
-                fn = m.reduced_family(param, max(band[1], 11000.0)) if method == "projected" \
-                    else m.family(param)
+                if own is not None:
+                    m = own.build(**fixed)
+                    fmax = band[1]
+                else:
+                    m = coupled_model(**point, **options)
+                    fmax = max(band[1], 11000.0)
+                fn = m.reduced_family(param, fmax) if method == "projected" else m.family(param)
                 kind = "system"
             bar.label(f"sweep over {param} ({method})")
             pool = ProcessPoolExecutor(workers) if workers else None
