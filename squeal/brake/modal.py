@@ -19,8 +19,9 @@ Disc modes are labelled as in Ch 4 (:func:`squeal.solve.modal.disc_mode_order`):
 nodal diameters (the dominant circumferential harmonic of the transverse
 displacement), nodal circles (sign changes of that harmonic across the rings)
 and in-plane / out-of-plane (transverse share of the displacement below or
-above 0.5).  For the coupled brake the labels are those of the disc part of
-each shape, with the disc's share of the modal mass
+above 0.5); an in-plane mode of a solid disc takes its diameters and circles
+from the larger of its radial and tangential displacement fields.  For the
+coupled brake the labels are those of the disc part of each shape, with the disc's share of the modal mass
 :math:`\phi_d^T M_{dd} \phi_d / \phi^T M \phi`.
 """
 
@@ -92,9 +93,20 @@ def _disc_labels(field, mesh, disc_ids):
     r, th, _ = mesh.cylindrical(disc_ids)
     u = np.nan_to_num(field[pos])
     c = disc_mode_order(u[:, 2, :], th, radius=r, inplane=np.hypot(u[:, 0, :], u[:, 1, :]))
-    return {"nodal_diameters": c.order, "nodal_circles": c.nodal_circles,
-            "plane": np.where(c.transverse >= 0.5, "out-of-plane", "in-plane"),
-            "dominance": c.dominance}
+    order, circles, dom = c.order.copy(), c.nodal_circles.copy(), c.dominance.copy()
+    inplane = c.transverse < 0.5
+    if np.any(inplane):                      # a solid disc: the in-plane field's own harmonic
+        cos, sin = np.cos(th)[:, None], np.sin(th)[:, None]
+        ur = cos * u[:, 0, :] + sin * u[:, 1, :]
+        ut = -sin * u[:, 0, :] + cos * u[:, 1, :]
+        comp = np.where(np.sum(ut ** 2, axis=0) > np.sum(ur ** 2, axis=0), 1, 0)
+        for k, w in enumerate((ur, ut)):
+            sel = inplane & (comp == k)
+            if np.any(sel):
+                ci = disc_mode_order(w[:, sel], th, radius=r)
+                order[sel], circles[sel], dom[sel] = ci.order, ci.nodal_circles, ci.dominance
+    return {"nodal_diameters": order, "nodal_circles": circles,
+            "plane": np.where(inplane, "in-plane", "out-of-plane"), "dominance": dom}
 
 
 def _result(K, M, system, mesh, band, disc_ids=None, disc_dofs=None):
