@@ -15,7 +15,7 @@ import matplotlib.tri as mtri
 import numpy as np
 from matplotlib import animation
 
-from squeal.chapters.style import OKABE_ITO, STABLE, UNSTABLE, book_style, use_book_style  # noqa: F401 (pages call it)
+from squeal.chapters.style import OKABE_ITO, STABLE, UNSTABLE, book_style, letter_style, use_book_style  # noqa: F401
 from squeal.io import deck
 from squeal.thesis import coupled_analysis as ca
 
@@ -51,8 +51,9 @@ def plot_splane(s, ax=None, title="", band_hz=ca.BAND_HZ, labels=None):
     ax.scatter(s.real[un] / _TWO_PI, s.imag[un] / _TWO_PI, s=30, color=_UNSTABLE, marker="D",
                label="unstable")
     for text, z in (labels or {}).items():
+        c, _ = letter_style(text)
         ax.annotate(text, (z.real / _TWO_PI, z.imag / _TWO_PI), xytext=(6, 2),
-                    textcoords="offset points", fontsize=9)
+                    textcoords="offset points", fontsize=9, color=c, fontweight="bold")
     lim = max(10.0, 1.15 * np.abs(s.real).max() / _TWO_PI) if s.size else 10.0
     ax.set_xlim(-lim, lim)
     ax.set_xlabel(r"real part $\sigma/2\pi$ (1/s)")
@@ -80,9 +81,13 @@ def plot_root_locus(sw, episodes=None, names=None, thesis_boxes=None, title="",
         ax.add_patch(plt.Rectangle((k0 - 8, f0 - 40), k1 - k0 + 16, f1 - f0 + 80, color="0.85",
                                    zorder=0, lw=0))
         ax.text(k1 + 12, 0.5 * (f0 + f1), name, fontsize=9, color="0.4", va="center")
-    for i, (_, e) in enumerate(ep.iterrows()):
-        c = OKABE_ITO[i % len(OKABE_ITO)]
-        lab = names.get(int(e["episode"]), f"#{int(e['episode'])}") if names else f"#{int(e['episode'])}"
+    n_plain, seen = 0, set()
+    for _, e in ep.iterrows():
+        letter = (names or {}).get(int(e["episode"]))
+        c, mk = letter_style(letter, n_plain)
+        n_plain += letter is None
+        lab = letter if letter else f"{e['f_at_max_hz'] / 1e3:.2f} kHz (no letter)"
+        lab, _ = ("_nolegend_" if lab in seen else lab), seen.add(lab)   # one legend entry per letter
         for b, lw in ((int(e["branch"]), 1.0), (int(e["partner"]), 0.6)):
             if b < 0:
                 continue
@@ -92,7 +97,12 @@ def plot_root_locus(sw, episodes=None, names=None, thesis_boxes=None, title="",
             ax2.plot(kc, g["sigma_ansys"], color=c, lw=lw)
         g = ca.episode_points(sw, e)             # the episode's own unstable points
         ax.plot(g["param"].to_numpy() / 1e6, g["f_hz"], color=c, lw=3.2, label=lab,
-                marker="o", ms=3.5)
+                marker=mk, ms=5)
+        ax2.plot(g["param"].to_numpy() / 1e6, g["sigma_ansys"], color=c, lw=0, marker=mk, ms=5)
+        if letter:                                    # the letter on the real-part panel too
+            k = int(np.argmax(g["sigma_ansys"].to_numpy()))
+            ax2.annotate(letter, (g["param"].iloc[k] / 1e6, g["sigma_ansys"].iloc[k]), xytext=(3, 3),
+                         textcoords="offset points", fontsize=9, color=c)
     ax.set_ylabel("frequency (Hz)")
     ax2.set_ylabel(r"$\sigma/2\pi$ (1/s)")
     ax2.axhline(0, color="0.6", lw=0.6)
