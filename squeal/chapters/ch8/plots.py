@@ -12,7 +12,7 @@ import matplotlib.pyplot as plt
 import matplotlib.tri as mtri
 import numpy as np
 
-from squeal.chapters.style import OKABE_ITO, book_style, use_book_style  # noqa: F401 (pages call it)
+from squeal.chapters.style import OKABE_ITO, book_style, letter_style, use_book_style  # noqa: F401 (pages call it)
 from squeal.thesis.components import disc_thickness_m
 
 __all__ = [
@@ -39,10 +39,13 @@ def _draw_locus(res, ax, ax2, boxes=None, names=None, min_sigma_ansys=10.0, onse
         ax.add_patch(plt.Rectangle((x0 - dx, f0 - 40), x1 - x0 + 2 * dx, f1 - f0 + 80, color=_GREY,
                                    zorder=0, lw=0))
         ax.text(x0, f1 + 60, name, fontsize=9, color="0.35", va="bottom")
-    for i, (_, e) in enumerate(ep.iterrows()):
-        c = OKABE_ITO[i % len(OKABE_ITO)]
+    n_plain = 0
+    for _, e in ep.iterrows():
         fmid = 0.5 * (e["f_first_hz"] + e["f_last_hz"]) / 1e3
-        lab = (names or {}).get(int(e["episode"]), f"{fmid:.1f} kHz")
+        letter = (names or {}).get(int(e["episode"]))
+        c, mk = letter_style(letter, n_plain)          # one colour and marker per thesis letter
+        n_plain += letter is None
+        lab = letter if letter else f"{fmid:.1f} kHz (no letter)"
         for b, lw in ((int(e["branch"]), 1.0), (int(e["partner"]), 0.6)):
             if b < 0:
                 continue
@@ -51,8 +54,12 @@ def _draw_locus(res, ax, ax2, boxes=None, names=None, min_sigma_ansys=10.0, onse
             ax.plot(x, g["f_hz"], color=c, lw=lw)
             ax2.plot(x, g["sigma_ansys"], color=c, lw=lw)
         q = res.points[res.points["track"] == e["track"]].sort_values("point")
-        ax.plot(q["param"].to_numpy(float) * sc, q["f_hz"], color=c, lw=3.0, marker="o", ms=2.5, label=lab)
-        ax2.plot(q["param"].to_numpy(float) * sc, q["sigma_ansys"], color=c, lw=2.0)
+        ax.plot(q["param"].to_numpy(float) * sc, q["f_hz"], color=c, lw=3.0, marker=mk, ms=4, label=lab)
+        ax2.plot(q["param"].to_numpy(float) * sc, q["sigma_ansys"], color=c, lw=2.0, marker=mk, ms=4)
+        if letter:
+            k = int(np.argmax(q["sigma_ansys"].to_numpy()))
+            ax2.annotate(letter, (float(q["param"].iloc[k]) * sc, float(q["sigma_ansys"].iloc[k])),
+                         xytext=(3, 3), textcoords="offset points", fontsize=9, color=c)
         if onsets and "p_onset" in e and np.isfinite(e["p_onset"]):
             ax2.plot([e["p_onset"] * sc], [0.0], "v", color=c, ms=6)
     ax.set_ylabel("frequency (Hz)")
