@@ -84,9 +84,10 @@ def plot_root_locus(sw, episodes=None, names=None, thesis_boxes=None, title="",
     n_plain, seen = 0, set()
     for _, e in ep.iterrows():
         letter = (names or {}).get(int(e["episode"]))
-        c, mk = letter_style(letter, n_plain)
+        c, mk = (letter_style(letter, n_plain) if names else
+                 (OKABE_ITO[n_plain % len(OKABE_ITO)], "o"))
         n_plain += letter is None
-        lab = letter if letter else f"{e['f_at_max_hz'] / 1e3:.2f} kHz (no letter)"
+        lab = letter if letter else f"{e['f_at_max_hz'] / 1e3:.2f} kHz" + (" (no letter)" if names else "")
         lab, _ = ("_nolegend_" if lab in seen else lab), seen.add(lab)   # one legend entry per letter
         for b, lw in ((int(e["branch"]), 1.0), (int(e["partner"]), 0.6)):
             if b < 0:

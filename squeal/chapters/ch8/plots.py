@@ -43,9 +43,10 @@ def _draw_locus(res, ax, ax2, boxes=None, names=None, min_sigma_ansys=10.0, onse
     for _, e in ep.iterrows():
         fmid = 0.5 * (e["f_first_hz"] + e["f_last_hz"]) / 1e3
         letter = (names or {}).get(int(e["episode"]))
-        c, mk = letter_style(letter, n_plain)          # one colour and marker per thesis letter
+        c, mk = (letter_style(letter, n_plain) if names else
+                 (OKABE_ITO[n_plain % len(OKABE_ITO)], "o"))          # one colour and marker per thesis letter
         n_plain += letter is None
-        lab = letter if letter else f"{fmid:.1f} kHz (no letter)"
+        lab = letter if letter else f"{fmid:.1f} kHz" + (" (no letter)" if names else "")
         for b, lw in ((int(e["branch"]), 1.0), (int(e["partner"]), 0.6)):
             if b < 0:
                 continue
