@@ -58,8 +58,9 @@ _DPI = 80
 
 
 def _png(fig) -> bytes:
+    fig.set_layout_engine("none")
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=_DPI)
+    fig.savefig(buf, format="png", dpi=_DPI, pil_kwargs={"compress_level": 1})
     return buf.getvalue()
 
 
@@ -120,10 +121,12 @@ class Explorer(W.VBox):
         self.mode_figure = W.Image(format="png", layout=W.Layout(max_width="100%"))
         self.mode_text = W.HTML(value="")
         self.timings = []
+        self._quiet = False
         self._lives = OrderedDict()
         self._loci = OrderedDict()
-        self._fig = Figure(figsize=(10.5, 3.9), layout="constrained")
-        self._mode_fig = Figure(figsize=(10.5, 3.2), layout="constrained")
+        self._fig = Figure(figsize=(10.5, 3.9), layout="none")
+        self._mode_fig = Figure(figsize=(10.5, 3.2), layout="none")
+        self._ax = None
         left = W.VBox([c["mu"], c["kc"], c["ks"], c["pad_modulus"], c["distribution"]])
         right = W.VBox([c["components"], c["friction"], c["locus"], c["mode"]])
         super().__init__([W.HBox([left, right]), self.status, self.figure, self.mode_text,
@@ -209,13 +212,14 @@ class Explorer(W.VBox):
     # ------------------------------------------------------------------ updates
     def _on_change(self, name):
         def handler(change):
-            self._update(name)
+            if not self._quiet:
+                self._update(name)
         return handler
 
     def _update(self, what):
         t0, c0 = time.perf_counter(), time.process_time()
         try:
-            live = self._live()
+            live = self.live = self._live()
             if what != "mode":
                 self.s = live.eigenvalues(self.kc, self.mu)
                 self.sweep, self.letters = self._locus(live)
@@ -254,15 +258,18 @@ class Explorer(W.VBox):
         hit = np.flatnonzero(np.isclose(sw.values, cur, rtol=1e-12, atol=0.0))
         if not hit.size:
             return {}
-        u = ca.unstable_points(sw)
-        ep = ca.unstable_episodes(sw)
-        track_letter = {int(e["track"]): lt[int(e["episode"])] for _, e in ep.iterrows()
-                        if int(e["episode"]) in lt}
+        if getattr(self, "_tracks_of", (None,))[0] is not sw:
+            ep = ca.unstable_episodes(sw)
+            self._tracks_of = (sw, ca.unstable_points(sw),
+                               {int(e["track"]): lt[int(e["episode"])] for _, e in ep.iterrows()
+                                if int(e["episode"]) in lt})
+        _, u, track_letter = self._tracks_of
         out = {}
         for _, r in u[u["point"] == int(hit[0])].iterrows():
             if int(r["track"]) in track_letter:
-                i = int(np.argmin(np.abs(self.s.imag / _TWO_PI - r["f_hz"])))
-                if abs(self.s[i].imag / _TWO_PI - r["f_hz"]) <= 1e-6 * r["f_hz"]:
+                z = complex(r["sigma"], r["omega"])
+                i = int(np.argmin(np.abs(self.s - z)))
+                if abs(self.s[i] - z) <= 1e-6 * abs(z):
                     out[i] = track_letter[int(r["track"])]
         return out
 
@@ -285,43 +292,48 @@ class Explorer(W.VBox):
         if old is not None and order:
             pick = order[int(np.argmin(np.abs(f[order] - old)))]
         mode = self.controls["mode"]
-        mode.unobserve_all()
-        mode.options = opts or [("-", -1)]
-        mode.value = int(pick)
-        mode.observe(self._on_change("mode"), names="value")
+        self._quiet = True          # the choices follow the point: no redraw of their own
+        try:
+            mode.options = opts or [("-", -1)]
+            mode.value = int(pick)
+        finally:
+            self._quiet = False
 
     @book_style()
-    def _draw(self, live):
+    def _axes(self):
+        """The s-plane and locus axes, made once (fixed layout: no layout engine per redraw)."""
         fig = self._fig
-        fig.clear()
-        ax, ax2 = fig.subplots(1, 2, gridspec_kw=dict(width_ratios=[1, 1.5]))
-        s = self.shown
-        un = self._unstable(s)
+        ax = fig.add_axes([0.065, 0.13, 0.27, 0.77])
+        ax2 = fig.add_axes([0.41, 0.13, 0.43, 0.77])
         ax.axvline(0, color="0.6", lw=0.8)
-        ax.scatter(s.real[~un] / _TWO_PI, s.imag[~un] / _TWO_PI, s=14, color=STABLE, label="stable",
-                   gid="stable")
-        ax.scatter(s.real[un] / _TWO_PI, s.imag[un] / _TWO_PI, s=30, color=UNSTABLE, marker="D",
-                   label="unstable", gid="unstable")
-        for i, text in self._point_letters().items():
-            z = self.s[i]
-            ax.annotate(text, (z.real / _TWO_PI, z.imag / _TWO_PI), xytext=(6, 2),
-                        textcoords="offset points", fontsize=10, weight="bold")
-        k = self.controls["mode"].value
-        if k >= 0:
-            z = self.s[k]
-            ax.scatter([z.real / _TWO_PI], [z.imag / _TWO_PI], s=140, facecolors="none",
-                       edgecolors="k", lw=1.2, label="selected")
+        self._art = dict(
+            stable=ax.scatter([], [], s=14, color=STABLE, label="stable", gid="stable"),
+            unstable=ax.scatter([], [], s=30, color=UNSTABLE, marker="D", label="unstable",
+                                gid="unstable"),
+            selected=ax.scatter([], [], s=140, facecolors="none", edgecolors="k", lw=1.2,
+                                label="selected"),
+            cursor=ax2.axvline(0.0, color="k", lw=1.0, ls="--"), texts=[])
+        ax.set_ylim(*ca.BAND_HZ)
+        ax.set_xlabel(r"real part $\sigma/2\pi$ (1/s)")
+        ax.set_ylabel("frequency (Hz)")
+        ax.legend(fontsize=8, loc="lower left")
+        ax2.axhline(0, color="0.6", lw=0.6)
+        ax2.set_ylabel(r"$\sigma/2\pi$ (1/s)")
+        return ax, ax2
+
+    @book_style()
+    def _draw_locus(self):
+        """The root-locus panel (only when the locus changes)."""
+        ax2 = self._ax[1]
+        for a in list(ax2.lines) + list(ax2.collections):
+            if a is not self._art["cursor"] and a is not ax2.lines[0]:
+                a.remove()
+        if ax2.get_legend() is not None:
+            ax2.get_legend().remove()
         sw = self.sweep
         t = sw.table
         t = t[(t["f_hz"] >= ca.BAND_HZ[0]) & (t["f_hz"] <= ca.BAND_HZ[1])]
         scale = 1e-6 if sw.param == "kc" else 1.0
-        lim = max(10.0, 1.15 * float(np.abs(t["sigma_ansys"]).max()) if len(t) else 10.0)
-        ax.set_xlim(-lim, lim)
-        ax.set_ylim(*ca.BAND_HZ)
-        ax.set_xlabel(r"real part $\sigma/2\pi$ (1/s)")
-        ax.set_ylabel("frequency (Hz)")
-        ax.set_title(f"s-plane at K_c = {self.kc / 1e6:.0f} MN/m, μ = {self.mu:.2f}", fontsize=10)
-        ax.legend(fontsize=8, loc="lower left")
         ax2.scatter(t["param"] * scale, t["sigma_ansys"], s=5, color="0.75", label="all modes")
         ep = ca.unstable_episodes(sw)
         for j, (_, e) in enumerate(ep.iterrows()):
@@ -330,16 +342,44 @@ class Explorer(W.VBox):
             lab = (f"{name}: " if name else "") + f"{e['f_at_max_hz']:.0f} Hz"
             ax2.plot(g["param"] * scale, g["sigma_ansys"], "o-", ms=4, lw=1.6,
                      color=OKABE_ITO[j % len(OKABE_ITO)], label=lab)
-        ax2.axhline(0, color="0.6", lw=0.6)
-        cur = self.kc * scale if sw.param == "kc" else self.mu
-        ax2.axvline(cur, color="k", lw=1.0, ls="--")
+        lo, hi = float(sw.values.min()) * scale, float(sw.values.max()) * scale
+        pad = 0.03 * (hi - lo)
+        ax2.set_xlim(lo - pad, hi + pad)
+        top = max(10.0, 1.1 * float(t["sigma_ansys"].max()) if len(t) else 10.0)
+        ax2.set_ylim(-top, top)
         ax2.set_xlabel(r"contact stiffness $K_c$ (MN/m)" if sw.param == "kc" else r"friction $\mu$")
-        ax2.set_ylabel(r"$\sigma/2\pi$ (1/s)")
         other = f"μ = {self.mu:.2f}" if sw.param == "kc" else f"K_c = {self.kc / 1e6:.0f} MN/m"
         ax2.set_title(f"root locus at {other} (unstable episodes, 2-11 kHz)", fontsize=10)
         if len(ep):
             ax2.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
-        self.figure.value = _png(fig)
+        self._lim = max(10.0, 1.15 * float(np.abs(t["sigma_ansys"]).max()) if len(t) else 10.0)
+
+    @book_style()
+    def _draw(self, live):
+        if getattr(self, "_ax", None) is None:
+            self._ax = self._axes()
+        ax = self._ax[0]
+        if getattr(self, "_drawn_locus", None) is not self.sweep:
+            self._draw_locus()
+            self._drawn_locus = self.sweep
+        art = self._art
+        s = self.shown
+        un = self._unstable(s)
+        art["stable"].set_offsets(np.column_stack([s.real[~un], s.imag[~un]]) / _TWO_PI)
+        art["unstable"].set_offsets(np.column_stack([s.real[un], s.imag[un]]) / _TWO_PI)
+        for txt in art["texts"]:
+            txt.remove()
+        art["texts"] = [ax.annotate(text, (self.s[i].real / _TWO_PI, self.s[i].imag / _TWO_PI),
+                                    xytext=(6, 2), textcoords="offset points", fontsize=10,
+                                    weight="bold") for i, text in self._point_letters().items()]
+        k = self.controls["mode"].value
+        sel = np.array([[self.s[k].real, self.s[k].imag]]) / _TWO_PI if k >= 0 else np.empty((0, 2))
+        art["selected"].set_offsets(sel)
+        ax.set_xlim(-self._lim, self._lim)
+        ax.set_title(f"s-plane at K_c = {self.kc / 1e6:.0f} MN/m, μ = {self.mu:.2f}", fontsize=10)
+        cur = self.kc * 1e-6 if self.sweep.param == "kc" else self.mu
+        art["cursor"].set_xdata([cur, cur])
+        self.figure.value = _png(self._fig)
 
     @book_style()
     def _draw_mode(self, live):
@@ -353,7 +393,8 @@ class Explorer(W.VBox):
         z = self.s[k]
         self._mode_f = z.imag / _TWO_PI
         v = live.mode_vector(self.kc, self.mu, z)
-        axs = fig.subplots(1, 4, gridspec_kw=dict(width_ratios=[1.25, 1, 1, 0.8]))
+        axs = fig.subplots(1, 4, gridspec_kw=dict(width_ratios=[1.25, 1, 1, 0.8], left=0.02,
+                                                  right=0.98, bottom=0.1, top=0.88, wspace=0.15))
         ch7_plots.plot_contours(live.model, v, axs=axs[:3])
         sh = live.energy_shares(v)
         axs[3].bar(list(sh), list(sh.values()), color=["0.55", OKABE_ITO[0], OKABE_ITO[1]])
