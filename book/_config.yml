@@ -30,6 +30,7 @@ sphinx:
   # book/_ext/offline_assets.py: no thebe scripts (declared twice by Jupyter Book) and no CDN scripts.
   local_extensions:
     offline_assets: _ext/
+    plotly_assets: _ext/
 
 parse:
   myst_enable_extensions:

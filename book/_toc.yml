@@ -15,6 +15,7 @@ parts:
     chapters:
       - file: beyond
       - file: convergence
+      - file: explore
   - caption: Record
     chapters:
       - file: scorecard

@@ -33,6 +33,7 @@ def run(path: Path) -> float:
         if cell.cell_type == "code" and STRIP_TAG in cell.get("metadata", {}).get("tags", []):
             cell.outputs = []
             cell.execution_count = None
+    nb.metadata.pop("widgets", None)     # live widgets' state (images): not stored
     nbformat.write(nb, path)
     return dt
 

@@ -26,8 +26,11 @@ def ex():
 
 
 def _reference(kc, mu, method):
-    s, _ = squeal.coupled_model(kc=kc, mu=mu).complex_modes(*BAND, method=method, vectors=False)
-    return _sorted(s)
+    """The model's eigenvalues in the explorer's solved band (its basis: 3 x 12 kHz), shown band."""
+    s, _ = squeal.coupled_model(kc=kc, mu=mu).complex_modes(*ca.TRACK_BAND_HZ, method=method,
+                                                             vectors=False)
+    f = s.imag / (2 * np.pi)
+    return _sorted(s[(f >= BAND[0]) & (f <= BAND[1])])
 
 
 @pytest.mark.parametrize("kc_mn, mu", [(150.0, 0.4), (420.0, 0.4), (420.0, 0.55)])

@@ -197,7 +197,8 @@ def locus_summary(sw: ca.CoupledSweep, letters: dict | None = None) -> str:
         rng = f"{fmt.format(e['p_first'] * scale)}-{fmt.format(e['p_last'] * scale)}"
         f10 = 10 * round(e["f_at_max_hz"] / 10)
         s05 = 0.5 * round(2 * e["max_sigma_ansys"])
-        lines.append(f"{name:>3}: {sym} {rng} {unit}, f = {f10:.0f} Hz, max sigma/2pi = {s05:.1f} 1/s")
+        u = f" {unit}" if unit else ""
+        lines.append(f"{name:>3}: {sym} {rng}{u}, f = {f10:.0f} Hz, max sigma/2pi = {s05:.1f} 1/s")
     fams = ", ".join((letters or {}).get(k, f"#{k}") for k in names)
     head = f"{len(ep)} unstable episodes in 2-11 kHz over {sym} (families: {fams})"
     return "\n".join([head] + lines)
