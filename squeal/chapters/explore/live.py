@@ -178,7 +178,7 @@ class LiveModel:
         self.Mr = b.reduce(self.M)
 
     def reduced_stiffness(self, kc: float, mu: float) -> np.ndarray:
-        """:math:`K_r = K_0 + K_c (K_n + \\mu K_\\mu)` (projected, dense)."""
+        r""":math:`K_r = K_0 + K_c (K_n + \mu K_\mu)` (projected, dense)."""
         return self.K0 + kc * (self.Kn + mu * self.Kmu)
 
     def eigenvalues(self, kc: float, mu: float, band_hz=SOLVE_BAND_HZ) -> np.ndarray:
