@@ -35,7 +35,8 @@ CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
 CHROMEDRIVER = shutil.which("chromedriver") or "/usr/bin/chromedriver"
 JUPYTER = Path(sys.executable).with_name("jupyter")
 LOCAL = {"127.0.0.1", "localhost"}
-OFFLINE_SCHEMES = {"data", "blob", "about", "ws"}
+# chrome:// is the fresh profile's own new-tab page (the browser's, not the lab's)
+OFFLINE_SCHEMES = {"data", "blob", "about", "chrome"}
 
 webdriver = pytest.importorskip("selenium.webdriver", reason="selenium is not installed")
 
