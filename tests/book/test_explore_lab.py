@@ -36,7 +36,7 @@ CHROMEDRIVER = shutil.which("chromedriver") or "/usr/bin/chromedriver"
 JUPYTER = Path(sys.executable).with_name("jupyter")
 LOCAL = {"127.0.0.1", "localhost"}
 # chrome:// is the fresh profile's own new-tab page (the browser's, not the lab's)
-OFFLINE_SCHEMES = {"data", "blob", "about", "chrome"}
+OFFLINE_SCHEMES = {"data", "blob", "about", "chrome", "chrome-untrusted"}
 
 webdriver = pytest.importorskip("selenium.webdriver", reason="selenium is not installed")
 
