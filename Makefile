@@ -35,12 +35,25 @@ ccx:
 	   (apt-get update -qq >/dev/null 2>&1 && apt-get install -y -qq calculix-ccx >/dev/null 2>&1)) || \
 	  echo "warning: ccx not found and calculix-ccx could not be installed; the CalculiX cross-check of Ch 4 will be skipped"
 
+# Each notebook is executed once: tools/book_notebooks.py runs the stale ones (all, the first
+# time; none when nothing they read has changed), BOOK_JOBS (2) at a time, into the Jupyter
+# cache book/_build/.jupyter_cache; jupyter-book (execute_notebooks: cache) renders those
+# outputs, and make test compares the stored checked cells with the same execution.
+BOOK_JOBS ?= 2
+TEST_JOBS ?= 2
+
 book: $(STAMP) ccx
+	$(BIN)/python tools/book_notebooks.py --jobs $(BOOK_JOBS)
 	$(BIN)/jupyter-book build book --warningiserror --keep-going
 	@echo "book written to book/_build/html/index.html"
 
+# The stale notebooks executed into the cache as for make book (none after make book), then the
+# test files in parallel on TEST_JOBS processes (pytest-xdist, whole files per process);
+# tests/book/test_notebook_outputs.py compares the stored checked cells with that execution
+# (run on its own without a current cache, it executes the notebooks itself).
 test: $(STAMP)
-	$(BIN)/python -m pytest --doctest-modules squeal --nbval-lax tests book
+	$(BIN)/python tools/book_notebooks.py --jobs $(BOOK_JOBS)
+	$(BIN)/python -m pytest -n $(TEST_JOBS) --dist loadfile --doctest-modules squeal tests
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/run.py

@@ -8,8 +8,11 @@ exclude_patterns: ["_build", "**.ipynb_checkpoints"]
 bibtex_bibfiles:
   - references.bib
 
+# make book first executes the stale notebooks into the cache (tools/book_notebooks.py: one
+# execution, shared with make test); here the cached outputs are rendered (a notebook missing
+# from the cache is executed by myst-nb itself).
 execute:
-  execute_notebooks: force
+  execute_notebooks: cache
   timeout: 600
   allow_errors: false
   stderr_output: show

@@ -1,0 +1,168 @@
+"""Execute the book's notebooks once, in parallel, into the Jupyter cache the book build reads.
+
+Usage: python tools/book_notebooks.py [--jobs N] [--force] [book/<nb>.ipynb ...]
+
+One execution serves both README commands:
+
+* ``make book`` runs this script, then ``jupyter-book build`` with
+  ``execute_notebooks: cache`` (``book/_config.yml``). myst-nb matches every notebook to its
+  record in ``book/_build/.jupyter_cache`` (by the hash jupyter-cache takes of the code
+  cells and the kernel spec) and renders the cached outputs instead of executing again.
+* ``make test`` runs ``tests/book/test_notebook_outputs.py``: for every notebook it takes
+  the cached execution when it is *current* (see below) and otherwise executes the
+  notebook itself (without writing the cache), then compares the outputs of the checked
+  cells (tag ``nbval-check-output``) with the stored ones by nbval's own comparison.
+
+A cache record is *current* when the record's ``squeal_stamp`` (written here) equals
+:func:`stamp` now: a SHA-256 over the bytes of every file the notebooks can read (the
+package ``squeal/``, ``data/``, ``environment.txt``, ``pyproject.toml``, this script; the
+notebooks read no other file), the Python version, the BLAS-thread variables and where
+``ccx`` (CalculiX, the Ch 4 cross-check) is found. The notebook's own code cells are in the
+cache's hash key. So a change of code, data, pins or notebook makes the record stale; this
+script then executes the notebook again and replaces the record, before the book is
+rendered. The book therefore shows what the code computes now, and the test compares the
+stored checked outputs with what the code computes now.
+
+Execution is jupyter-cache's (the function myst-nb itself calls): the kernel runs in
+``book/`` with the book's timeout and no errors allowed, one BLAS thread per kernel
+(``OPENBLAS_NUM_THREADS=1`` etc., set here if unset), ``--jobs`` notebooks at a time
+(default 2), the longest first (by the last recorded run time, else the file size).
+"""
+
+import argparse
+import hashlib
+import os
+import shutil
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from pathlib import Path
+
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
+import nbformat  # noqa: E402
+import yaml  # noqa: E402
+from jupyter_cache import get_cache  # noqa: E402
+from jupyter_cache.base import CacheBundleIn  # noqa: E402
+from jupyter_cache.executors.utils import single_nb_execution  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+BOOK = ROOT / "book"
+CACHE = BOOK / "_build" / ".jupyter_cache"  # myst-nb's default: <outdir>/../.jupyter_cache
+STAMP_KEY = "squeal_stamp"
+_SKIP_PARTS = {"_build", "__pycache__", ".ipynb_checkpoints", ".pytest_cache"}
+
+
+def _config():
+    return yaml.safe_load((BOOK / "_config.yml").read_text()).get("execute", {})
+
+
+def notebooks():
+    """The book's notebooks (``book/*.ipynb``), sorted by name."""
+    return sorted(BOOK.glob("*.ipynb"))
+
+
+def _files():
+    yield from (ROOT / f for f in ("environment.txt", "pyproject.toml"))
+    yield Path(__file__).resolve()
+    for top in (ROOT / "squeal", ROOT / "data"):
+        for p in sorted(top.rglob("*")):
+            if p.is_file() and not _SKIP_PARTS & set(p.relative_to(ROOT).parts) and p.suffix != ".pyc":
+                yield p
+
+
+def stamp() -> str:
+    """SHA-256 of everything besides a notebook's code cells that its outputs depend on."""
+    h = hashlib.sha256()
+    for p in _files():
+        if p.exists():
+            h.update(p.relative_to(ROOT).as_posix().encode() + b"\0" + hashlib.sha256(p.read_bytes()).digest())
+    env = [sys.version, str(shutil.which("ccx"))] + [f"{v}={os.environ.get(v)}" for v in
+                                                     ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")]
+    h.update("\0".join(env).encode())
+    return h.hexdigest()
+
+
+def current_execution(path: Path, cache=None, tree_stamp: str | None = None):
+    """The cached executed notebook of ``path`` if it is current, else None."""
+    if not CACHE.exists() and cache is None:
+        return None
+    cache = cache or get_cache(str(CACHE))
+    nb = nbformat.read(path, as_version=4)
+    try:
+        record = cache.match_cache_notebook(nb)
+    except KeyError:
+        return None
+    if record.data.get(STAMP_KEY) != (tree_stamp or stamp()):
+        return None
+    try:
+        return cache.get_cache_bundle(record.pk).nb
+    except KeyError:
+        return None
+
+
+def execute(path: Path):
+    """Execute one notebook as myst-nb would (in ``book/``, the book's timeout, no errors allowed).
+
+    Returns
+    -------
+    tuple
+        ``(executed notebook, seconds, error text or None)``.
+    """
+    cfg = _config()
+    nb = nbformat.read(path, as_version=4)
+    result = single_nb_execution(nb, cwd=str(path.parent), timeout=cfg.get("timeout", 30),
+                                 allow_errors=bool(cfg.get("allow_errors", False)), meta_override=True)
+    return result.nb, result.time, (result.exc_string if result.err is not None else None)
+
+
+def _expected_seconds(cache, path):
+    try:
+        rec = cache.match_cache_notebook(nbformat.read(path, as_version=4))
+        return float(rec.data.get("execution_seconds", 0.0))
+    except KeyError:
+        return path.stat().st_size / 1e5
+
+
+def run(paths=None, jobs: int = 2, force: bool = False, out=sys.stdout) -> int:
+    """Execute every stale notebook of ``paths`` into the cache; returns the number that failed."""
+    CACHE.parent.mkdir(parents=True, exist_ok=True)
+    cache = get_cache(str(CACHE))
+    tree = stamp()
+    paths = [Path(p).resolve() for p in (paths or notebooks())]
+    todo = [p for p in paths if force or current_execution(p, cache, tree) is None]
+    print(f"notebooks: {len(paths) - len(todo)} of {len(paths)} current in the cache, "
+          f"executing {len(todo)} on {jobs} processes", file=out, flush=True)
+    todo.sort(key=lambda p: -_expected_seconds(cache, p))
+    failed, t0 = 0, time.perf_counter()
+    with ProcessPoolExecutor(max_workers=max(1, jobs)) as pool:
+        futures = {pool.submit(execute, p): p for p in todo}
+        for fut in as_completed(futures):
+            p = futures[fut]
+            nb, seconds, err = fut.result()
+            if err is not None:
+                failed += 1
+                print(f"{p.name}: FAILED after {seconds:.1f} s\n{err}", file=out, flush=True)
+                continue
+            cache.cache_notebook_bundle(
+                CacheBundleIn(nb, str(p), data={"execution_seconds": seconds, STAMP_KEY: tree}),
+                check_validity=False, overwrite=True)
+            print(f"{p.name}: executed in {seconds:.1f} s", file=out, flush=True)
+    if todo:
+        print(f"notebooks executed in {time.perf_counter() - t0:.1f} s wall", file=out, flush=True)
+    return failed
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("notebooks", nargs="*", help="notebooks (default: every book/*.ipynb)")
+    ap.add_argument("--jobs", "-j", type=int, default=int(os.environ.get("BOOK_JOBS", 2)),
+                    help="notebooks executed at once (default 2, or $BOOK_JOBS)")
+    ap.add_argument("--force", action="store_true", help="execute even the current ones")
+    args = ap.parse_args(argv)
+    return 1 if run(args.notebooks, jobs=args.jobs, force=args.force) else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
