@@ -16,9 +16,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 import scipy.sparse as sp
+from click.testing import CliRunner
 
 import squeal
 import squeal.io.data as data
+from squeal.cli.app import cli
+from squeal.fe.mesh import box_brick_mesh
 from squeal.io import checks
 from squeal.io.data import MalformedTableError, ModifiedDataError
 from squeal.solve.lcp import ContactError
@@ -51,9 +54,10 @@ add("disc_model", "type", lambda: d(n_segments=60.0), TypeError, r"n_segments mu
 add("disc_model", "range", lambda: d(n_segments=4), ValueError, r"n_segments must be an integer in \[8, inf\], got 4")
 add("disc_model", "huge mesh", lambda: d(n_segments=2000), ValueError,
     r"n_segments=2000 .*aspect ratio 49.* above 20")
-if checks.available_memory_bytes() < 36e9 / 0.8:     # the project machines (24 GiB): refused for memory
+if checks.available_memory_bytes() < 73.6e9 / 0.8:   # the project machines (24 GiB): refused for memory
     add("disc_model", "huge mesh", lambda: d(n_segments=100_000), MemoryError,
-        r"n_segments: a disc of 100000 x 6 nodes would need about 36 GB .*memory free")
+        r"n_segments: a disc of 100000 x 6 nodes \(3600000 DOFs, shell mesh\) would need about 73.6 GB at its "
+        r"peak \(54.9 GB of it the sparse factorisations\), more than 0.8 of the .* GB of memory free")
 else:                                                 # a bigger machine: still refused, for its shape
     add("disc_model", "huge mesh", lambda: d(n_segments=100_000), ValueError, r"aspect ratio 2\.46e\+03")
 add("disc_model", "huge mesh", lambda: d(n_segments=10**9, allow_extreme=True), MemoryError, r"would need about")
@@ -182,6 +186,30 @@ add("thesis_pad_contact", "zero", lambda: tp(friction_modulus_pa=0.0), ValueErro
 
 # ----------------------------------------------------------------------------- piston_area
 add("piston_area", "option", lambda: squeal.piston_area(10.0), TypeError, r"takes 0 positional arguments")
+
+# ----------------------------------------------------------------------------- memory and point guards
+add("box_brick_mesh", "huge mesh", lambda: box_brick_mesh(0.3, 0.3, 0.3, 300, 300, 300, E=2e11, nu=0.3,
+                                                          rho=7800.0), MemoryError,
+    r"nx, ny, nz: a brick mesh of 300 x 300 x 300 elements \(81812703 DOFs, solid mesh\) would need about "
+    r"6\.6e\+04 GB at its peak \(.* GB of it the sparse factorisations\)")
+add("box_brick_mesh", "huge mesh", lambda: box_brick_mesh(0.3, 0.3, 0.03, 10**4, 10**4, 10, E=2e11, nu=0.3,
+                                                          rho=7800.0), MemoryError, r"nx, ny, nz: .*would need about")
+add("sweep", "too many points", lambda: squeal.sweep(lambda p: (K2, np.eye(2)), range(1_000_000)), ValueError,
+    r"values: 1000000 points, more than the 100000 a sweep or table accepts")
+add("checks.points_guard", "too many points", lambda: checks.points_guard("pressure", 10**6), ValueError,
+    r"pressure: 1000000 points, more than the 100000")
+add("model_memory_guard", "huge model", lambda: checks.model_memory_guard("n", 10**6, "solid", available=24e9),
+    MemoryError, r"n: the model \(1000000 DOFs, solid mesh\) would need about 189 GB at its peak")
+
+
+def test_cli_refuses_a_million_point_table():
+    """``squeal stiffness --pressure 1:10:1000000`` ends at once with exit 2, naming the option and the limit."""
+    t0 = time.perf_counter()
+    r = CliRunner().invoke(cli, ["stiffness", "--pressure", "1:10:1000000"])
+    assert time.perf_counter() - t0 < LIMIT_S
+    assert r.exit_code == 2, r.output
+    assert re.search(r"COUNT = 1000000 points, more than the 100000 a sweep or table accepts", r.output), r.output
+
 
 # ----------------------------------------------------------------------------- thesis_contact_stiffness
 tk = squeal.thesis_contact_stiffness

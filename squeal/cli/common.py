@@ -18,6 +18,7 @@ import pandas as pd
 from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
+from squeal.io import checks
 from squeal.solve.lcp import ContactError
 
 __all__ = ["OneLineGroup", "package_errors", "Band", "Values", "write_table", "progress_bar",
@@ -119,11 +120,18 @@ class Values(click.ParamType):
                 self.fail(f"{value!r}: COUNT in START:STOP:COUNT must be an integer", param, ctx)
             if count < 1:
                 self.fail(f"{value!r}: COUNT in START:STOP:COUNT must be >= 1", param, ctx)
+            if count > checks.MAX_POINTS:
+                self.fail(f"{value!r}: COUNT = {count} points, more than the {checks.MAX_POINTS} a sweep or "
+                          "table accepts; use a smaller COUNT", param, ctx)
             lo, hi = _number(a, param, ctx, self.unit), _number(b, param, ctx, self.unit)
             return np.linspace(lo, hi, count) if count > 1 else np.array([lo])
         if ":" in text:
             self.fail(f"{value!r}: give one value, A,B,C or START:STOP:COUNT ({self.unit})", param, ctx)
-        return np.array([_number(p, param, ctx, self.unit) for p in text.split(",")])
+        parts = text.split(",")
+        if len(parts) > checks.MAX_POINTS:
+            self.fail(f"{len(parts)} values, more than the {checks.MAX_POINTS} a sweep or table accepts",
+                      param, ctx)
+        return np.array([_number(p, param, ctx, self.unit) for p in parts])
 
 
 def write_table(df: pd.DataFrame, output, float_format="%.10g"):

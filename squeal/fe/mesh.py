@@ -33,6 +33,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from squeal.io import checks
+
 __all__ = [
     "ELEMENT_KINDS",
     "ElementBlock",
@@ -312,6 +314,9 @@ def box_brick_mesh(lx, ly, lz, nx, ny, nz, *, E, nu, rho, origin=(0.0, 0.0, 0.0)
     """
     if min(nx, ny, nz) < 1 or min(lx, ly, lz) <= 0:
         raise ValueError("lx, ly, lz, nx, ny, nz: sizes > 0 and counts >= 1")
+    # peak of building and solving the solid, fill-in included (benchmarks/bench_memory.py)
+    checks.model_memory_guard("nx, ny, nz", 3 * (nx + 1) * (ny + 1) * (nz + 1), "solid",
+                              what=f"a brick mesh of {nx} x {ny} x {nz} elements")
     x = np.linspace(0, lx, nx + 1)
     y = np.linspace(0, ly, ny + 1)
     z = np.linspace(0, lz, nz + 1)

@@ -255,9 +255,12 @@ def sweep(build_system: Callable, values: Sequence, *, kind="system", fmin_hz=0.
         raise TypeError(f"build_system must be callable (value -> (K, M) or (s, V)), got {build_system!r}")
     if isinstance(values, (str, bytes)) or not hasattr(values, "__iter__"):
         raise TypeError(f"values must be a sequence of parameter values, got {values!r}")
+    if hasattr(values, "__len__"):
+        checks.points_guard("values", len(values))   # before a generator or range is listed
     values = list(values)
     if not values:
         raise ValueError("values must not be empty")
+    checks.points_guard("values", len(values))
     checks.choice("kind", kind, ("system", "modes"))
     if kind == "system":   # a bad band would fail every point: refuse it before the sweep
         if fmax_hz is None:

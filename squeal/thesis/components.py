@@ -105,9 +105,6 @@ def _poisson(nu):
     return float(checks.quantity("poisson", "nu (Poisson ratio)", nu, allow_extreme=True))
 
 
-#: Peak memory of a disc model per DOF (build + band solve), bytes: measured 8.3-10.0 kB for
-#: 8 250-33 000 DOFs (benchmarks/bench_disc_memory.py).
-_DISC_BYTES_PER_DOF = 10_000
 #: Largest shell aspect ratio (radial / circumferential element length) accepted without
 #: ``allow_extreme``: the common FE element-shape warning limit (ANSYS SHAPE: 20).  Past it the
 #: mesh is refined in one direction only: 2000 segments on the deck radii (ratio 49) makes the
@@ -118,8 +115,9 @@ _MAX_ASPECT = 20.0
 def _check_disc_size(radii_m, n_segments, allow_extreme):
     """Memory guard and element-shape check of a disc mesh, before it is built."""
     r = disc_radii_m() if radii_m is None else np.sort(np.atleast_1d(np.asarray(radii_m, float)))
-    checks.memory_guard("n_segments", n_segments * r.size * 6, _DISC_BYTES_PER_DOF,
-                        what=f"a disc of {n_segments} x {r.size} nodes")
+    # peak of build + band solve, the factorisations' fill included (benchmarks/bench_memory.py)
+    checks.model_memory_guard("n_segments", n_segments * r.size * 6, "shell",
+                              what=f"a disc of {n_segments} x {r.size} nodes")
     if allow_extreme or r.size < 2:
         return
     dr, ds = np.diff(r), 2 * np.pi * r[:-1] / n_segments
@@ -514,7 +512,8 @@ def disc_model(radii_m=None, thickness_m=None, n_segments: int = 60, E_pa=None, 
         n_segments < 8, an unknown inner_edge, an implausible value (unit
         slip) or element aspect ratio without ``allow_extreme``.
     MemoryError
-        If the estimated memory (10 kB per DOF) exceeds 80 % of the memory free.
+        If the estimated peak memory (:func:`squeal.io.checks.model_memory_bytes`, a shell
+        mesh, the sparse factorisations' fill-in included) exceeds 80 % of the memory free.
 
     Examples
     --------
