@@ -191,7 +191,7 @@ add("piston_area", "option", lambda: squeal.piston_area(10.0), TypeError, r"take
 add("box_brick_mesh", "huge mesh", lambda: box_brick_mesh(0.3, 0.3, 0.3, 300, 300, 300, E=2e11, nu=0.3,
                                                           rho=7800.0), MemoryError,
     r"nx, ny, nz: a brick mesh of 300 x 300 x 300 elements \(81812703 DOFs, solid mesh\) would need about "
-    r"6\.6e\+04 GB at its peak \(.* GB of it the sparse factorisations\)")
+    r"8\.56e\+04 GB at its peak \(.* GB of it the sparse factorisations\)")
 add("box_brick_mesh", "huge mesh", lambda: box_brick_mesh(0.3, 0.3, 0.03, 10**4, 10**4, 10, E=2e11, nu=0.3,
                                                           rho=7800.0), MemoryError, r"nx, ny, nz: .*would need about")
 add("sweep", "too many points", lambda: squeal.sweep(lambda p: (K2, np.eye(2)), range(1_000_000)), ValueError,
@@ -199,7 +199,7 @@ add("sweep", "too many points", lambda: squeal.sweep(lambda p: (K2, np.eye(2)), 
 add("checks.points_guard", "too many points", lambda: checks.points_guard("pressure", 10**6), ValueError,
     r"pressure: 1000000 points, more than the 100000")
 add("model_memory_guard", "huge model", lambda: checks.model_memory_guard("n", 10**6, "solid", available=24e9),
-    MemoryError, r"n: the model \(1000000 DOFs, solid mesh\) would need about 189 GB at its peak")
+    MemoryError, r"n: the model \(1000000 DOFs, solid mesh\) would need about 244 GB at its peak")
 
 
 def test_cli_refuses_a_million_point_table():

@@ -453,10 +453,11 @@ def memory_guard(name, n_dof, bytes_per_dof, *, what="the model", fraction=0.8, 
 # SuperLU factors (L + U, symmetric mode, minimum degree on A + A^T) per n log2 n on a shell
 # mesh or per n^(4/3) on a solid one; measured: shell discs 4.9 (the deck's radii, n_segments
 # 250-1000: a strip, fill nearly linear) to 13.6 (the disc refined x8 both ways, 58 560 DOF);
-# solid plates (box_brick_mesh, 16 x 16 x 4 to 32 x 32 x 8 elements, 4 080-29 700 DOF) 29-37.
+# solid plates (box_brick_mesh, 16 x 16 x 4 to 32 x 32 x 8 elements, 4 080-28 512 DOF) 29-48
+# (growing faster than n^(4/3) there: minimum degree is not nested dissection).
 # The upper values are used (an estimate that errs high by at most 2.8x on strip discs). BASE:
 # the rest of the peak per DOF (matrices, element work arrays, mode and Lanczos vectors).
-_FILL = {"shell": 14.0, "solid": 37.0}
+_FILL = {"shell": 14.0, "solid": 48.0}
 _BASE = {"shell": 5200.0, "solid": 4000.0}
 #: Bytes per stored factor entry at the peak: 8-byte value, SuperLU's indices and its work
 #: arrays grown during the factorisation (measured peak / entries: 25 per factorisation).
@@ -509,7 +510,7 @@ def model_memory_guard(name, n_dof, kind="shell", *, what="the model", largest_c
     >>> model_memory_guard("n", 250_000, "solid", available=1e9)
     Traceback (most recent call last):
     ...
-    MemoryError: n: the model (250000 DOFs, solid mesh) would need about 30.1 GB at its peak (29.1 GB of it the sparse factorisations), more than 0.8 of the 1 GB of memory free; choose a smaller n
+    MemoryError: n: the model (250000 DOFs, solid mesh) would need about 38.8 GB at its peak (37.8 GB of it the sparse factorisations), more than 0.8 of the 1 GB of memory free; choose a smaller n
     """
     n = int(n_dof)
     est = model_memory_bytes(n, kind, largest_component=largest_component)
