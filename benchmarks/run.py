@@ -13,6 +13,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import pandas as pd  # noqa: E402
+from bench_basis import main as bench_basis_main  # noqa: E402
 from bench_coupled import bench_coupled  # noqa: E402
 from bench_modal import bench_modal  # noqa: E402
 from bench_scale import bench_scale, print_scale  # noqa: E402
@@ -31,3 +32,5 @@ if __name__ == "__main__":
     print(bench_coupled())
     print("\n== speed at scale: refined coupled model, DOF vs time (issue 13 section 5) ==")
     print_scale(*bench_scale())
+    print("\n== the 68 k-DOF model: basis by block Lanczos vs ARPACK, factorisations side by side ==")
+    bench_basis_main([])
