@@ -96,6 +96,38 @@ class _Call:
         return worker(value)
 
 
+class _Batch:
+    """Picklable task of a pool sweep: the worker applied to a batch of values.
+
+    A process pool pickles the task with its arguments for every submission: submitted per
+    point, the worker (the model, its basis, the reduced family) went to the pool once per
+    point. In batches it goes once per batch, :data:`BATCHES_PER_WORKER` per worker process.
+    """
+
+    def __init__(self, worker):
+        self.worker = worker
+
+    def __call__(self, values):
+        return [self.worker(v) for v in values]
+
+
+#: Batches per pool worker: few enough that the shared data is sent about once per worker,
+#: enough to even out unequal points.
+BATCHES_PER_WORKER = 2
+
+
+def _pool_size(ex) -> int:
+    """Worker count of a concurrent.futures pool (its ``_max_workers``), else 4."""
+    n = getattr(ex, "_max_workers", None)
+    return int(n) if isinstance(n, int) and n > 0 else 4
+
+
+def _batches(n, workers):
+    """Contiguous index batches of ``range(n)``, ``BATCHES_PER_WORKER * workers`` at most."""
+    k = max(1, min(n, BATCHES_PER_WORKER * workers))
+    return [b for b in np.array_split(np.arange(n), k) if b.size]
+
+
 def _is_client(obj) -> bool:
     """A dask ``distributed.Client`` (duck-typed: no dask import in the package)."""
     return callable(getattr(obj, "scatter", None)) and callable(getattr(obj, "get_executor", None))
@@ -134,8 +166,11 @@ def _failure(e) -> tuple:
     return ("error", f"{type(e).__name__}: {e}")
 
 
-def _collect(futures, report, timeout, t0):
-    """Results of ``futures`` in order; failures and points unfinished at ``timeout`` as errors."""
+def _collect(futures, report, timeout, t0, weights=None):
+    """Results of ``futures`` in order; failures and points unfinished at ``timeout`` as errors.
+
+    ``weights[i]``: points carried by future i (a batch); ``report`` gets the points done.
+    """
     raw = [None] * len(futures)
     index = {f: i for i, f in enumerate(futures)}
     pending = set(futures)
@@ -164,7 +199,7 @@ def _collect(futures, report, timeout, t0):
                 if isinstance(e, (KeyboardInterrupt, SystemExit)):
                     raise
                 raw[index[f]] = _failure(e)
-            done_count += 1
+            done_count += 1 if weights is None else weights[index[f]]
             report(done_count)
     return raw
 
@@ -290,9 +325,20 @@ def sweep(build_system: Callable, values: Sequence, *, kind="system", fmin_hz=0.
             # one copy of the solver per worker (a dask replica survives a lost worker)
             task, first = _Call(), client.scatter(worker, broadcast=True, hash=False)
             futures = [ex.submit(task, first, v) for v in values]
+            raw = _collect(futures, report, timeout, t0)
+        elif not isinstance(ex, cf.ProcessPoolExecutor):
+            # threads or a custom executor: nothing is pickled, one task per point
+            raw = _collect([ex.submit(worker, v) for v in values], report, timeout, t0)
         else:
-            futures = [ex.submit(worker, v) for v in values]
-        raw = _collect(futures, report, timeout, t0)
+            batches = _batches(n, _pool_size(ex))
+            task = _Batch(worker)
+            futures = [ex.submit(task, [values[i] for i in b]) for b in batches]
+            got = _collect(futures, report, timeout, t0, weights=[b.size for b in batches])
+            raw = [None] * n
+            for b, r in zip(batches, got):
+                rows = r if isinstance(r, list) else [r] * b.size   # a failed batch: each point
+                for i, row in zip(b, rows):
+                    raw[i] = row
 
     modes, err_rows = [], []
     for i, (v, r) in enumerate(zip(values, raw)):

@@ -154,3 +154,27 @@ def _exit_at_half(p):
 def test_bad_arguments(kwargs, exc, match):
     with pytest.raises(exc, match=match):
         sweep(_system, VALUES, **kwargs)
+
+
+class _CountedSystem:
+    """A build_system that counts how often it is pickled (in this process, on submission)."""
+
+    pickled = 0
+
+    def __call__(self, p):
+        return _system(p)
+
+    def __getstate__(self):
+        type(self).pickled += 1
+        return {}
+
+
+def test_process_pool_gets_the_points_in_batches():
+    """The shared worker is pickled once per batch (2 per process), not once per point; same results."""
+    values = list(np.linspace(0.0, 1.2, 40))
+    ref = sweep(_system, values)
+    _CountedSystem.pickled = 0
+    with ProcessPoolExecutor(2) as ex:
+        r = sweep(_CountedSystem(), values, executor=ex)
+    assert _CountedSystem.pickled <= 4
+    pd.testing.assert_frame_equal(r.table, ref.table)
