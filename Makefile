@@ -1,7 +1,8 @@
 # The two commands of the README:
 #   make book   build the HTML book (executes every notebook) -> book/_build/html/index.html
-#   make test   unit + verification tests, and nbval re-executing every notebook; with a built
-#               book and chromium + chromedriver, also the browser test of every page
+#   make test   unit + verification tests, and every notebook's checked cells against the current
+#               execution (nbval's comparison; executed first if not current); with a built book
+#               and chromium + chromedriver, also the browser test of every page
 # Both create the virtual environment .venv from environment.txt first if needed.
 #   make lab    open the chapter notebooks in JupyterLab (interactive use)
 
