@@ -46,6 +46,8 @@ __all__ = [
     "reading",
     "variant_options",
     "reading_metrics",
+    "reading_families",
+    "variant_jobs",
     "disc_splits",
     "readings_study",
     "thesis_row",
@@ -178,7 +180,7 @@ def _families(opts: dict, ks_mn: float) -> dict:
         else:
             e = ep.iloc[j]
             out[m] = (float(e["p_first"]) / 1e6, float(e["p_last"]) / 1e6,
-                      float(e["max_sigma_ansys"]))
+                      float(e["max_sigma_ansys"]), float(e["f_first_hz"]), float(e["f_last_hz"]))
     out["n_significant"] = int(np.sum(ep["max_sigma_ansys"] >= pm.SIGNIFICANT_SIGMA_ANSYS))
     out["re_max"] = float(ep["max_sigma_ansys"].max()) if len(ep) else 0.0
     return out
@@ -194,6 +196,26 @@ def _min_critical_mu(opts: dict, kc: float = 300e6) -> float:
     return float(np.min(p))
 
 
+def reading_families(options) -> dict:
+    """The K_c-sweep part of :func:`reading_metrics` alone (no friction sweep; a picklable job).
+
+    Returns
+    -------
+    dict
+        ``ks24``, ``ks2.4``, ``ks240``: ``{letter: (kc_first, kc_last, max sigma/2pi,
+        f_first_hz, f_last_hz) or None, 'n_significant': int, 're_max': float}`` (K_c in
+        MN/m); ``error``: '' or the failure.
+    """
+    opts = dict(options)
+    out = {"error": ""}
+    try:
+        for ks in (24.0, 2.4, 240.0):
+            out[f"ks{ks:g}"] = _families(opts, ks)
+    except Exception as exc:  # reported, never dropped
+        out["error"] = f"{type(exc).__name__}: {exc}"
+    return out
+
+
 def reading_metrics(options) -> dict:
     """The study's numbers for one set of coupled-model options (a picklable job).
 
@@ -204,16 +226,14 @@ def reading_metrics(options) -> dict:
     Returns
     -------
     dict
-        ``ks24``, ``ks2.4``, ``ks240``: ``{letter: (kc_first, kc_last, max sigma/2pi) or None,
-        'n_significant': int}``; ``mu_crit_min``: smallest critical mu at 300 MN/m;
+        :func:`reading_families` and ``mu_crit_min``: smallest critical mu at 300 MN/m;
         ``error``: '' or the failure.
     """
-    opts = dict(options)
-    out = {"error": ""}
+    out = reading_families(options)
+    if out["error"]:
+        return out
     try:
-        for ks in (24.0, 2.4, 240.0):
-            out[f"ks{ks:g}"] = _families(opts, ks)
-        out["mu_crit_min"] = _min_critical_mu(opts)
+        out["mu_crit_min"] = _min_critical_mu(dict(options))
     except Exception as exc:  # reported in the table, never dropped
         out["error"] = f"{type(exc).__name__}: {exc}"
     return out
@@ -282,6 +302,26 @@ def thesis_row() -> dict:
     return row
 
 
+def variant_jobs(keys=None) -> list:
+    """``[(reading key, role, coupled-model options)]`` of the study: the primary model first.
+
+    One job per reading of ``keys`` (default all) that is a coupled-model option (role
+    ``'variant'``), preceded by its ``'context'`` job where it has a context.
+    """
+    keys = [r.key for r in READINGS] if keys is None else list(keys)
+    for k in keys:
+        reading(k)
+    jobs = [("primary", "primary", variant_options(None))]
+    for k in keys:
+        r = reading(k)
+        if r.option == "slot_r_min_m":
+            continue
+        if r.context:
+            jobs.append((k, "context", dict(variant_options(None), **r.context)))
+        jobs.append((k, "variant", variant_options(k)))
+    return jobs
+
+
 def readings_study(executor=None, keys=None) -> pd.DataFrame:
     """The effect of each reading alone on the verdict numbers (one row per model).
 
@@ -308,17 +348,7 @@ def readings_study(executor=None, keys=None) -> pd.DataFrame:
         ``split_6d_<n>slots_hz``, ``error``.
     """
     keys = [r.key for r in READINGS] if keys is None else list(keys)
-    for k in keys:
-        reading(k)
-    jobs = [("primary", "primary", variant_options(None))]
-    for k in keys:
-        r = reading(k)
-        if r.option == "slot_r_min_m":
-            continue
-        if r.context:
-            ctx = dict(variant_options(None), **r.context)
-            jobs.append((k, "context", ctx))
-        jobs.append((k, "variant", variant_options(k)))
+    jobs = variant_jobs(keys)
     items = [tuple(sorted(o.items())) for _, _, o in jobs]
     if executor is None:
         results = [reading_metrics(i) for i in items]

@@ -19,6 +19,7 @@ from squeal.chapters.ch4 import tables as ch4_tables
 from squeal.chapters.ch5 import tables as ch5_tables
 from squeal.chapters.ch6 import tables as ch6_tables
 from squeal.chapters.ch7 import tables as ch7_tables
+from squeal.chapters.ch8 import studies as ch8_studies
 from squeal.chapters.ch8 import tables as ch8_tables
 from squeal.validation.tolerances import STATUSES
 
@@ -36,8 +37,11 @@ CHAPTERS = {
 STAND_IN_COLUMN = "stand-in (not counted)"
 
 
-def chapter_tables(chapter: int) -> dict:
+def chapter_tables(chapter: int, executor=None) -> dict:
     """``{name: ComparisonTable}`` of one chapter (4 to 8), each with ``.frame()``.
+
+    ``executor`` (chapter 8 only) runs the study cases over it
+    (:func:`squeal.chapters.ch8.studies.run_cases`); otherwise they run in this process.
 
     Examples
     --------
@@ -47,6 +51,8 @@ def chapter_tables(chapter: int) -> dict:
     """
     if chapter not in CHAPTERS:
         raise ValueError(f"chapter must be one of {sorted(CHAPTERS)}, got {chapter!r}")
+    if chapter == 8 and executor is not None:
+        return ch8_tables.all_tables(ch8_studies.run_cases(ch8_studies.study_cases(), executor=executor))
     return CHAPTERS[chapter][1].all_tables()
 
 
@@ -60,26 +66,34 @@ def chapter_counts(tables: dict) -> dict:
     return counts
 
 
-def scorecard() -> pd.DataFrame:
-    """One row per replicated chapter: number of published items per status, and the stand-ins."""
+def scorecard(tables: dict | None = None) -> pd.DataFrame:
+    """One row per replicated chapter: number of published items per status, and the stand-ins.
+
+    ``tables``: ``{chapter: {name: ComparisonTable}}`` already computed (default: computed here).
+    """
     rows = []
     for ch, (title, _) in CHAPTERS.items():
-        tables = chapter_tables(ch)
-        if not tables:
+        tables_ch = chapter_tables(ch) if tables is None else tables[ch]
+        if not tables_ch:
             continue
-        counts = chapter_counts(tables)
+        counts = chapter_counts(tables_ch)
         rows.append({"chapter": ch, "title": title, "items": sum(counts[s] for s in STATUSES), **counts})
     return pd.DataFrame(rows)
 
 
-def markdown_summary(card: pd.DataFrame | None = None) -> str:
-    """The scorecard as the Markdown table the README carries."""
+def markdown_summary(card: pd.DataFrame | None = None, causes: pd.DataFrame | None = None) -> str:
+    """The scorecard as the Markdown table the README carries.
+
+    ``causes``: the ``differs`` rows per chapter and cause
+    (:func:`squeal.chapters.causes.cause_counts`), appended as one column per cause.
+    """
     card = scorecard() if card is None else card
     cols = (*STATUSES, STAND_IN_COLUMN)
-    head = "| chapter | what | items | " + " | ".join(cols) + " |"
-    sep = "|---|---|---|" + "---|" * len(cols)
+    extra = [] if causes is None else list(causes.columns)
+    head = "| chapter | what | items | " + " | ".join(cols) + " |" + "".join(f" differs: {c} |" for c in extra)
+    sep = "|---|---|---|" + "---|" * (len(cols) + len(extra))
     lines = [head, sep]
     for _, r in card.iterrows():
-        lines.append(f"| {r.chapter} | {r.title} | {r['items']} | "
-                     + " | ".join(str(r[s]) for s in cols) + " |")
+        cells = [str(r[s]) for s in cols] + [str(int(causes.loc[r.chapter, c])) for c in extra]
+        lines.append(f"| {r.chapter} | {r.title} | {r['items']} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
