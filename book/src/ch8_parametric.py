@@ -69,6 +69,7 @@ from squeal import declared_deviations, published
 from squeal.chapters.ch8 import plots as pp
 from squeal.chapters.ch8 import studies as pm
 from squeal.chapters.ch8 import tables as pt
+from squeal.chapters.ch8 import verdicts as pv
 
 pd.set_option("display.precision", 1)
 pd.set_option("display.width", 140)
@@ -120,7 +121,9 @@ cases = pm.study_cases()
 print(len(cases), "cases:", ", ".join(c.name for c in cases))
 t0 = time.perf_counter()
 with ProcessPoolExecutor(max_workers=2) as ex:
+    mesh_future = pv.submit_mesh_verdicts(ex)  # the Convergence page's mesh verdicts, beside the cases
     res = pm.run_cases(cases, executor=ex)
+    mesh = mesh_future.result()
 wall = time.perf_counter() - t0
 print(f"wall time {wall:.0f} s on 2 processes; CPU time of the cases {sum(r.seconds for r in res.values()):.0f} s")
 
@@ -161,6 +164,16 @@ thesis_parameters_note()
 
 # %% tags=["nbval-check-output"]
 tables["setup"]
+
+# %% [markdown]
+# The Chapter 8 studies discuss the Chapter 7 modes by their Table 7.1 letters (C–F in §8.4
+# and §8.5). Each family's *mesh verdict* from the {doc}`convergence` page — whether it
+# survives refining the disc and the pads — goes with it: a family that is an artefact of
+# the coarse mesh, or not settled by refinement, is a property of the thesis's mesh rather
+# than of the brake, and the verdict lines below say so where a claim rests on one.
+
+# %% tags=["nbval-check-output"]
+print(mesh.to_string(index=False))
 
 # %% [markdown]
 # Every input of the baseline matches the thesis; its outcome does not. On the 50 MN/m grid
@@ -222,7 +235,13 @@ display(tables["mu"])
 # modes become unstable; the first, at 9.1 kHz, already at μ = 0.109, and C follows at about
 # μ = 0.3 (figure).
 #
-# **Verdict.** At 300 MN/m conclusion (ix) holds in full: the critical μ depends on the mode
+# **Verdict** (computed, the same line as on the {doc}`conclusions` page):
+
+# %% tags=["nbval-check-output"]
+print(pv.verdict_lines(tables, "mu", mesh))
+
+# %% [markdown]
+# **Reading the verdict.** At 300 MN/m the numbers of conclusion (ix) hold: the critical μ depends on the mode
 # (0.377, 0.384 and 0.603), the smallest of them (0.377) is within tolerance of the thesis's
 # 0.35, and the largest real part is higher at μ = 0.7 than at 0.4. At 250 MN/m, the case
 # the conclusion actually names, it does not: our smallest critical μ there is 0.11, far below
@@ -265,7 +284,14 @@ display(tables["abutment"])
 # baseline. The unstable ranges, however, do not narrow: with eight significant modes their
 # mean $K_c$ range is 112 MN/m against the baseline's 83.
 #
-# **Verdict.** Conclusion (xi) holds only in part. Its two specific claims about very stiff
+# **Verdict** (computed):
+
+# %% tags=["nbval-check-output"]
+print(pv.verdict_lines(tables, "abutment", mesh))
+print("mesh verdicts of the families discussed (Convergence page):", pv.mesh_of(mesh, "F"))
+
+# %% [markdown]
+# **Reading the verdict.** Its two specific claims about very stiff
 # abutments split: larger real parts and F's earlier onset (300 instead of 400 MN/m) are
 # reproduced, narrower unstable ranges are not (they widen). Softening the abutments leaves
 # the mode count unchanged, in line with "not very sensitive", but does not remove every mode
@@ -324,7 +350,14 @@ display(tables["distribution"])
 # like the thesis's, give four modes with a largest real part of 45 (8.30–8.37 kHz at 550–600
 # MN/m), between the trailing-edge and the baseline values.
 #
-# **Verdict.** Conclusion (x) holds, and more strongly than in the thesis: the largest real
+# **Verdict** (computed):
+
+# %% tags=["nbval-check-output"]
+print(pv.verdict_lines(tables, "distribution", mesh))
+print("mesh verdicts of the families discussed (Convergence page):", pv.mesh_of(mesh, "CDEF"))
+
+# %% [markdown]
+# **Reading the verdict.** The ordering of conclusion (x) holds, and more strongly than in the thesis: the largest real
 # part is 337 for uniform contact, 84.6 for the leading-edge-biased baseline and 26.6 for the
 # trailing-edge bias (thesis, in its discussion, 145 / 100 / 73). Almost none of the detail
 # holds: the mode counts are six and two instead of three and three, the trailing-edge case
@@ -354,7 +387,13 @@ print()
 display(tables["rigid_pads"])
 
 # %% [markdown]
-# **Verdict.** Conclusion (xii) holds: with rigid pads no mode is unstable over more than one
+# **Verdict** (computed):
+
+# %% tags=["nbval-check-output"]
+print(pv.verdict_lines(tables, "rigid_pads", mesh))
+
+# %% [markdown]
+# **Reading the verdict.** With rigid pads no mode is unstable over more than one
 # 50 MN/m step, and the largest real part falls from 84.6 to 51.1. Both of the thesis's
 # frequencies are found — 4168 Hz (thesis 4227 Hz) with 33.9 1/s (thesis 42) and 6243 Hz
 # (thesis 6253–6387 Hz) with 44.5 (thesis 26, close) — but we have four such modes, not two:
@@ -408,7 +447,13 @@ display(tables["material"])
 # MN/m (76.7), and nothing that starts near 7 kHz at 100 MN/m, so the thesis's single mode has
 # no counterpart.
 #
-# **Verdict.** Conclusion (xiii) holds: the number of unstable modes changes with the disc
+# **Verdict** (computed):
+
+# %% tags=["nbval-check-output"]
+print(pv.verdict_lines(tables, "material", mesh))
+
+# %% [markdown]
+# **Reading the verdict.** The number of unstable modes changes with the disc
 # (two for Al-MMC, six for the baseline, three for 8000 GPa, five for the rigid disc), a
 # rigid disc is still unstable with the pads carrying essentially all the motion, and every
 # disc has an instability in 7–9 kHz. The Al-MMC result does not hold (two modes from
@@ -543,7 +588,13 @@ print(f"correlation of M and N over angle: {np.corrcoef(a['M'], a['N'])[0, 1]:+.
 # off with the angle, so relative to its size the 8D instability is modulated as fully as the
 # 6D one.
 #
-# **Verdict.** Conclusion (xiv) holds in part: breaking the disc's symmetry makes the 6D
+# **Verdicts** (computed; (xv) and (xvi) rest on this section and Section 7):
+
+# %% tags=["nbval-check-output"]
+print(pv.verdict_lines(tables, "rotation", mesh))
+
+# %% [markdown]
+# **Reading the verdicts.** The second half of (xiv) holds: breaking the disc's symmetry makes the 6D
 # instability cyclic with the rotation, on near our 0° and 30° and off in between, with the
 # lower member peaking where the thesis's does. It does not hold that only the sixth
 # diametral instability is affected — the 7D and 8D instabilities are modulated too — and
@@ -606,9 +657,17 @@ print(summary.to_string())
 # %% [markdown]
 # Of the 244 comparisons, 121 are reproduced, 71 close and 52 differ; 50 of the close ones
 # are in the slotted-disc table (46 frequencies 3–9 % below Table 8.4, four 6D splits 45–48 %
-# above it). Conclusion by conclusion:
+# above it). The verdicts of the conclusions this chapter tests, computed (the lines of the
+# {doc}`conclusions` page):
+
+# %% tags=["nbval-check-output"]
+for section in pv.CH8_CLAIMS:
+    print(pv.verdict_lines(tables, section, mesh))
+
+# %% [markdown]
+# Conclusion by conclusion, which parts hold and which do not:
 #
-# | thesis conclusion (§9.1) | in our replication |
+# | thesis conclusion (§9.1) | the parts, in our replication |
 # |---|---|
 # | (ix) critical μ is mode-specific, 0.35 at baseline; instability grows with μ | holds at 300 MN/m (onsets 0.38, 0.38, 0.60; smallest within tolerance of 0.35; growth with μ); does not hold at the 250 MN/m the conclusion names (smallest 0.11); mode B has no counterpart |
 # | (x) uniform contact most unstable, trailing-edge bias least | holds (largest real part 337 / 85 / 27 for uniform / leading / trailing); mode counts (six and two, not three and three) and the disappearance of F do not |

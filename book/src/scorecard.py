@@ -32,15 +32,64 @@
 # tolerance, close factor and why), set before comparing and shared by every chapter; no row
 # sets its own.
 
-# %% tags=["remove-input"]
-from IPython.display import HTML
-from squeal.chapters.scorecard import scorecard
+# %% tags=["remove-cell"]
+from concurrent.futures import ProcessPoolExecutor
 
-card = scorecard()
+import pandas as pd
+from IPython.display import HTML
+
+from squeal.chapters.causes import cause_counts, cause_evidence, explain
+from squeal.chapters.scorecard import chapter_tables, scorecard
+
+with ProcessPoolExecutor(max_workers=2) as ex:
+    tables = {ch: chapter_tables(ch, executor=ex) for ch in (4, 5, 6, 7, 8)}
+    evidence = cause_evidence(executor=ex)
+card = scorecard(tables)
+explained = explain(tables, evidence)
+counts = cause_counts(explained)
+
+# %% tags=["remove-input"]
 HTML(card.to_html(index=False, na_rep="\u2014", classes="sq-frame", border=0))
 
 # %% tags=["remove-cell", "nbval-check-output"]
 print(card.to_string(index=False))
+
+# %% [markdown]
+# ## Why each difference differs
+#
+# Every *differs* row gets a cause from one declared list, tried in this order, with evidence
+# the code computes (`squeal.chapters.causes`):
+#
+# - **reading** — an open reading of the thesis brings the row within its tolerance: a
+#   variant of the {doc}`readings` page recomputed with that reading alone changed, or the
+#   real-part convention (a real part compared as σ whose σ/2π twin is reproduced);
+# - **mesh** — the row is about a Table 7.1 family that the {doc}`convergence` page finds an
+#   artefact of the coarse mesh, drifting or ambiguous;
+# - **model form** — the same row is within tolerance on the full finite element model;
+# - **thesis inconsistent** — two statements of the thesis conflict (both cited) and ours
+#   agrees with the other one, or our value is the other statement evaluated;
+# - **unexplained** — none of these holds: the open questions of this replication.
+#
+# Differing rows per chapter and cause:
+
+# %% tags=["remove-input"]
+HTML(counts.reset_index().to_html(index=False, classes="sq-frame", border=0))
+
+# %% tags=["remove-cell", "nbval-check-output"]
+print(counts.to_string())
+print("mapping errors:", len(explained.attrs["mapping_errors"]))
+
+# %% [markdown]
+# Every differing row with its cause and the evidence (the first cause that holds; `causes`
+# lists all that hold):
+
+# %% tags=["remove-input"]
+pd.set_option("display.max_colwidth", None)
+show = explained.assign(thesis=explained["thesis"].map(lambda v: f"{v:.4g}"),
+                        ours=explained["ours"].map(lambda v: "none" if v is None or v != v else f"{v:.4g}"))
+HTML('<details><summary>The differing rows (click to open)</summary>'
+     + show[["chapter", "table", "quantity", "unit", "thesis", "ours", "cause", "evidence", "causes"]]
+     .to_html(index=False, classes="sq-frame", border=0) + "</details>")
 
 # %% [markdown]
 # Where the departures from the thesis are deliberate (a reading of an ambiguous deck line,

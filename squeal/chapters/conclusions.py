@@ -137,7 +137,7 @@ _METHOD = "1 The friction interface element (§3.5.1)"
 _CH7, _CH8 = "ch7_stability", "ch8_parametric"
 _COUNT24 = (7, "table_7_1", r"^number of significant unstable modes$")
 _COUNT240 = (7, "support", r"^Ks = 240: number of unstable modes$")
-_IV = ((7, "table_7_1", r"(first|last) unstable K_c"), (7, "splane", r"partner"),
+_IV = ((7, "table_7_1", r"^mode [A-F]: (first|last) unstable K_c$"), (7, "splane", r"partner"),
        _d(7, "table_7_1", r"has an unstable counterpart|frequency at|max real part"))
 _V = (Relation("fewer significant unstable modes at Ks = 240 than at 24", _COUNT24, _COUNT240, "fewer"),
       (7, "support", r"^largest real part lower at Ks = 240"),
@@ -203,9 +203,9 @@ CONCLUSIONS = (
     _c("§9.1 (vi); abstract", "Hence squeal favours low pressures: unstable modes occur within "
        "limited contact-stiffness ranges, and the support stiffening with pressure suppresses "
        "the modes that appear at higher stiffness.", _CH7, _CH7_SPLANE,
-       (7, "splane", r"lowest K_c with an unstable mode"), (7, "table_7_1", r"last unstable K_c"),
+       (7, "splane", r"lowest K_c with an unstable mode"), (7, "table_7_1", r"^mode [A-F]: last unstable K_c$"),
        *[e for e in _V if not isinstance(e, Evidence) or e.role == "core"],
-       _d(7, "table_7_1", r"first unstable K_c")),
+       _d(7, "table_7_1", r"^mode [A-F]: first unstable K_c$")),
     _c("§9.1 (vii); abstract", "The unstable modes match the squeal experiments in frequency, "
        "mode shape and pressure range.", _CH7, _CH7_SHAPES, (7, "shapes", r"experiment")),
     _c("§9.1 (viii)", "The real part of an unstable mode follows the phase difference between the "
@@ -351,7 +351,7 @@ def evidence_rows(conclusion: Conclusion, tables: dict) -> pd.DataFrame:
 def _num(v, unit) -> str:
     if v is None or v != v:
         return "none"
-    return f"{float(v):.4g}" + (f" {unit}" if unit and unit != "-" else "")
+    return f"{float(v):.4g}" + (f" {unit}" if unit and unit != "-" and "=" not in unit else "")
 
 
 def assess(conclusion: Conclusion, tables: dict, mesh: dict | None = None) -> dict:
@@ -413,9 +413,14 @@ def section_anchor(heading: str) -> str:
     return re.sub(r"^[-0-9]+|-+$", "", text)
 
 
-def default_mesh() -> dict:
-    """``{letter: (verdict, finest)}`` of the Convergence page's ladder (about a minute; cached there)."""
-    return family_verdicts(mesh_verdicts(24.0, levels=MESH_LEVELS, with_pads=MESH_WITH_PADS))
+def default_mesh(executor=None) -> dict:
+    """``{letter: (verdict, finest)}`` of the Convergence page's ladder (about a minute; cached there).
+
+    ``executor``: run the ladder in one of its workers.
+    """
+    args = (24.0, MESH_LEVELS, MESH_WITH_PADS)
+    frame = mesh_verdicts(*args) if executor is None else executor.submit(mesh_verdicts, *args).result()
+    return family_verdicts(frame)
 
 
 def conclusions(tables: dict | None = None, claims=CONCLUSIONS, mesh: dict | None = None) -> pd.DataFrame:

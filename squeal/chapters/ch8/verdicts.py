@@ -15,7 +15,7 @@ from squeal.chapters import conclusions as cc
 from squeal.chapters.beyond import convergence as cv
 from squeal.chapters.causes import MESH_LEVELS, MESH_WITH_PADS, family_verdicts
 
-__all__ = ["CH8_CLAIMS", "verdict_lines", "family_mesh_verdicts", "mesh_of"]
+__all__ = ["CH8_CLAIMS", "verdict_lines", "family_mesh_verdicts", "submit_mesh_verdicts", "mesh_of"]
 
 #: The claims the Chapter 8 page tests, by section (refs of :data:`squeal.chapters.conclusions.CONCLUSIONS`).
 CH8_CLAIMS = {"mu": ("§9.1 (ix)",), "abutment": ("§9.1 (xi)",), "distribution": ("§9.1 (x)",),
@@ -35,10 +35,19 @@ def family_mesh_verdicts(executor=None) -> pd.DataFrame:
     return executor.submit(cv.mesh_verdicts, *args).result()
 
 
+def submit_mesh_verdicts(executor):
+    """Start :func:`family_mesh_verdicts` on ``executor``; a future of the DataFrame."""
+    return executor.submit(cv.mesh_verdicts, 24.0, MESH_LEVELS, MESH_WITH_PADS)
+
+
 def mesh_of(mesh: pd.DataFrame, letters: str) -> str:
-    """``'C: ambiguous, F: artefact'`` for the ``letters`` a section discusses (``'no verdict'`` if absent)."""
+    """``'C: ambiguous, F: artefact'`` for the ``letters`` a section discusses.
+
+    A letter the Convergence page does not follow (no unstable counterpart in the Ch 7
+    as-run model) reads ``'not followed'``.
+    """
     v = family_verdicts(mesh)
-    return ", ".join(f"{x}: {v[x][0] if x in v else 'no verdict'}" for x in letters)
+    return ", ".join(f"{x}: {v[x][0] if x in v else 'not followed'}" for x in letters)
 
 
 def verdict_lines(tables: dict, section: str, mesh: pd.DataFrame | None = None) -> str:
