@@ -285,7 +285,7 @@ def _status_with(r: Row, v) -> str:
 def _same(a, b) -> bool:
     if a is None or b is None:
         return a is None and b is None
-    return bool(np.isclose(float(a), float(b), rtol=1e-6, atol=1e-9))
+    return bool(np.isclose(float(a), float(b), rtol=1e-5, atol=1e-9))  # rows keep 6 significant digits
 
 
 def _fmt(v, unit) -> str:
