@@ -104,10 +104,10 @@ def test_thesis_inconsistent_needs_ours_within_tolerance_of_the_other_statement(
             row("real_part", "uniform: mode C max real part as sigma/2pi", 175.0, ours),
             row("real_part", "uniform: largest real part (discussion) as sigma/2pi", 145.0, 337.0)])}}
     ev = _evidence()
-    causes, frame = _causes(tables(60.0), ev)
+    causes, frame = _causes(tables(30.0), ev)
     assert causes["uniform: mode C max real part as sigma/2pi"] == "unexplained"
     assert causes["uniform: largest real part (discussion) as sigma/2pi"] == "unexplained"
-    t = tables(60.0)
+    t = tables(30.0)
     t[8]["distribution"].rows[0] = row("real_part", "uniform: mode C max real part as sigma/2pi", 500.0, 140.0)
     causes, frame = _causes(t, ev)
     assert causes["uniform: mode C max real part as sigma/2pi"] == "thesis inconsistent"
