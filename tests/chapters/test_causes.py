@@ -108,7 +108,7 @@ def test_thesis_inconsistent_needs_ours_within_tolerance_of_the_other_statement(
     assert causes["uniform: mode C max real part as sigma/2pi"] == "unexplained"
     assert causes["uniform: largest real part (discussion) as sigma/2pi"] == "unexplained"
     t = tables(30.0)
-    t[8]["distribution"].rows[0] = row("real_part", "uniform: mode C max real part as sigma/2pi", 500.0, 140.0)
+    t[8]["distribution"].rows[0] = row("real_part", "uniform: mode C max real part as sigma/2pi", 1000.0, 140.0)
     causes, frame = _causes(t, ev)
     assert causes["uniform: mode C max real part as sigma/2pi"] == "thesis inconsistent"
     assert "line 2970" in frame["evidence"].iloc[0]
