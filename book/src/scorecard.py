@@ -41,10 +41,14 @@ from IPython.display import HTML
 from squeal.chapters.causes import cause_counts, cause_evidence, explain
 from squeal.chapters.scorecard import chapter_tables, scorecard
 
-with ProcessPoolExecutor(max_workers=2) as ex:
-    tables = {ch: chapter_tables(ch, executor=ex) for ch in (4, 5, 6, 7, 8)}
-    evidence = cause_evidence(executor=ex)
+ex = ProcessPoolExecutor(max_workers=2)
+tables = {ch: chapter_tables(ch, executor=ex) for ch in (4, 5, 6, 7, 8)}
 card = scorecard(tables)
+
+# %% tags=["remove-cell"]
+# The evidence of the causes (every reading's sweeps, the full model's studies, the mesh ladder).
+evidence = cause_evidence(executor=ex)
+ex.shutdown()
 explained = explain(tables, evidence)
 counts = cause_counts(explained)
 
