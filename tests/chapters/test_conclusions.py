@@ -156,7 +156,7 @@ def test_every_claim_of_chapter_9_is_listed():
 
 def test_the_page_counts_seventeen_conclusions():
     text = (BOOK / "src" / "conclusions.py").read_text(encoding="utf-8")
-    assert "sixteen conclusions" not in text and "seventeen" in text
+    assert "lists sixteen conclusions" not in text and "seventeen conclusions" in text
 
 
 def test_verdicts_on_the_real_tables():
