@@ -282,7 +282,7 @@ display(tables["abutment"])
 # onset moves from 400 to 300 MN/m (10.54 kHz), exactly as in the thesis, and the largest real
 # part rises to 151 (a 5.5–6.6 kHz mode unstable over 150–400 MN/m) against 84.6 at the
 # baseline. The unstable ranges, however, do not narrow: with eight significant modes their
-# mean $K_c$ range is 112 MN/m against the baseline's 83.
+# mean $K_c$ range is 106 MN/m against the baseline's 83.
 #
 # **Verdict** (computed):
 
@@ -671,7 +671,7 @@ for section in pv.CH8_CLAIMS:
 # |---|---|
 # | (ix) critical μ is mode-specific, 0.35 at baseline; instability grows with μ | holds at 300 MN/m (onsets 0.38, 0.38, 0.60; smallest within tolerance of 0.35; growth with μ); does not hold at the 250 MN/m the conclusion names (smallest 0.11); mode B has no counterpart |
 # | (x) uniform contact most unstable, trailing-edge bias least | holds (largest real part 337 / 85 / 27 for uniform / leading / trailing); mode counts (six and two, not three and three) and the disappearance of F do not |
-# | (xi) insensitive to abutment stiffness unless an order above $K_c$, then narrower ranges and larger real parts | in part: stiff abutments raise the largest real part (151 against 85) and bring F in at 300 MN/m, but widen the unstable ranges (mean 112 against 83 MN/m); soft abutments keep a mode below 5 kHz |
+# | (xi) insensitive to abutment stiffness unless an order above $K_c$, then narrower ranges and larger real parts | in part: stiff abutments raise the largest real part (151 against 85) and bring F in at 300 MN/m, but widen the unstable ranges (mean 106 against 83 MN/m); soft abutments keep a mode below 5 kHz |
 # | (xii) an inflexible pad reduces instability | holds (every mode within one 50 MN/m step, largest real part 51 against 85); four modes, not two |
 # | (xiii) disc modulus changes the number of unstable modes; a rigid disc is still unstable; 7–9 kHz instability for every disc | holds (2 / 6 / 3 / 5 modes for Al-MMC / baseline / 8000 GPa / rigid disc; rigid-disc modes with ≤ 0.15 % disc energy); the Al-MMC single mode from 100 MN/m and the 8000 GPa 5.5–6.5 kHz mode do not |
 # | (xiv) six slots affect only the 6D instability, which becomes cyclic with rotation | cyclic 6D instability holds (lower member peaks at the thesis's angle); "only 6D" does not (7D and 8D are modulated too), and the two 6D members peak together, not alternately |

@@ -50,8 +50,9 @@
 from concurrent.futures import ProcessPoolExecutor
 
 import pandas as pd
-from IPython.display import HTML
+from IPython.display import HTML, Markdown, display
 
+from squeal.chapters.ch7 import tables as ch7_tables
 from squeal.chapters.conclusions import conclusions, default_mesh
 from squeal.chapters.scorecard import chapter_tables
 
@@ -101,6 +102,14 @@ for line in verdicts["line"]:
 print()
 print(verdicts["verdict"].value_counts().reindex(["holds", "holds approximately", "partly", "does not hold",
                                                  "not tested"], fill_value=0).to_string())
+
+# %% [markdown]
+# §9.1 (v) is stated once for the book, in the same words on Chapter 7, the {doc}`convergence`
+# page and here (the largest growth rate at K_s = 24 and 240 MN/m, a difference within the
+# real-part tolerance counting as no trend):
+
+# %% tags=["nbval-check-output", "remove-input"]
+display(Markdown("**§9.1 (v).** " + ch7_tables.support_sentence()))
 
 # %% [markdown]
 # Reading the verdicts. A *partly* means that the claim's core rows split: the linked
