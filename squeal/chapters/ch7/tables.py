@@ -9,7 +9,7 @@ that every status follows from the rules of :mod:`squeal.validation.table`.
 
 Which of our unstable modes is thesis mode A, B, ...?
     The letters are the thesis's labels of unstable modes.  Our unstable
-    *episodes* (contiguous unstable runs of a tracked branch on the thesis's
+    *episodes* (one unstable mode followed by mode shape over the thesis's
     50 MN/m grid, :func:`squeal.thesis.coupled_analysis.unstable_episodes`) are
     assigned to them one-to-one (Hungarian algorithm) on the cost
     ``|f_o - f_t| / f_t + 0.5 |kc_o - kc_t| / 550 MN/m`` (mid-points of the

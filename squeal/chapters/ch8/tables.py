@@ -8,8 +8,8 @@ returns a :class:`squeal.validation.table.ComparisonTable`.  The notebook
 that every status follows from the rules of :mod:`squeal.validation.table`.
 
 Which of our unstable modes is the thesis's mode X?
-    Within each study our unstable *episodes* (contiguous unstable runs of a
-    tracked branch, :func:`squeal.thesis.coupled_analysis.unstable_episodes`) with
+    Within each study our unstable *episodes* (one unstable mode followed by mode
+    shape over the grid, :func:`squeal.thesis.coupled_analysis.unstable_episodes`) with
     max sigma/2pi >= 10 1/s are assigned one-to-one to the thesis's modes by
     :func:`squeal.chapters.ch8.studies.assign`: cost ``|df|/f + 0.5 |dp| / span`` with an
     8 % frequency gate, as in Chapter 7.  The thesis's reference frequency of a

@@ -84,3 +84,14 @@ def test_as_run_episodes_have_no_ambiguous_cut():
     assert not (ep["ambiguous_start"] | ep["ambiguous_end"]).any()
     a = st.mode_matches(24.0)["A"]
     assert (a["kc_first"], a["kc_last"]) == (150.0, 250.0)
+
+
+def test_declared_mode_matching_effect_is_current():
+    """data/declared_deviations.csv, ch7-mode-matching: the letters it says have no counterpart."""
+    from squeal import declared_deviations
+    dd = declared_deviations().set_index("id")
+    effect = dd.loc["ch7-mode-matching", "effect"]
+    missing = {m for m, e in st.mode_matches(24.0).items() if e is None}
+    missing |= {m for m, e in st.mode_matches(240.0).items() if e is None}
+    assert missing == {"D", "E", "G"}
+    assert effect.startswith("D, E") and "and G" in effect and "A, B, C, F do" in effect
