@@ -27,7 +27,7 @@ LETTER_STYLE = {"A": ("#0072B2", "o"), "B": ("#E69F00", "s"), "C": ("#009E73", "
                 "D": ("#D55E00", "v"), "E": ("#CC79A7", "D"), "F": ("#000000", "P"),
                 "G": ("#56B4E9", "X")}
 #: Colours of episodes without a thesis letter (greys), in order.
-UNLETTERED = ("0.45", "0.6", "0.3", "0.7")
+UNLETTERED = ("#737373", "#999999", "#4d4d4d", "#b3b3b3")
 
 
 def letter_style(letter, i: int = 0) -> tuple:

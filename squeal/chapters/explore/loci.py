@@ -34,7 +34,7 @@ from plotly.subplots import make_subplots
 
 from squeal.chapters.ch7 import tables as ch7_tables
 from squeal.chapters.ch8 import studies as ch8_studies
-from squeal.chapters.style import OKABE_ITO
+from squeal.chapters.style import OKABE_ITO, letter_style
 from squeal.thesis import coupled_analysis as ca
 
 __all__ = ["PLOTLY_JS", "BookFigure", "ch7_sweep", "ch8_sweep", "family_names", "locus_figure",
@@ -108,9 +108,15 @@ def locus_figure(sw: ca.CoupledSweep, letters: dict | None = None, title: str = 
                       row=row, col=1)
     names = family_names(sw, letters)
     ep = ca.unstable_episodes(sw)
+    n_plain = 0
     for j, (_, e) in enumerate(ep.iterrows()):
         k = int(e["episode"])
-        color = OKABE_ITO[j % len(OKABE_ITO)]
+        letter = (letters or {}).get(k)
+        if letters:                       # the book's one colour per thesis letter, greys for the rest
+            color = letter_style(letter, n_plain)[0]
+            n_plain += letter is None
+        else:
+            color = OKABE_ITO[j % len(OKABE_ITO)]
         branch = sw.branch(int(e["branch"]))
         branch = branch[(branch["f_hz"] >= ca.BAND_HZ[0]) & (branch["f_hz"] <= ca.BAND_HZ[1])]
         pts = ca.episode_points(sw, e)
