@@ -88,3 +88,15 @@ def test_no_eigenvalue_sits_near_the_instability_threshold(ks_mn):
     assert not ((r > 0.01) & (r < 100)).any()
     ep = ca.unstable_episodes(ca.sweep_kc(model=coupled_model(ks=ks_mn * 1e6)))
     assert (letters.significance(ep["max_sigma_ansys"]) != "ambiguous").all()
+
+
+def test_ch8_mu_sweep_episodes_survive_noise_and_reordering():
+    """The §8.3 sweep (mu 0-0.7 at K_c = 300 MN/m): the Ch 8 episodes use the same linking rule."""
+    mu = np.round(np.arange(0.0, 0.7001, 0.025), 3)
+    m = coupled_model(kc=300e6)
+    want = ca.unstable_episodes(ca.sweep_mu(mu, model=m))[PRINTED].round(
+        {"f_at_max_hz": 0, "max_sigma_ansys": 1}).to_string()
+    for v in VARIANTS:
+        got = ca.unstable_episodes(perturbed_sweep(m, mu, param="mu", **v))[PRINTED].round(
+            {"f_at_max_hz": 0, "max_sigma_ansys": 1}).to_string()
+        assert got == want, v
