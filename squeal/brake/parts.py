@@ -38,7 +38,7 @@ from squeal.io.export import inp_text
 
 __all__ = ["INNER_EDGES", "Beneath", "DiscPart", "PadPart", "disc_from_geometry", "disc_from_mesh_file",
            "pad_from_mesh_file", "write_pad_inp", "transformed", "mesh_path", "read_mesh_file",
-           "refuse_degenerate_bricks", "refuse_coincident_nodes", "node_set"]
+           "refuse_degenerate_bricks", "refuse_coincident_nodes", "node_set", "checked_brick_nodes"]
 
 #: Inner-edge conditions of the disc: DOFs fixed at the inner periphery (nodal axes).
 INNER_EDGES = {"clamped": ("uz", "rx", "ry"), "pinned": ("uz",), "free": ()}
@@ -338,6 +338,24 @@ _JAC_POINTS = np.vstack([np.array(np.meshgrid(*[[-1.0, 1.0]] * 3)).reshape(3, -1
                          np.zeros((1, 3))])
 
 
+def checked_brick_nodes(path, m, conn, first, what):
+    """``(ids, points, used)`` of a brick mesh read by meshio, after the file's node checks.
+
+    ``conn``: the stacked brick connectivity (0-based rows of ``m.points``);
+    ``first``: the id of the first node; ``what``: the part named in errors
+    (e.g. ``"a pad"``).  Refuses 2-D coordinates, coincident (unmerged) nodes
+    and degenerate bricks (:func:`refuse_coincident_nodes`,
+    :func:`refuse_degenerate_bricks`).
+    """
+    pts = np.asarray(m.points, float)
+    if pts.shape[1] != 3:
+        raise ValueError(f"mesh file {path!r}: {what} needs 3-D node coordinates")
+    used = np.unique(conn)
+    refuse_coincident_nodes(path, pts, used)
+    refuse_degenerate_bricks(path, pts[conn])
+    return first + np.arange(len(pts)), pts, used
+
+
 def refuse_degenerate_bricks(path, X):
     """Refuse bricks whose Jacobian vanishes or changes sign (named by position in the file)."""
     try:
@@ -471,13 +489,7 @@ def pad_from_mesh_file(path, side, *, friction_face="FRICTION_FACE", supports="S
     if not conn:
         raise ValueError(f"mesh file {path!r}: no hexahedron or wedge cells")
     conn = np.vstack(conn)
-    pts = np.asarray(m.points, float)
-    if pts.shape[1] != 3:
-        raise ValueError(f"mesh file {path!r}: a pad needs 3-D node coordinates")
-    used = np.unique(conn)
-    refuse_coincident_nodes(path, pts, used)
-    refuse_degenerate_bricks(path, pts[conn])
-    ids = first + np.arange(len(pts))
+    ids, pts, used = checked_brick_nodes(path, m, conn, first, "a pad")
     mesh = Mesh(ids[used], pts[used])
     props = np.empty((len(conn), 3))
     if material is not None:

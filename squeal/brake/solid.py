@@ -47,11 +47,10 @@ from squeal.brake.interface import locate_in_quads
 from squeal.brake.parts import (
     Beneath,
     DiscPart,
+    checked_brick_nodes,
     mesh_path,
     node_set,
     read_mesh_file,
-    refuse_coincident_nodes,
-    refuse_degenerate_bricks,
 )
 from squeal.fe.mesh import Mesh
 from squeal.io import checks
@@ -219,13 +218,7 @@ def disc_from_solid_mesh_file(path, *, mount="MOUNT", E_pa, nu, rho, formulation
     if not conn:
         raise ValueError(f"mesh file {path!r}: no hexahedron cells")
     conn = np.vstack(conn)
-    pts = np.asarray(m.points, float)
-    if pts.shape[1] != 3:
-        raise ValueError(f"mesh file {path!r}: a solid disc needs 3-D node coordinates")
-    used = np.unique(conn)
-    refuse_coincident_nodes(path, pts, used)
-    refuse_degenerate_bricks(path, pts[conn])
-    ids = first + np.arange(len(pts))
+    ids, pts, used = checked_brick_nodes(path, m, conn, first, "a solid disc")
     mesh = Mesh(ids[used], pts[used])
     mesh.add_block("hex8", ids[conn], name="disc", E=E, nu=nu, rho=rho, brick=formulation)
     pos = node_set(m, mount, path)
