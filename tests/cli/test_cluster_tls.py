@@ -21,10 +21,8 @@ that fails at once).
 
 import copy
 import io
-import json
 import os
 import shutil
-import signal
 import socket
 import ssl
 import subprocess
@@ -95,64 +93,11 @@ def _security(c):
                              tls_client_key=c["key"], require_encryption=True)
 
 
-def _wait_for(path, proc, timeout):
-    t0 = time.monotonic()
-    while not path.exists():
-        if proc.poll() is not None:
-            raise RuntimeError(f"{proc.args[:2]} exited with {proc.returncode}")
-        if time.monotonic() - t0 > timeout:
-            raise TimeoutError(f"{path} not written within {timeout} s")
-        time.sleep(0.1)
-
-
-def _stop(procs, grace=5.0):
-    """SIGTERM each process by its pid; SIGKILL those still running ``grace`` seconds later."""
-    for p in reversed(procs):
-        if p.poll() is None:
-            os.kill(p.pid, signal.SIGTERM)
-    deadline = time.monotonic() + grace
-    for p in procs:
-        try:
-            p.wait(max(0.1, deadline - time.monotonic()))
-        except subprocess.TimeoutExpired:   # a dask scheduler can linger after "End scheduler"
-            os.kill(p.pid, signal.SIGKILL)
-            p.wait()
-
-
 @pytest.fixture(scope="module")
-def cluster(tmp_path_factory, certs):
+def cluster(dask_cluster, certs):
     """A TLS scheduler and two TLS workers on 127.0.0.1, and the owner's client."""
-    if not (BIN / "dask").exists():
-        pytest.skip(f"the dask executable is missing ({BIN / 'dask'})")
-    d = tmp_path_factory.mktemp("dask-tls")
-    procs, logs, client = [], [], None
-
-    def start(*args):
-        log = open(d / f"{args[0]}-{len(logs)}.log", "w")
-        logs.append(log)
-        procs.append(subprocess.Popen([str(BIN / "dask"), *args, *_tls_args(certs["node"])],
-                                      stdout=log, stderr=subprocess.STDOUT, env=ENV, cwd=d))
-        return procs[-1]
-
-    sched_file = d / "scheduler.json"
-    try:
-        start("scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard",
-              "--scheduler-file", str(sched_file))
-        _wait_for(sched_file, procs[0], 60)
-        address = json.loads(sched_file.read_text())["address"]
-        for name in ("w1", "w2"):
-            start("worker", address, "--nthreads", "1", "--no-nanny", "--no-dashboard",
-                  "--host", "127.0.0.1", "--name", name, "--local-directory", str(d / name))
-        client = distributed.Client(address, security=_security(certs["owner"]), timeout=60,
-                                    set_as_default=False)
-        client.wait_for_workers(2, timeout=60)
-        yield dict(address=address, client=client, procs=procs)
-    finally:
-        if client is not None:
-            client.close()
-        _stop(procs)
-        for log in logs:
-            log.close()
+    return dask_cluster(node_args=_tls_args(certs["node"]),
+                        client_kwargs=dict(security=_security(certs["owner"])))
 
 
 @pytest.fixture(scope="module")

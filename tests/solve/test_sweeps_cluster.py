@@ -1,6 +1,7 @@
 """Sweeps on a real dask cluster: a ``dask scheduler`` and two ``dask worker`` processes over TCP.
 
-The cluster is started from the environment's own ``dask`` command (random free
+The cluster (the ``dask_cluster`` fixture of ``tests/conftest.py``) is started from the
+environment's own ``dask`` command (random free
 ports, one thread per worker, no dashboard, no nanny so that a worker can be
 killed outright) and torn down by the fixture.  The sweeps -- through the Python
 API (a ``distributed.Client``, a scheduler address, ``client.get_executor()``)
@@ -11,13 +12,6 @@ The test that kills a worker is the last of the module (it leaves one worker).
 """
 
 import io
-import json
-import os
-import signal
-import subprocess
-import sys
-import time
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -30,65 +24,13 @@ from squeal.thesis.coupled import coupled_model
 
 distributed = pytest.importorskip("distributed")
 
-DASK = Path(sys.executable).with_name("dask")
 KC = np.linspace(50e6, 600e6, 8)
 BAND = dict(fmin_hz=2000.0, fmax_hz=11000.0)
 
 
-def _wait_for(path, proc, timeout):
-    t0 = time.monotonic()
-    while not path.exists():
-        if proc.poll() is not None:
-            raise RuntimeError(f"{proc.args[:2]} exited with {proc.returncode}")
-        if time.monotonic() - t0 > timeout:
-            raise TimeoutError(f"{path} not written within {timeout} s")
-        time.sleep(0.1)
-
-
 @pytest.fixture(scope="module")
-def cluster(tmp_path_factory):
-    if not DASK.exists():
-        pytest.skip(f"the dask executable is missing ({DASK})")
-    d = tmp_path_factory.mktemp("dask")
-    env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1", MKL_NUM_THREADS="1")
-    logs = []
-
-    def start(*args):
-        log = open(d / f"{args[0]}-{len(logs)}.log", "w")
-        logs.append(log)
-        return subprocess.Popen([str(DASK), *args], stdout=log, stderr=subprocess.STDOUT, env=env,
-                                cwd=d)
-
-    sched_file = d / "scheduler.json"
-    procs = [start("scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard",
-                   "--scheduler-file", str(sched_file))]
-    client = None
-    try:
-        _wait_for(sched_file, procs[0], 60)
-        address = json.loads(sched_file.read_text())["address"]
-        workers = {}
-        for name in ("w1", "w2"):
-            workers[name] = start("worker", address, "--nthreads", "1", "--no-nanny",
-                                  "--no-dashboard", "--host", "127.0.0.1", "--name", name,
-                                  "--local-directory", str(d / name))
-            procs.append(workers[name])
-        client = distributed.Client(address, timeout=60, set_as_default=False)
-        client.wait_for_workers(2, timeout=60)
-        yield dict(address=address, client=client, workers=workers)
-    finally:
-        if client is not None:
-            client.close()
-        for p in reversed(procs):
-            if p.poll() is None:
-                p.send_signal(signal.SIGTERM)
-        for p in procs:
-            try:
-                p.wait(10)
-            except subprocess.TimeoutExpired:
-                p.kill()
-                p.wait()
-        for log in logs:
-            log.close()
+def cluster(dask_cluster):
+    return dask_cluster()
 
 
 @pytest.fixture(scope="module")
