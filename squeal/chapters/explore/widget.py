@@ -9,8 +9,9 @@ expression)::
 Controls: sliders for mu, K_c (MN/m), K_s (MN/m), the friction-material modulus
 factor; choices of the contact distribution, the model form ('reduced' as run, or
 'full'), the friction direction ('literal': the deck's global Y; 'tangential'), the
-root-locus parameter (K_c or mu) and a mode.  Figures (PNG images, redrawn on each
-change):
+root-locus parameter (K_c or mu) and a mode.  Figures (PNG images; each is drawn
+whole once, and on a change of K_c, mu or the mode only its moving artists -- points,
+letters, cursor, contours, bars -- are drawn over the stored background, :class:`_Blitter`):
 
 * the s-plane: ``sigma/2pi`` against frequency in the thesis's 2-11 kHz band,
   unstable modes marked, the selected mode ringed, thesis letters where the book's
@@ -33,35 +34,75 @@ from __future__ import annotations
 import io
 import time
 from collections import OrderedDict
+from contextlib import contextmanager
 
 import ipywidgets as W
 import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from PIL import Image
 
 from squeal.chapters.ch7 import plots as ch7_plots
 from squeal.chapters.ch7 import tables as ch7_tables
 from squeal.chapters.explore.live import LiveModel, Structure
-from squeal.chapters.style import OKABE_ITO, STABLE, UNSTABLE, book_style
+from squeal.chapters.style import OKABE_ITO, STABLE, UNSTABLE, book_style, letter_style
 from squeal.solve.cea import instability_threshold
 from squeal.thesis import coupled_analysis as ca
 from squeal.thesis import letters as thesis_letters
 from squeal.thesis.coupled import DISTRIBUTIONS
 
-__all__ = ["Explorer", "explore", "DEFAULTS"]
+__all__ = ["Explorer", "explore", "DEFAULTS", "PHASES"]
 
 #: Starting values of the controls (the Ch 7 baseline at K_c = 300 MN/m).
 DEFAULTS = dict(mu=0.4, kc_mn=300.0, ks_mn=24.0, pad_modulus=1.0, distribution="thesis",
                 components="reduced", friction="literal", locus="kc")
 _TWO_PI = 2 * np.pi
+#: Phases of an update, timed in :attr:`Explorer.timings` (``<phase>_s``, wall seconds):
+#: ``model`` (the structure's model and basis, when rebuilt), ``solve`` (the point's
+#: eigen-solve and mode list), ``locus`` (the root locus, when recomputed), ``s-plane`` and
+#: ``mode`` (drawing both figures into PNGs, the mode's shape included), ``widgets``
+#: (setting the widgets' values: their state serialised and sent to the browser).
+PHASES = ("model", "solve", "locus", "s-plane", "mode", "widgets")
 _CACHE = 8          # structures and loci kept
 _DPI = 80
 
 
-def _png(fig) -> bytes:
-    fig.set_layout_engine("none")
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=_DPI, pil_kwargs={"compress_level": 1})
-    return buf.getvalue()
+class _Blitter:
+    """A figure on an Agg canvas whose still part is drawn once and whose moving artists are drawn over it.
+
+    :meth:`png` draws the whole figure (the moving artists left out: animated) only
+    when there is no background yet (first call, or after :meth:`invalidate`, e.g.
+    when the root locus or the axes change); otherwise it restores the stored
+    background and draws only the moving artists on it (blitting), then encodes
+    the canvas as a PNG.  A change of K_c or mu thus redraws a few hundred markers,
+    not the axes, ticks, labels and legends.
+    """
+
+    def __init__(self, fig):
+        self.fig = fig
+        self.canvas = FigureCanvasAgg(fig)
+        self._bg = None
+
+    def invalidate(self):
+        """Draw the whole figure again at the next :meth:`png`."""
+        self._bg = None
+
+    def png(self, moving) -> bytes:
+        """The figure as PNG bytes with the artists ``moving`` drawn over the stored background."""
+        canvas = self.canvas
+        for a in moving:
+            a.set_animated(True)
+        if self._bg is None:
+            canvas.draw()
+            self._bg = canvas.copy_from_bbox(self.fig.bbox)
+        else:
+            canvas.restore_region(self._bg)
+        for a in moving:
+            self.fig.draw_artist(a)
+        rgb = np.asarray(canvas.buffer_rgba())[..., :3]
+        buf = io.BytesIO()
+        Image.fromarray(np.ascontiguousarray(rgb)).save(buf, format="PNG", compress_level=1)
+        return buf.getvalue()
 
 
 class Explorer(W.VBox):
@@ -85,7 +126,8 @@ class Explorer(W.VBox):
     letters : dict
         ``{episode of the locus: thesis letter}`` (empty where the rule gives none).
     timings : list of dict
-        Wall and CPU time of every update (``what``, ``wall_s``, ``cpu_s``).
+        Wall and CPU time of every update (``what``, ``wall_s``, ``cpu_s``) and the wall
+        time of each of its :data:`PHASES` (``solve_s``, ``s-plane_s``, ...).
     """
 
     def __init__(self, **values):
@@ -124,9 +166,13 @@ class Explorer(W.VBox):
         self._quiet = False
         self._lives = OrderedDict()
         self._loci = OrderedDict()
-        self._fig = Figure(figsize=(10.5, 3.9), layout="none")
-        self._mode_fig = Figure(figsize=(10.5, 3.2), layout="none")
+        self._fig = Figure(figsize=(10.5, 3.9), dpi=_DPI, layout="none")
+        self._mode_fig = Figure(figsize=(10.5, 3.2), dpi=_DPI, layout="none")
+        self._blit = _Blitter(self._fig)
+        self._mode_blit = _Blitter(self._mode_fig)
         self._ax = None
+        self._mode_axes = None
+        self._mode_moving = []
         left = W.VBox([c["mu"], c["kc"], c["ks"], c["pad_modulus"], c["distribution"]])
         right = W.VBox([c["components"], c["friction"], c["locus"], c["mode"]])
         super().__init__([W.HBox([left, right]), self.status, self.figure, self.mode_text,
@@ -216,21 +262,46 @@ class Explorer(W.VBox):
                 self._update(name)
         return handler
 
+    @contextmanager
+    def _phase(self, name):
+        """Add the wall time of the block to phase ``name`` of the current update."""
+        t = time.perf_counter()
+        try:
+            yield
+        finally:
+            self._phases[name] = self._phases.get(name, 0.0) + time.perf_counter() - t
+
+    def _show(self, widget, value):
+        """Set a widget's value (its state serialised and sent to the browser), timed as ``widgets``."""
+        with self._phase("widgets"):
+            widget.value = value
+
     def _update(self, what):
         t0, c0 = time.perf_counter(), time.process_time()
+        self._phases = {}
         try:
-            live = self.live = self._live()
+            with self._phase("model"):
+                live = self.live = self._live()
             if what != "mode":
-                self.s = live.eigenvalues(self.kc, self.mu)
-                self.sweep, self.letters = self._locus(live)
-                self._refresh_modes()
-            self._draw(live)
-            self._draw_mode(live)
+                with self._phase("solve"):
+                    self.s = live.eigenvalues(self.kc, self.mu)
+                with self._phase("locus"):
+                    self.sweep, self.letters = self._locus(live)
+                with self._phase("solve"):
+                    self._refresh_modes()
+            with self._phase("s-plane"):
+                png = self._draw(live)
+            self._show(self.figure, png)
+            with self._phase("mode"):
+                png, text = self._draw_mode(live)
+            self._show(self.mode_figure, png)
+            self._show(self.mode_text, text)
         except Exception as e:  # shown, not raised: a widget callback's traceback is lost
             self.status.value = f"<b>error:</b> {type(e).__name__}: {e}"
             raise
         wall, cpu = time.perf_counter() - t0, time.process_time() - c0
-        self.timings.append(dict(what=what, wall_s=wall, cpu_s=cpu))
+        self.timings.append(dict(what=what, wall_s=wall, cpu_s=cpu,
+                                 **{f"{k}_s": self._phases.get(k, 0.0) for k in PHASES}))
         n_un = int(np.sum(self._unstable(self.shown)))
         self.status.value = (f"K_c = {self.kc / 1e6:.0f} MN/m, μ = {self.mu:.2f}: "
                              f"{n_un} unstable of {self.shown.size} modes in 2-11 kHz "
@@ -317,16 +388,16 @@ class Explorer(W.VBox):
         ax.set_xlabel(r"real part $\sigma/2\pi$ (1/s)")
         ax.set_ylabel("frequency (Hz)")
         ax.legend(fontsize=8, loc="lower left")
-        ax2.axhline(0, color="0.6", lw=0.6)
+        self._zero = ax2.axhline(0, color="0.6", lw=0.6)
         ax2.set_ylabel(r"$\sigma/2\pi$ (1/s)")
         return ax, ax2
 
     @book_style()
     def _draw_locus(self):
-        """The root-locus panel (only when the locus changes)."""
-        ax2 = self._ax[1]
-        for a in list(ax2.lines) + list(ax2.collections):
-            if a is not self._art["cursor"] and a is not ax2.lines[0]:
+        """The root-locus panel and the s-plane's limits (only when the locus changes)."""
+        ax, ax2 = self._ax
+        for a in list(ax2.lines) + list(ax2.collections) + list(ax2.texts):
+            if a is not self._art["cursor"] and a is not self._zero:
                 a.remove()
         if ax2.get_legend() is not None:
             ax2.get_legend().remove()
@@ -336,12 +407,22 @@ class Explorer(W.VBox):
         scale = 1e-6 if sw.param == "kc" else 1.0
         ax2.scatter(t["param"] * scale, t["sigma_ansys"], s=5, color="0.75", label="all modes")
         ep = ca.unstable_episodes(sw)
+        n_plain = 0
         for j, (_, e) in enumerate(ep.iterrows()):
             g = ca.episode_points(sw, e)
             name = self.letters.get(int(e["episode"]))
+            if self.letters:                 # the book's colour per thesis letter, greys for the rest
+                color = letter_style(name, n_plain)[0]
+                n_plain += name is None
+            else:
+                color = OKABE_ITO[j % len(OKABE_ITO)]
             lab = (f"{name}: " if name else "") + f"{e['f_at_max_hz']:.0f} Hz"
-            ax2.plot(g["param"] * scale, g["sigma_ansys"], "o-", ms=4, lw=1.6,
-                     color=OKABE_ITO[j % len(OKABE_ITO)], label=lab)
+            ax2.plot(g["param"] * scale, g["sigma_ansys"], "o-", ms=4, lw=1.6, color=color, label=lab)
+            if name:                         # the letter at the episode's largest real part
+                k = int(np.argmax(g["sigma_ansys"].to_numpy()))
+                ax2.annotate(name, (g["param"].iloc[k] * scale, g["sigma_ansys"].iloc[k]),
+                             xytext=(3, 3), textcoords="offset points", fontsize=9, color=color,
+                             weight="bold")
         lo, hi = float(sw.values.min()) * scale, float(sw.values.max()) * scale
         pad = 0.03 * (hi - lo)
         ax2.set_xlim(lo - pad, hi + pad)
@@ -352,11 +433,14 @@ class Explorer(W.VBox):
         ax2.set_title(f"root locus at {other} (unstable episodes, 2-11 kHz)", fontsize=10)
         if len(ep):
             ax2.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
-        self._lim = max(10.0, 1.15 * float(np.abs(t["sigma_ansys"]).max()) if len(t) else 10.0)
+        lim = max(10.0, 1.15 * float(np.abs(t["sigma_ansys"]).max()) if len(t) else 10.0)
+        ax.set_xlim(-lim, lim)
+        self._blit.invalidate()
 
     @book_style()
-    def _draw(self, live):
-        if getattr(self, "_ax", None) is None:
+    def _draw(self, live) -> bytes:
+        """The s-plane's points, letters, selection and title and the locus's cursor, blitted (PNG)."""
+        if self._ax is None:
             self._ax = self._axes()
         ax = self._ax[0]
         if getattr(self, "_drawn_locus", None) is not self.sweep:
@@ -375,37 +459,59 @@ class Explorer(W.VBox):
         k = self.controls["mode"].value
         sel = np.array([[self.s[k].real, self.s[k].imag]]) / _TWO_PI if k >= 0 else np.empty((0, 2))
         art["selected"].set_offsets(sel)
-        ax.set_xlim(-self._lim, self._lim)
         ax.set_title(f"s-plane at K_c = {self.kc / 1e6:.0f} MN/m, μ = {self.mu:.2f}", fontsize=10)
         cur = self.kc * 1e-6 if self.sweep.param == "kc" else self.mu
         art["cursor"].set_xdata([cur, cur])
-        self.figure.value = _png(self._fig)
+        moving = [art["stable"], art["unstable"], art["selected"], art["cursor"], ax.title,
+                  *art["texts"]]
+        return self._blit.png(moving)
 
     @book_style()
-    def _draw_mode(self, live):
-        k = self.controls["mode"].value
+    def _new_mode_axes(self, live):
+        """The mode figure's axes for ``live``'s mesh: contours (limits fixed by a first draw), shares."""
         fig = self._mode_fig
         fig.clear()
-        if k < 0:
-            self.mode_text.value = "no mode in 2-11 kHz"
-            self.mode_figure.value = _png(fig)
-            return
-        z = self.s[k]
-        self._mode_f = z.imag / _TWO_PI
-        v = live.mode_vector(self.kc, self.mu, z)
         axs = fig.subplots(1, 4, gridspec_kw=dict(width_ratios=[1.25, 1, 1, 0.8], left=0.02,
                                                   right=0.98, bottom=0.1, top=0.88, wspace=0.15))
-        ch7_plots.plot_contours(live.model, v, axs=axs[:3])
-        sh = live.energy_shares(v)
-        axs[3].bar(list(sh), list(sh.values()), color=["0.55", OKABE_ITO[0], OKABE_ITO[1]])
+        names = list(live.model.component_dofs())
+        bars = axs[3].bar(names, np.zeros(len(names)), color=["0.55", OKABE_ITO[0], OKABE_ITO[1]])
         axs[3].set_ylim(0, 1)
         axs[3].set_title("kinetic-energy share", fontsize=9)
         axs[3].tick_params(axis="x", labelsize=8)
+        self._mode_axes = (live.model, axs, bars)
+        self._mode_moving = []
+        self._mode_blit.invalidate()
+
+    @book_style()
+    def _draw_mode(self, live):
+        """The selected mode's contours and energy shares over the mode figure's axes: ``(png, text)``."""
+        k = self.controls["mode"].value
+        if self._mode_axes is None or self._mode_axes[0] is not live.model:
+            self._new_mode_axes(live)
+        _, axs, bars = self._mode_axes
+        for a in self._mode_moving:
+            a.remove()
+        self._mode_moving = []
+        if k < 0:
+            for b in bars:
+                b.set_height(0.0)
+            return self._mode_blit.png(list(bars)), "no mode in 2-11 kHz"
+        z = self.s[k]
+        self._mode_f = z.imag / _TWO_PI
+        v = live.mode_vector(self.kc, self.mu, z)
+        before = [set(ax.get_children()) for ax in axs[:3]]
+        ch7_plots.plot_contours(live.model, v, axs=axs[:3])
+        for ax, old in zip(axs[:3], before):
+            self._mode_moving += [a for a in ax.get_children() if a not in old]
+            ax.set(xlim=ax.get_xlim(), ylim=ax.get_ylim())   # frozen: the stored background's
+        sh = live.energy_shares(v)
+        for b, x in zip(bars, sh.values()):
+            b.set_height(x)
         order = ca.disc_harmonics(live.model, v).argmax()
-        self.mode_text.value = (f"<b>mode {self._mode_f:.0f} Hz</b>, σ/2π = {z.real / _TWO_PI:+.2f} 1/s; "
+        text = (f"<b>mode {self._mode_f:.0f} Hz</b>, σ/2π = {z.real / _TWO_PI:+.2f} 1/s; "
                                 f"disc dominant order {order}; energy: "
                                 + ", ".join(f"{c} {x:.0%}" for c, x in sh.items()))
-        self.mode_figure.value = _png(fig)
+        return self._mode_blit.png(self._mode_moving + list(bars)), text
 
 
 def explore(**values) -> Explorer:
