@@ -62,6 +62,7 @@ __all__ = [
     "SLOT_COUNTS",
     "results",
     "matches",
+    "mu_references",
     "setup_table",
     "mu_table",
     "abutment_table",
@@ -223,8 +224,28 @@ def setup_table(res=None) -> ComparisonTable:
 
 
 # ----------------------------------------------------------------------------- 8.3 mu
-_MU_REFS = {"A": dict(f=5975.0, p=0.45, at="first"), "B": dict(f=6551.0, p=0.5, at="first"),
-            "C": dict(f=8231.0, p=0.35, at="first")}
+def mu_references() -> dict:
+    """The §8.3 friction study's thesis modes A-C as references for :func:`matches`.
+
+    The thesis reuses the letters A-C in §8.3 for the modes that coalesce as mu
+    grows at K_c = 300 MN/m; each is referred to by its stated coalescence
+    frequency and its onset mu (mode A: the mid-point of "between 0.4 and 0.5"),
+    compared at the episode's first unstable point (``at='first'``), all from
+    ``data/ch8_published.csv``.
+
+    Returns
+    -------
+    dict
+        ``{letter: dict(f=Hz, p=mu, at='first')}``, a new dict on every call.
+
+    Examples
+    --------
+    >>> mu_references()["A"]
+    {'f': 5975.0, 'p': 0.45, 'at': 'first'}
+    """
+    onset = {"A": 0.5 * (_pv("muA_onset_lo")[0] + _pv("muA_onset_hi")[0]),
+             "B": _pv("muB_onset")[0], "C": _pv("muC_onset")[0]}
+    return {m: dict(f=_pv(f"mu{m}_f_coal")[0], p=onset[m], at="first") for m in "ABC"}
 
 
 def _pair_before(res, name, e, value):
@@ -278,7 +299,7 @@ def mu_table(res=None) -> ComparisonTable:
     """
     res = results(res)
     name = "mu_kc300"
-    mm = matches(res, name, _MU_REFS, kc_span=0.6, use_onset=True)
+    mm = matches(res, name, mu_references(), kc_span=0.6, use_onset=True)
     rows = [_row_count("Kc = 300: number of unstable modes over mu = 0-0.7", "mu_n_unstable",
                        _n_sig(res, name), _WHY_N)]
     for m in "ABC":
