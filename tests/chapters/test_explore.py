@@ -6,11 +6,15 @@ same basis: equal to round-off) and within the package's stated projection toler
 direct solve (0.1 1/s in sigma, :meth:`squeal.brake.model.BrakeModel.basis`).
 """
 
+import io
+
 import numpy as np
 import pytest
+from PIL import Image
 
 import squeal
-from squeal.chapters.explore import explore
+from squeal.chapters.ch8 import tables as ch8_tables
+from squeal.chapters.explore import explore, lettering
 from squeal.thesis import coupled_analysis as ca
 
 BAND = ca.BAND_HZ
@@ -55,6 +59,60 @@ def test_letters_follow_the_one_labelling_rule(ex):
     assert any(t.endswith("(A)") for t in labels) and any(t.endswith("(B)") for t in labels)
     ex.controls["mu"].value = 0.45                  # not the thesis's mu: no letters
     assert ex.letters == {}
+
+
+def test_mu_locus_carries_the_ch8_letters(ex):
+    """Over mu at K_c = 300 MN/m the locus names the episodes the Ch 8 tables match to §8.3's A-C."""
+    ex.controls["kc"].value = 300.0
+    ex.controls["mu"].value = 0.45
+    ex.controls["locus"].value = "mu"
+    try:
+        matched = {m: e for m, e in lettering.mu_matches().items() if e is not None}
+        assert matched                                  # §8.3 has counterparts in our model
+        # the same matching as the Ch 8 page's mu table
+        ch8 = ch8_tables.matches({lettering.MU_CASE: lettering.mu_case_result()}, lettering.MU_CASE,
+                                 ch8_tables.mu_references(), kc_span=0.6, use_onset=True)
+        assert {m for m, e in ch8.items() if e is not None} == set(matched)
+        assert ex.sweep.param == "mu" and sorted(ex.letters.values()) == sorted(matched)
+        # each lettered episode of the live locus holds an unstable eigenvalue of its Ch 8 episode
+        pts = lettering.mu_case_result().points
+        ep = ca.unstable_episodes(ex.sweep)
+        for k, m in ex.letters.items():
+            mine = ca.episode_points(ex.sweep, ep[ep["episode"] == k].iloc[0])
+            theirs = pts[pts["track"] == matched[m]["track"]]
+            common = [(f, theirs.loc[np.isclose(theirs["param"], p), "f_hz"].to_numpy())
+                      for p, f in zip(mine["param"], mine["f_hz"])]
+            assert any(np.any(np.abs(g - f) <= 1e-6 * f) for f, g in common if g.size), m
+        # drawn: the locus legend and the s-plane's mode list (mu = 0.45 is a locus grid point)
+        drawn = {lab.split(":")[0] for lab in ex.locus_labels() if ":" in lab}
+        assert drawn == set(matched)
+        named = {t.rsplit("(", 1)[1].rstrip(")") for t, _ in ex.controls["mode"].options if t.endswith(")")}
+        on_point = {m for k, m in ex.letters.items()
+                    if np.any(np.isclose(ca.episode_points(ex.sweep, ep[ep["episode"] == k].iloc[0])["param"],
+                                         0.45))}
+        assert on_point and named == on_point
+        ex.controls["kc"].value = 310.0                 # not the K_c of §8.3: no letters
+        assert ex.sweep.param == "mu" and ex.letters == {}
+    finally:
+        ex.controls["locus"].value = "kc"
+        ex.controls["kc"].value = 300.0
+
+
+def _pixels(png):
+    return np.asarray(Image.open(io.BytesIO(png)).convert("RGB"))
+
+
+def test_blitted_figures_equal_a_fresh_drawing(ex):
+    """After many changes the figures (moving artists over a stored background) are a fresh explorer's."""
+    for kc_mn, mu in ((200.0, 0.4), (560.0, 0.3), (420.0, 0.55)):
+        ex.controls["kc"].value = kc_mn
+        ex.controls["mu"].value = mu
+    fresh = explore(kc_mn=420.0, mu=0.55)
+    fresh.controls["mode"].value = ex.controls["mode"].value   # the moved one kept its mode's frequency
+    np.testing.assert_array_equal(_pixels(ex.figure.value), _pixels(fresh.figure.value))
+    np.testing.assert_array_equal(_pixels(ex.mode_figure.value), _pixels(fresh.mode_figure.value))
+    ex.controls["kc"].value = 430.0                     # and a move changes them
+    assert not np.array_equal(_pixels(ex.figure.value), _pixels(fresh.figure.value))
 
 
 def test_mode_selection_redraws_and_reports_shares(ex):

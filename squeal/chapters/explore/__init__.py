@@ -5,6 +5,8 @@
   form and friction direction, redrawing the s-plane, a root locus and a mode's shape;
 * :mod:`squeal.chapters.explore.live`: the projected model behind it (one basis per
   structure, one small dense eigen-solve per point);
+* :mod:`squeal.chapters.explore.lettering`: the thesis letters on the loci (Ch 7's over
+  K_c, Ch 8's §8.3 A-C over mu), by the book's one labelling rule;
 * :mod:`squeal.chapters.explore.loci`: the pre-computed Ch 7 (K_c) and Ch 8 (mu) root loci
   as plotly figures for the static book (hover, zoom, per-family toggles; plotly.js
   served from the book's ``_static``).

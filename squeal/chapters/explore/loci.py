@@ -8,7 +8,8 @@ would draw, computed when the book is built:
   book's one labelling rule (:func:`squeal.chapters.ch7.tables.letters_on`);
 * :func:`ch8_locus_figure`: Ch 8 (§8.3), mu from 0 to 0.7 at K_c = 300 MN/m on the
   Ch 8 grid (:data:`squeal.chapters.ch8.studies.MU_VALUES`,
-  :func:`squeal.thesis.coupled_analysis.sweep_mu`).
+  :func:`squeal.thesis.coupled_analysis.sweep_mu`), families named by the §8.3 letters
+  the Ch 8 tables give (:func:`squeal.chapters.explore.lettering.mu_letters_on`).
 
 Each figure has two panels sharing the parameter axis -- frequency and real part
 ``sigma/2pi`` -- with every eigenvalue of the 2-11 kHz band in grey and each unstable
@@ -34,6 +35,7 @@ from plotly.subplots import make_subplots
 
 from squeal.chapters.ch7 import tables as ch7_tables
 from squeal.chapters.ch8 import studies as ch8_studies
+from squeal.chapters.explore import lettering
 from squeal.chapters.style import OKABE_ITO, letter_style
 from squeal.thesis import coupled_analysis as ca
 
@@ -153,10 +155,16 @@ def ch7_locus_figure(ks_mn: float = 24.0):
 
 
 def ch8_locus_figure(kc_mn: float = 300.0):
-    """``(figure, sweep, {})`` of the §8.3 mu root locus at ``kc_mn`` (families numbered)."""
+    """``(figure, sweep, letters)`` of the §8.3 mu root locus at ``kc_mn``.
+
+    The letters are the Ch 8 tables' §8.3 A-C (:func:`squeal.chapters.explore.lettering.mu_letters_on`:
+    at 300 MN/m, the K_c of §8.3; at another K_c the families are numbered).
+    """
     sw = ch8_sweep(kc_mn)
-    title = f"Ch 8 (§8.3): root locus over μ, K_c = {kc_mn:g} MN/m (as-run model)"
-    return locus_figure(sw, None, title), sw, {}
+    lt = lettering.mu_letters_on(sw)
+    title = (f"Ch 8 (§8.3): root locus over μ, K_c = {kc_mn:g} MN/m (as-run model"
+             + ("; thesis letters by the book's labelling rule)" if lt else ")"))
+    return locus_figure(sw, lt, title), sw, lt
 
 
 def figure_html(fig: go.Figure, first: bool = True, div_id: str | None = None) -> str:

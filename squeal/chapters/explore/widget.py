@@ -15,11 +15,14 @@ letters, cursor, contours, bars -- are drawn over the stored background, :class:
 
 * the s-plane: ``sigma/2pi`` against frequency in the thesis's 2-11 kHz band,
   unstable modes marked, the selected mode ringed, thesis letters where the book's
-  one labelling rule gives them (:func:`squeal.chapters.ch7.tables.letters_on`: on the
-  thesis's model at K_s = 2.4, 24 or 240 MN/m, mu = 0.4, on its 50 MN/m K_c grid);
+  one labelling rule gives them (:mod:`squeal.chapters.explore.lettering`) and the
+  current point is a grid point of the locus;
 * the root locus ``sigma/2pi`` against K_c (at the current mu) or mu (at the current
   K_c): every eigenvalue in grey, each unstable episode in its own colour with its
-  letter, the current value as a vertical line;
+  letter, the current value as a vertical line.  Letters: over K_c those of Ch 7 (the
+  thesis's model as run at K_s = 2.4, 24 or 240 MN/m, mu = 0.4, on its 50 MN/m grid),
+  over mu those of Ch 8, §8.3 (A-C: the thesis's model as run at K_c = 300 MN/m, mu on
+  a 0.05 grid), each decided on its chapter's own sweep;
 * the selected mode: equal-displacement contours of disc, outboard and inboard pad
   (:func:`squeal.chapters.ch7.plots.plot_contours`) and the kinetic-energy shares.
 
@@ -43,12 +46,11 @@ from matplotlib.figure import Figure
 from PIL import Image
 
 from squeal.chapters.ch7 import plots as ch7_plots
-from squeal.chapters.ch7 import tables as ch7_tables
+from squeal.chapters.explore import lettering
 from squeal.chapters.explore.live import LiveModel, Structure
 from squeal.chapters.style import OKABE_ITO, STABLE, UNSTABLE, book_style, letter_style
 from squeal.solve.cea import instability_threshold
 from squeal.thesis import coupled_analysis as ca
-from squeal.thesis import letters as thesis_letters
 from squeal.thesis.coupled import DISTRIBUTIONS
 
 __all__ = ["Explorer", "explore", "DEFAULTS", "PHASES"]
@@ -239,21 +241,31 @@ class Explorer(W.VBox):
                 self._loci.popitem(last=False)
         return self._loci[key]
 
-    @staticmethod
-    def _letters(live, sw) -> dict:
+    def _letters(self, live, sw) -> dict:
         """Thesis letters of the locus's episodes: the one labelling rule, where it applies.
 
-        The thesis's letters belong to K_c sweeps of the thesis's model (as run) at
-        K_s = 2.4, 24 or 240 MN/m; :func:`~squeal.chapters.ch7.tables.letters_on` carries
-        them to a sweep only through eigenvalues it shares with the lettered sweep, so
-        elsewhere it gives none.
+        Over K_c, the Ch 7 letters (the thesis's model as run at K_s = 2.4, 24 or
+        240 MN/m); over mu, the §8.3 letters A-C of Ch 8 (the thesis's model as run at
+        K_c = 300 MN/m), each decided on its chapter's sweep and carried to this one only
+        through eigenvalues the two share (:mod:`squeal.chapters.explore.lettering`), so
+        elsewhere there are none.  The Ch 8 case is computed the first time it is needed
+        (the status line says so).
         """
         st = live.structure
-        ks_mn = round(st.ks / 1e6, 6)
-        if (sw.param != "kc" or ks_mn not in thesis_letters.MODES_AT or st.pad_modulus != 1.0
-                or st.components != "reduced"):
+        if st.pad_modulus != 1.0 or st.components != "reduced":
             return {}
-        return ch7_tables.letters_on(sw, ks_mn)
+        if sw.param == "kc":
+            return lettering.kc_letters_on(sw, round(st.ks / 1e6, 6))
+        if st != Structure() or not np.isclose(self.kc, lettering.mu_case().kc, rtol=1e-9, atol=0.0):
+            return {}
+        if lettering.mu_case_result.cache_info().currsize == 0:
+            self._busy("deciding the §8.3 letters A-C on the Ch 8 friction study at K_c = 300 MN/m "
+                       "(once) ...")
+            try:
+                lettering.mu_case_result()
+            finally:
+                self._idle()
+        return lettering.mu_letters_on(sw, self.kc)
 
     # ------------------------------------------------------------------ updates
     def _on_change(self, name):
@@ -315,6 +327,11 @@ class Explorer(W.VBox):
         xy = np.concatenate([np.asarray(p, float).reshape(-1, 2) for p in pts])
         z = _TWO_PI * (xy[:, 0] + 1j * xy[:, 1])
         return z[np.lexsort((z.real, z.imag))]
+
+    def locus_labels(self) -> list:
+        """The root-locus panel's episode labels as drawn (its legend: ``'A: 5919 Hz'``, ``'9797 Hz'``)."""
+        leg = self._fig.axes[1].get_legend()
+        return [] if leg is None else [t.get_text() for t in leg.get_texts() if t.get_text() != "all modes"]
 
     @staticmethod
     def _unstable(s):
