@@ -62,16 +62,17 @@ print(loci.locus_summary(sw7, letters7))
 # ## Chapter 8: the root locus over the friction coefficient
 #
 # §8.3 holds $K_c$ at 300 MN/m and raises μ from 0 to 0.7 (here in steps of 0.025). Below
-# about μ = 0.35 every mode is stable; the modes that then couple are numbered by the order in
-# which they become unstable (the thesis's §8.3 letters are matched to them on the Chapter 8
-# page).
+# about μ = 0.35 every mode is stable; the modes that then couple carry the thesis's §8.3
+# letters A–C where the Chapter 8 tables match them (the same labelling rule, each episode
+# compared at its exact onset with the thesis's coalescence frequency and critical μ),
+# otherwise a number in the order in which they become unstable.
 
 # %% tags=["remove-input", "strip-stored-output"]
-fig8, sw8, _ = loci.ch8_locus_figure(300.0)
+fig8, sw8, letters8 = loci.ch8_locus_figure(300.0)
 display(loci.BookFigure(fig8, first=False, div_id="sq-locus-ch8"))
 
 # %% tags=["remove-input", "nbval-check-output"]
-print(loci.locus_summary(sw8))
+print(loci.locus_summary(sw8, letters8))
 
 # %% [markdown]
 # ## The live explorer
@@ -79,10 +80,12 @@ print(loci.locus_summary(sw8))
 # Runs only with a kernel (in the HTML book this section shows no figure). Left: the
 # s-plane at the current point — real part σ/2π against frequency, unstable modes as
 # diamonds, the selected mode ringed, thesis letters where the labelling rule gives them (on
-# the thesis's model at μ = 0.4 and a $K_c$ of its 50 MN/m grid). Right: the root locus over
-# $K_c$ or μ through the current point (dashed line). Below: the selected mode's shape —
-# equal-displacement contours of the disc and the two pads' back faces, as in the Chapter 7
-# figures — and how its kinetic energy is shared between disc and pads.
+# the thesis's model: over $K_c$ the Chapter 7 letters at μ = 0.4 and a $K_c$ of its
+# 50 MN/m grid, over μ the §8.3 letters at $K_c$ = 300 MN/m and a μ of the 0.05 grid).
+# Right: the root locus over $K_c$ or μ through the current point (dashed line). Below: the
+# selected mode's shape — equal-displacement contours of the disc and the two pads' back
+# faces, as in the Chapter 7 figures — and how its kinetic energy is shared between disc and
+# pads.
 
 # %% tags=["strip-stored-output"]
 from squeal.chapters.explore import explore
