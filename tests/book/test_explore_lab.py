@@ -3,15 +3,17 @@
 Starts JupyterLab on 127.0.0.1 at a free port without a token (a throw-away server for this
 test only, in a temporary copy of ``book/explore.ipynb``, stopped by its pid afterwards),
 opens the notebook, runs every cell (*Run -> Run All Cells*), waits for the live explorer,
-moves the K_c slider with the keyboard as a reader would and checks that
+moves the K_c slider with the keyboard as a reader would, then moves it back to 300 MN/m and
+switches the root locus to mu, and checks that
 
 * the explorer's figure (a PNG image) changes and its status line follows the slider;
+* over mu the mode list names thesis letters (the §8.3 letters of Ch 8);
 * no cell shows an error and the explorer's status line reports none (the kernel);
 * the browser console has no error (log level SEVERE);
 * no request leaves 127.0.0.1 (the lab, its widgets and plotly work offline).
 
 Skipped, with the reason, without chromium / chromedriver (Debian packages ``chromium`` and
-``chromium-driver``) or JupyterLab. About 2-4 minutes (the kernel builds the model twice).
+``chromium-driver``) or JupyterLab. About 3-5 minutes (the kernel builds the model twice and runs the Ch 8 mu case once).
 """
 
 import json
@@ -28,6 +30,8 @@ from pathlib import Path
 from urllib.parse import urlsplit
 
 import pytest
+
+from squeal.chapters.ch8.tables import mu_references
 
 BOOK = Path(__file__).resolve().parents[2] / "book"
 NOTEBOOK = BOOK / "explore.ipynb"
@@ -167,6 +171,20 @@ def session(lab, browser):
         kc_handle.send_keys(Keys.ARROW_RIGHT)
     _wait(lambda: "K_c = 350 MN/m" in status.text, 300, "the explorer to follow the slider")
     after = dict(src=img.get_attribute("src"), status=status.text)
+    # back to 300 MN/m, the K_c of §8.3, and the root locus over mu: the Ch 8 letters
+    kc_handle.click()
+    for _ in range(5):
+        kc_handle.send_keys(Keys.ARROW_LEFT)
+    _wait(lambda: "K_c = 300 MN/m" in status.text, 300, "the slider back at 300 MN/m")
+    mu_button = [b for b in d.find_elements(By.CSS_SELECTOR, ".sq-explorer .widget-toggle-button")
+                 if b.text.strip() == "μ"][0]
+    d.execute_script("arguments[0].scrollIntoView({block: 'center'});", mu_button)
+    mu_button.click()
+
+    _wait(lambda: "root locus over μ" in status.text, 900, "the root locus over mu")
+    mu_status = status.text
+    mu_modes = [o.get_attribute("textContent") for o in
+                d.find_elements(By.CSS_SELECTOR, ".sq-explorer .widget-dropdown select option")]
     errors = [e.text[:300] for e in d.find_elements(
         By.CSS_SELECTOR, ".jp-OutputArea-output[data-mime-type='application/vnd.jupyter.stderr'],"
                          " .jp-RenderedText[data-mime-type='application/vnd.jupyter.error']")]
@@ -177,13 +195,21 @@ def session(lab, browser):
         if msg.get("method") == "Network.requestWillBeSent":
             urls.append(msg["params"]["request"]["url"])
     d.save_screenshot(str(Path(tempfile.gettempdir()) / "squeal-explore-lab.png"))
-    return dict(before=before, after=after, errors=errors, console=console, urls=urls)
+    return dict(before=before, after=after, errors=errors, console=console, urls=urls,
+                mu_modes=mu_modes, mu_status=mu_status)
 
 
 def test_slider_redraws_the_figure(session):
     assert session["after"]["src"] != session["before"]["src"]
     assert "K_c = 300 MN/m" in session["before"]["status"]
     assert "K_c = 350 MN/m" in session["after"]["status"]
+
+
+def test_mu_locus_shows_the_ch8_letters(session):
+    """Over mu at K_c = 300 MN/m the mode list names the §8.3 letters the Ch 8 tables match."""
+    named = {t.rsplit("(", 1)[1].rstrip(")") for t in session["mu_modes"] if t.endswith(")")}
+    assert named and named <= set(mu_references())
+    assert "K_c = 300 MN/m" in session["mu_status"] and "error" not in session["mu_status"].lower()
 
 
 def test_no_error_in_the_kernel(session):

@@ -315,9 +315,10 @@ class Explorer(W.VBox):
         self.timings.append(dict(what=what, wall_s=wall, cpu_s=cpu,
                                  **{f"{k}_s": self._phases.get(k, 0.0) for k in PHASES}))
         n_un = int(np.sum(self._unstable(self.shown)))
+        over = "K_c" if self.sweep.param == "kc" else "μ"
         self.status.value = (f"K_c = {self.kc / 1e6:.0f} MN/m, μ = {self.mu:.2f}: "
-                             f"{n_un} unstable of {self.shown.size} modes in 2-11 kHz "
-                             f"(projected on {live.basis.size} basis vectors; updated in "
+                             f"{n_un} unstable of {self.shown.size} modes in 2-11 kHz, root locus "
+                             f"over {over} (projected on {live.basis.size} basis vectors; updated in "
                              f"{wall:.2f} s)")
 
     def plotted_eigenvalues(self) -> np.ndarray:
@@ -438,8 +439,8 @@ class Explorer(W.VBox):
             if name:                         # the letter at the episode's largest real part
                 k = int(np.argmax(g["sigma_ansys"].to_numpy()))
                 ax2.annotate(name, (g["param"].iloc[k] * scale, g["sigma_ansys"].iloc[k]),
-                             xytext=(3, 3), textcoords="offset points", fontsize=9, color=color,
-                             weight="bold")
+                             xytext=(-4, 4), textcoords="offset points", ha="right", fontsize=9,
+                             color=color, weight="bold")
         lo, hi = float(sw.values.min()) * scale, float(sw.values.max()) * scale
         pad = 0.03 * (hi - lo)
         ax2.set_xlim(lo - pad, hi + pad)
