@@ -12,7 +12,7 @@ the SuperLU factors of a shell disc (``disc_model``) and of a solid plate
 
     OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/bench_memory.py [--large]
 
-Measured values are quoted in ``squeal/io/checks.py`` next to the constants.
+Measured values are quoted in ``squeal/io/checks/memory.py`` next to the constants.
 """
 
 import argparse

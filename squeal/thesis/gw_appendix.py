@@ -31,6 +31,7 @@ from functools import lru_cache
 import numpy as np
 import pandas as pd
 
+from squeal.io import checks
 from squeal.io.data import load_table
 from squeal.physics import gw
 
@@ -89,7 +90,7 @@ def appendix_separation(load_ratio):
         digitised range [-5, 2.5], or if the interpolated ``h <= 0`` (positive
         separation limit, §6.2.3.1).
     """
-    r = gw._positive("load ratio P/c", load_ratio)
+    r = checks.positive("load ratio P/c", load_ratio)
     lh, hh, _, _ = _tables()
     lg = np.log10(r)
     if np.any((lg < lh[0]) | (lg > lh[-1])):
@@ -103,16 +104,16 @@ def appendix_separation(load_ratio):
             "separation h must be > 0 (positive mean-plane separation, §6.2.3.1); "
             f"the digitised Fig 6.6 gives h <= 0 for P/c >= {10 ** np.interp(0.0, hh[::-1], lh[::-1]):.3f}"
         )
-    return gw._out(h, load_ratio)
+    return checks.like_input(h, load_ratio)
 
 
 def appendix_ratio(h):
     """``F_1/2 / F_3/2`` at ``h`` by the program's digitised Fig 6.7 (range -3 <= h <= 3.5)."""
-    x = gw._finite("h", h)
+    x = checks.reals("h", h)
     _, _, rh, rr = _tables()
     if np.any((x < rh[0]) | (x > rh[-1])):
         raise ValueError(f"h must be within the digitised range [{rh[0]}, {rh[-1]}] of Fig 6.7, got {h!r}")
-    return gw._out(np.interp(x, rh, rr), h)
+    return checks.like_input(np.interp(x, rh, rr), h)
 
 
 def appendix_stiffness(load, c, rms):
@@ -121,11 +122,11 @@ def appendix_stiffness(load, c, rms):
     Same parameters and units as :func:`squeal.physics.gw.contact_stiffness`;
     ``h`` and the ratio come from the digitised graphs.
     """
-    p = gw._positive("load", load, "N")
-    c_ = float(gw._positive("c", c, "N"))
-    s = float(gw._positive("rms", rms, "m"))
+    p = checks.positive("load", load, "N")
+    c_ = float(checks.positive("c", c, "N"))
+    s = float(checks.positive("rms", rms, "m"))
     ratio = appendix_ratio(appendix_separation(p / c_))
-    return gw._out(np.asarray(1.5 / s * ratio * p, dtype=float), load)
+    return checks.like_input(np.asarray(1.5 / s * ratio * p, dtype=float), load)
 
 
 def reading_uncertainty(load_ratio):
@@ -143,7 +144,7 @@ def reading_uncertainty(load_ratio):
     slope = (rr[seg + 1] - rr[seg]) / (rh[seg + 1] - rh[seg])
     ratio = np.interp(hv, rh, rr)
     du = (READING_MM / RATIO_MM_PER_UNIT + np.abs(slope) * READING_MM / H_MM_PER_UNIT) / ratio
-    return gw._out(du, load_ratio)
+    return checks.like_input(du, load_ratio)
 
 
 def appendix_run(interface: gw.Interface, loads, which: str = "disc") -> pd.DataFrame:
@@ -164,7 +165,7 @@ def appendix_run(interface: gw.Interface, loads, which: str = "disc") -> pd.Data
         ``load_n, load_ratio, h_graph, h_exact, ratio_graph, ratio_exact,
         k_graph_n_per_m, k_exact_n_per_m, reading_uncertainty``.
     """
-    p = np.atleast_1d(gw._positive("loads", loads, "N"))
+    p = np.atleast_1d(checks.positive("loads", loads, "N"))
     c = interface.constant(which)
     rms = interface.surface(which).rms
     r = p / c

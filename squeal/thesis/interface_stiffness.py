@@ -14,7 +14,7 @@ import numpy as np
 
 from squeal.io import checks
 from squeal.io.data import load_table
-from squeal.physics.gw import Interface, Surface, _finite, _out, effective_modulus
+from squeal.physics.gw import Interface, Surface, effective_modulus
 
 __all__ = ["thesis_interface", "line_force", "max_pressure_bar", "thesis_contact_stiffness"]
 
@@ -100,9 +100,9 @@ def line_force(pressure_bar):
     to the 46.84 mm diameter quoted in §6.4.5 (1723.2 N at 10 bar); see the
     declared deviation ``ch6-piston-force``.
     """
-    p = _finite("pressure_bar", pressure_bar)
+    p = checks.reals("pressure_bar", pressure_bar)
     _, i = _inputs()
-    return _out(p * (i["total_force_10bar_n"] / 10.0), pressure_bar)
+    return checks.like_input(p * (i["total_force_10bar_n"] / 10.0), pressure_bar)
 
 
 def max_pressure_bar(interface: Interface | None = None) -> float:
@@ -153,7 +153,7 @@ def thesis_contact_stiffness(pressure_bar, *, allow_extreme: bool = False):
             f"pressure_bar must be < {pmax:.1f} bar (positive mean-plane separation, §6.2.3.1), got {np.max(p):.6g}"
         )
     checks.quantity("pressure_bar", "pressure_bar", p, array=True, allow_extreme=allow_extreme)
-    return _out(np.asarray(itf.stiffness(line_force(p)), dtype=float), pressure_bar)
+    return checks.like_input(np.asarray(itf.stiffness(line_force(p)), dtype=float), pressure_bar)
 
 
 @lru_cache(maxsize=1)
