@@ -566,12 +566,11 @@ def data_copy(tmp_path, monkeypatch):
                     ignore=shutil.ignore_patterns("__pycache__", "*.py", data.MANIFEST_NAME))
     monkeypatch.setenv(data.ENV_DATA_DIR, str(d))
     monkeypatch.delenv(data.ENV_ALLOW_MODIFIED, raising=False)
-    monkeypatch.setattr(data, "_checked", {})
-    monkeypatch.setattr(data, "_modified", {})
-    monkeypatch.setitem(data._state, "allow", None)
-    data._read.cache_clear()
+    data.clear_caches()
+    previous = data.allow_modified_data(None)
     yield d
-    data._read.cache_clear()
+    data.allow_modified_data(previous)
+    data.clear_caches()
 
 
 def _quick(call):

@@ -145,7 +145,7 @@ def test_no_file_read_at_import_time():
         "    importlib.import_module(m.name)\n"
         "import squeal.io.data as d\n"
         "builtins.open = io.open = _open\n"
-        "print([f for f in opened if f.endswith(('.csv', '.md'))], d._read.cache_info().currsize)\n"
+        "print([f for f in opened if f.endswith(('.csv', '.md'))], d.cache_info().currsize)\n"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[] 0"

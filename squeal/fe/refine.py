@@ -41,6 +41,7 @@ import scipy.sparse as sp
 
 from squeal.fe.elements._quad import HEX_CORNERS, trilinear
 from squeal.fe.mesh import Mesh
+from squeal.io import checks
 
 __all__ = ["MAX_REFINE", "Refinement", "refine_hex8", "face_quads", "tributary_areas",
            "map_face_quantity", "check_refine"]
@@ -52,11 +53,41 @@ _HEX_FACES = ((0, 1, 2, 3), (4, 5, 6, 7), (0, 1, 5, 4), (1, 2, 6, 5), (2, 3, 7, 
 
 
 def check_refine(name, value, bound=MAX_REFINE) -> int:
-    """``value`` as an int in [1, bound]; ``ValueError`` naming ``name`` otherwise."""
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not 1 <= value <= bound:
-        raise ValueError(f"{name} must be an integer in [1, {bound}] (1 = the unrefined mesh), "
-                         f"got {value!r}")
-    return int(value)
+    """Check a refinement factor: an integer in ``[1, bound]`` (1 = the unrefined mesh).
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name (it starts every message).
+    value : object
+        The refinement factor.
+    bound : int
+        Largest factor accepted (default :data:`MAX_REFINE`).
+
+    Returns
+    -------
+    int
+
+    Raises
+    ------
+    TypeError
+        ``value`` is not an integer (a float, a bool, a string), as :func:`squeal.io.checks.integer`.
+    ValueError
+        ``value`` is outside ``[1, bound]``.
+
+    Examples
+    --------
+    >>> check_refine("pad_refine", 2)
+    2
+    >>> check_refine("pad_refine", 9)
+    Traceback (most recent call last):
+    ...
+    ValueError: pad_refine must be an integer in [1, 8] (1 = the unrefined mesh), got 9
+    """
+    v = checks.integer(name, value)
+    if not 1 <= v <= bound:
+        raise ValueError(f"{name} must be an integer in [1, {bound}] (1 = the unrefined mesh), got {v!r}")
+    return v
 
 
 @dataclass

@@ -62,6 +62,8 @@ __all__ = [
     "manifest",
     "build_manifest",
     "manifest_text",
+    "clear_caches",
+    "cache_info",
 ]
 
 #: The package that holds the tables (the checkout's ``data/`` directory).
@@ -205,13 +207,37 @@ def _digest(data: bytes) -> str:
     return hashlib.sha256(data).hexdigest()
 
 
-@lru_cache(maxsize=1)
 def manifest() -> dict:
     """The shipped manifest: ``{file: {'sha256', 'bytes', 'columns', 'numeric_columns'}}``.
 
-    Always the package's own ``MANIFEST.csv`` (read on first use), whatever
-    ``SQUEAL_DATA_DIR`` says.
+    Always the package's own ``MANIFEST.csv`` (read on first use, then cached),
+    whatever ``SQUEAL_DATA_DIR`` says.  A fresh copy is returned each call, so
+    a caller may modify it without changing what the integrity check compares with.
+
+    Returns
+    -------
+    dict
+        ``{file name: {'sha256': str, 'bytes': int, 'columns': tuple, 'numeric_columns': tuple}}``.
+
+    Raises
+    ------
+    DataIntegrityError
+        If the manifest is missing from the package.
+
+    Examples
+    --------
+    >>> m = manifest()
+    >>> m["tolerances.csv"]["columns"][:2]
+    ('kind', 'tol_kind')
+    >>> m.clear()
+    >>> "tolerances.csv" in manifest()
+    True
     """
+    return {name: dict(entry) for name, entry in _manifest().items()}
+
+
+@lru_cache(maxsize=1)
+def _manifest() -> dict:
     f = resources.files(DATA_PACKAGE) / MANIFEST_NAME
     if not f.is_file():
         raise DataIntegrityError(f"the data manifest {MANIFEST_NAME} is missing from {DATA_PACKAGE}; "
@@ -267,7 +293,7 @@ def _digest_status(path):
     key = str(path)
     if key not in _checked:
         raw = path.read_bytes()
-        entry = manifest().get(path.name)
+        entry = _manifest().get(path.name)
         ok = entry is not None and entry["sha256"] == _digest(raw)
         _checked[key] = (ok, None if ok else raw.decode("utf-8", errors="replace"))
     return _checked[key]
@@ -277,7 +303,7 @@ def _verify(path) -> None:
     ok, text = _digest_status(path)
     if ok:
         return
-    entry = manifest().get(path.name)
+    entry = _manifest().get(path.name)
     _check_structure(text, path.name, entry)
     why = ("is not in the shipped manifest" if entry is None
            else "differs from the shipped data (SHA-256 does not match data/MANIFEST.csv)")
@@ -358,6 +384,45 @@ def read_csv(name: str, **kwargs) -> pd.DataFrame:
 @lru_cache(maxsize=None)
 def _read(where: str, stem: str) -> pd.DataFrame:
     return read_csv(stem)
+
+
+def clear_caches() -> None:
+    """Forget what this process has read: the tables, the manifest, the digests and the modified record.
+
+    The next :func:`load_table` reads and checks its file again (e.g. after
+    pointing ``SQUEAL_DATA_DIR`` at an edited copy), :func:`modified_tables`
+    starts empty again.  The opt-in of :func:`allow_modified_data` is a setting,
+    not a cache: it is kept.
+
+    Examples
+    --------
+    >>> clear_caches()
+    >>> cache_info().currsize
+    0
+    >>> _ = load_table("tolerances")
+    >>> cache_info().currsize
+    1
+    """
+    _read.cache_clear()
+    _manifest.cache_clear()
+    _checked.clear()
+    _modified.clear()
+
+
+def cache_info():
+    """Hits, misses and size of the cache of tables read (:func:`functools.lru_cache` statistics).
+
+    Returns
+    -------
+    functools._CacheInfo
+        ``(hits, misses, maxsize, currsize)``; ``currsize`` is the number of tables held.
+
+    Examples
+    --------
+    >>> cache_info().maxsize is None
+    True
+    """
+    return _read.cache_info()
 
 
 def load_table(name: str) -> pd.DataFrame:

@@ -60,6 +60,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from squeal.fe.elements.interface import assemble_interface
+from squeal.io import checks
 
 __all__ = ["HoffmannModel", "PlatePadModel", "plate_pad_model"]
 
@@ -274,9 +275,7 @@ def plate_pad_model(n_r=6, n_t=24, pad_r=3, pad_t=4, *, m_disc=4e-3, m_pad=2e-2,
     -------
     PlatePadModel
     """
-    if int(refine) != refine or refine < 1:
-        raise ValueError(f"refine must be a positive integer, got {refine}")
-    r = int(refine)
+    r = checks.integer("refine", refine, 1)
     n_r, n_t, pad_r, pad_t = n_r * r, n_t * r, pad_r * r, pad_t * r
     m_disc, m_pad, k_support, k_clamp = m_disc / r**2, m_pad / r**2, k_support / r**2, k_clamp / r
     if min(n_r, n_t, pad_r, pad_t) < 1 or pad_r > n_r or pad_t > n_t or n_t < 3:

@@ -50,7 +50,7 @@ from typing import Iterable, Mapping
 import pandas as pd
 
 from squeal.io.data import load_table, modified_banner
-from squeal.validation.tolerances import STATUSES, Tolerance, _is_missing, round_sig, status_of, tolerance
+from squeal.validation.tolerances import STATUSES, Tolerance, is_missing, round_sig, status_of, tolerance
 
 __all__ = [
     "STAND_IN",
@@ -133,9 +133,9 @@ class Row:
     def _check_flags(self):
         if self.stand_in and self.no_counterpart:
             raise ValueError(f"{self.quantity!r}: a row is a stand-in or has no counterpart, not both")
-        if self.stand_in and _is_missing(self.ours):
+        if self.stand_in and is_missing(self.ours):
             raise ValueError(f"{self.quantity!r}: a stand-in row needs our (stand-in) value")
-        if self.no_counterpart and not _is_missing(self.ours):
+        if self.no_counterpart and not is_missing(self.ours):
             raise ValueError(f"{self.quantity!r}: a no-counterpart row has no value of ours")
         if self.no_counterpart and not self.reason_text.startswith(NO_COUNTERPART):
             raise ValueError(f"{self.quantity!r}: a no-counterpart row's reason starts with {NO_COUNTERPART!r}")
@@ -163,7 +163,7 @@ class Row:
     @property
     def deviation(self) -> float:
         """Relative deviation (fraction) or absolute deviation (unit); NaN if no value."""
-        if _is_missing(self.ours):
+        if is_missing(self.ours):
             return math.nan
         d = float(self.ours) - float(self.thesis)
         return d / abs(float(self.thesis)) if self.tol_kind == "rel" else d
@@ -197,7 +197,7 @@ class Row:
 
 
 def _value_or_none(x):
-    if _is_missing(x) or (isinstance(x, (int, float)) and not math.isfinite(float(x))):
+    if is_missing(x) or (isinstance(x, (int, float)) and not math.isfinite(float(x))):
         return None
     return round_sig(x)
 
@@ -213,7 +213,7 @@ def row(kind: str, quantity: str, thesis: float, ours, **kw) -> Row:
 
 # ----------------------------------------------------------------------------- tables
 def _fmt(x, sig: int) -> str:
-    if _is_missing(x):
+    if is_missing(x):
         return "-"
     if isinstance(x, str):
         return x
@@ -227,9 +227,9 @@ def _fmt(x, sig: int) -> str:
 
 def _dev_tol_cells(r: Row) -> tuple[str, str]:
     if r.tol_kind == "rel":
-        dev = "-" if _is_missing(r.ours) else f"{100 * r.deviation:+.1f} %"
+        dev = "-" if is_missing(r.ours) else f"{100 * r.deviation:+.1f} %"
         return dev, f"{100 * r.tol:.3g} %"
-    dev = "-" if _is_missing(r.ours) else _fmt(r.deviation, r.sig).lstrip()
+    dev = "-" if is_missing(r.ours) else _fmt(r.deviation, r.sig).lstrip()
     if dev != "-" and not dev.startswith("-"):
         dev = "+" + dev
     return dev, _fmt(r.tol, r.sig)

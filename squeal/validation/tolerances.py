@@ -15,14 +15,31 @@ from typing import Mapping
 
 from squeal.io.data import load_table
 
-__all__ = ["STATUSES", "Tolerance", "tolerances", "tolerance", "status_of", "round_sig"]
+__all__ = ["STATUSES", "Tolerance", "tolerances", "tolerance", "status_of", "round_sig", "is_missing",
+           "clear_caches"]
 
 #: The four statuses that are counted, in order from best to worst.
 STATUSES = ("reproduced", "close", "differs", "not reproducible")
 _SCALE_OPS = ("*", "+")
 
 
-def _is_missing(x) -> bool:
+def is_missing(x) -> bool:
+    """Whether ``x`` stands for "no value": ``None`` or a float NaN (as pandas reads an empty cell).
+
+    Parameters
+    ----------
+    x : object
+        A value of a comparison row or a table cell.
+
+    Returns
+    -------
+    bool
+
+    Examples
+    --------
+    >>> is_missing(None), is_missing(float("nan")), is_missing(0.0), is_missing("")
+    (True, True, False, False)
+    """
     return x is None or (isinstance(x, float) and math.isnan(x))
 
 
@@ -106,12 +123,12 @@ class Tolerance:
 
 
 def _text(x) -> str:
-    return "" if _is_missing(x) else str(x).strip()
+    return "" if is_missing(x) else str(x).strip()
 
 
 def _tolerance_of(rec: Mapping) -> Tolerance:
     return Tolerance(kind=_text(rec["kind"]), tol_kind=_text(rec["tol_kind"]), tol=float(rec["tol"]),
-                     floor=0.0 if _is_missing(rec["floor"]) else float(rec["floor"]),
+                     floor=0.0 if is_missing(rec["floor"]) else float(rec["floor"]),
                      close_factor=float(rec["close_factor"]), scale_by=_text(rec["scale_by"]),
                      scale_op=_text(rec["scale_op"]), unit=_text(rec["unit"]), why=_text(rec["why"]))
 
@@ -122,6 +139,18 @@ def _tolerance_table() -> dict:
     if not df["kind"].is_unique:
         raise ValueError("data/tolerances.csv: kinds must be unique")
     return {t.kind: t for t in (_tolerance_of(r) for r in df.to_dict("records"))}
+
+
+def clear_caches() -> None:
+    """Forget the tolerance table read from ``data/tolerances.csv`` (it is read again on next use).
+
+    Examples
+    --------
+    >>> clear_caches()
+    >>> tolerance("freq_component").tol
+    0.03
+    """
+    _tolerance_table.cache_clear()
 
 
 def tolerances() -> dict[str, Tolerance]:
@@ -139,7 +168,7 @@ def tolerance(kind: str) -> Tolerance:
 
 def status_of(deviation: float, tol: float, close_factor: float = 3.0) -> str:
     """Status for a deviation (NaN means no value) against a tolerance."""
-    if _is_missing(deviation):
+    if is_missing(deviation):
         return "not reproducible"
     a = abs(deviation)
     # A tiny slack absorbs the rounding of values that sit exactly on the limit.

@@ -13,6 +13,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pandas as pd
 import pytest
 
 import squeal.io.data as data
@@ -45,12 +46,11 @@ def copy(tmp_path, monkeypatch):
     shutil.copytree(DATA, d, ignore=shutil.ignore_patterns("__pycache__", "*.py", data.MANIFEST_NAME))
     monkeypatch.setenv(data.ENV_DATA_DIR, str(d))
     monkeypatch.delenv(data.ENV_ALLOW_MODIFIED, raising=False)
-    monkeypatch.setattr(data, "_checked", {})
-    monkeypatch.setattr(data, "_modified", {})
-    monkeypatch.setitem(data._state, "allow", None)
-    data._read.cache_clear()
+    data.clear_caches()
+    previous = data.allow_modified_data(None)
     yield d
-    data._read.cache_clear()
+    data.allow_modified_data(previous)
+    data.clear_caches()
 
 
 def _edit(path, old, new, count=1):
@@ -61,7 +61,7 @@ def _edit(path, old, new, count=1):
 
 def test_unedited_copy_reads_like_the_package(copy):
     assert data.load_table("model_materials").equals(
-        data._parse((DATA / "model_materials.csv").read_text(), "x"))
+        pd.read_csv(DATA / "model_materials.csv", comment="#", skipinitialspace=True))
     assert data.modified_tables() == () and data.modified_banner() == ""
 
 

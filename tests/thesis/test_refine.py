@@ -149,14 +149,15 @@ def test_disc_diametral_frequencies_converge_with_refinement():
 
 
 # ----------------------------------------------------------------------------- validation
-@pytest.mark.parametrize("kw, match", [
-    (dict(disc_refine=0), "disc_refine"), (dict(disc_refine=9), "disc_refine"),
-    (dict(disc_refine=2.0), "disc_refine"), (dict(pad_refine=True), "pad_refine"),
-    (dict(pad_refine=3), "pad_refine"), (dict(disc_points="nearest"), "disc_points"),
-    (dict(pad_refine=2, disc_points="deck"), "disc_points='deck'"),
+@pytest.mark.parametrize("kw, match, exc", [
+    (dict(disc_refine=0), "disc_refine", ValueError), (dict(disc_refine=9), "disc_refine", ValueError),
+    (dict(disc_refine=2.0), "disc_refine", TypeError), (dict(pad_refine=True), "pad_refine", TypeError),
+    (dict(pad_refine=3), "pad_refine", ValueError), (dict(disc_points="nearest"), "disc_points", ValueError),
+    (dict(pad_refine=2, disc_points="deck"), "disc_points='deck'", ValueError),
 ])
-def test_bad_refinement_is_refused(kw, match):
-    with pytest.raises(ValueError, match=match):
+def test_bad_refinement_is_refused(kw, match, exc):
+    """A wrong type (a float, a bool) is a TypeError, a wrong value a ValueError (io.checks' dialect)."""
+    with pytest.raises(exc, match=match):
         coupled_model(**kw)
 
 
