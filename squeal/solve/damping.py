@@ -40,8 +40,10 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
+from squeal.io import checks
 from squeal.solve.cea import DEFAULT_REL_TOL, complex_modes, instability_threshold
-from squeal.solve.modal import TWO_PI, _check_square, _dense
+from squeal.solve.linalg import as_dense
+from squeal.solve.modal import TWO_PI
 
 __all__ = ["rayleigh_damping", "modal_damping", "component_damping", "CriticalMu",
            "growth_margin", "shift_invert_margin", "critical_mu"]
@@ -85,12 +87,12 @@ def modal_damping(K, M, zeta, dofs=None, n_dof=None):
     zeta = float(zeta)
     if not (np.isfinite(zeta) and 0 <= zeta < 1):
         raise ValueError(f"zeta (modal damping ratio) must lie in [0, 1), got {zeta!r}")
-    n = _check_square("K", K)
-    _check_square("M", M, n)
+    n = checks.square_matrix("K", K)
+    checks.square_matrix("M", M, n)
     n_dof = n if n_dof is None else int(n_dof)
     d = np.arange(n) if dofs is None else np.asarray(dofs, int)
-    Kc = _dense(K[d][:, d] if sp.issparse(K) else np.asarray(K)[np.ix_(d, d)])
-    Mc = _dense(M[d][:, d] if sp.issparse(M) else np.asarray(M)[np.ix_(d, d)])
+    Kc = as_dense(K[d][:, d] if sp.issparse(K) else np.asarray(K)[np.ix_(d, d)])
+    Mc = as_dense(M[d][:, d] if sp.issparse(M) else np.asarray(M)[np.ix_(d, d)])
     lam, Phi = sla.eigh(0.5 * (Kc + Kc.T), 0.5 * (Mc + Mc.T))
     w = np.sqrt(np.maximum(lam, 0.0))
     MP = Mc @ Phi
@@ -105,7 +107,7 @@ def component_damping(K, M, components: dict, zeta: dict):
     missing = sorted(set(zeta) - set(components))
     if missing:
         raise ValueError(f"zeta names components {missing} not in {sorted(components)}")
-    n = _check_square("K", K)
+    n = checks.square_matrix("K", K)
     C = np.zeros((n, n))
     for name, z in zeta.items():
         if z:
@@ -200,9 +202,9 @@ def shift_invert_margin(k=12, sigma_max=2000.0):
         if f1 is None:
             raise ValueError("shift_invert_margin needs a finite band (f_lo, f_hi) in Hz")
         n = K.shape[0]
-        K, M = _dense(K), _dense(M)
+        K, M = as_dense(K), as_dense(M)
         Mi_K = sla.solve(M, K, assume_a="pos")
-        Mi_C = np.zeros((n, n)) if C is None else sla.solve(M, _dense(C), assume_a="pos")
+        Mi_C = np.zeros((n, n)) if C is None else sla.solve(M, as_dense(C), assume_a="pos")
         A = np.block([[np.zeros((n, n)), np.eye(n)], [-Mi_K, -Mi_C]])
         wc = 0.5 * TWO_PI * (f0 + f1)
         half = 0.5 * TWO_PI * (f1 - f0)

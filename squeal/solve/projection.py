@@ -20,10 +20,15 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from scipy.sparse.csgraph import connected_components
 
-from squeal.solve.modal import TWO_PI, _check_square, _dense, _ritz, _Shift, band_pairs, start_vector
+from squeal.io import checks
+from squeal.solve.linalg import as_dense, rayleigh_ritz
+from squeal.solve.modal import TWO_PI, ShiftInvert, band_pairs, start_vector
 
 __all__ = ["assemble_basis", "static_vectors", "ModalBasis", "interface_loads", "build_basis",
-           "component_basis", "project", "LinearFamily"]
+           "component_basis", "project", "LinearFamily", "normal_modes", "modal_loads"]
+
+#: What the reference stiffness of a projection basis is (in the message when it is not symmetric).
+_SYM_WHAT = " (the reference stiffness without the friction part)"
 
 
 @dataclasses.dataclass
@@ -95,25 +100,45 @@ class ModalBasis:
                             self.reduce(family.C), family.check)
 
 
-def _sym_check(name, A):
-    d = A - A.T
-    dn = abs(d).max() if sp.issparse(d) else np.abs(d).max()
-    an = abs(A).max() if sp.issparse(A) else np.abs(A).max()
-    if dn > 1e-10 * an:
-        raise ValueError(f"{name} must be symmetric (the reference stiffness without the "
-                         f"friction part); max |A - A^T| / max |A| = {dn / an:.2e}")
+def normal_modes(K, M, cutoff_hz, n_modes=None, dense_max=800):
+    """Lowest real modes of symmetric ``(K, M)``: all below ``cutoff_hz`` or the first ``n_modes``.
 
+    Dense LAPACK for ``n <= dense_max`` (or dense matrices), otherwise
+    shift-invert Lanczos on one factorisation of ``K - shift M`` (a small
+    negative shift), the number of vectors grown until the cut-off is passed.
 
-def _normal_modes(K, M, cutoff_hz, n_modes, dense_max):
-    """Lowest real modes of symmetric (K, M): all below cutoff_hz or the first n_modes."""
+    Parameters
+    ----------
+    K, M : (n, n) symmetric arrays or sparse matrices
+        Reference stiffness and mass.
+    cutoff_hz : float
+        Keep the modes up to this frequency (Hz); ignored with ``n_modes``.
+    n_modes : int, optional
+        Keep the lowest ``n_modes`` instead.
+    dense_max : int
+        Largest ``n`` solved densely.
+
+    Returns
+    -------
+    lam : (m,) ndarray
+        Eigenvalues ``omega^2`` (rad^2/s^2), ascending.
+    Phi : (n, m) ndarray
+        Mass-normalised mode shapes.
+
+    Examples
+    --------
+    >>> lam, Phi = normal_modes(np.diag([4.0, 1.0, 9.0]), np.eye(3), cutoff_hz=0.4)
+    >>> lam.tolist()
+    [1.0, 4.0]
+    """
     n = K.shape[0]
     lam_cut = (TWO_PI * cutoff_hz) ** 2
     if n <= dense_max or not (sp.issparse(K) or sp.issparse(M)):
-        lam, Phi = sla.eigh(_dense(K), _dense(M))
+        lam, Phi = sla.eigh(as_dense(K), as_dense(M))
     else:
         Ks, Ms = sp.csc_matrix(K), sp.csc_matrix(M)
         # one symmetric-mode factorisation of K - shift M, reused as k grows
-        shift = _Shift(Ks, Ms, -(TWO_PI * max(cutoff_hz, 1.0) * 1e-3) ** 2)
+        shift = ShiftInvert(Ks, Ms, -(TWO_PI * max(cutoff_hz, 1.0) * 1e-3) ** 2)
         k = n_modes if n_modes else 40
         while True:
             k = int(min(k, n - 2))
@@ -170,14 +195,46 @@ def interface_loads(n_dof, interface_dofs=None, pairs=None):
     return np.hstack(cols)
 
 
-def _modal_loads(coupling, lam, Phi, enrich_hz, n):
-    """Interface forces ``K_c phi_j`` of the modes below ``enrich_hz`` for each K_c."""
+def modal_loads(coupling, lam, Phi, enrich_hz, n):
+    """Interface forces ``K_c phi_j`` of the modes below ``enrich_hz``, for each ``K_c`` in ``coupling``.
+
+    The load patterns of the modal enrichment of :func:`build_basis` (the
+    first-order correction of those modes under the coupling).
+
+    Parameters
+    ----------
+    coupling : sequence of (n, n) matrices or None
+        The coupling directions (e.g. the normal and friction parts at unit K_c and mu).
+    lam : (m,) ndarray
+        Eigenvalues ``omega^2`` of the modes ``Phi``.
+    Phi : (n, m) ndarray
+        Mode shapes.
+    enrich_hz : float
+        Modes up to this frequency (Hz) generate loads.
+    n : int
+        Number of DOFs.
+
+    Returns
+    -------
+    (n, p) ndarray
+        One column per coupling matrix and mode (none without ``coupling``).
+
+    Raises
+    ------
+    ValueError
+        A coupling matrix that is not ``(n, n)``.
+
+    Examples
+    --------
+    >>> modal_loads([np.eye(2)], np.array([1.0, 1e12]), np.eye(2), 1.0, 2).tolist()
+    [[1.0], [0.0]]
+    """
     if not coupling:
         return np.zeros((n, 0))
     sel = Phi[:, lam <= (TWO_PI * enrich_hz) ** 2]
     out = []
     for Kc in coupling:
-        _check_square("coupling matrix", Kc, n)
+        checks.square_matrix("coupling matrix", Kc, n)
         out.append(np.asarray(Kc @ sel))
     return np.hstack(out)
 
@@ -207,7 +264,7 @@ def _block_solve(X, lu, dofs, Ls):
 
 def _factor(K, M, a):
     try:
-        return _Shift(K, M, a)
+        return ShiftInvert(K, M, a)
     except RuntimeError as e:
         raise ValueError(_SINGULAR) from e
 
@@ -217,7 +274,7 @@ def static_vectors(K, M, L, shift_hz):
 
     Sparse (K, M): each uncoupled block of the matrices (e.g. the components of
     a substructured model) is factorised on its own, in SuperLU's symmetric mode
-    with the minimum-degree ordering of ``A + A^T`` (:class:`squeal.solve.modal._Shift`;
+    with the minimum-degree ordering of ``A + A^T`` (:class:`squeal.solve.modal.ShiftInvert`;
     several times less fill than the default column ordering on shell and brick
     meshes), and solved only for the load columns that touch it.
     """
@@ -232,7 +289,7 @@ def static_vectors(K, M, L, shift_hz):
                 _block_solve(X, _factor(Kb, Mb, a).lu, dofs, Ls)
     else:
         try:
-            X = sla.solve(_dense(K) - a * _dense(M), L, assume_a="sym")
+            X = sla.solve(as_dense(K) - a * as_dense(M), L, assume_a="sym")
         except sla.LinAlgError as e:
             raise ValueError(_SINGULAR) from e
     if not np.all(np.isfinite(X)):
@@ -356,16 +413,13 @@ def component_basis(K, M, cutoff_hz, L, *, components=None, static_shift_hz=0.0,
     -------
     ModalBasis
     """
-    n = _check_square("K", K)
-    _check_square("M", M, n)
-    if not (np.isfinite(cutoff_hz) and cutoff_hz > 0):
-        raise ValueError(f"cutoff_hz must be finite and > 0, got {cutoff_hz}")
-    if not (np.isfinite(static_shift_hz) and static_shift_hz >= 0):
-        raise ValueError(f"static_shift_hz must be finite and >= 0, got {static_shift_hz}")
-    if static_tol is not None and not 0 <= static_tol < 1:
-        raise ValueError(f"static_tol must lie in [0, 1) or be None, got {static_tol}")
-    if interface not in ("pairs", "modal", "auto"):
-        raise ValueError(f"interface must be 'pairs', 'modal' or 'auto', got {interface!r}")
+    n = checks.square_matrix("K", K)
+    checks.square_matrix("M", M, n)
+    checks.real("cutoff_hz", cutoff_hz, 0.0, unit="Hz", lo_open=True)
+    checks.real("static_shift_hz", static_shift_hz, 0.0, unit="Hz")
+    if static_tol is not None:
+        checks.real("static_tol", static_tol, 0.0, 1.0, hi_open=True)
+    checks.choice("interface", interface, ("pairs", "modal", "auto"))
     if interface != "pairs" and not coupling:
         raise ValueError(f"interface={interface!r} needs coupling=[K_normal, K_friction, ...]")
     Ks, Ms = sp.csr_matrix(K), sp.csr_matrix(M)
@@ -384,7 +438,7 @@ def component_basis(K, M, cutoff_hz, L, *, components=None, static_shift_hz=0.0,
             raise ValueError(_SINGULAR.replace("singular", "indefinite at the static shift"))
         lam, V, _ = band_pairs(Kc, Mc, a, lam_hi, k_max=k_max, edges=edges)
         if lam.size:
-            lam, V = _ritz(Kc, Mc, V)
+            lam, V = rayleigh_ritz(Kc, Mc, V)
             P = np.zeros((n, lam.size))
             P[dofs] = V
             lams.append(lam)
@@ -467,21 +521,19 @@ def build_basis(K_sym, M, fmax_hz, interface_dofs=None, *, pairs=None, coupling=
     -------
     ModalBasis
     """
-    n = _check_square("K_sym", K_sym)
-    _check_square("M", M, n)
-    if not (np.isfinite(fmax_hz) and fmax_hz > 0):
-        raise ValueError(f"fmax_hz must be finite and > 0, got {fmax_hz}")
-    if not cutoff_factor >= 1.0:
-        raise ValueError(f"cutoff_factor must be >= 1, got {cutoff_factor}")
-    if n_modes is not None and not (1 <= n_modes <= n):
-        raise ValueError(f"n_modes must be in [1, {n}], got {n_modes}")
-    if n_static is not None and n_static < 0:
-        raise ValueError(f"n_static must be >= 0 or None, got {n_static}")
-    _sym_check("K_sym", K_sym)
+    n = checks.square_matrix("K_sym", K_sym)
+    checks.square_matrix("M", M, n)
+    checks.real("fmax_hz", fmax_hz, 0.0, unit="Hz", lo_open=True)
+    checks.real("cutoff_factor", cutoff_factor, 1.0)
+    if n_modes is not None:
+        checks.integer("n_modes", n_modes, 1, n)
+    if n_static is not None:
+        checks.integer("n_static", n_static, 0)
+    checks.symmetric_matrix("K_sym", K_sym, what=_SYM_WHAT)
     cutoff_hz = cutoff_factor * fmax_hz
-    lam, Phi = _normal_modes(K_sym, M, cutoff_hz, n_modes, dense_max)
+    lam, Phi = normal_modes(K_sym, M, cutoff_hz, n_modes, dense_max)
     L = np.hstack([interface_loads(n, interface_dofs, pairs),
-                   _modal_loads(coupling, lam, Phi, enrich_factor * fmax_hz, n)])
+                   modal_loads(coupling, lam, Phi, enrich_factor * fmax_hz, n)])
     X, a = (None, 0.0)
     if L.shape[1] and n_static != 0:
         X, a = static_vectors(K_sym, M, L, static_shift_hz)

@@ -54,7 +54,8 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from squeal.fe.elements.interface import interface_stiffness
-from squeal.solve.modal import _check_square, _dense
+from squeal.io import checks
+from squeal.solve.linalg import as_dense
 from squeal.solve.threads import dense_blas_limit
 
 __all__ = [
@@ -91,10 +92,10 @@ def modes_with_left(K, M, C=None, fmin_hz=0.0, fmax_hz=None):
     s : (m,) complex ndarray, sorted by omega
     Phi, Psi : (n, m) complex ndarrays (right and left eigenvectors)
     """
-    n = _check_square("K", K)
-    _check_square("M", M, n)
-    _check_square("C", C, n)
-    K, M = _dense(K), _dense(M)
+    n = checks.square_matrix("K", K)
+    checks.square_matrix("M", M, n)
+    checks.square_matrix("C", C, n)
+    K, M = as_dense(K), as_dense(M)
     with dense_blas_limit(n):
         if C is None:
             lam, W, V = sla.eig(K, M, left=True, right=True)
@@ -105,7 +106,7 @@ def modes_with_left(K, M, C=None, fmin_hz=0.0, fmax_hz=None):
             Phi = np.hstack([V, V])
             Psi = np.hstack([W, W])
         else:
-            C = _dense(C)
+            C = as_dense(C)
             Z, I = np.zeros((n, n)), np.eye(n)
             A = np.block([[Z, I], [-K, -C]])
             B = np.block([[I, Z], [Z, M]])
@@ -133,9 +134,9 @@ def left_eigenvectors(K, M, C, s, V, n_iter=2, rel_shift=1e-11):
     -------
     Psi : (n, m) complex ndarray, unit 2-norm columns
     """
-    n = _check_square("K", K)
-    _check_square("M", M, n)
-    _check_square("C", C, n)
+    n = checks.square_matrix("K", K)
+    checks.square_matrix("M", M, n)
+    checks.square_matrix("C", C, n)
     s = np.atleast_1d(np.asarray(s, complex))
     V = np.asarray(V, complex).reshape(n, -1)
     if V.shape[1] != s.size:

@@ -6,6 +6,7 @@ import scipy.sparse as sp
 
 import squeal.solve.modal as md
 from squeal.solve.cea import complex_modes
+from squeal.solve.modal import band
 from squeal.thesis.coupled import coupled_model
 
 
@@ -19,10 +20,10 @@ def _square_laplacian(k):
 
 def test_block_lanczos_finds_every_eigenvalue_with_doublets():
     K, M = _square_laplacian(40)
-    hi = 0.25 * md._scale(K, M)
-    sh, top = md._Shift(K, M, 0.0), md._Shift(K, M, hi)
+    hi = 0.25 * md.shift_scale(K, M)
+    sh, top = md.ShiftInvert(K, M, 0.0), md.ShiftInvert(K, M, hi)
     cnt = top.count
-    lam, V = md._block_lanczos(K, M, sh, cnt, 0.0, hi)
+    lam, V = md.block_lanczos(K, M, sh, cnt, 0.0, hi)
     ref = np.sort(np.linalg.eigvalsh(K.toarray() / 1e-3))
     ref = ref[ref < hi]
     assert lam.size == cnt == ref.size
@@ -35,9 +36,9 @@ def test_block_lanczos_finds_every_eigenvalue_with_doublets():
 
 def test_block_lanczos_gives_up_when_capped():
     K, M = _square_laplacian(30)
-    hi = 0.25 * md._scale(K, M)
-    sh, top = md._Shift(K, M, 0.0), md._Shift(K, M, hi)
-    assert md._block_lanczos(K, M, sh, top.count, 0.0, hi, max_vectors=16) is None
+    hi = 0.25 * md.shift_scale(K, M)
+    sh, top = md.ShiftInvert(K, M, 0.0), md.ShiftInvert(K, M, hi)
+    assert md.block_lanczos(K, M, sh, top.count, 0.0, hi, max_vectors=16) is None
 
 
 @pytest.fixture(scope="module")
@@ -50,7 +51,7 @@ def test_basis_with_block_lanczos_equals_arpack_basis(model, monkeypatch):
     m = model
     m._st.cache.clear()
     ref = m.basis()
-    monkeypatch.setattr(md, "BLOCK_MIN_DOF", 1000)
+    monkeypatch.setattr(band, "BLOCK_MIN_DOF", 1000)    # read where band_pairs is
     m._st.cache.clear()
     new = m.basis()
     m._st.cache.clear()

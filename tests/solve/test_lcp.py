@@ -475,7 +475,7 @@ def test_bad_matrix_and_load(column):
 def test_active_set_cycle_falls_back_to_lemke():
     """A non-symmetric P-matrix LCP on which the primal-dual active-set iteration cycles
     (found by random search); solve_lcp must still return the unique solution."""
-    from squeal.solve.lcp import _active_set
+    from squeal.solve.lcp import active_set
 
     rng = np.random.default_rng(1732)
     n = 3
@@ -484,7 +484,7 @@ def test_active_set_cycle_falls_back_to_lemke():
     q = rng.normal(size=n)
     a = np.abs(np.diag(M)).mean()
     none = np.zeros((n, 0))
-    status = _active_set(M / a, q, none, np.zeros(0), none.T, np.ones(n, bool), 100, 1e-10, 1e-10)[0]
+    status = active_set(M / a, q, none, np.zeros(0), none.T, np.ones(n, bool), 100, 1e-10, 1e-10)[0]
     assert status == "cycle"
     z, w = solve_lcp(M, q)
     np.testing.assert_allclose(z, brute_force_lcp(M, q), atol=1e-9)

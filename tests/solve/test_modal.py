@@ -59,13 +59,13 @@ def test_fallback_without_sturm_counts(monkeypatch):
     """The interval-certification path (no inertia available) finds the same band."""
     K, M = _brick_system()
     ref = solve_modes(K, M, band_hz=(2000.0, 40000.0))
-    orig = modal._Shift.__init__
+    orig = modal.ShiftInvert.__init__
 
     def no_count(self, *a, **k):
         orig(self, *a, **k)
         self.count = None
 
-    monkeypatch.setattr(modal._Shift, "__init__", no_count)
+    monkeypatch.setattr(modal.ShiftInvert, "__init__", no_count)
     alt = solve_modes(K, M, band_hz=(2000.0, 40000.0))
     np.testing.assert_allclose(alt.freq_hz, ref.freq_hz, rtol=1e-9)
 
@@ -110,7 +110,7 @@ def test_guyan_exact_for_static_condensation():
     red = guyan(K, M, masters)
     lam_red = sla.eigh(red.K, red.M, eigvals_only=True)
     # finite eigenvalues of the full pencil: solve through the massive DOFs directly
-    lam_full, _ = modal._dense_pairs(sp.csr_matrix(K), sp.csr_matrix(M), -1.0)
+    lam_full, _ = modal.dense_pairs(sp.csr_matrix(K), sp.csr_matrix(M), -1.0)
     np.testing.assert_allclose(np.sort(lam_full), lam_red, rtol=1e-10)
     # eq 4.7 and eq 4.11 written out
     s = np.setdiff1d(np.arange(K.shape[0]), masters)
@@ -248,5 +248,5 @@ def test_band_with_massless_dofs_matches_exact_condensation():
     ref = f_ref[(f_ref >= band[0]) & (f_ref <= band[1])]
     assert len(modes) == ref.size > 20
     np.testing.assert_allclose(modes.freq_hz, ref, rtol=1e-8)
-    s = modal._Shift(c.K.tocsc(), c.M.tocsc(), (2 * np.pi * 5000.0) ** 2)
+    s = modal.ShiftInvert(c.K.tocsc(), c.M.tocsc(), (2 * np.pi * 5000.0) ** 2)
     assert s.count == np.sum(f_ref < 5000.0)

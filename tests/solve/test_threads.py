@@ -19,7 +19,7 @@ def test_dense_solve_runs_on_one_blas_thread(monkeypatch):
         seen.append(_blas_threads())
         return real_eig(*args, **kwargs)
 
-    monkeypatch.setattr(cea.sla, "eig", spy)
+    monkeypatch.setattr(sla, "eig", spy)
     rng = np.random.default_rng(0)
     K = rng.normal(size=(40, 40)) + 40 * np.eye(40)          # unsymmetric: the eig path
     with threadpool_limits(limits=2, user_api="blas"):        # as a caller's environment might
