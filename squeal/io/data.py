@@ -429,7 +429,18 @@ def load_table(name: str) -> pd.DataFrame:
     """Read table ``name`` as a :class:`pandas.DataFrame` (checked against the manifest).
 
     Lines starting with ``#`` are comments.  A fresh copy is returned each call,
-    so callers may modify it freely.
+    so callers may modify it freely (the file is read once per process and data
+    directory; :func:`clear_caches` forgets it).
+
+    Parameters
+    ----------
+    name : str
+        The table's name, with or without ``.csv`` (:func:`list_tables` lists them).
+
+    Returns
+    -------
+    pandas.DataFrame
+        The table, units in the column names, with its ``provenance`` column.
 
     Raises
     ------

@@ -244,7 +244,21 @@ def write_vtu(path, mesh, point_data=None):
 
 
 def ccx_available():
-    """Path of the ``ccx`` executable, or None.
+    """Path of the ``ccx`` executable (CalculiX, Debian package ``calculix-ccx``) on ``PATH``, or None.
+
+    Parameters
+    ----------
+    None
+
+    Returns
+    -------
+    str or None
+        The executable's path, ``None`` when CalculiX is not installed (the cross-checks are then skipped).
+
+    Raises
+    ------
+    None
+        It only looks the name up (:func:`shutil.which`).
 
     Examples
     --------

@@ -19,7 +19,7 @@ from functools import lru_cache
 
 from threadpoolctl import ThreadpoolController
 
-__all__ = ["SMALL_DENSE_N", "dense_blas_limit"]
+__all__ = ["SMALL_DENSE_N", "dense_blas_limit", "clear_caches"]
 
 #: Dense problems up to this many unknowns run on one BLAS thread.
 SMALL_DENSE_N = 2000
@@ -29,6 +29,18 @@ SMALL_DENSE_N = 2000
 def _controller() -> ThreadpoolController:
     """The process's thread-pool controller (created on first use, not at import)."""
     return ThreadpoolController()
+
+
+def clear_caches() -> None:
+    """Forget the process's thread-pool controller (a new one is made on next use, e.g. after loading a BLAS).
+
+    Examples
+    --------
+    >>> clear_caches()
+    >>> with dense_blas_limit(2):
+    ...     pass
+    """
+    _controller.cache_clear()
 
 
 def dense_blas_limit(n: int):

@@ -26,6 +26,25 @@ def mac_matrix(A, B, M=None):
 
     ``W = M`` if given, else the identity.  Values in [0, 1].
 
+    Parameters
+    ----------
+    A : (n,) or (n, p) array_like
+        Mode shapes (columns), real or complex.
+    B : (n,) or (n, q) array_like
+        Mode shapes to compare with.
+    M : (n, n) array or sparse matrix, optional
+        Weighting matrix (e.g. the mass matrix); the identity if omitted.
+
+    Returns
+    -------
+    (p, q) ndarray
+        ``MAC[i, j]`` of column ``i`` of ``A`` against column ``j`` of ``B``.
+
+    Raises
+    ------
+    ValueError
+        If the shapes of ``A``, ``B`` and ``M`` do not match (from the matrix products).
+
     Examples
     --------
     >>> import numpy as np
@@ -69,11 +88,27 @@ def track_modes(modes, *, mac_min=0.3, mac_sure=0.9, max_rel_jump=0.2, tie_weigh
         One entry per sweep point; ``V`` may be ``None`` (eigenvalue
         proximity only).  ``None`` entries (failed points) are skipped: the
         branches continue from the last successful point.
-    M : optional weighting matrix for the MAC.
+    mac_min : float
+        Smallest MAC of a pair whose eigenvalue moved by at most ``max_rel_jump``.
+    mac_sure : float
+        MAC above which a pair is allowed however far its eigenvalue moved.
+    max_rel_jump : float
+        Largest relative move ``|s_j - s_hat_i| / |s_hat_i|`` of a pair below ``mac_sure``.
+    tie_weight : float
+        Weight of the eigenvalue term of the cost (breaks MAC ties).
+    M : (n, n) array or sparse matrix, optional
+        Weighting matrix for the MAC (:func:`mac_matrix`).
 
     Returns
     -------
-    list of int ndarrays (``None`` for skipped points)
+    list of int ndarrays
+        The branch label of each eigenvalue of each point (``None`` for skipped points).
+
+    Raises
+    ------
+    ValueError
+        If a point's eigenvectors do not match its eigenvalues or the other points' DOFs
+        (from the MAC's matrix products).
 
     Examples
     --------

@@ -388,7 +388,23 @@ def declared_deviations(chapter: str | None = None) -> pd.DataFrame:
     """The single table of intentional departures from the thesis.
 
     Read from ``data/declared_deviations.csv``; ``chapter`` (e.g. ``"6"``)
-    filters to one chapter.
+    filters to one chapter.  A fresh table each call (the caller may modify it).
+
+    Parameters
+    ----------
+    chapter : str or int, optional
+        A chapter (compared as text with the table's ``chapter`` column); all chapters if omitted.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per declared deviation: ``id, chapter, item, thesis, replication, reason, effect,
+        provenance``; index 0..n-1.
+
+    Raises
+    ------
+    FileNotFoundError, squeal.io.data.ModifiedDataError, squeal.io.data.MalformedTableError
+        As :func:`squeal.io.data.load_table` for ``data/declared_deviations.csv``.
 
     Examples
     --------

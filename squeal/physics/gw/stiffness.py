@@ -52,6 +52,11 @@ def contact_stiffness(load, c, rms, *, allow_extreme: bool = False):
         Accept an rms roughness outside 10 nm-1 mm (otherwise refused as a
         probable unit slip, e.g. um given as m).
 
+    Returns
+    -------
+    float or ndarray
+        ``K`` (N/m); a float for a scalar ``load``, an array like ``load`` otherwise.
+
     Raises
     ------
     TypeError

@@ -25,7 +25,28 @@ def match_modes(s_ref, s, V_ref=None, V=None, mac_weight=0.0):
     """Pair eigenvalues of two solutions (Hungarian on ``|s_i - s_j|/|s_i|``).
 
     Optionally adds ``mac_weight * (1 - MAC)``.  Returns index arrays
-    ``(i_ref, j)`` of matched pairs.
+    ``(i_ref, j)`` of matched pairs (as many as the shorter solution has).
+
+    Parameters
+    ----------
+    s_ref : (p,) array_like
+        Reference eigenvalues (e.g. a direct solve).
+    s : (q,) array_like
+        Eigenvalues to pair with them (e.g. a projected solve).
+    V_ref, V : (n, p), (n, q) ndarray, optional
+        Eigenvectors, used only with ``mac_weight > 0``.
+    mac_weight : float
+        Weight of the shape term ``1 - MAC`` in the cost.
+
+    Returns
+    -------
+    i_ref, j : int ndarrays
+        ``s_ref[i_ref[k]]`` is paired with ``s[j[k]]``; empty if either solution is empty.
+
+    Raises
+    ------
+    ValueError
+        If the eigenvectors' shapes do not match (from the MAC's matrix products).
 
     Examples
     --------
