@@ -5,11 +5,11 @@ import squeal.io.data as data
 
 def test_mutating_a_loaded_table_does_not_change_the_next_one():
     first = data.load_table("disc_nodes")
-    n = len(first)
-    first.drop(first.index[:10], inplace=True)
+    columns = list(first.columns)
     first.iloc[:, 0] = -1
+    first["added"] = 1.0
     again = data.load_table("disc_nodes")
-    assert len(again) == n == 360
+    assert list(again.columns) == columns and len(again) == 360
     assert (again.iloc[:, 0] != -1).all()
 
 
