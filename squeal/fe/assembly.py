@@ -31,6 +31,8 @@ import numpy as np
 import scipy.sparse as sp
 
 from squeal.fe.elements.brick import hex8_matrices
+from squeal.fe.elements.hex20 import hex20_matrices
+from squeal.fe.elements.mindlin import mindlin_shell_matrices
 from squeal.fe.elements.shell import shell_matrices
 from squeal.fe.elements.spring import dof_spring_matrices, ground_spring_matrices, spring_direction, spring_matrices
 from squeal.fe.mesh import BRICK_FORMULATIONS, Mesh
@@ -280,9 +282,12 @@ def assemble(mesh: Mesh, frames=None, *, shell_options=None, brick_options=None)
         X = mesh.coords[pos]
         p = b.props
         if b.kind == "shell4":
-            Ke, Me = shell_matrices(X, p["E"], p["nu"], p["rho"], p["thickness"],
-                                    **shell_options)
+            shell = mindlin_shell_matrices if b.options.get("plate") == "mindlin" else shell_matrices
+            Ke, Me = shell(X, p["E"], p["nu"], p["rho"], p["thickness"], **shell_options)
             idx = tab[pos].reshape(b.n_el, 24)
+        elif b.kind == "hex20":
+            Ke, Me = hex20_matrices(X, p["E"], p["nu"], p["rho"])
+            idx = tab[pos][:, :, :3].reshape(b.n_el, 60)
         elif b.kind == "hex8":
             deg = np.array([np.unique(c).size < 8 for c in b.conn])
             opts = dict(brick_options)

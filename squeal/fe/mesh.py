@@ -53,12 +53,16 @@ __all__ = [
 ELEMENT_KINDS = {
     "shell4": (4, ("E", "nu", "rho", "thickness")),
     "hex8": (8, ("E", "nu", "rho")),
+    "hex20": (20, ("E", "nu", "rho")),
     "spring": (2, ("k",)),
     "spring_ground": (1, ("k",)),
 }
 
 #: Brick formulations of a ``hex8`` block (option ``brick``) -> ``extra_shapes`` of hex8_matrices.
 BRICK_FORMULATIONS = {"taylor": "taylor", "wilson": "wilson", "plain": None}
+
+#: Plate theories of a ``shell4`` block (option ``plate``): thin DKQ or Mindlin (MITC4).
+PLATE_THEORIES = ("kirchhoff", "mindlin")
 
 _DOF_NAMES = ("ux", "uy", "uz", "rx", "ry", "rz")
 
@@ -177,15 +181,17 @@ class Mesh:
         return cartesian_to_cylindrical(xyz)
 
     # --------------------------------------------------------------- elements
-    def add_block(self, kind, conn, *, ids=None, name=None, dof=None, brick=None,
+    def add_block(self, kind, conn, *, ids=None, name=None, dof=None, brick=None, plate=None,
                   **props) -> ElementBlock:
         """Add an element block.
 
         Parameters
         ----------
-        kind : {'shell4', 'hex8', 'spring', 'spring_ground'}
+        kind : {'shell4', 'hex8', 'hex20', 'spring', 'spring_ground'}
         conn : array_like of int, shape (n_el, n_nodes)
-            Node ids per element (ANSYS order I, J, K, L, M, N, O, P for bricks).
+            Node ids per element (ANSYS order I, J, K, L, M, N, O, P for bricks;
+            ``hex20``: the 8 corners, then the mid-side nodes of edges 1-2, 2-3,
+            3-4, 4-1, 5-6, 6-7, 7-8, 8-5, 1-5, 2-6, 3-7, 4-8, as Abaqus C3D20 / VTK).
         ids : array_like of int, optional
             Element ids; default consecutive after the largest existing id.
         name : str, optional
@@ -195,6 +201,9 @@ class Mesh:
         brick : {'taylor', 'wilson', 'plain'}, optional
             ``hex8`` only: the brick formulation of this block (default: the
             assembly's, :func:`squeal.fe.assembly.assemble` ``brick_options``).
+        plate : {'kirchhoff', 'mindlin'}, optional
+            ``shell4`` only: thin plate (DKQ, the default) or Mindlin plate with
+            MITC4 transverse shear (:mod:`squeal.fe.elements.mindlin`).
         **props
             Per-element properties, scalars or arrays of length n_el:
             ``E`` (Pa), ``nu``, ``rho`` (kg/m^3), ``thickness`` (m), ``k``
@@ -247,6 +256,12 @@ class Mesh:
             if brick not in BRICK_FORMULATIONS:
                 raise ValueError(f"brick: must be one of {list(BRICK_FORMULATIONS)}, got {brick!r}")
             options["brick"] = brick
+        if plate is not None:
+            if kind != "shell4":
+                raise ValueError("plate: only shell4 blocks take a plate theory")
+            if plate not in PLATE_THEORIES:
+                raise ValueError(f"plate: must be one of {PLATE_THEORIES}, got {plate!r}")
+            options["plate"] = plate
         if ids is None:
             last = max((int(b.ids.max()) for b in self.blocks if b.n_el), default=0)
             ids = np.arange(last + 1, last + 1 + n_el)
