@@ -51,15 +51,18 @@ from squeal.brake.parts import (
     mesh_path,
     node_set,
     read_mesh_file,
+    refuse_coincident_nodes,
 )
+from squeal.fe.elements.hex20 import HEX20_EDGES, quad8_shape
 from squeal.fe.mesh import Mesh
 from squeal.io import checks
 
 __all__ = ["SolidDiscPart", "disc_from_solid_mesh_file", "solid_disc_mesh", "write_solid_disc_inp",
-           "boundary_faces", "FORMULATIONS"]
+           "boundary_faces", "quadratic_bricks", "FORMULATIONS"]
 
-#: Brick formulations of a solid disc (``formulation``) and their CalculiX element.
-FORMULATIONS = {"taylor": "C3D8I", "plain": "C3D8"}
+#: Brick formulations of a solid disc (``formulation``) and their CalculiX element:
+#: 8-node bricks with incompatible modes or plain, 20-node serendipity bricks (``hexahedron20``).
+FORMULATIONS = {"taylor": "C3D8I", "plain": "C3D8", "quadratic": "C3D20"}
 
 #: Faces of a VTK / ANSYS-ordered hexahedron (corners I..P = 0..7).
 _HEX_FACES = np.array([[0, 3, 2, 1], [4, 5, 6, 7], [0, 1, 5, 4], [1, 2, 6, 5], [2, 3, 7, 6],
@@ -127,16 +130,23 @@ class SolidDiscPart(DiscPart):
         return np.unique(self.surfaces[1])
 
     def beneath(self, xy) -> Beneath:
-        """The disc point beneath each point ``xy`` on both friction surfaces (module docstring)."""
+        """The disc point beneath each point ``xy`` on both friction surfaces (module docstring).
+
+        On the 8-node faces of 20-node bricks the point found in the corners'
+        bilinear map is refined by Newton steps on the face's serendipity map
+        and weighted with its 8 functions (:func:`squeal.fe.elements.hex20.quad8_shape`).
+        """
         xy = np.asarray(xy, float)
         nodes, weights, level = [], [], []
         found = np.ones(len(xy), bool)
         for faces in self.surfaces:
             X = self.mesh.coords_of(faces)
-            q, w = locate_in_quads(X[:, :, :2], xy, missing="mark")
+            q, w = locate_in_quads(X[:, :4, :2], xy, missing="mark")
             ok = q >= 0
             qq = np.where(ok, q, 0)
             found &= ok
+            if faces.shape[1] == 8:
+                w = _serendipity_weights(X[qq][:, :, :2], xy, w)
             nodes.append(faces[qq])
             weights.append(w)
             level.append(np.einsum("ma,ma->m", w, X[qq][:, :, 2]))
@@ -145,35 +155,66 @@ class SolidDiscPart(DiscPart):
                        np.stack(nodes), np.stack(weights))
 
 
+def _serendipity_weights(X, xy, w4):
+    """8-node face weights (m, 8) at points xy (m, 2), faces X (m, 8, 2), from bilinear w4 (m, 4)."""
+    xi = w4 @ np.array([-1.0, 1.0, 1.0, -1.0])
+    eta = w4 @ np.array([-1.0, -1.0, 1.0, 1.0])
+    for _ in range(20):
+        N, dN = quad8_shape(xi, eta)
+        r = np.einsum("ma,mai->mi", N, X) - xy
+        J = np.einsum("mka,mai->mik", dN, X)                    # d x_i / d xi_k
+        step = np.linalg.solve(J, r[:, :, None])[:, :, 0]
+        xi, eta = xi - step[:, 0], eta - step[:, 1]
+        if np.abs(step).max(initial=0.0) < 1e-13:
+            break
+    N, _ = quad8_shape(np.clip(xi, -1, 1), np.clip(eta, -1, 1))
+    return N
+
+
+def _face_midsides(conn20, faces):
+    """Mid-side node positions (f, 4) of corner faces (f, 4) of 20-node bricks conn20 (n, 20)."""
+    c = conn20[:, HEX20_EDGES]                                 # (n, 12, 2)
+    key = np.sort(c, axis=2).reshape(-1, 2)
+    lookup = dict(zip(map(tuple, key.tolist()), conn20[:, 8:].ravel().tolist()))
+    ends = np.stack([faces, np.roll(faces, -1, axis=1)], axis=2)
+    return np.array([[lookup[tuple(sorted(e))] for e in row] for row in ends.tolist()], np.int64)
+
+
 def _surfaces(mesh):
     blk = mesh.blocks[0]
     pos = mesh.index_of(blk.conn)
-    faces, n = boundary_faces(pos, mesh.coords)
+    faces, n = boundary_faces(pos[:, :8], mesh.coords)
     zc = mesh.coords[faces][:, :, 2].mean(axis=1)
     out = []
     for sign in (-1.0, 1.0):
         sel = np.flatnonzero(sign * n[:, 2] >= _COS_FACE)
         sel = sel[np.argsort(-sign * zc[sel], kind="stable")]      # outermost first
-        out.append(mesh.node_ids[faces[sel]])
+        f = faces[sel]
+        if blk.kind == "hex20":
+            f = np.hstack([f, _face_midsides(pos, f)])
+        out.append(mesh.node_ids[f])
     return tuple(out)
 
 
-def disc_from_solid_mesh_file(path, *, mount="MOUNT", E_pa, nu, rho, formulation="taylor",
+def disc_from_solid_mesh_file(path, *, mount="MOUNT", E_pa, nu, rho, formulation=None,
                               first_id=1, allow_extreme=False) -> SolidDiscPart:
     """A solid disc from a hexahedral mesh file with a mounting node set (module docstring).
 
     Parameters
     ----------
     path : str or path-like
-        A file meshio reads with ``hexahedron`` cells (8-node bricks); the disc
-        axis is the global z axis.
+        A file meshio reads with ``hexahedron`` cells (8-node bricks) or
+        ``hexahedron20`` cells (20-node bricks, Abaqus C3D20 node order); the
+        disc axis is the global z axis.
     mount : str
         Node set held fixed in UX, UY, UZ (bolt holes, hat flange, bore).
     E_pa, nu, rho : float
         Disc material (Pa, -, kg/m^3).
-    formulation : {'taylor', 'plain'}
+    formulation : {'taylor', 'plain', 'quadratic'}, optional
         Brick formulation: incompatible modes (C3D8I) or fully integrated
-        trilinear (C3D8).
+        trilinear (C3D8) for 8-node bricks; 'quadratic' (C3D20, 27-point
+        Gauss, :mod:`squeal.fe.elements.hex20`) for 20-node bricks.  Default:
+        'taylor', or 'quadratic' for a file of 20-node bricks.
     first_id : int
         Id of the first node (nodes numbered in file order).
     allow_extreme : bool
@@ -205,22 +246,38 @@ def disc_from_solid_mesh_file(path, *, mount="MOUNT", E_pa, nu, rho, formulation
     E = checks.quantity("modulus", "E_pa", E_pa, allow_extreme=ext)
     nu = checks.quantity("poisson", "nu", nu, allow_extreme=ext)
     rho = checks.quantity("density", "rho", rho, allow_extreme=ext)
-    formulation = checks.choice("formulation", formulation, sorted(FORMULATIONS))
+    if formulation is not None:
+        formulation = checks.choice("formulation", formulation, sorted(FORMULATIONS))
     if not isinstance(mount, str):
         raise TypeError(f"mount must be a node-set name (str), got {type(mount).__name__}")
     first = checks.integer("first_id", first_id, 1, 10**9)
     m = read_mesh_file(path)
-    other = {c.type: len(c.data) for c in m.cells if c.type not in ("hexahedron", "vertex")}
+    other = {c.type: len(c.data) for c in m.cells
+             if c.type not in ("hexahedron", "hexahedron20", "vertex")}
     if other:
-        raise ValueError(f"mesh file {path!r}: cells {other} are not 8-node bricks: a solid disc "
-                         "is meshed with hexahedra")
-    conn = [c.data for c in m.cells if c.type == "hexahedron"]
-    if not conn:
+        raise ValueError(f"mesh file {path!r}: cells {other} are not 8- or 20-node bricks: a solid "
+                         "disc is meshed with hexahedra")
+    kinds = sorted({c.type for c in m.cells if c.type != "vertex"})
+    if not kinds:
         raise ValueError(f"mesh file {path!r}: no hexahedron cells")
-    conn = np.vstack(conn)
-    ids, pts, used = checked_brick_nodes(path, m, conn, first, "a solid disc")
+    if len(kinds) > 1:
+        raise ValueError(f"mesh file {path!r}: mixes 8- and 20-node bricks; use one kind")
+    quadratic = kinds[0] == "hexahedron20"
+    if formulation is None:
+        formulation = "quadratic" if quadratic else "taylor"
+    if quadratic != (formulation == "quadratic"):
+        raise ValueError(f"formulation={formulation!r} does not fit the {kinds[0]} cells of mesh "
+                         f"file {path!r} ('quadratic' is for 20-node bricks only)")
+    conn = np.vstack([c.data for c in m.cells if c.type == kinds[0]])
+    ids, pts, _ = checked_brick_nodes(path, m, conn[:, :8], first, "a solid disc")
+    used = np.unique(conn)
+    if quadratic:
+        refuse_coincident_nodes(path, pts, used)
     mesh = Mesh(ids[used], pts[used])
-    mesh.add_block("hex8", ids[conn], name="disc", E=E, nu=nu, rho=rho, brick=formulation)
+    if quadratic:
+        mesh.add_block("hex20", ids[conn], name="disc", E=E, nu=nu, rho=rho)
+    else:
+        mesh.add_block("hex8", ids[conn], name="disc", E=E, nu=nu, rho=rho, brick=formulation)
     pos = node_set(m, mount, path)
     if pos.size == 0:
         raise ValueError(f"mesh file {path!r}: the mounting node set {mount!r} is empty")
@@ -240,7 +297,8 @@ def disc_from_solid_mesh_file(path, *, mount="MOUNT", E_pa, nu, rho, formulation
 
 
 def solid_disc_mesh(inner_radius_m, outer_radius_m, thickness_m, n_radial, n_segments, n_thick,
-                    *, hat_height_m=0.0, hat_wall_m=None, hat_radius_m=None, n_hat=2, z_m=0.0):
+                    *, hat_height_m=0.0, hat_wall_m=None, hat_radius_m=None, n_hat=2, z_m=0.0,
+                    quadratic=False):
     """A generic thick disc of 8-node bricks, optionally hatted: points, bricks, node sets.
 
     The friction ring spans ``inner_radius_m`` to ``outer_radius_m`` and
@@ -250,13 +308,16 @@ def solid_disc_mesh(inner_radius_m, outer_radius_m, thickness_m, n_radial, n_seg
     ``hat_wall_m`` thick (default the ring thickness / 2), ``hat_height_m``
     high, closed by a flange (the wall's thickness) reaching in to
     ``hat_radius_m`` (default half the inner radius); the mounting set is then
-    the flange's inner edge, otherwise the ring's bore.
+    the flange's inner edge, otherwise the ring's bore.  With ``quadratic``
+    the bricks get mid-side nodes (:func:`quadratic_bricks`: 20-node bricks,
+    circumferential edges on the circle).
 
     Returns
     -------
     points : ndarray (p, 3)
-    hexes : ndarray (n, 8)
-        Point indices (VTK order: -z face counter-clockwise seen from +z, then +z face).
+    hexes : ndarray (n, 8) or (n, 20)
+        Point indices (VTK order: -z face counter-clockwise seen from +z, then
+        +z face; then the 12 mid-side nodes, Abaqus C3D20 order).
     node_sets : dict
         ``MOUNT`` (the mounting nodes), ``FRICTION_TOP`` / ``FRICTION_BOTTOM``
         (the ring's friction faces), point indices.
@@ -329,7 +390,9 @@ def solid_disc_mesh(inner_radius_m, outer_radius_m, thickness_m, n_radial, n_seg
     hexes = np.stack([node(ci, cj, k), node(ci + 1, cj, k), node(ci + 1, cj, k1), node(ci, cj, k1),
                       node(ci, cj + 1, k), node(ci + 1, cj + 1, k), node(ci + 1, cj + 1, k1),
                       node(ci, cj + 1, k1)], axis=-1).reshape(-1, 8)
-    pr, pz = np.tile(r_nodes[ri], n_t), np.tile(z_nodes[zi], n_t)
+    if checks.flag("quadratic", quadratic):
+        pts, hexes = quadratic_bricks(pts, hexes)
+    pr, pz = np.hypot(pts[:, 0], pts[:, 1]), pts[:, 2]
     tol = 1e-9 * b
     mount = np.flatnonzero(np.abs(pr - r_nodes[0]) < tol)
     ring = pr >= a - tol
@@ -339,13 +402,56 @@ def solid_disc_mesh(inner_radius_m, outer_radius_m, thickness_m, n_radial, n_seg
     return pts, hexes, sets
 
 
+def quadratic_bricks(points, hexes):
+    """20-node bricks from 8-node bricks of a revolved mesh: one mid-side node per edge.
+
+    The mid-side node of an edge lies at the mean radius, mean angle and mean
+    height of its ends (cylindrical coordinates about z), so edges around the
+    disc follow the circle and radial and axial edges stay straight.
+
+    Parameters
+    ----------
+    points : ndarray (p, 3)
+    hexes : ndarray (n, 8)
+        Corner indices (VTK order).
+
+    Returns
+    -------
+    points : ndarray (p + e, 3)
+        The corners, then the e mid-side nodes.
+    hex20 : ndarray (n, 20)
+        Corners, then the mid-sides of edges 1-2, 2-3, 3-4, 4-1, 5-6, ..., 4-8.
+
+    Examples
+    --------
+    >>> p, h, _ = solid_disc_mesh(0.066, 0.13, 0.011, 2, 12, 1)
+    >>> q, h20 = quadratic_bricks(p, h)
+    >>> h20.shape, len(q) - len(p)
+    ((24, 20), 108)
+    """
+    P = np.asarray(points, float)
+    H = np.asarray(hexes, np.int64)
+    if H.ndim != 2 or H.shape[1] != 8:
+        raise ValueError(f"hexes: shape must be (n, 8), got {H.shape}")
+    ends = np.sort(H[:, HEX20_EDGES], axis=2).reshape(-1, 2)
+    uniq, inv = np.unique(ends, axis=0, return_inverse=True)
+    a, b = P[uniq[:, 0]], P[uniq[:, 1]]
+    r = 0.5 * (np.hypot(a[:, 0], a[:, 1]) + np.hypot(b[:, 0], b[:, 1]))
+    th = np.angle(np.exp(1j * np.arctan2(a[:, 1], a[:, 0])) + np.exp(1j * np.arctan2(b[:, 1], b[:, 0])))
+    mid = np.column_stack([r * np.cos(th), r * np.sin(th), 0.5 * (a[:, 2] + b[:, 2])])
+    return np.vstack([P, mid]), np.hstack([H, len(P) + inv.reshape(len(H), 12)])
+
+
 def write_solid_disc_inp(path, points, hexes, node_sets):
     """Write a solid disc mesh (:func:`solid_disc_mesh`) as Abaqus ``.inp`` with meshio; returns ``path``.
 
     Node sets become ``*NSET`` blocks (meshio's writer); ids are 1-based in point order.
+    20-node bricks are written as meshio's ``hexahedron20`` (its Abaqus writer
+    names them C3D20RH; only the node list matters when the file is read back).
     """
-    meshio.write(os.fspath(path), meshio.Mesh(np.asarray(points, float),
-                                               [("hexahedron", np.asarray(hexes))],
+    hexes = np.asarray(hexes)
+    kind = "hexahedron20" if hexes.shape[1] == 20 else "hexahedron"
+    meshio.write(os.fspath(path), meshio.Mesh(np.asarray(points, float), [(kind, hexes)],
                                                point_sets={k: np.asarray(v) for k, v in
                                                            node_sets.items()}),
                  file_format="abaqus")

@@ -9,6 +9,7 @@ ours                      CalculiX
                           a Mindlin-type shell, unlike our Kirchhoff DKQ)
 ``hex8`` (8 unique nodes) ``C3D8I`` (incompatible modes); ``C3D8`` for a
                           block with option ``brick='plain'``
+``hex20``                 ``C3D20`` (27-point Gauss, as ours)
 ``hex8`` prism I,J,K,K,   ``C3D6`` (linear wedge I,J,K,M,N,O: the same
 M,N,O,O                   interpolation as the collapsed trilinear brick)
 other degenerate ``hex8`` ``C3D8`` with repeated nodes
@@ -129,6 +130,14 @@ def inp_text(mesh, fixed=(), *, frames=None, n_modes=20, band_hz=None,
                     out.append(f"*ELEMENT, TYPE={etype}, ELSET={name}")
                     out += _lines(b.ids[s], b.conn[s][:, cols])
                     sections.append(f"*SOLID SECTION, ELSET={name}, MATERIAL={material(*row)}")
+        elif b.kind == "hex20":
+            key = np.stack([b.props["E"], b.props["nu"], b.props["rho"]], 1)
+            uniq, inv = np.unique(key, axis=0, return_inverse=True)
+            for g, row in enumerate(uniq):
+                name = f"{base}_Q{g + 1}"
+                out.append(f"*ELEMENT, TYPE=C3D20, ELSET={name}")
+                out += _lines(b.ids[inv.ravel() == g], b.conn[inv.ravel() == g])
+                sections.append(f"*SOLID SECTION, ELSET={name}, MATERIAL={material(*row)}")
         else:
             springs.append((base, b))
     for base, b in springs:
@@ -229,6 +238,9 @@ def write_vtu(path, mesh, point_data=None):
             if np.any(prism):
                 cells.append(("wedge", pos[prism][:, [0, 1, 2, 4, 5, 6]]))
                 eids.append(b.ids[prism])
+        elif b.kind == "hex20":
+            cells.append(("hexahedron20", pos))
+            eids.append(b.ids)
         elif b.kind == "spring":
             cells.append(("line", pos))
             eids.append(b.ids)

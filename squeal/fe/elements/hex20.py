@@ -33,7 +33,7 @@ from squeal.fe.elements._quad import HEX_CORNERS, btdb
 from squeal.fe.elements.brick import isotropic_3d
 
 __all__ = ["HEX20_NODES", "HEX20_EDGES", "gauss_3x3x3", "hex20_shape", "hex20_jacobian",
-           "hex20_matrices"]
+           "hex20_matrices", "quad8_shape"]
 
 #: Corner pairs of the 12 edges, in the order of the mid-side nodes 9-20.
 HEX20_EDGES = np.array([[0, 1], [1, 2], [2, 3], [3, 0], [4, 5], [5, 6], [6, 7], [7, 4],
@@ -85,6 +85,33 @@ def hex20_shape(pts):
         for a, b in ((o[0], o[1]), (o[1], o[0])):
             dN[:, a, sel] = (0.25 * q * c[a] * f[b])[:, sel]
     return N, dN
+
+
+def quad8_shape(xi, eta):
+    """8-node serendipity functions N (m, 8) and derivatives dN (m, 2, 8) on a face.
+
+    Corners in the order (-1, -1), (1, -1), (1, 1), (-1, 1), then the mid-sides
+    of edges 1-2, 2-3, 3-4, 4-1 (the face of a 20-node brick).
+
+    Examples
+    --------
+    >>> N, _ = quad8_shape(np.array([0.0]), np.array([-1.0]))
+    >>> N.round(12).tolist()
+    [[0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0]]
+    """
+    x, y = np.atleast_1d(np.asarray(xi, float))[:, None], np.atleast_1d(np.asarray(eta, float))[:, None]
+    a = np.array([-1.0, 1.0, 1.0, -1.0])
+    b = np.array([-1.0, -1.0, 1.0, 1.0])
+    fa, fb = 1 + x * a, 1 + y * b
+    Nc = 0.25 * fa * fb * (x * a + y * b - 1)
+    dcx = 0.25 * a * fb * (2 * x * a + y * b)
+    dcy = 0.25 * b * fa * (x * a + 2 * y * b)
+    x, y = x[:, 0], y[:, 0]
+    Nm = 0.5 * np.stack([(1 - x**2) * (1 - y), (1 + x) * (1 - y**2), (1 - x**2) * (1 + y),
+                         (1 - x) * (1 - y**2)], 1)
+    dmx = np.stack([-x * (1 - y), 0.5 * (1 - y**2), -x * (1 + y), -0.5 * (1 - y**2)], 1)
+    dmy = np.stack([-0.5 * (1 - x**2), -y * (1 + x), 0.5 * (1 - x**2), -y * (1 - x)], 1)
+    return np.hstack([Nc, Nm]), np.stack([np.hstack([dcx, dmx]), np.hstack([dcy, dmy])], 1)
 
 
 def hex20_jacobian(X, pts):
