@@ -230,7 +230,7 @@ class OwnBrakeModel(BrakeModel):
             comp_of.update(dict.fromkeys(part.mesh.node_ids.tolist(), name))
         for part in [disc] + self.pads:
             for b in part.mesh.blocks:
-                mesh.add_block(b.kind, b.conn, ids=b.ids, name=b.name, **b.props)
+                mesh.add_block(b.kind, b.conn, ids=b.ids, name=b.name, **b.options, **b.props)
         for i, p in enumerate(self.pads):
             if options.ks > 0 and p.supports.size:
                 mesh.add_block("spring_ground", p.supports, name=f"support_{i}", dof="uz",

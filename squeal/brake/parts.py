@@ -36,12 +36,17 @@ from squeal.fe.mesh import Mesh, annulus_shell_mesh
 from squeal.io import checks
 from squeal.io.export import inp_text
 
-__all__ = ["INNER_EDGES", "Beneath", "DiscPart", "PadPart", "disc_from_geometry", "disc_from_mesh_file",
+__all__ = ["INNER_EDGES", "INNER_EDGES_INPLANE", "SHELLS", "Beneath", "DiscPart", "PadPart", "disc_from_geometry", "disc_from_mesh_file",
            "pad_from_mesh_file", "write_pad_inp", "transformed", "mesh_path", "read_mesh_file",
            "refuse_degenerate_bricks", "refuse_coincident_nodes", "node_set", "checked_brick_nodes"]
 
 #: Inner-edge conditions of the disc: DOFs fixed at the inner periphery (nodal axes).
 INNER_EDGES = {"clamped": ("uz", "rx", "ry"), "pinned": ("uz",), "free": ()}
+#: The same with the in-plane DOFs modelled (``shell='mindlin'``): the bore also held in its plane.
+INNER_EDGES_INPLANE = {"clamped": ("ux", "uy", "uz", "rx", "ry", "rz"), "pinned": ("ux", "uy", "uz"),
+                       "free": ()}
+#: Shell theories of a disc (``shell``): thin DKQ (in-plane DOFs not modelled) or Mindlin (MITC4).
+SHELLS = ("kirchhoff", "mindlin")
 _MAX_NODES = 200_000
 
 
@@ -63,12 +68,22 @@ class DiscPart:
     inner_nodes: np.ndarray
     inner_edge: str = "clamped"
 
+    @property
+    def shell(self) -> str:
+        """The shell theory of the disc's elements, ``'kirchhoff'`` or ``'mindlin'``."""
+        return self.mesh.blocks[0].options.get("plate", "kirchhoff")
+
     def fixed_dofs(self):
         """``[(node ids, dofs), ...]`` held fixed (nodal axes): in-plane and drilling DOFs, inner edge.
 
-        The flat shells' in-plane DOFs (UX, UY) and drilling rotation (ROTZ) are
-        not modelled (decoupled from bending, §7.2).
+        Thin shells: their in-plane DOFs (UX, UY) and drilling rotation (ROTZ)
+        are not modelled (decoupled from bending, §7.2).  Mindlin shells keep
+        them (the in-plane modes appear, friction loads the mid-plane in its
+        plane) and hold the inner edge in its plane too (:data:`INNER_EDGES_INPLANE`).
         """
+        if self.shell == "mindlin":
+            dofs = INNER_EDGES_INPLANE[self.inner_edge]
+            return [(self.inner_nodes, dofs)] if dofs else []
         fixed = [(self.mesh.node_ids, ("ux", "uy", "rz"))]
         if INNER_EDGES[self.inner_edge]:
             fixed.append((self.inner_nodes, INNER_EDGES[self.inner_edge]))
@@ -133,7 +148,7 @@ def _inner(mesh):
 
 def disc_from_geometry(inner_radius_m, outer_radius_m, thickness_m, *, inner_edge="clamped",
                        n_radial=5, n_segments=60, E_pa, nu, rho, z_m=0.0, radii_m=None,
-                       first_id=1, allow_extreme=False) -> DiscPart:
+                       first_id=1, shell="kirchhoff", allow_extreme=False) -> DiscPart:
     """A flat annular disc of 4-node shells (the thesis's disc model, §4.3.1, for any geometry).
 
     Parameters
@@ -155,6 +170,11 @@ def disc_from_geometry(inner_radius_m, outer_radius_m, thickness_m, *, inner_edg
         Explicit radial stations (then ``n_radial = len - 1``).
     first_id : int
         Id of the first node.
+    shell : {'kirchhoff', 'mindlin'}
+        'kirchhoff': thin DKQ shells, in-plane DOFs not modelled (the thesis's
+        disc, bit-identical); 'mindlin': Mindlin-Reissner shells with MITC4
+        transverse shear and rotary inertia, in-plane DOFs included
+        (:mod:`squeal.fe.elements.mindlin`), for thick discs.
     allow_extreme : bool
         Accept implausible values (unit-slip checks of :mod:`squeal.io.checks`:
         radii 5 mm-1 m, thickness 0.1 mm-0.1 m, E 0.1-1000 GPa, rho 500-25 000 kg/m^3).
@@ -196,7 +216,14 @@ def disc_from_geometry(inner_radius_m, outer_radius_m, thickness_m, *, inner_edg
     mesh = annulus_shell_mesh(a, b, n_r, n_t, E=E, nu=nu, rho=rho, thickness=t,
                               z=checks.real("z_m", z_m, unit="m"), radii=radii_m,
                               first_id=checks.integer("first_id", first_id, 1, 10**9))
+    _set_shell(mesh, shell)
     return DiscPart(mesh, _inner(mesh), _edge(inner_edge))
+
+
+def _set_shell(mesh, shell):
+    """Mark the disc's shell block with its plate theory (default thin: unmarked, as before)."""
+    if checks.choice("shell", shell, list(SHELLS)) == "mindlin":
+        mesh.blocks[0].options["plate"] = "mindlin"
 
 
 def _scan_inp(path):
@@ -299,7 +326,7 @@ def _degenerate_quads(path, X):
 
 
 def disc_from_mesh_file(path, thickness_m, *, E_pa, nu, rho, inner_edge="clamped",
-                        first_id=1, allow_extreme=False) -> DiscPart:
+                        first_id=1, shell="kirchhoff", allow_extreme=False) -> DiscPart:
     """A disc from a shell mesh file (``quad`` cells, flat, normal along z): see :func:`disc_from_geometry`.
 
     Raises
@@ -330,6 +357,7 @@ def disc_from_mesh_file(path, thickness_m, *, E_pa, nu, rho, inner_edge="clamped
     ids = first + np.arange(len(pts))
     mesh = Mesh(ids, pts)
     mesh.add_block("shell4", ids[conn], name="disc", E=E, nu=nu, rho=rho, thickness=t)
+    _set_shell(mesh, shell)
     return DiscPart(mesh, _inner(mesh), edge)
 
 
