@@ -38,7 +38,7 @@ from squeal.io import checks
 from squeal.io.export import write_vtu
 from squeal.solve.modal import disc_mode_order, solve_modes
 
-__all__ = ["RealModes", "part_modes", "coupled_real_modes"]
+__all__ = ["RealModes", "part_modes", "coupled_real_modes", "disc_mode_labels"]
 
 
 @dataclass
@@ -87,8 +87,23 @@ def _band(fmin_hz, fmax_hz):
     return checks.band("(fmin_hz, fmax_hz)", (fmin_hz, fmax_hz), 0.0, unit="Hz")
 
 
-def _disc_labels(field, mesh, disc_ids):
-    """Ch 4 labels of the disc part of nodal fields (n_nodes, 3, m)."""
+def disc_mode_labels(field, mesh, disc_ids):
+    """Ch 4 labels of the disc part of nodal fields (n_nodes, 3, m), global axes (module docstring).
+
+    Returns a dict of arrays (m,): ``nodal_diameters, nodal_circles, plane, dominance``.
+    ``field`` may come from another code (e.g. CalculiX shapes on the same nodes).
+
+    Examples
+    --------
+    >>> from squeal.brake.parts import disc_from_geometry
+    >>> d = disc_from_geometry(0.068, 0.12, 0.0102, n_radial=2, n_segments=24,
+    ...                        E_pa=120e9, nu=0.3, rho=7520.0)
+    >>> r, th, _ = d.mesh.cylindrical(d.mesh.node_ids)
+    >>> u = np.zeros((d.mesh.n_nodes, 3, 1))
+    >>> u[:, 2, 0] = (r - 0.068) * np.cos(3 * th)
+    >>> disc_mode_labels(u, d.mesh, d.mesh.node_ids)["nodal_diameters"].tolist()
+    [3]
+    """
     pos = mesh.index_of(disc_ids)
     r, th, _ = mesh.cylindrical(disc_ids)
     u = np.nan_to_num(field[pos])
@@ -116,7 +131,7 @@ def _result(K, M, system, mesh, band, disc_ids=None, disc_dofs=None):
     table = pd.DataFrame({"mode": np.arange(1, f.size + 1), "f_hz": f})
     out = RealModes(f, V, table, system, mesh)
     if disc_ids is not None and f.size:
-        for k, v in _disc_labels(out.nodal_field(), mesh, disc_ids).items():
+        for k, v in disc_mode_labels(out.nodal_field(), mesh, disc_ids).items():
             table[k] = v
         if disc_dofs is not None:
             MV = M @ V

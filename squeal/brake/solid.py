@@ -42,8 +42,10 @@ from dataclasses import dataclass
 
 import meshio
 import numpy as np
+import pandas as pd
 
 from squeal.brake.interface import locate_in_quads
+from squeal.brake.modal import disc_mode_labels
 from squeal.brake.parts import (
     Beneath,
     DiscPart,
@@ -58,7 +60,7 @@ from squeal.fe.mesh import Mesh
 from squeal.io import checks
 
 __all__ = ["SolidDiscPart", "disc_from_solid_mesh_file", "solid_disc_mesh", "write_solid_disc_inp",
-           "boundary_faces", "quadratic_bricks", "FORMULATIONS"]
+           "boundary_faces", "quadratic_bricks", "labelled_field_modes", "FORMULATIONS"]
 
 #: Brick formulations of a solid disc (``formulation``) and their CalculiX element:
 #: 8-node bricks with incompatible modes or plain, 20-node serendipity bricks (``hexahedron20``).
@@ -294,6 +296,43 @@ def disc_from_solid_mesh_file(path, *, mount="MOUNT", E_pa, nu, rho, formulation
             raise ValueError(f"mesh file {path!r}: no boundary face faces {s}z: not a disc "
                              "with its axis along z")
     return SolidDiscPart(mesh, ids[pos], "mounted", surfaces, os.fspath(path))
+
+
+def labelled_field_modes(freq_hz, node_ids, coords, displacements, disc):
+    """Frequencies of another code's disc modes with the Ch 4 labels of their shapes.
+
+    Parameters
+    ----------
+    freq_hz : array_like (m,)
+    node_ids : array_like (p,)
+    coords : array_like (p, 3)
+        Nodes of ``displacements`` (e.g. :class:`squeal.io.export.CalculixResult`).
+    displacements : array_like (m, p, 3)
+        Global translations of each mode.
+    disc : DiscPart
+        The disc as meshed in the other code: where the other code kept its
+        nodes (solids) they are labelled on ``disc.label_nodes()``; where it
+        made new ones (CalculiX expands a shell into a brick layer) on its
+        nodes above their median height (the +z layer).
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``mode, f_hz, nodal_diameters, nodal_circles, plane, dominance``.
+    """
+    f = np.asarray(freq_hz, float)
+    ids = np.asarray(node_ids, np.int64)
+    X = np.asarray(coords, float)
+    U = np.asarray(displacements, float)
+    if U.shape != (f.size, ids.size, 3) or X.shape != (ids.size, 3):
+        raise ValueError(f"displacements, coords: shapes must be ({f.size}, {ids.size}, 3) and "
+                         f"({ids.size}, 3), got {U.shape}, {X.shape}")
+    lab = disc.label_nodes()
+    if not np.all(np.isin(lab, ids)):
+        lab = ids[X[:, 2] >= np.median(X[:, 2])]
+    mesh = Mesh(ids, X)
+    return pd.DataFrame({"mode": np.arange(1, f.size + 1), "f_hz": f,
+                         **disc_mode_labels(np.transpose(U, (1, 2, 0)), mesh, lab)})
 
 
 def solid_disc_mesh(inner_radius_m, outer_radius_m, thickness_m, n_radial, n_segments, n_thick,
