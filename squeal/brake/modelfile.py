@@ -21,6 +21,7 @@ raises ``ValueError`` / ``TypeError`` naming the file and the key.
     n_radial = 6
     n_segments = 72
     inner_edge = "clamped"           # 'clamped' | 'pinned' | 'free' (shell discs)
+    # shell = "mindlin"              # shell discs: 'kirchhoff' (default, thin) | 'mindlin' (thick)
     # mesh = "disc_shells.inp"       # a shell mesh file (quad cells, flat)
     # solid = "disc.inp"             # a solid mesh file (hexahedra) ...
     # mount = "MOUNT"                # ... and the node set held fixed (bolt holes, hat flange)
@@ -81,7 +82,7 @@ MODEL_KEYS = {
              "thickness_mm": ("thickness", 1e-3), "n_radial": (int, None),
              "n_segments": (int, None), "inner_edge": (str, None), "z_mm": ("length", 1e-3),
              "mesh": ("path", None), "solid": ("path", None), "mount": (str, None),
-             "formulation": (str, None), "first_id": (int, None),
+             "formulation": (str, None), "first_id": (int, None), "shell": (str, None),
              "E_gpa": ("modulus", 1e9), "nu": ("poisson", 1.0),
              "rho_kg_per_m3": ("density", 1.0)},
     "pads": {"mesh": ("path", None), "side": (str, None), "friction_face": (str, None),
@@ -205,14 +206,14 @@ def _disc(r: _Reader, d):
         r.fail("disc", f"missing {', '.join(missing)}")
     mat = dict(E_pa=d["E_gpa"], nu=d["nu"], rho=d["rho_kg_per_m3"], allow_extreme=r.ext)
     allowed = {"geometry": {"inner_radius_mm", "outer_radius_mm", "thickness_mm", "n_radial",
-                            "n_segments", "inner_edge", "z_mm", "first_id"},
-               "mesh": {"mesh", "thickness_mm", "inner_edge", "first_id"},
+                            "n_segments", "inner_edge", "z_mm", "first_id", "shell"},
+               "mesh": {"mesh", "thickness_mm", "inner_edge", "first_id", "shell"},
                "solid": {"solid", "mount", "formulation", "first_id"}}[kinds[0]]
     extra = sorted(set(d) - allowed - {"E_gpa", "nu", "rho_kg_per_m3"})
     if extra:
         r.fail(f"disc.{extra[0]}", f"not a key of a {kinds[0]} disc (its keys: "
                                    f"{', '.join(sorted(allowed))})")
-    kw = {k: d[k] for k in ("inner_edge", "first_id", "n_radial", "n_segments") if k in d}
+    kw = {k: d[k] for k in ("inner_edge", "first_id", "n_radial", "n_segments", "shell") if k in d}
     try:
         if kinds[0] == "geometry":
             need = [k for k in ("inner_radius_mm", "outer_radius_mm", "thickness_mm") if k not in d]

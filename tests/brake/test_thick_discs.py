@@ -5,8 +5,9 @@ import numpy as np
 import pytest
 
 from squeal.brake.build import brake_model
-from squeal.brake.example import sector_pad_mesh
+from squeal.brake.example import sector_pad_mesh, write_example_brake
 from squeal.brake.modal import part_modes
+from squeal.brake.modelfile import read_model_file
 from squeal.brake.parts import PadPart, disc_from_geometry, transformed
 from squeal.brake.solid import (
     disc_from_solid_mesh_file,
@@ -191,3 +192,17 @@ def test_thick_discs_in_the_coupled_brake(kind, tmp_path):
     s0, s1 = np.sort_complex(s0), np.sort_complex(s1)
     assert s0.size == s1.size > 5
     assert np.abs(s0 - s1).max() < 1e-6 * np.abs(s0).max()
+
+
+def test_model_file_takes_the_shell_theory(tmp_path):
+    """``shell = "mindlin"`` in the model file's [disc] gives the Mindlin disc; a bad value is refused."""
+    toml = write_example_brake(tmp_path)
+    text = open(toml).read()
+    assert "inner_radius_mm" in text                      # the example's disc is from geometry
+    with open(toml, "w") as f:
+        f.write(text.replace("[disc]\n", '[disc]\nshell = "mindlin"\n', 1))
+    assert read_model_file(toml).disc.shell == "mindlin"
+    with open(toml, "w") as f:
+        f.write(text.replace("[disc]\n", '[disc]\nshell = "thick"\n', 1))
+    with pytest.raises(ValueError, match="shell"):
+        read_model_file(toml)
