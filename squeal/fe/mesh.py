@@ -41,6 +41,7 @@ from squeal.io import checks
 __all__ = [
     "ELEMENT_KINDS",
     "BRICK_FORMULATIONS",
+    "PLATE_THEORIES",
     "ElementBlock",
     "Mesh",
     "cylindrical_to_cartesian",

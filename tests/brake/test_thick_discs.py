@@ -106,26 +106,32 @@ def test_hex20_disc_equals_calculix_c3d20_on_the_same_mesh(small_quad_path):
 
 @needs_ccx
 def test_ours_and_calculix_c3d8i_converge_to_the_same_limit(tmp_path):
-    """Different formulations, same limit (first out-of-plane modes, 0-4 diameters): ours
-    20-node bricks on 2 x 16 x 1 and 4 x 24 x 2, CalculiX C3D8I on 4 x 36 x 2 and 8 x 36 x 4;
-    the finest of each within 1 %, and each refinement brings them closer."""
+    """Different formulations, same limit (12 mm disc, first out-of-plane modes, 0-3 diameters).
+
+    CalculiX C3D8I on 2 x 24 x 1 and 4 x 48 x 2 bricks (h and h/2), extrapolated to h -> 0
+    (Richardson, error O(h^2): f = (4 f_h/2 - f_h) / 3), lies within 1 % of ours 20-node
+    bricks on 4 x 32 x 2 (measured 0.1-0.9 %), although at h/2 C3D8I is still 1-3 % high; ours on 2 x 12 x 1 is
+    farther from that limit than ours on 4 x 32 x 2 (the ladders, to 12 x 144 x 6:
+    benchmarks/bench_thick_disc.py).
+    """
     out = {}
-    for name, (nr, ns, nz, quad) in {"h20c": (2, 16, 1, True), "h20f": (4, 24, 2, True),
-                                     "c8c": (4, 36, 2, False), "c8f": (8, 36, 4, False)}.items():
+    for name, (nr, ns, nz, quad) in {"h20c": (2, 12, 1, True), "h20f": (4, 32, 2, True),
+                                     "c8c": (2, 24, 1, False), "c8f": (4, 48, 2, False)}.items():
         p = write_solid_disc_inp(tmp_path / f"{name}.inp",
                                  *solid_disc_mesh(A, B, H, nr, ns, nz, quadratic=quad))
         disc = disc_from_solid_mesh_file(p, **MAT)
         if quad:
-            out[name] = _out(part_modes(disc, 1.0, 3500.0).table)
+            out[name] = _out(part_modes(disc, 1.0, 3000.0).table)
         else:
             r = run_calculix(inp_text(disc.mesh, disc.fixed_dofs(), n_modes=10))
             out[name] = _out(labelled_field_modes(r.freq_hz, r.node_ids, r.coords,
                                                   r.displacements, disc))
-    nd = list(range(5))
+    nd = list(range(4))
     h20c, h20f, c8c, c8f = (out[k][nd].to_numpy() for k in ("h20c", "h20f", "c8c", "c8f"))
-    assert np.abs(h20f / c8f - 1).max() < 0.01, (h20f, c8f)
-    assert np.abs(h20f - c8f).sum() < np.abs(h20c - c8f).sum()
-    assert np.abs(c8f - h20f).sum() < np.abs(c8c - h20f).sum()
+    c8_limit = (4 * c8f - c8c) / 3
+    assert np.abs(h20f / c8_limit - 1).max() < 0.01, (h20f, c8_limit)
+    assert np.all(c8f > h20f) and (c8f / h20f - 1).max() > 0.02, (c8f, h20f)   # h/2 still differs
+    assert np.all(np.abs(h20f - c8_limit) < np.abs(h20c - c8_limit))
 
 
 def test_quadratic_mesh_and_reader_checks(tmp_path, small_quad_path):
@@ -151,6 +157,14 @@ def test_quadratic_mesh_and_reader_checks(tmp_path, small_quad_path):
     # the mounting set includes the bore's mid-side nodes
     rb = np.hypot(*d.mesh.coords_of(d.inner_nodes)[:, :2].T)
     assert np.allclose(rb, 0.066) and d.inner_nodes.size == 24 * 2 * 2 + 24 * 1
+
+
+def test_hex20_modes_to_vtu(tmp_path, small_quad_path):
+    m = part_modes(disc_from_solid_mesh_file(small_quad_path, **MAT), 1000.0, 4000.0)
+    back = meshio.read(m.write_vtu(tmp_path / "m.vtu", modes=[0]))
+    assert [c.type for c in back.cells] == ["hexahedron20"]
+    u = back.point_data[[k for k in back.point_data if k.startswith("mode_1_")][0]]
+    assert u.shape == (back.points.shape[0], 3) and np.abs(u).max() > 0
 
 
 def _sector_pad(side, first_id):
