@@ -319,6 +319,19 @@ def labelled_field_modes(freq_hz, node_ids, coords, displacements, disc):
     -------
     pandas.DataFrame
         ``mode, f_hz, nodal_diameters, nodal_circles, plane, dominance``.
+
+    Examples
+    --------
+    >>> import tempfile, os
+    >>> from squeal.brake.modal import part_modes
+    >>> path = write_solid_disc_inp(os.path.join(tempfile.mkdtemp(), "disc.inp"),
+    ...                             *solid_disc_mesh(0.066, 0.13, 0.011, 2, 24, 1))
+    >>> d = disc_from_solid_mesh_file(path, E_pa=110e9, nu=0.28, rho=7200.0)
+    >>> m = part_modes(d, 1.0, 3000.0)                 # stands in for another code's shapes
+    >>> u = np.transpose(np.nan_to_num(m.nodal_field()), (2, 0, 1))
+    >>> t = labelled_field_modes(m.freq_hz, d.mesh.node_ids, d.mesh.coords, u, d)
+    >>> t["nodal_diameters"].tolist() == m.table["nodal_diameters"].tolist()
+    True
     """
     f = np.asarray(freq_hz, float)
     ids = np.asarray(node_ids, np.int64)
@@ -466,7 +479,7 @@ def quadratic_bricks(points, hexes):
     >>> p, h, _ = solid_disc_mesh(0.066, 0.13, 0.011, 2, 12, 1)
     >>> q, h20 = quadratic_bricks(p, h)
     >>> h20.shape, len(q) - len(p)
-    ((24, 20), 108)
+    ((24, 20), 156)
     """
     P = np.asarray(points, float)
     H = np.asarray(hexes, np.int64)

@@ -96,7 +96,7 @@ def quad8_shape(xi, eta):
     Examples
     --------
     >>> N, _ = quad8_shape(np.array([0.0]), np.array([-1.0]))
-    >>> N.round(12).tolist()
+    >>> (N.round(12) + 0.0).tolist()
     [[0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0]]
     """
     x, y = np.atleast_1d(np.asarray(xi, float))[:, None], np.atleast_1d(np.asarray(eta, float))[:, None]
@@ -164,7 +164,8 @@ def hex20_matrices(X, E, nu, rho):
     --------
     >>> X = HEX20_NODES[None] * 0.5 + 0.5                      # the unit cube
     >>> K, M = hex20_matrices(X, 200e9, 0.3, 7800.0)
-    >>> round(float(M[0].sum()) / 3, 6), int(np.sum(np.linalg.eigvalsh(K[0]) < 1e-6))
+    >>> ev = np.linalg.eigvalsh(K[0])
+    >>> round(float(M[0].sum()) / 3, 6), int(np.sum(ev < 1e-9 * ev.max()))
     (7800.0, 6)
     """
     X = np.asarray(X, float)
