@@ -456,6 +456,7 @@ G = dict(E_pa=110e9, nu=0.28, rho=7200.0)
 add("disc_from_geometry", "unit", lambda: g(66, 130, 11, **G), ValueError, r"inner_radius_m = 66 m is above the plausible 1 m: probably mm given as m")
 add("disc_from_geometry", "unit", lambda: g(0.066, 0.13, 11.0, **G), ValueError, r"thickness_m = 11 m .*probably mm given as m")
 add("disc_from_geometry", "string", lambda: g(0.066, 0.13, 0.011, E_pa="110e9", nu=0.28, rho=7200.0), TypeError, r"E_pa must be a real number .*got str")
+add("disc_from_geometry", "choice", lambda: g(0.066, 0.13, 0.011, shell="thick", **G), ValueError, r"shell must be one of \['kirchhoff', 'mindlin'\]")
 add("disc_from_geometry", "unit", lambda: g(0.066, 0.13, 0.011, E_pa=110, nu=0.28, rho=7200.0), ValueError, r"E_pa = 110 Pa is below the plausible 1e\+08 Pa")
 add("disc_from_geometry", "unit", lambda: g(0.066, 0.13, 0.011, E_pa=110e9, nu=0.28, rho=7.2), ValueError, r"rho = 7.2 kg/m\^3 .*probably g/cm\^3")
 add("disc_from_geometry", "range", lambda: g(0.066, 0.13, 0.011, E_pa=110e9, nu=0.5, rho=7200.0), ValueError, r"nu must lie in \(-1, 0.5\)")
@@ -541,17 +542,19 @@ add("read_model_file", "missing key", lambda: rmf(_toml("nomat", lambda t: t.rep
 
 
 @functools.lru_cache(maxsize=1)
-def _solid_file():
+def _solid_file(quadratic=False):
     from squeal.brake.solid import solid_disc_mesh, write_solid_disc_inp
-    return write_solid_disc_inp(_own_dir() / "solid.inp", *solid_disc_mesh(0.066, 0.13, 0.011, 2, 16, 1))
+    return write_solid_disc_inp(_own_dir() / "solid.inp", *solid_disc_mesh(0.066, 0.13, 0.011, 2, 16, 1,
+                                                                           quadratic=quadratic))
 
 
 sdf = squeal.brake.solid.disc_from_solid_mesh_file
 add("disc_from_solid_mesh_file", "unit", lambda: sdf(_solid_file(), E_pa=110, nu=0.28, rho=7200.0), ValueError, r"E_pa = 110 Pa is below the plausible")
-add("disc_from_solid_mesh_file", "choice", lambda: sdf(_solid_file(), formulation="C3D8", **G), ValueError, r"formulation must be one of \['plain', 'taylor'\]")
+add("disc_from_solid_mesh_file", "choice", lambda: sdf(_solid_file(), formulation="C3D8", **G), ValueError, r"formulation must be one of \['plain', 'quadratic', 'taylor'\]")
+add("disc_from_solid_mesh_file", "choice", lambda: sdf(_solid_file(quadratic=True), formulation="plain", **G), ValueError, r"formulation='plain' does not fit the hexahedron20 cells")
 add("disc_from_solid_mesh_file", "missing set", lambda: sdf(_solid_file(), mount="BOLTS", **G), ValueError, r"solid\.inp' has no node set 'BOLTS'")
 add("disc_from_solid_mesh_file", "type", lambda: sdf(_solid_file(), mount=3, **G), TypeError, r"mount must be a node-set name")
-add("disc_from_solid_mesh_file", "non-hex", lambda: sdf(_tetra_vtu(), **G), ValueError, r"tetra\.vtu': cells \{'tetra': 1\} are not 8-node bricks")
+add("disc_from_solid_mesh_file", "non-hex", lambda: sdf(_tetra_vtu(), **G), ValueError, r"tetra\.vtu': cells \{'tetra': 1\} are not 8- or 20-node bricks")
 add("disc_from_solid_mesh_file", "missing file", lambda: sdf(_own_dir() / "nope.inp", **G), ValueError, r"nope\.inp' does not exist")
 add("solid_disc_mesh", "unit", lambda: squeal.brake.solid.solid_disc_mesh(66, 130, 11, 2, 16, 1), ValueError, r"inner_radius_m = 66 m is above the plausible 1 m")
 add("solid_disc_mesh", "range", lambda: squeal.brake.solid.solid_disc_mesh(0.066, 0.13, 0.011, 2, 16, 1, hat_height_m=0.002), ValueError,
