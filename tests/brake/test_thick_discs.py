@@ -105,6 +105,21 @@ def test_hex20_disc_equals_calculix_c3d20_on_the_same_mesh(small_quad_path):
 
 
 @needs_ccx
+def test_mindlin_disc_near_calculix_s4_on_the_same_mesh():
+    """Ours Mindlin (MITC4) and CalculiX S4 on the same 8 x 72 shells: within 1.2 % for 0-5
+    diameters (measured -0.9 ... +0.9 %), but not one formulation: CalculiX expands S4 into a
+    layer of C3D8I bricks (3-D elasticity, no shear factor), ours is 0.9 % lower at 0 and 0.9 %
+    higher at 5 diameters (against the converged solid: S4 +0.2...+0.4 %, ours -0.5...+1.3 %)."""
+    d = disc_from_geometry(A, B, H, n_radial=8, n_segments=72, shell="mindlin", **MAT)
+    r = run_calculix(inp_text(d.mesh, d.fixed_dofs(), n_modes=12, shell_type="S4"))
+    ccx = _out(labelled_field_modes(r.freq_hz, r.node_ids, r.coords, r.displacements, d))
+    ours = _out(part_modes(d, 1.0, 4500.0).table)
+    dev = (ours / ccx - 1)[list(range(6))]
+    assert np.abs(dev).max() < 0.012, dev
+    assert dev[0] < -0.005 and dev[5] > 0.005                      # different formulations
+
+
+@needs_ccx
 def test_ours_and_calculix_c3d8i_converge_to_the_same_limit(tmp_path):
     """Different formulations, same limit (12 mm disc, first out-of-plane modes, 0-3 diameters).
 
