@@ -262,6 +262,10 @@ class OwnBrakeModel(BrakeModel):
         self.interface_operators = directional_operators(
             self.system, pairs["pad_node"].to_numpy(), np.stack(pairs["_nodes"]),
             np.stack(pairs["_w"]), normal, tangent)
+        lever = disc.surface_lever(self.system, pad_xyz[:, :2], tangent, pairs["side_sign"])
+        if lever is not None:                          # Mindlin disc: surface = mid-plane + theta x c
+            self.interface_operators = (self.interface_operators[0] + lever,
+                                        self.interface_operators[1])
         self.interface_dofs = None
         self.K_normal_unit, self.K_friction_unit = directional_interface_matrices(
             self.interface_operators, pairs["unit"].to_numpy())

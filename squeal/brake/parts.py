@@ -7,7 +7,8 @@ pad already placed: its friction face lies on the disc surface it rubs
 (mid-plane +/- half the shell thickness); the coupled model pairs each
 friction-face node with the disc point beneath it (the thesis's model couples
 the pad face to the disc mid-plane nodes, §7.2; a shell's surface moves
-axially with its mid-plane).  Which side a pad is on (inboard: -z,
+axially with its mid-plane; a Mindlin shell's surface also slides by
+its rotation x t/2, :meth:`DiscPart.surface_lever`).  Which side a pad is on (inboard: -z,
 outboard: +z) follows from the coordinates (:mod:`squeal.brake.build`); a
 ``side`` label, if given, is checked against them.
 
@@ -29,6 +30,7 @@ from typing import NamedTuple
 
 import meshio
 import numpy as np
+import scipy.sparse as sp
 
 from squeal.brake.interface import locate_in_quads
 from squeal.fe.elements.brick import hex8_jacobian
@@ -78,8 +80,9 @@ class DiscPart:
 
         Thin shells: their in-plane DOFs (UX, UY) and drilling rotation (ROTZ)
         are not modelled (decoupled from bending, §7.2).  Mindlin shells keep
-        them (the in-plane modes appear, friction loads the mid-plane in its
-        plane) and hold the inner edge in its plane too (:data:`INNER_EDGES_INPLANE`).
+        them (the in-plane modes appear, friction loads the disc in its plane
+        at its surface, :meth:`surface_lever`) and hold the inner edge in its
+        plane too (:data:`INNER_EDGES_INPLANE`).
         """
         if self.shell == "mindlin":
             dofs = INNER_EDGES_INPLANE[self.inner_edge]
@@ -88,6 +91,39 @@ class DiscPart:
         if INNER_EDGES[self.inner_edge]:
             fixed.append((self.inner_nodes, INNER_EDGES[self.inner_edge]))
         return fixed
+
+    def surface_lever(self, system, xy, tangent, side_sign):
+        r"""Rotation part of the sliding displacement of the disc surface beneath ``xy``, or None.
+
+        A Mindlin shell's surface point moves by :math:`u_m + \theta\times c` with
+        :math:`c = \pm\tfrac{t}{2} e_z` the offset from the mid-plane to the rubbed
+        surface (sign ``side_sign``: +1 for the +z face); its component along the
+        sliding direction is :math:`\theta\cdot(c\times t)`, interpolated with
+        the mid-plane weights.  Returns the sparse (m, n_free) rows of that term
+        (rotations in the nodal frames of ``system``; fixed DOFs contribute
+        nothing), to add to the tangential interface operator.  Thin shells:
+        None (their in-plane DOFs are not modelled, §7.2: no change to the thesis model).
+        """
+        if self.shell != "mindlin":
+            return None
+        bn = self.beneath(np.asarray(xy, float))
+        s = np.asarray(side_sign, float)
+        c = np.zeros((len(s), 3))
+        c[:, 2] = s * bn.half
+        arm = np.cross(c, np.asarray(tangent, float))                  # c x t, global
+        nodes, w = bn.nodes[0], bn.weights[0]
+        F = system.parent.frames[system.parent.mesh.index_of(nodes)]   # (m, k, 3, 3)
+        comp = np.einsum("mkji,mj->mki", F, arm)                        # Lambda^T (c x t)
+        rows, cols, vals = [], [], []
+        for k, dof in enumerate(("rx", "ry", "rz")):
+            idx = system.index(nodes, dof, strict=False)
+            v = w * comp[:, :, k]
+            keep = (idx >= 0) & (v != 0)
+            rows.append(np.broadcast_to(np.arange(len(s))[:, None], v.shape)[keep])
+            cols.append(idx[keep])
+            vals.append(v[keep])
+        return sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                             shape=(len(s), system.K.shape[0]))
 
     def label_nodes(self) -> np.ndarray:
         """Nodes whose displacements label the disc modes (Ch 4): every shell node."""

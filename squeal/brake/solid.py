@@ -123,6 +123,11 @@ class SolidDiscPart(DiscPart):
     surfaces: tuple = ()
     source: str = ""
 
+    @property
+    def shell(self) -> str:
+        """``'solid'``: no shell theory (the friction faces are the bricks' own faces)."""
+        return "solid"
+
     def fixed_dofs(self):
         """``[(mount node ids, ('ux', 'uy', 'uz'))]``: the mounting set held in all translations."""
         return [(self.inner_nodes, ("ux", "uy", "uz"))]

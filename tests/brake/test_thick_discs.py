@@ -235,3 +235,36 @@ def test_model_file_takes_the_shell_theory(tmp_path):
         f.write(text.replace("[disc]\n", '[disc]\nshell = "thick"\n', 1))
     with pytest.raises(ValueError, match="shell"):
         read_model_file(toml)
+
+
+def test_friction_on_a_mindlin_disc_acts_at_its_surface():
+    """A rotation theta_r about the radial axis moves the +z surface by -theta_r t/2 along e_theta
+    and the -z surface by +theta_r t/2: the tangential operator sees that, the thin disc not."""
+    pads = [_sector_pad("inboard", 100000), _sector_pad("outboard", 200000)]
+    kw = dict(n_radial=3, n_segments=36, inner_edge="free", **MAT)     # no rotation held
+    m = brake_model(disc_from_geometry(0.066, 0.13, 0.011, shell="mindlin", **kw), pads,
+                    kc=300e6, mu=0.4)
+    node, dof = m.dof_labels()
+    disc_dofs = m.component_dofs()["disc"]
+    u = np.zeros(m.n_dof)
+    alpha = 1e-3
+    u[disc_dofs[dof[disc_dofs] == "rx"]] = alpha              # nodal rx: about the radial axis
+    Gt, Gn = m.interface_operators
+    side = np.where(m.pairs["side"] == "outboard", 1.0, -1.0)
+    xyz = m.mesh.coords_of(m.pairs["pad_node"].to_numpy())
+    bn = m.disc.beneath(xyz[:, :2])
+    Xn = m.mesh.coords_of(bn.nodes[0])                              # (pairs, 4, 3)
+    e_r = Xn / np.linalg.norm(Xn[..., :2], axis=-1)[..., None] * [1, 1, 0]
+    theta = alpha * np.einsum("pa,pai->pi", bn.weights[0], e_r)      # interpolated rotation
+    c = np.zeros_like(xyz)
+    c[:, 2] = side * 0.0055
+    t = np.column_stack([-xyz[:, 1], xyz[:, 0], 0 * xyz[:, 0]]) / np.hypot(xyz[:, 0], xyz[:, 1])[:, None]
+    expect = np.einsum("pi,pi->p", np.cross(theta, c), t)
+    np.testing.assert_allclose(expect, -side * alpha * 0.0055, rtol=0.01)   # ~ -theta_r t/2 e_theta
+    np.testing.assert_allclose(Gt @ u, expect, rtol=1e-9, atol=1e-15)
+    assert np.abs(Gn @ u).max() < 1e-15
+    thin = brake_model(disc_from_geometry(0.066, 0.13, 0.011, **kw), pads, kc=300e6, mu=0.4)
+    node_t, dof_t = thin.dof_labels()
+    ut = np.zeros(thin.n_dof)
+    ut[thin.component_dofs()["disc"][dof_t[thin.component_dofs()["disc"]] == "rx"]] = alpha
+    assert np.abs(thin.interface_operators[0] @ ut).max() == 0.0
