@@ -230,7 +230,7 @@ class OwnBrakeModel(BrakeModel):
             comp_of.update(dict.fromkeys(part.mesh.node_ids.tolist(), name))
         for part in [disc] + self.pads:
             for b in part.mesh.blocks:
-                mesh.add_block(b.kind, b.conn, ids=b.ids, name=b.name, **b.props)
+                mesh.add_block(b.kind, b.conn, ids=b.ids, name=b.name, **b.options, **b.props)
         for i, p in enumerate(self.pads):
             if options.ks > 0 and p.supports.size:
                 mesh.add_block("spring_ground", p.supports, name=f"support_{i}", dof="uz",
@@ -262,6 +262,10 @@ class OwnBrakeModel(BrakeModel):
         self.interface_operators = directional_operators(
             self.system, pairs["pad_node"].to_numpy(), np.stack(pairs["_nodes"]),
             np.stack(pairs["_w"]), normal, tangent)
+        lever = disc.surface_lever(self.system, pad_xyz[:, :2], tangent, pairs["side_sign"])
+        if lever is not None:                          # Mindlin disc: surface = mid-plane + theta x c
+            self.interface_operators = (self.interface_operators[0] + lever,
+                                        self.interface_operators[1])
         self.interface_dofs = None
         self.K_normal_unit, self.K_friction_unit = directional_interface_matrices(
             self.interface_operators, pairs["unit"].to_numpy())
