@@ -56,8 +56,12 @@ test: $(STAMP)
 	$(BIN)/python tools/book_notebooks.py --jobs $(BOOK_JOBS)
 	$(BIN)/python -m pytest -n $(TEST_JOBS) --dist loadfile --doctest-modules squeal tests
 
+# BENCH_ARGS="--large" adds the 250 000-DOF hat-disc brake, "--million" the 10^6-DOF feasibility
+# check (both long: not run by CI).
+BENCH_ARGS ?=
+
 bench: $(STAMP)
-	$(BIN)/python benchmarks/run.py
+	$(BIN)/python benchmarks/run.py $(BENCH_ARGS)
 
 # JupyterLab on the book's notebooks (LAB_ARGS, e.g. --no-browser --port 8890, passed through).
 lab: $(STAMP)

@@ -14,7 +14,7 @@ and read back through the own-brake path (``disc_from_solid_mesh_file``, ``pad_f
   ``dsigma``: the largest |sigma_projected - sigma_direct| (1/s) of the matched modes there;
 * ``peak_basis_mb`` (peak after build, basis and sweep) and ``peak_mb`` (after the direct
   solves too); ``est_mb``: the memory guard's estimate
-  (:func:`squeal.io.checks.model_memory_bytes`, solid, largest component = the disc);
+  (:func:`squeal.io.checks.model_memory_bytes`, ``'thin_solid'``, largest component = the disc);
 * ``nnz_lu``: stored entries of the SuperLU factors of the disc at the band top (measured
   after the peaks, on levels up to ``FILL_MAX_DOF``);
 * the load average at the start and end of the level (the machine is shared).
@@ -81,6 +81,7 @@ def child(size_m, n_thick, direct=True, fill=True):
     from squeal.solve.cea import complex_modes, match_modes
 
     row = dict(size_mm=1e3 * size_m, n_thick=n_thick, load_start=_load(), rss0_mb=_rss_mb())
+    # rss0_mb: the interpreter with numpy, scipy and squeal imported (the estimate is above it)
     c = _Clock()
     with tempfile.TemporaryDirectory(prefix="hat_") as tmp:
         m = hat_brake_model(tmp, size_m, n_thick)
@@ -88,7 +89,7 @@ def child(size_m, n_thick, direct=True, fill=True):
     row["n_dof"] = m.n_dof
     d = m.component_dofs()["disc"]
     row.update(disc_dof=len(d), pairs=len(m.pairs),
-               est_mb=checks.model_memory_bytes(m.n_dof, "solid", largest_component=len(d)) / 1e6)
+               est_mb=checks.model_memory_bytes(m.n_dof, "thin_solid", largest_component=len(d)) / 1e6)
     c = _Clock()
     basis = m.basis()
     c.put(row, "basis_s")
@@ -201,8 +202,9 @@ def main(argv=None):
     ok = [r for r in rows if "error" not in r]
     print("\nfitted growth exponents b (t ~ n_dof^b):",
           ", ".join(f"{k} {v:.2f}" for k, v in fit_exponents(ok).items()))
-    print("memory guard estimate / measured peak:",
-          ", ".join(f"{r['n_dof']} DOF {r['est_mb'] / r['peak_mb']:.2f}" for r in ok))
+    print("memory guard estimate / measured peak above the interpreter (build + basis; + direct):",
+          ", ".join(f"{r['n_dof']} DOF {r['est_mb'] / (r['peak_basis_mb'] - r['rss0_mb']):.2f}; "
+                    f"{r['est_mb'] / (r['peak_mb'] - r['rss0_mb']):.2f}" for r in ok))
     if a.million:
         s, n = MILLION[0]
         nd = hat_disc_dofs(s, n)
@@ -214,7 +216,7 @@ def main(argv=None):
                   f"{ext['bytes_per_entry']:.0f} B of peak per entry: {ext['peak_gb']:.0f} GB")
         free = checks.available_memory_bytes()
         try:
-            checks.model_memory_guard("size_m", nd, "solid", what="the 10^6 hat disc")
+            checks.model_memory_guard("size_m", nd, "thin_solid", what="the 10^6 hat disc")
         except MemoryError as e:
             print(f"  refused by the memory guard ({free / 2**30:.1f} GiB free): {e}")
         else:

@@ -176,7 +176,7 @@ def compare(size_m, n_thick):
             tf, fac = _timed(lambda: cls(A))
             ts, _ = _timed(lambda: fac.solve(X))
             row.update(factor_s=tf, nnz_factors=fac.nnz, solve16_s=ts)
-            del fac
+            fac = None                    # free the factors before the Lanczos run
             tl, w = _timed(lambda: _shift_invert(cls, K, M))
         except Exception as e:            # a candidate failing is a result, not a crash
             row.update(error=f"{type(e).__name__}: {e}"[:80])

@@ -457,8 +457,12 @@ def memory_guard(name, n_dof, bytes_per_dof, *, what="the model", fraction=0.8, 
 # (growing faster than n^(4/3) there: minimum degree is not nested dissection).
 # The upper values are used (an estimate that errs high by at most 2.8x on strip discs). BASE:
 # the rest of the peak per DOF (matrices, element work arrays, mode and Lanczos vectors).
-_FILL = {"shell": 14.0, "solid": 48.0}
-_BASE = {"shell": 5200.0, "solid": 4000.0}
+# 'thin_solid': a solid a few bricks thick (a solid brake disc, squeal.brake.hat; fill per n^(4/3)
+# measured 17.8-23.0 on hat discs of 11 910-123 345 DOF, 2-4 bricks through the ring,
+# benchmarks/bench_hat.py), about half the fill of the chunky plates of 'solid'.
+_FILL = {"shell": 14.0, "solid": 48.0, "thin_solid": 24.0}
+_BASE = {"shell": 5200.0, "solid": 4000.0, "thin_solid": 4000.0}
+_KINDS = tuple(_FILL)
 #: Bytes per stored factor entry at the peak: 8-byte value, SuperLU's indices and its work
 #: arrays grown during the factorisation (measured peak / entries: 25 per factorisation).
 _BYTES_PER_ENTRY = 25
@@ -469,10 +473,11 @@ _N_FACTORS = 2
 def factor_fill(n_dof, kind="shell") -> float:
     """Estimated stored entries of the sparse factors of an ``n_dof`` stiffness matrix.
 
-    ``kind='shell'`` (a 2-D mesh: fill ~ n log2 n) or ``'solid'`` (a 3-D brick mesh: fill ~
-    n^(4/3), several times more at the same n), constants measured (``_FILL``).
+    ``kind='shell'`` (a 2-D mesh: fill ~ n log2 n), ``'solid'`` (a 3-D brick mesh: fill ~
+    n^(4/3), several times more at the same n) or ``'thin_solid'`` (bricks a few layers thick,
+    a solid disc: ~ n^(4/3), half the solid constant), constants measured (``_FILL``).
     """
-    kind = choice("kind", kind, ("shell", "solid"))
+    kind = choice("kind", kind, _KINDS)
     n = max(float(n_dof), 2.0)
     return _FILL[kind] * (n * math.log2(n) if kind == "shell" else n ** (4.0 / 3.0))
 
@@ -485,7 +490,7 @@ def model_memory_bytes(n_dof, kind="shell", *, largest_component=None, n_factors
     component (default: the whole model). Calibrated on measured peaks of shell discs and solid
     plates (``benchmarks/bench_memory.py``).
     """
-    kind = choice("kind", kind, ("shell", "solid"))
+    kind = choice("kind", kind, _KINDS)
     n = float(n_dof)
     big = n if largest_component is None else float(largest_component)
     return n * _BASE[kind] + n_factors * _BYTES_PER_ENTRY * factor_fill(big, kind)
