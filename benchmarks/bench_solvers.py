@@ -17,8 +17,9 @@ aggregation AMG (``pyamg``, rigid-body near-nullspace; no shift-invert, so ``fac
 AMG set-up). None of the three is a dependency of squeal: run this in a throwaway venv that
 has them (``python3.11 -m venv /tmp/scale-venv && /tmp/scale-venv/bin/pip install -r
 environment.txt pypardiso pyamg``); a candidate that does not import is listed as such.
-Wall times of one process, one BLAS / MKL thread (the Makefile's setting) unless
-``MKL_NUM_THREADS`` says otherwise; the load average is printed with each row.
+CPU (process) times, one BLAS / MKL thread (the Makefile's setting) unless
+``MKL_NUM_THREADS`` says otherwise (then CPU time sums the threads); the load average is
+printed with each row.
 
     PYTHONPATH=. OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1 /tmp/scale-venv/bin/python \
         benchmarks/bench_solvers.py --sizes 0.008x2,0.004x3,0.003x4
@@ -53,6 +54,8 @@ except ImportError:
 N_MODES = 30
 #: LOBPCG iterations at most (it converges slowly on these shells-like solids: say so).
 LOBPCG_ITER = 80
+#: Largest disc LOBPCG is tried on (at 11 910 DOF it takes minutes: see the README).
+LOBPCG_MAX_DOF = 15_000
 CUTOFF_HZ = 33000.0
 
 
@@ -68,9 +71,10 @@ def disc_matrices(size_m, n_thick):
 
 
 def _timed(fn):
-    t = time.perf_counter()
+    """(CPU seconds of this process, result): the machine is shared, wall time is not comparable."""
+    c = time.process_time()
     out = fn()
-    return time.perf_counter() - t, out
+    return time.process_time() - c, out
 
 
 class _SuperLU:
@@ -186,7 +190,10 @@ def compare(size_m, n_thick):
         row.update(lanczos_s=tl, max_rel_dfreq=float(np.max(np.abs(np.sqrt(w / ref) - 1))),
                    load=_load())
         rows.append(row)
-    if pyamg is None:
+    if pyamg is not None and A.shape[0] > LOBPCG_MAX_DOF:
+        rows.append(dict(disc_dof=A.shape[0], solver=f"LOBPCG + SA-AMG (pyamg): not run above "
+                                                     f"{LOBPCG_MAX_DOF} DOF"))
+    elif pyamg is None:
         rows.append(dict(disc_dof=A.shape[0], solver="LOBPCG + AMG (pyamg): not importable"))
     else:
         tl, (ml, w, it) = _timed(lambda: _lobpcg_amg(K, M, model))

@@ -459,9 +459,13 @@ def memory_guard(name, n_dof, bytes_per_dof, *, what="the model", fraction=0.8, 
 # the rest of the peak per DOF (matrices, element work arrays, mode and Lanczos vectors).
 # 'thin_solid': a solid a few bricks thick (a solid brake disc, squeal.brake.hat; fill per n^(4/3)
 # measured 17.8-23.0 on hat discs of 11 910-123 345 DOF, 2-4 bricks through the ring,
-# benchmarks/bench_hat.py), about half the fill of the chunky plates of 'solid'.
+# benchmarks/bench_hat.py), about half the fill of the chunky plates of 'solid'; but its
+# basis holds hundreds of modes below 33 kHz (Lanczos and basis vectors, n x modes): measured
+# peak of build + basis of the hat brake above the factorisations 21 kB/DOF at 13 926 DOF,
+# 43 kB/DOF at 30 852 (block Lanczos above 20 000 DOF), so BASE 45 kB (a direct complex
+# solve afterwards adds about half as much again: 1.04 and 3.0 GB peaks there).
 _FILL = {"shell": 14.0, "solid": 48.0, "thin_solid": 24.0}
-_BASE = {"shell": 5200.0, "solid": 4000.0, "thin_solid": 4000.0}
+_BASE = {"shell": 5200.0, "solid": 4000.0, "thin_solid": 45000.0}
 _KINDS = tuple(_FILL)
 #: Bytes per stored factor entry at the peak: 8-byte value, SuperLU's indices and its work
 #: arrays grown during the factorisation (measured peak / entries: 25 per factorisation).
