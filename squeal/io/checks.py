@@ -460,18 +460,22 @@ def memory_guard(name, n_dof, bytes_per_dof, *, what="the model", fraction=0.8, 
 # 'thin_solid': a solid a few bricks thick (a solid brake disc, squeal.brake.hat; fill per n^(4/3)
 # measured 17.8-23.0 on hat discs of 11 910-123 345 DOF, 2-4 bricks through the ring,
 # benchmarks/bench_hat.py), about half the fill of the chunky plates of 'solid'; but its
-# basis holds hundreds of modes below 33 kHz (Lanczos and basis vectors, n x modes): measured
-# peak of build + basis of the hat brake above the factorisations 21 kB/DOF at 13 926 DOF,
-# 43 kB/DOF at 30 852 (block Lanczos above 20 000 DOF), so BASE 45 kB (a direct complex
-# solve afterwards adds about half as much again: 1.04 and 3.0 GB peaks there).
+# ~400 modes below 33 kHz are solved in sub-bands of at most k_max = 120 (one shifted
+# factorisation each): the measured peak of build + basis of the hat brake is 110-161 bytes
+# per entry of one disc factorisation (0.53 / 1.96 / 5.71 GB above the interpreter at
+# 13 926 / 30 852 / 66 825 DOF), about six factorisations' worth, so N_FACTORS 6 there
+# (estimate 2.4 / 1.7 / 1.6x the measured peaks; a direct complex solve afterwards is not
+# covered: 1.04 and 3.0 GB at the first two).
 _FILL = {"shell": 14.0, "solid": 48.0, "thin_solid": 24.0}
-_BASE = {"shell": 5200.0, "solid": 4000.0, "thin_solid": 45000.0}
+_BASE = {"shell": 5200.0, "solid": 4000.0, "thin_solid": 20000.0}
 _KINDS = tuple(_FILL)
 #: Bytes per stored factor entry at the peak: 8-byte value, SuperLU's indices and its work
 #: arrays grown during the factorisation (measured peak / entries: 25 per factorisation).
 _BYTES_PER_ENTRY = 25
-#: Factorisations of the largest component alive at the peak (static shift and band top).
+#: Factorisations of the largest component alive at the peak (static shift and band top;
+#: six on a solid disc, whose band is solved in several shifted pieces, see above).
 _N_FACTORS = 2
+_N_FACTORS_KIND = {"thin_solid": 6}
 
 
 def factor_fill(n_dof, kind="shell") -> float:
@@ -486,7 +490,7 @@ def factor_fill(n_dof, kind="shell") -> float:
     return _FILL[kind] * (n * math.log2(n) if kind == "shell" else n ** (4.0 / 3.0))
 
 
-def model_memory_bytes(n_dof, kind="shell", *, largest_component=None, n_factors=_N_FACTORS) -> float:
+def model_memory_bytes(n_dof, kind="shell", *, largest_component=None, n_factors=None) -> float:
     """Estimated peak resident memory (bytes) of building a model and solving its modes or basis.
 
     ``n_dof * BASE + n_factors * 25 * fill(largest_component)``: the model's share per DOF and the
@@ -495,6 +499,7 @@ def model_memory_bytes(n_dof, kind="shell", *, largest_component=None, n_factors
     plates (``benchmarks/bench_memory.py``).
     """
     kind = choice("kind", kind, _KINDS)
+    n_factors = _N_FACTORS_KIND.get(kind, _N_FACTORS) if n_factors is None else n_factors
     n = float(n_dof)
     big = n if largest_component is None else float(largest_component)
     return n * _BASE[kind] + n_factors * _BYTES_PER_ENTRY * factor_fill(big, kind)
