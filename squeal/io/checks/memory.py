@@ -87,27 +87,40 @@ def memory_guard(name, n_dof, bytes_per_dof, *, what="the model", fraction=0.8, 
 # (growing faster than n^(4/3) there: minimum degree is not nested dissection).
 # The upper values are used (an estimate that errs high by at most 2.8x on strip discs). BASE:
 # the rest of the peak per DOF (matrices, element work arrays, mode and Lanczos vectors).
-_FILL = {"shell": 14.0, "solid": 48.0}
-_BASE = {"shell": 5200.0, "solid": 4000.0}
+# 'thin_solid': a solid a few bricks thick (a solid brake disc, squeal.brake.hat; fill per n^(4/3)
+# measured 17.8-23.0 on hat discs of 11 910-123 345 DOF, 2-4 bricks through the ring,
+# benchmarks/bench_hat.py), about half the fill of the chunky plates of 'solid'; but its
+# ~400 modes below 33 kHz are solved in sub-bands of at most k_max = 120 (one shifted
+# factorisation each): the measured peak of build + basis of the hat brake is 110-161 bytes
+# per entry of one disc factorisation (0.53 / 1.96 / 5.71 GB above the interpreter at
+# 13 926 / 30 852 / 66 825 DOF), about six factorisations' worth, so N_FACTORS 6 there
+# (estimate 2.4 / 1.7 / 1.6x the measured peaks; a direct complex solve afterwards is not
+# covered: 1.04 and 3.0 GB at the first two).
+_FILL = {"shell": 14.0, "solid": 48.0, "thin_solid": 24.0}
+_BASE = {"shell": 5200.0, "solid": 4000.0, "thin_solid": 20000.0}
+_KINDS = tuple(_FILL)
 #: Bytes per stored factor entry at the peak: 8-byte value, SuperLU's indices and its work
 #: arrays grown during the factorisation (measured peak / entries: 25 per factorisation).
 _BYTES_PER_ENTRY = 25
-#: Factorisations of the largest component alive at the peak (static shift and band top).
+#: Factorisations of the largest component alive at the peak (static shift and band top;
+#: six on a solid disc, whose band is solved in several shifted pieces, see above).
 _N_FACTORS = 2
+_N_FACTORS_KIND = {"thin_solid": 6}
 
 
 def factor_fill(n_dof, kind="shell") -> float:
     """Estimated stored entries of the sparse factors of an ``n_dof`` stiffness matrix.
 
-    ``kind='shell'`` (a 2-D mesh: fill ~ n log2 n) or ``'solid'`` (a 3-D brick mesh: fill ~
-    n^(4/3), several times more at the same n), constants measured (``_FILL``).
+    ``kind='shell'`` (a 2-D mesh: fill ~ n log2 n), ``'solid'`` (a 3-D brick mesh: fill ~
+    n^(4/3), several times more at the same n) or ``'thin_solid'`` (bricks a few layers thick,
+    a solid disc: ~ n^(4/3), half the solid constant), constants measured (``_FILL``).
     """
-    kind = choice("kind", kind, ("shell", "solid"))
+    kind = choice("kind", kind, _KINDS)
     n = max(float(n_dof), 2.0)
     return _FILL[kind] * (n * math.log2(n) if kind == "shell" else n ** (4.0 / 3.0))
 
 
-def model_memory_bytes(n_dof, kind="shell", *, largest_component=None, n_factors=_N_FACTORS) -> float:
+def model_memory_bytes(n_dof, kind="shell", *, largest_component=None, n_factors=None) -> float:
     """Estimated peak resident memory (bytes) of building a model and solving its modes or basis.
 
     ``n_dof * BASE + n_factors * 25 * fill(largest_component)``: the model's share per DOF and the
@@ -115,7 +128,8 @@ def model_memory_bytes(n_dof, kind="shell", *, largest_component=None, n_factors
     component (default: the whole model). Calibrated on measured peaks of shell discs and solid
     plates (``benchmarks/bench_memory.py``).
     """
-    kind = choice("kind", kind, ("shell", "solid"))
+    kind = choice("kind", kind, _KINDS)
+    n_factors = _N_FACTORS_KIND.get(kind, _N_FACTORS) if n_factors is None else n_factors
     n = float(n_dof)
     big = n if largest_component is None else float(largest_component)
     return n * _BASE[kind] + n_factors * _BYTES_PER_ENTRY * factor_fill(big, kind)
