@@ -1,7 +1,9 @@
 """squeal: an open replication of a 1995 finite-element study of disc brake squeal.
 
 The curated API (the names below) is what users, notebooks and outside checks
-call; the subpackages are organised by layer, imports running downward only::
+call; the subpackages are organised by layer, imports running downward only
+(``import squeal`` loads the solver layers, no chapter module and no matplotlib:
+a chapter imports on use, e.g. ``from squeal.chapters.scorecard import chapter_tables``)::
 
     cli/        the ``squeal`` command line (click): modal, contact, stiffness, cea,
                 sweep (process pool or dask cluster), export; ``python -m squeal``
@@ -24,7 +26,6 @@ array([579., 695., 695.])
 
 from squeal.brake.build import brake_model
 from squeal.brake.parts import disc_from_geometry, pad_from_mesh_file
-from squeal.chapters.scorecard import chapter_tables
 from squeal.io.data import load_table
 from squeal.io.export import ccx_available
 from squeal.physics.gw import contact_stiffness, gw_integral
@@ -58,7 +59,6 @@ __all__ = [
     "sweep",
     "track_modes",
     "mac_matrix",
-    "chapter_tables",
     "published",
     "declared_deviations",
     "load_table",

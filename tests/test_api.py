@@ -1,14 +1,17 @@
 """The curated top-level API (``squeal.<name>``): the names and keywords outside checks call."""
 
 import inspect
+import subprocess
+import sys
 
 import numpy as np
 
 import squeal
+from squeal.chapters.scorecard import chapter_tables
 
 CURATED = ["disc_model", "pad_model", "coupled_model", "CoupledOptions", "complex_modes", "match_modes",
            "solve_contact", "thesis_pad_contact", "piston_area", "contact_stiffness", "gw_integral",
-           "thesis_contact_stiffness", "sweep", "track_modes", "mac_matrix", "chapter_tables",
+           "thesis_contact_stiffness", "sweep", "track_modes", "mac_matrix",
            "published", "declared_deviations", "load_table", "ccx_available",
            "brake_model", "disc_from_geometry", "pad_from_mesh_file"]
 
@@ -43,5 +46,13 @@ def test_coupled_model_surface():
 
 
 def test_chapter_tables_have_frames():
-    tables = squeal.chapter_tables(6)
+    tables = chapter_tables(6)
     assert tables and all(hasattr(t.frame(), "columns") for t in tables.values())
+
+
+def test_import_squeal_loads_no_chapter_module_and_no_matplotlib():
+    """``import squeal`` is the solver layers only: chapters and matplotlib import on use."""
+    code = ("import sys, squeal\n"
+            "print(sorted(m for m in sys.modules if m.startswith(('squeal.chapters', 'matplotlib'))))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"
