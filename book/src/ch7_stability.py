@@ -544,15 +544,14 @@ thesis_parameters_note()
 def families(ks):
     rows = []
     for form in ("reduced", "full"):
-        with st.model_form(form):
-            ep = st.thesis_episodes(ks)
-            for m, e in st.mode_matches(ks).items():
-                rows.append({"model": form, "letter": m,
-                             "Kc (MN/m)": "-" if e is None else f"{e.kc_first:.0f}-{e.kc_last:.0f}",
-                             "f (Hz)": "-" if e is None else f"{e.f_first_hz:.0f}-{e.f_last_hz:.0f}",
-                             "max sigma/2pi (1/s)": None if e is None else round(e.max_sigma_ansys, 1)})
-            rows.append({"model": form, "letter": "significant",
-                         "Kc (MN/m)": str(int((ep.max_sigma_ansys >= st.SIGNIFICANT_SIGMA_ANSYS).sum()))})
+        ep = st.thesis_episodes(ks, form=form)
+        for m, e in st.mode_matches(ks, form=form).items():
+            rows.append({"model": form, "letter": m,
+                         "Kc (MN/m)": "-" if e is None else f"{e.kc_first:.0f}-{e.kc_last:.0f}",
+                         "f (Hz)": "-" if e is None else f"{e.f_first_hz:.0f}-{e.f_last_hz:.0f}",
+                         "max sigma/2pi (1/s)": None if e is None else round(e.max_sigma_ansys, 1)})
+        rows.append({"model": form, "letter": "significant",
+                     "Kc (MN/m)": str(int((ep.max_sigma_ansys >= st.SIGNIFICANT_SIGMA_ANSYS).sum()))})
     return pd.DataFrame(rows).pivot(index="letter", columns="model").swaplevel(axis=1).sort_index(axis=1)
 
 

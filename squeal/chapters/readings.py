@@ -13,7 +13,7 @@ otherwise) and one alternative.
 and reports its effect on the numbers that carry the book's verdicts:
 
 * the Table 7.1 families A-F found at K_s = 24 MN/m and their K_c ranges
-  (matching rule of :func:`squeal.chapters.ch7.tables.label_episodes`);
+  (matching rule of :func:`squeal.thesis.matching.episode_letters`);
 * the §7.3.2 results: the families found at K_s = 2.4 MN/m (A, C, F) and at
   K_s = 240 MN/m (G, F), and whether thesis mode B is found at 24 MN/m;
 * the §8.3 smallest critical mu at K_c = 300 MN/m (exact onsets,
@@ -32,11 +32,11 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
-from squeal.chapters.ch7.tables import label_episodes
 from squeal.chapters.ch8 import studies as pm
 from squeal.io.data import load_table
 from squeal.io.deck import unpaired_back_face_nodes
 from squeal.thesis import coupled_analysis as ca
+from squeal.thesis.matching import episode_letters
 from squeal.validation import claims
 
 __all__ = [
@@ -172,7 +172,7 @@ def variant_options(key: str | None) -> dict:
 def _families(opts: dict, ks_mn: float) -> dict:
     sw = ca.sweep_kc(ca.THESIS_KC_N_PER_M, ks=ks_mn * 1e6, **opts)
     ep = ca.unstable_episodes(sw)
-    lab = label_episodes(ep, ks_mn)
+    lab = episode_letters(ep, ks_mn)
     out = {}
     for m in _FAMILIES[ks_mn]:
         j = lab.get(m)

@@ -15,7 +15,8 @@ import pandas as pd
 
 from squeal.io.data import load_table, read_csv
 
-__all__ = ["CHAPTERS", "published", "published_value", "printed_unit", "raw_table"]
+__all__ = ["CHAPTERS", "published", "published_value", "published_values", "unstable_range", "printed_unit",
+           "raw_table"]
 
 #: The chapters with a table of published values.
 CHAPTERS = (4, 5, 6, 7, 8)
@@ -87,3 +88,69 @@ def published_value(chapter: int, key: str, digit: bool = False) -> tuple:
     if digit:
         return float(p["value"]), float(p["unit_of_digit"]), str(p["provenance"])
     return float(p["value"]), str(p["provenance"])
+
+
+def published_values(chapter: int, keys) -> tuple:
+    """The published values of ``keys`` (ids of ``data/ch{chapter}_published.csv``), as floats.
+
+    Parameters
+    ----------
+    chapter : int
+        4 ... 8.
+    keys : iterable of str
+        Ids of the chapter's table.
+
+    Returns
+    -------
+    tuple of float
+
+    Raises
+    ------
+    KeyError
+        An id the table does not have (named).
+
+    Examples
+    --------
+    >>> published_values(8, ["lead_re_max", "uni_re_max"])
+    (107.0, 175.0)
+    """
+    t = _table(int(chapter))
+    keys = list(keys)
+    missing = [k for k in keys if k not in t.index]
+    if missing:
+        raise KeyError(f"data/ch{int(chapter)}_published.csv has no id {missing}")
+    return tuple(float(t.loc[k, "value"]) for k in keys)
+
+
+def unstable_range(chapter: int, prefix: str) -> tuple:
+    """``(kc_lo, kc_hi, f_lo, f_hi)`` of one thesis mode's unstable range (MN/m, Hz) as published.
+
+    Reads the ids ``{prefix}kc_lo``, ``{prefix}kc_hi``, ``{prefix}f_lo`` and
+    ``{prefix}f_hi``; where the thesis prints one value only (no ``_hi`` id, e.g.
+    mode B of Table 7.1: one K_c, one frequency) the upper end is the lower one.
+
+    Parameters
+    ----------
+    chapter : int
+        4 ... 8.
+    prefix : str
+        The mode's id prefix, e.g. ``'A_'`` (Table 7.1) or ``'ks240_G_'`` (§7.3.2).
+
+    Returns
+    -------
+    tuple of float
+
+    Examples
+    --------
+    >>> unstable_range(7, "A_")
+    (100.0, 250.0, 8917.0, 9236.0)
+    >>> unstable_range(7, "B_")
+    (150.0, 150.0, 4799.0, 4799.0)
+    """
+    t = _table(int(chapter))
+    out = []
+    for q in ("kc", "f"):
+        (lo,) = published_values(chapter, [f"{prefix}{q}_lo"])
+        hi = float(t.loc[f"{prefix}{q}_hi", "value"]) if f"{prefix}{q}_hi" in t.index else lo
+        out += [lo, hi]
+    return tuple(out)

@@ -5,7 +5,7 @@ readings of the Readings page (pad node 838 at 57 deg, K_s per pad in total,
 literal friction frame, reconstructed abutments) in the *reduced* form (the
 Guyan superelements the thesis ran, §7.2), mu = 0.4, K_s = 24 MN/m, the
 Appendix II (leading-edge biased) contact forces.  Each unstable family of
-Table 7.1 that our model reproduces (A, B, C, F; :func:`squeal.chapters.ch7.tables.label_episodes`)
+Table 7.1 that our model reproduces (A, B, C, F; :func:`squeal.thesis.matching.episode_letters`)
 is examined at the K_c of its largest growth rate on the thesis's 50 MN/m grid.
 
 For each such mode :func:`squeal.solve.sensitivity.eigenvalue_derivative`
@@ -32,7 +32,6 @@ import pandas as pd
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from squeal.chapters.ch7 import tables as t7
 from squeal.fe.elements.brick import hex8_matrices
 from squeal.fe.elements.interface import assemble_interface
 from squeal.io import deck
@@ -46,6 +45,7 @@ from squeal.solve.sensitivity import (
     left_eigenvectors,
     modes_with_left,
 )
+from squeal.thesis import matching
 from squeal.thesis.coupled import COMPONENTS, coupled_model
 
 __all__ = [
@@ -80,9 +80,9 @@ _PADS = ("inboard", "outboard")
 # ----------------------------------------------------------------------------- operating points
 def family_points(ks_mn: float = 24.0) -> pd.DataFrame:
     """The Table 7.1 families our model reproduces: letter, K_c (N/m) and f (Hz) at max growth."""
-    ep = t7.thesis_episodes(ks_mn)
+    ep = matching.thesis_episodes(ks_mn)
     rows = []
-    for letter, j in t7.label_episodes(ep, ks_mn).items():
+    for letter, j in matching.episode_letters(ep, ks_mn).items():
         if j is None:
             continue
         e = ep.iloc[j]

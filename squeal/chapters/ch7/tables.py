@@ -36,7 +36,6 @@ maximum real part is compared both as ``sigma / 2 pi`` and as ``sigma``.
 
 from __future__ import annotations
 
-from contextlib import contextmanager
 from functools import lru_cache, partial
 
 import numpy as np
@@ -44,10 +43,11 @@ import pandas as pd
 
 from squeal.chapters.beyond import convergence
 from squeal.thesis import coupled_analysis as ca
-from squeal.thesis import letters
+from squeal.thesis import letters, matching
 from squeal.thesis.components import disc_model
+from squeal.thesis.matching import letters_on, match_flags, mode_matches, thesis_episodes, thesis_sweep
 from squeal.validation import claims
-from squeal.validation.published import published, published_value
+from squeal.validation.published import published, published_value, unstable_range
 from squeal.validation.table import NO_COUNTERPART, ComparisonTable, Row, compare, row
 from squeal.validation.tolerances import round_sig
 
@@ -56,7 +56,6 @@ __all__ = [
     "SIGNIFICANT_SIGMA_ANSYS",
     "thesis_sweep",
     "thesis_episodes",
-    "label_episodes",
     "match_flags",
     "letters_on",
     "largest_growth",
@@ -65,8 +64,9 @@ __all__ = [
     "mesh_verdict_table",
     "support_by_model",
     "SUPPORT_MODELS",
-    "model_form",
-    "current_form",
+    "FORMS",
+    "thesis_boxes",
+    "clear_caches",
     "mode_matches",
     "splane_table",
     "table_7_1",
@@ -94,105 +94,44 @@ _pv = partial(published_value, 7)
 
 
 # ----------------------------------------------------------------------------- sweeps
-#: The coupled-model form the tables use (``'reduced'``: the as-run superelements, primary;
-#: ``'full'``: every FE DOF, the physics check).  Set only through :func:`model_form`.
-_FORM = {"components": "reduced"}
-_FORMS = ("reduced", "full")
+#: The coupled-model forms every table can be computed on (``'reduced'``: the as-run
+#: superelements, primary; ``'full'``: every FE DOF, the physics check).
+FORMS = ("reduced", "full")
 
 
-@contextmanager
-def model_form(components: str):
-    """Compute the tables of this module on the ``'reduced'`` or the ``'full'`` coupled model.
+#: Id prefix in ``data/ch7_published.csv`` of the modes of each support stiffness (MN/m).
+_RANGE_PREFIX = {24.0: "", 2.4: "ks2_", 240.0: "ks240_"}
 
-    The sweeps are cached per form, so switching back costs nothing::
 
-        with model_form("full"):
-            t = table_7_1()
+def thesis_boxes(ks_mn: float = 24.0) -> dict:
+    """The thesis's unstable K_c and frequency range of each mode at ``ks_mn`` (Table 7.1, §7.3.2).
+
+    Parameters
+    ----------
+    ks_mn : float
+        2.4, 24 or 240 MN/m (the thesis's runs).
+
+    Returns
+    -------
+    dict
+        ``{letter: (kc_lo, kc_hi, f_lo, f_hi)}`` in MN/m and Hz
+        (:func:`squeal.validation.published.unstable_range`; a single printed
+        value is a range of zero width), the grey boxes of the root-locus figures.
+
+    Raises
+    ------
+    ValueError
+        A support stiffness the thesis has no letters for.
+
+    Examples
+    --------
+    >>> thesis_boxes(240.0)
+    {'G': (200.0, 250.0, 3500.0, 3600.0), 'F': (400.0, 600.0, 9262.0, 9496.0)}
     """
-    if components not in _FORMS:
-        raise ValueError(f"components must be one of {_FORMS}, got {components!r}")
-    old = _FORM["components"]
-    _FORM["components"] = components
-    try:
-        yield components
-    finally:
-        _FORM["components"] = old
-
-
-def current_form() -> str:
-    """The form the tables are computed on now (:func:`model_form`)."""
-    return _FORM["components"]
-
-
-@lru_cache(maxsize=16)
-def _sweep(ks_mn, kc_mn, components) -> ca.CoupledSweep:
-    kc = ca.THESIS_KC_N_PER_M if kc_mn is None else np.asarray(kc_mn, float) * 1e6
-    return ca.sweep_kc(kc, ks=ks_mn * 1e6, components=components)
-
-
-def thesis_sweep(ks_mn: float = 24.0, kc_mn: tuple | None = None) -> ca.CoupledSweep:
-    """Projected, tracked K_c sweep of the baseline at ``ks_mn`` MN/m (cached per form).
-
-    ``kc_mn``: K_c values in MN/m (default the thesis's 50..600 step 50); the
-    model form is :func:`current_form`.
-    """
-    return _sweep(float(ks_mn), kc_mn, current_form())
-
-
-@lru_cache(maxsize=16)
-def _episodes(ks_mn, kc_mn, components) -> pd.DataFrame:
-    ep = ca.unstable_episodes(_sweep(ks_mn, kc_mn, components))
-    for c in ("p_first", "p_last", "p_at_max"):
-        ep[c] = ep[c] / 1e6
-    return ep.rename(columns={"p_first": "kc_first", "p_last": "kc_last", "p_at_max": "kc_at_max"})
-
-
-def thesis_episodes(ks_mn: float = 24.0, kc_mn: tuple | None = None) -> pd.DataFrame:
-    """:func:`squeal.thesis.coupled_analysis.unstable_episodes` of :func:`thesis_sweep` (K_c in MN/m)."""
-    return _episodes(float(ks_mn), kc_mn, current_form())
-
-
-def label_episodes(ep: pd.DataFrame, ks_mn: float = 24.0) -> dict:
-    """Thesis mode letter -> row position in ``ep`` (or ``None``): :func:`squeal.thesis.letters.label_episodes`.
-
-    The one labelling rule of the book (significant episodes, 8 % frequency gate,
-    Hungarian assignment with a decision margin); :func:`match_flags` tells which
-    matches are ambiguous.
-    """
-    return {m: x.row for m, x in letters.label_episodes(ep, ks_mn).items()}
-
-
-def letters_on(sw: ca.CoupledSweep, ks_mn: float = 24.0) -> dict:
-    """``{episode: letter}`` of another sweep of the same model (e.g. the 10 MN/m root-locus grid).
-
-    The letters are those of the thesis-grid matching (:func:`mode_matches`),
-    carried by shared eigenvalues (:func:`squeal.thesis.letters.carry`), so a
-    figure never names an episode that the tables do not.
-    """
-    mm = mode_matches(ks_mn)
-    coarse = ca.unstable_points(thesis_sweep(ks_mn))
-    fine = ca.unstable_points(sw)
-    by_track = letters.carry({m: int(e["track"]) for m, e in mm.items() if e is not None}, coarse, fine)
-    ep = ca.unstable_episodes(sw)
-    return {int(e["episode"]): by_track[int(e["track"])] for _, e in ep.iterrows()
-            if int(e["track"]) in by_track}
-
-
-def match_flags(ks_mn: float = 24.0, kc_mn: tuple | None = None) -> dict:
-    """Thesis letter -> True where its match is within the decision margin of another reading."""
-    ep = _episodes(float(ks_mn), kc_mn, current_form())
-    return {m: x.ambiguous for m, x in letters.label_episodes(ep, ks_mn).items()}
-
-
-@lru_cache(maxsize=16)
-def _matches(ks_mn, kc_mn, components) -> dict:
-    ep = _episodes(ks_mn, kc_mn, components)
-    return {m: (None if j is None else ep.iloc[j]) for m, j in label_episodes(ep, ks_mn).items()}
-
-
-def mode_matches(ks_mn: float = 24.0, kc_mn: tuple | None = None) -> dict:
-    """Thesis mode letter -> our episode (a row of :func:`thesis_episodes`) or ``None``."""
-    return _matches(float(ks_mn), kc_mn, current_form())
+    ks = float(ks_mn)
+    if ks not in _RANGE_PREFIX:
+        raise ValueError(f"ks_mn must be one of {sorted(_RANGE_PREFIX)} MN/m (the thesis's runs), got {ks_mn!r}")
+    return {m: unstable_range(7, f"{_RANGE_PREFIX[ks]}{m}_") for m in letters.MODES_AT[ks]}
 
 
 def _eig_at(sw, branch, kc_mn):
@@ -208,8 +147,8 @@ def _nearest_eig(sw, kc_mn, f_hz):
     return complex(g["sigma"].iloc[k], g["omega"].iloc[k])
 
 
-def _n_unstable(ks_mn, kc_mn):
-    sw = thesis_sweep(ks_mn)
+def _n_unstable(ks_mn, kc_mn, form):
+    sw = thesis_sweep(ks_mn, form=form)
     t = sw.table
     pt = int(np.argmin(np.abs(sw.values - kc_mn * 1e6)))
     g = t[(t["point"] == pt) & t["unstable"] & (t["f_hz"] >= ca.BAND_HZ[0])
@@ -330,7 +269,7 @@ def _splane_mode_rows(sw, m, kc, e):
     return rows
 
 
-def splane_table() -> ComparisonTable:
+def splane_table(form: str = "reduced") -> ComparisonTable:
     """§7.3.1, Figs 7.5-7.6: eigenvalues at K_c = 100, 150, 200 MN/m (K_s = 24 MN/m).
 
     Our value for a thesis mode is the eigenvalue of the matched branch at that
@@ -339,15 +278,15 @@ def splane_table() -> ComparisonTable:
     rows, and our nearest-frequency eigenvalues are shown beside them as
     stand-in rows (not counted).  Real parts as sigma/2pi.
     """
-    sw = thesis_sweep(24.0)
-    mm = mode_matches(24.0)
-    first = thesis_episodes(24.0)["kc_first"].min()
+    sw = thesis_sweep(24.0, form=form)
+    mm = mode_matches(24.0, form=form)
+    first = thesis_episodes(24.0, form=form)["kc_first"].min()
     rows = [_r_kc("lowest K_c with an unstable mode", "kc_lowest_unstable", first, _WHY_KC)
             if np.isfinite(first) else _none(_r_kc, "lowest K_c with an unstable mode", "kc_lowest_unstable",
                                               "none of our modes is unstable")]
     for kc in (100, 150, 200):
         rows.append(_r_count(f"number of unstable modes at {kc} MN/m", f"n_unstable_kc{kc}",
-                             _n_unstable(24.0, kc), {"*": "count of unstable eigenvalues in 2-11 kHz on our sweep"}))
+                             _n_unstable(24.0, kc, form), {"*": "count of unstable eigenvalues in 2-11 kHz on our sweep"}))
         for m in "ABC":
             if f"{m}{kc}_f" in published(7).index:
                 rows += _splane_mode_rows(sw, m, kc, mm.get(m))
@@ -360,9 +299,9 @@ def _range_values(e):
                 re_max=e["max_sigma_ansys"], re_sigma=e["max_sigma"], kc_at_max=e["kc_at_max"])
 
 
-def _range_stand_ins(ks_mn, keys, have):
+def _range_stand_ins(ks_mn, keys, have, form):
     """Our nearest-frequency eigenvalues at the thesis's first (and last) unstable K_c."""
-    sw = thesis_sweep(ks_mn)
+    sw = thesis_sweep(ks_mn, form=form)
     kc_lo = _pv(keys["kc_lo"])[0]
     kc_hi = _pv(keys["kc_hi"])[0] if have["kc_hi"] else kc_lo
     s_lo = _nearest_eig(sw, kc_lo, _pv(keys["f_lo"])[0])
@@ -381,7 +320,7 @@ _RANGE_ITEMS = (("kc_lo", "kc_lo", "first unstable K_c", _r_kc, _WHY_KC),
                 ("kc_at_max", "kc_at_max", "K_c of the max real part", _r_kc, _WHY_KC))
 
 
-def _range_rows(ks_mn, letter, prefix, label):
+def _range_rows(ks_mn, letter, prefix, label, form):
     """K_c / frequency / real-part rows of one thesis mode (Table 7.1 or §7.3.2).
 
     A matched mode is compared on its unstable episode.  A mode without
@@ -391,11 +330,11 @@ def _range_rows(ks_mn, letter, prefix, label):
     the end) for its frequencies and real parts (not counted).
     """
     p = published(7)
-    e = mode_matches(ks_mn).get(letter)
+    e = mode_matches(ks_mn, form=form).get(letter)
     keys = {k: prefix + k for k in ("kc_lo", "kc_hi", "f_lo", "f_hi", "re_max", "kc_at_max")}
     have = {k: v in p.index for k, v in keys.items()}
     ours = _range_values(e) if e is not None else {}
-    stand = {} if e is not None else _range_stand_ins(ks_mn, keys, have)
+    stand = {} if e is not None else _range_stand_ins(ks_mn, keys, have, form)
     near = label.replace("mode", "nearest mode to")
     rows = []
     for item, k, lab, maker, why in _RANGE_ITEMS:
@@ -405,8 +344,8 @@ def _range_rows(ks_mn, letter, prefix, label):
     return rows
 
 
-def _exists_row(ks_mn, letter, label):
-    e = mode_matches(ks_mn).get(letter)
+def _exists_row(ks_mn, letter, label, form):
+    e = mode_matches(ks_mn, form=form).get(letter)
     p = published(7)
     src = p[(p["mode"] == letter) & np.isclose(p["ks_mn_per_m"], ks_mn)]["provenance"].iloc[0]
     return Row(f"{label} {letter}: has an unstable counterpart (1 = yes)", 1.0,
@@ -415,38 +354,38 @@ def _exists_row(ks_mn, letter, label):
                        "differs": _NO_MODE}, unit="-")
 
 
-def _significant(ks_mn):
-    ep = thesis_episodes(ks_mn)
+def _significant(ks_mn, form):
+    ep = thesis_episodes(ks_mn, form=form)
     return int(np.sum(ep["max_sigma_ansys"] >= SIGNIFICANT_SIGMA_ANSYS))
 
 
-def table_7_1() -> ComparisonTable:
+def table_7_1(form: str = "reduced") -> ComparisonTable:
     """Table 7.1 (K_s = 24 MN/m): K_c range, frequency range and maximum real part per mode."""
-    rows = [_r_count("number of significant unstable modes", "n_significant_ks24", _significant(24.0),
+    rows = [_r_count("number of significant unstable modes", "n_significant_ks24", _significant(24.0, form),
                      {"*": f"episodes with max sigma/2pi >= {SIGNIFICANT_SIGMA_ANSYS:g} 1/s "
                            "(the thesis: A, C, D, E, F)"})]
     for m in "ABCDEF":
-        rows.append(_exists_row(24.0, m, "mode"))
-        rows += _range_rows(24.0, m, f"{m}_", "mode")
+        rows.append(_exists_row(24.0, m, "mode", form))
+        rows += _range_rows(24.0, m, f"{m}_", "mode", form)
     return compare("Table 7.1: unstable modes, Ks = 24 MN/m (thesis 50 MN/m grid)", rows)
 
 
-def support_table() -> ComparisonTable:
+def support_table(form: str = "reduced") -> ComparisonTable:
     """§7.3.2, Figs 7.8-7.9: the sweeps at K_s = 2.4 and 240 MN/m and the K_s trend."""
-    rows = [_r_count("Ks = 2.4: number of unstable modes", "ks2_n_unstable", _significant(2.4),
+    rows = [_r_count("Ks = 2.4: number of unstable modes", "ks2_n_unstable", _significant(2.4, form),
                      {"*": f"significant episodes (max sigma/2pi >= {SIGNIFICANT_SIGMA_ANSYS:g} 1/s)"})]
     for m in "ACF":
-        rows.append(_exists_row(2.4, m, "Ks = 2.4: mode"))
-        rows += _range_rows(2.4, m, f"ks2_{m}_", "Ks = 2.4: mode")
-    rows.append(_r_count("Ks = 240: number of unstable modes", "ks240_n_unstable", _significant(240.0),
+        rows.append(_exists_row(2.4, m, "Ks = 2.4: mode", form))
+        rows += _range_rows(2.4, m, f"ks2_{m}_", "Ks = 2.4: mode", form)
+    rows.append(_r_count("Ks = 240: number of unstable modes", "ks240_n_unstable", _significant(240.0, form),
                          {"*": f"significant episodes (max sigma/2pi >= {SIGNIFICANT_SIGMA_ANSYS:g} 1/s)"}))
     for m in "GF":
-        rows.append(_exists_row(240.0, m, "Ks = 240: mode"))
-        rows += _range_rows(240.0, m, f"ks240_{m}_", "Ks = 240: mode")
-    ep240 = thesis_episodes(240.0)
+        rows.append(_exists_row(240.0, m, "Ks = 240: mode", form))
+        rows += _range_rows(240.0, m, f"ks240_{m}_", "Ks = 240: mode", form)
+    ep240 = thesis_episodes(240.0, form=form)
     rows.append(_r_real("Ks = 240: largest real part (sigma/2pi)", "ks240_re_max",
                         ep240["max_sigma_ansys"].max() if len(ep240) else 0.0, _WHY_RE))
-    w = support_trend()
+    w = support_trend(form)
     v, src = _pv("ks_trend")
     why = {"lower": "stiffer supports lower the largest growth rate",
            "higher": "the largest growth rate rises with Ks",
@@ -457,15 +396,15 @@ def support_table() -> ComparisonTable:
     return compare("Sec 7.3.2, Figs 7.8-7.9: support stiffness Ks = 2.4 and 240 MN/m", rows)
 
 
-def largest_growth(ks_mn: float) -> float:
+def largest_growth(ks_mn: float, form: str = "reduced") -> float:
     """Largest sigma/2pi (1/s) of any unstable episode in 2-11 kHz over the K_c sweep at ``ks_mn``."""
-    ep = thesis_episodes(ks_mn)
+    ep = thesis_episodes(ks_mn, form=form)
     return float(ep["max_sigma_ansys"].max()) if len(ep) else 0.0
 
 
-def support_trend() -> str:
+def support_trend(form: str = "reduced") -> str:
     """§7.3.2 / §9.1 (v) on the current form: :func:`squeal.validation.claims.trend` from 24 to 240 MN/m."""
-    return claims.trend(largest_growth(24.0), largest_growth(240.0))
+    return claims.trend(largest_growth(24.0, form), largest_growth(240.0, form))
 
 
 #: The models on which §9.1 (v) is stated: (label, coupled-model options).
@@ -523,8 +462,7 @@ def mesh_verdict_table(ks_mn: float = 24.0) -> pd.DataFrame:
     refinement does not reach says so).
     """
     mv = convergence.mesh_verdicts(ks_mn).set_index("letter")
-    with model_form("reduced"):
-        mm = mode_matches(ks_mn)
+    mm = mode_matches(ks_mn, form="reduced")
     rows = []
     for m, e in mm.items():
         ours = ("no counterpart" if e is None else
@@ -539,10 +477,10 @@ def mesh_verdict_table(ks_mn: float = 24.0) -> pd.DataFrame:
 
 
 # ----------------------------------------------------------------------------- shapes
-def unstable_point(ks_mn, letter, kc_mn):
+def unstable_point(ks_mn, letter, kc_mn, form="reduced"):
     """(sweep, branch, kc in MN/m) of our matched mode at the thesis's K_c, or at its nearest unstable point."""
-    sw = thesis_sweep(ks_mn)
-    e = mode_matches(ks_mn).get(letter)
+    sw = thesis_sweep(ks_mn, form=form)
+    e = mode_matches(ks_mn, form=form).get(letter)
     if e is None:
         return sw, None, kc_mn
     g = ca.episode_points(sw, e)            # the episode's own unstable points
@@ -564,11 +502,11 @@ def _nearest_vector(sw, kc, f_t):
     return s_n.imag / _TWO_PI, sw.vectors(pt)[:, k]
 
 
-def _order_rows(m):
+def _order_rows(m, form):
     """Dominant diametral order of thesis mode ``m``: ours, or no counterpart and our nearest mode."""
     p = published(7)
     key = f"{m}_order"
-    sw, b, kc = unstable_point(24.0, m, float(p.loc[key, "kc_mn_per_m"]))
+    sw, b, kc = unstable_point(24.0, m, float(p.loc[key, "kc_mn_per_m"]), form)
     q = f"mode {m}: dominant disc diametral order"
     if b is not None:
         ours = ca.disc_nodal_pattern(sw.model, sw.mode(b, value=kc * 1e6)[1])["dominant_order"]
@@ -592,14 +530,14 @@ _EXP_ITEMS = (("nodes_out", "nodes_outside", "count"), ("antinodes_out", "antino
               ("spacing", "spacing_outside_deg", "node_spacing"))
 
 
-def _pattern(m, kc_ref):
-    sw, b, kc = unstable_point(24.0, m, kc_ref)
+def _pattern(m, kc_ref, form):
+    sw, b, kc = unstable_point(24.0, m, kc_ref, form)
     return kc, None if b is None else ca.disc_nodal_pattern(sw.model, sw.mode(b, value=kc * 1e6)[1])
 
 
-def _pattern_rows(m, kc_ref):
+def _pattern_rows(m, kc_ref, form):
     """Node pattern of our mode ``m`` on the outer ring against §7.4 (no counterpart: differs)."""
-    kc, pat = _pattern(m, kc_ref)
+    kc, pat = _pattern(m, kc_ref, form)
     rows = []
     for k, col, kind in _PATTERN_ITEMS:
         key = f"{m}_{k}"
@@ -615,9 +553,9 @@ def _pattern_rows(m, kc_ref):
     return rows
 
 
-def _experiment_rows(m, kc_ref, pref):
+def _experiment_rows(m, kc_ref, pref, form):
     """Holographic fringes outside the caliper (Fieldhouse and Newcomb) against our mode ``m``."""
-    kc, pat = _pattern(m, kc_ref)
+    kc, pat = _pattern(m, kc_ref, form)
     rows = []
     for k, col, kind in _EXP_ITEMS:
         q = f"experiment vs our mode {m}: {k.replace('_', ' ')}"
@@ -631,10 +569,10 @@ def _experiment_rows(m, kc_ref, pref):
     return rows
 
 
-def _outboard_dominates():
+def _outboard_dominates(form):
     """1 if the outboard pad carries more kinetic energy than the inboard in every significant mode."""
-    ep = thesis_episodes(24.0)
-    sw = thesis_sweep(24.0)
+    ep = thesis_episodes(24.0, form=form)
+    sw = thesis_sweep(24.0, form=form)
     holds = 1.0
     for _, e in ep[ep["max_sigma_ansys"] >= SIGNIFICANT_SIGMA_ANSYS].iterrows():
         part = ca.participation(sw.model, sw.mode(int(e["branch"]), value=e["kc_at_max"] * 1e6)[1])
@@ -643,7 +581,7 @@ def _outboard_dominates():
     return holds
 
 
-def shapes_table() -> ComparisonTable:
+def shapes_table(form: str = "reduced") -> ComparisonTable:
     """§7.3.3, §7.4.1-7.4.2: diametral content and disc node patterns of the unstable modes.
 
     Each matched mode is taken at the thesis's K_c if it is unstable there,
@@ -653,19 +591,19 @@ def shapes_table() -> ComparisonTable:
     """
     rows = []
     for m in "ABDEF":
-        rows += _order_rows(m)
+        rows += _order_rows(m, form)
     for m, kc_ref in (("C", 150.0), ("F", 500.0)):
-        rows += _pattern_rows(m, kc_ref)
+        rows += _pattern_rows(m, kc_ref, form)
     for m, kc_ref, pref in (("C", 150.0, "exp_low"), ("F", 500.0, "exp_high")):
-        rows += _experiment_rows(m, kc_ref, pref)
-    e = mode_matches(24.0).get("C")
+        rows += _experiment_rows(m, kc_ref, pref, form)
+    e = mode_matches(24.0, form=form).get("C")
     q = "experiment low-pressure squeal frequency vs our mode C onset"
     rows.append(_r_freq(q, "exp_low_squeal_hz", e["f_first_hz"],
                         {"*": "our mode C frequency at its first unstable K_c (the thesis's C: 7753 Hz)"})
                 if e is not None else _none(_r_freq, q, "exp_low_squeal_hz", f"of the thesis's mode C: {_NO_MODE}"))
     v, src = _pv("outboard_dominates")
     rows.append(Row("outboard pad moves more than inboard in every unstable mode (1 = holds)", v,
-                    _outboard_dominates(), kind="claim", source=src,
+                    _outboard_dominates(form), kind="claim", source=src,
                     reason={"reproduced": "kinetic-energy share outboard > inboard for each significant mode",
                             "differs": "in at least one significant mode the inboard pad carries more energy"},
                     unit="-"))
@@ -710,7 +648,7 @@ def _mean_lag(ph):
     return float(uns["fold_inboard_outboard_deg"].mean()) if len(uns) else None
 
 
-def phase_table() -> ComparisonTable:
+def phase_table(form: str = "reduced") -> ComparisonTable:
     """Table 7.2 / Fig 7.16: phase relations of the normal displacements in mode C.
 
     Phases are recomputed with atan2 from the printed components (the printed
@@ -719,8 +657,8 @@ def phase_table() -> ComparisonTable:
     standing, in- or anti-phase relation; 0 for a real, uncoupled mode), which
     does not depend on the eigenvector's global phase.  Nodes 4430 / 20520 / 14430.
     """
-    sw = thesis_sweep(24.0, PHASE_GRID_MN)
-    e = mode_matches(24.0, PHASE_GRID_MN).get("C")
+    sw = thesis_sweep(24.0, PHASE_GRID_MN, form)
+    e = mode_matches(24.0, PHASE_GRID_MN, form).get("C")
     ph = None if e is None else ca.phase_study(sw, int(e["branch"]), np.array(PHASE_KC_MN) * 1e6).set_index("param")
     why = "fold = distance from an in/anti-phase relation (atan2 phases)" if e is not None else \
         f"of the thesis's mode C: {_NO_MODE}"
@@ -766,16 +704,36 @@ def setup_table() -> ComparisonTable:
     return compare("Sec 7.2-7.3.1: set-up numbers", rows)
 
 
-def all_tables(components: str = "reduced") -> dict[str, ComparisonTable]:
-    """Every Chapter 7 comparison table, by name, on the ``components`` form of the model.
+def all_tables(form: str = "reduced") -> dict[str, ComparisonTable]:
+    """Every Chapter 7 comparison table, by name, on the ``form`` of the coupled model.
 
-    ``'reduced'`` (the as-run model, primary) titles the tables as they are;
-    ``'full'`` adds "(full model)" to each title.
+    Parameters
+    ----------
+    form : {'reduced', 'full'}
+        ``'reduced'`` (the as-run model, primary) titles the tables as they are;
+        ``'full'`` adds "(full model)" to each title.
+
+    Returns
+    -------
+    dict
+        ``{name: ComparisonTable}``: setup, splane, table_7_1, support, shapes, phase.
+
+    Raises
+    ------
+    ValueError
+        ``form`` not one of :data:`FORMS`.
     """
-    with model_form(components):
-        out = {"setup": setup_table(), "splane": splane_table(), "table_7_1": table_7_1(),
-               "support": support_table(), "shapes": shapes_table(), "phase": phase_table()}
-    if components == "full":
+    if form not in FORMS:
+        raise ValueError(f"form must be one of {FORMS}, got {form!r}")
+    out = {"setup": setup_table(), "splane": splane_table(form), "table_7_1": table_7_1(form),
+           "support": support_table(form), "shapes": shapes_table(form), "phase": phase_table(form)}
+    if form == "full":
         for t in out.values():
             t.title += " (full model)"
     return out
+
+
+def clear_caches() -> None:
+    """Empty the caches of this module and of the matching it uses (:mod:`squeal.thesis.matching`)."""
+    _support_by_model.cache_clear()
+    matching.clear_caches()

@@ -49,11 +49,11 @@ from functools import lru_cache, partial
 
 import numpy as np
 
-from squeal.chapters.ch7.tables import mode_matches
 from squeal.chapters.ch8 import studies as pm
 from squeal.thesis.components import disc_model
 from squeal.thesis.coupled import CoupledOptions
-from squeal.validation.published import published, published_value
+from squeal.thesis.matching import mode_matches
+from squeal.validation.published import published, published_value, published_values, unstable_range
 from squeal.validation.table import NO_COUNTERPART, ComparisonTable, Row, compare, row
 from squeal.validation.tolerances import round_sig
 
@@ -62,6 +62,10 @@ __all__ = [
     "SLOT_COUNTS",
     "results",
     "matches",
+    "ch7_mid_frequency",
+    "abutment_boxes",
+    "thesis_max_real_parts",
+    "slotted_doublets",
     "mu_references",
     "setup_table",
     "mu_table",
@@ -103,9 +107,65 @@ def results(res=None) -> dict:
     return _default_results() if res is None else res
 
 
-def _ch7_mid_f(letter):
-    p = published(7)
-    return 0.5 * (float(p.loc[f"{letter}_f_lo", "value"]) + float(p.loc[f"{letter}_f_hi", "value"]))
+def ch7_mid_frequency(letter: str) -> float:
+    """Mid-point (Hz) of thesis mode ``letter``'s Table 7.1 frequency range.
+
+    The reference frequency of the lettered modes C-F of §8.4-8.5 (the Chapter 8
+    figures are lost; the letters refer to the Chapter 7 modes).
+
+    Parameters
+    ----------
+    letter : str
+        A Table 7.1 mode, ``'A'`` ... ``'F'``.
+
+    Examples
+    --------
+    >>> ch7_mid_frequency("C")
+    8027.0
+    """
+    _, _, lo, hi = unstable_range(7, f"{letter}_")
+    return 0.5 * (lo + hi)
+
+
+def abutment_boxes() -> dict:
+    """§8.4: the thesis's band of mode F from its stated onset, per abutment case (Fig 8.5).
+
+    Returns
+    -------
+    dict
+        ``{case: {"F": (kc_lo, kc_hi, f_lo, f_hi)}}`` (MN/m, Hz): the onset of F at
+        the baseline (also shown for the softest abutment, for which the thesis
+        states none) and at 2400 MN/m per end, to the end of the sweeps
+        (``kc_max``), over the stated 10.1-10.6 kHz.
+
+    Examples
+    --------
+    >>> abutment_boxes()["abutment_high"]
+    {'F': (300.0, 600.0, 10100.0, 10600.0)}
+    """
+    base, high, kc_max, f_lo, f_hi = published_values(
+        8, ["ka_base_F_kc_lo", "ka_high_F_kc_lo", "kc_max", "ka_F_f_lo", "ka_F_f_hi"])
+    return {"abutment_low": {"F": (base, kc_max, f_lo, f_hi)}, "baseline": {"F": (base, kc_max, f_lo, f_hi)},
+            "abutment_high": {"F": (high, kc_max, f_lo, f_hi)}}
+
+
+def thesis_max_real_parts() -> dict:
+    """The thesis's largest printed real part (sigma/2pi, 1/s) of each Chapter 8 case that gives one.
+
+    Returns
+    -------
+    dict
+        ``{case: value}``: baseline (leading-edge biased), uniform, trailing,
+        rigid pads (its first mode) and rigid disc (the largest of its three bands).
+
+    Examples
+    --------
+    >>> thesis_max_real_parts()
+    {'baseline': 107.0, 'uniform': 175.0, 'trailing': 70.0, 'rigid_pads': 42.0, 'rigid_disc': 245.0}
+    """
+    lead, uni, trl, rp, *rd = published_values(
+        8, ["lead_re_max", "uni_re_max", "trl_re_max", "rp_R1_re_max", "rd1_re_max", "rd2_re_max", "rd3_re_max"])
+    return {"baseline": lead, "uniform": uni, "trailing": trl, "rigid_pads": rp, "rigid_disc": max(rd)}
 
 
 # ----------------------------------------------------------------------------- rows
@@ -352,7 +412,7 @@ def mu_table(res=None) -> ComparisonTable:
 
 # ----------------------------------------------------------------------------- 8.4 abutments
 def _f_refs(letter, kc_mid=None):
-    return {letter: dict(f=_ch7_mid_f(letter), p=None if kc_mid is None else kc_mid * 1e6)}
+    return {letter: dict(f=ch7_mid_frequency(letter), p=None if kc_mid is None else kc_mid * 1e6)}
 
 
 def abutment_table(res=None) -> ComparisonTable:
@@ -401,10 +461,10 @@ def abutment_table(res=None) -> ComparisonTable:
 # ----------------------------------------------------------------------------- 8.5 distribution
 def _dist_refs(name):
     if name == "uniform":
-        return {"C": dict(f=_ch7_mid_f("C"), p=325e6), "F": dict(f=_ch7_mid_f("F"), p=375e6),
-                "D": dict(f=_ch7_mid_f("D"), p=None)}
-    return {"D": dict(f=_ch7_mid_f("D"), p=400e6), "E": dict(f=_ch7_mid_f("E"), p=550e6),
-            "C": dict(f=_ch7_mid_f("C"), p=575e6), "F": dict(f=_ch7_mid_f("F"), p=None)}
+        return {"C": dict(f=ch7_mid_frequency("C"), p=325e6), "F": dict(f=ch7_mid_frequency("F"), p=375e6),
+                "D": dict(f=ch7_mid_frequency("D"), p=None)}
+    return {"D": dict(f=ch7_mid_frequency("D"), p=400e6), "E": dict(f=ch7_mid_frequency("E"), p=550e6),
+            "C": dict(f=ch7_mid_frequency("C"), p=575e6), "F": dict(f=ch7_mid_frequency("F"), p=None)}
 
 
 def distribution_table(res=None) -> ComparisonTable:
@@ -581,7 +641,22 @@ def material_table(res=None) -> ComparisonTable:
 
 # ----------------------------------------------------------------------------- 8.8 slots
 @lru_cache(maxsize=16)
-def _doublets(slots, r_min=None):
+def slotted_doublets(slots: int, r_min=None):
+    """The two lowest frequencies of each diametral order of the free disc with ``slots`` slots (Table 8.4).
+
+    Parameters
+    ----------
+    slots : int
+        Number of slots (0: the plain disc).
+    r_min : float, optional
+        Inner radius of the slots, m (default: every ring of the rubbing annulus;
+        :data:`RUBBING_R_MIN_M` for the rubbing-path variant).
+
+    Returns
+    -------
+    DataFrame
+        :func:`squeal.chapters.ch8.studies.doublets` of the slotted disc.
+    """
     return pm.doublets(pm.slotted_disc_model(slots, slot_r_min_m=r_min))
 
 
@@ -601,7 +676,7 @@ def slots_table() -> ComparisonTable:
     p = published(8)
     rows = []
     for n in SLOT_COUNTS:
-        d = _doublets(n).set_index("order")
+        d = slotted_doublets(n).set_index("order")
         for k in range(2, 9):
             for c in ("f1", "f2"):
                 key = f"t84_s{n}_o{k}_{c}"
@@ -609,8 +684,8 @@ def slots_table() -> ComparisonTable:
                                {"*": "our slotted disc (slots on every 10.2 mm ring)"}, "Hz"))
     for key, n in (("sep4_6d", 4), ("sep6_6d", 6), ("sep12_6d", 12), ("s6_sep_fig", 6)):
         rows.append(_r("freq_split", str(p.loc[key, "quantity"]), key,
-                       _doublets(n).set_index("order").loc[6, "split_hz"], {"*": "f2 - f1 of our 6D pair"}, "Hz"))
-    d6 = _doublets(6).set_index("order")
+                       slotted_doublets(n).set_index("order").loc[6, "split_hz"], {"*": "f2 - f1 of our 6D pair"}, "Hz"))
+    d6 = slotted_doublets(6).set_index("order")
     rows.append(_r("freq_component", "six slots: lower 6D frequency (Fig 8.15)", "s6_lower_6d", d6.loc[6, "f1_hz"],
                    {"*": "our lower 6D mode"}, "Hz"))
     rows.append(_r("freq_component", "six slots: upper 6D frequency (Fig 8.16)", "s6_upper_6d", d6.loc[6, "f2_hz"],
@@ -622,11 +697,11 @@ def slots_table() -> ComparisonTable:
                            off < 1.0 and off_u > 14.0,
                            f"antinode-to-slot angle {off:.1f} deg (lower), {off_u:.1f} deg (upper; 15 = node over slot)",
                            f"antinode-to-slot angle {off:.1f} deg (lower), {off_u:.1f} deg (upper)"))
-    seps = [_doublets(n).set_index("order").loc[6, "split_hz"] for n in (4, 6, 12)]
+    seps = [slotted_doublets(n).set_index("order").loc[6, "split_hz"] for n in (4, 6, 12)]
     rows.append(_row_holds("6D separation grows 4 -> 6 -> 12 slots (1 = holds)", "sep_grows",
                            seps[0] < seps[1] < seps[2], "as Fig 8.13", "it does not grow monotonically"))
     for n in SLOT_COUNTS[1:]:
-        d = _doublets(n).set_index("order")
+        d = slotted_doublets(n).set_index("order")
         th = {k: float(p.loc[f"t84_s{n}_o{k}_f2", "value"]) > float(p.loc[f"t84_s{n}_o{k}_f1", "value"])
               for k in range(2, 9)}
         ours = _split_rule_holds(n, lambda k: d.loc[k, "rel_split"] > 1e-4)
@@ -651,7 +726,7 @@ def slots_variant_table() -> ComparisonTable:
     p = published(8)
     rows = []
     for n in SLOT_COUNTS[1:]:
-        d = _doublets(n, RUBBING_R_MIN_M).set_index("order")
+        d = slotted_doublets(n, RUBBING_R_MIN_M).set_index("order")
         for k in range(2, 9):
             if not pm.splits_expected(n, k):
                 continue
