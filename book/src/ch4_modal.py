@@ -56,6 +56,7 @@ import pandas as pd
 from IPython.display import HTML, Markdown
 
 from squeal import ccx_available, declared_deviations
+from squeal.chapters.ch4 import ParametersNote
 from squeal.chapters.ch4 import plots as pm
 from squeal.chapters.ch4 import tables as mt
 
@@ -64,19 +65,12 @@ pd.set_option("display.max_colwidth", None)
 pm.use_book_style()  # the book style: 100 dpi, >= 9 pt, Okabe-Ito colours, constrained layout
 disc = mt.thesis_disc()
 pad = mt.thesis_pad()
-exp = mt._exp_series()
+exp = mt.experimental_frequencies()
 
 
 THESIS = dict(n_segments=60, band_hz=[1000.0, 14000.0], pad_side="inboard")
 PAGE = dict(n_segments=n_segments, band_hz=[float(b) for b in band_hz], pad_side=pad_side)
-CHANGED = {k: v for k, v in PAGE.items() if v != THESIS[k]}
-
-
-def thesis_parameters_note():
-    """One line, printed only when the parameters cell differs from the thesis."""
-    if CHANGED:
-        print("Comparison with the thesis: this section runs at the thesis's parameters (60 disc segments, 1-14 kHz, inboard pad), "
-              "not at the page's (" + ", ".join(f"{k} = {v}" for k, v in CHANGED.items()) + ").")
+thesis_parameters_note = ParametersNote(THESIS, PAGE, "60 disc segments, 1-14 kHz, inboard pad")
 
 # %% [markdown]
 # ## 1 The models

@@ -58,6 +58,7 @@ import pandas as pd
 from IPython.display import HTML
 
 from squeal import declared_deviations, piston_area, published
+from squeal.chapters.ch5 import ParametersNote
 from squeal.chapters.ch5 import plots as pc
 from squeal.chapters.ch5 import tables as ct5
 
@@ -68,14 +69,7 @@ pc.use_book_style()  # the book style: 100 dpi, >= 9 pt, Okabe-Ito colours, cons
 
 THESIS = dict(mu=0.4, pressure_bar=10.0, side="inboard", abutment="both")
 PAGE = dict(mu=mu, pressure_bar=pressure_bar, side=side, abutment=abutment)
-CHANGED = {k: v for k, v in PAGE.items() if v != THESIS[k]}
-
-
-def thesis_parameters_note():
-    """One line, printed only when the parameters cell differs from the thesis."""
-    if CHANGED:
-        print("Comparison with the thesis: this section runs at the thesis's parameters (mu = 0.4, 10 bar, inboard pad, both abutments), "
-              "not at the page's (" + ", ".join(f"{k} = {v}" for k, v in CHANGED.items()) + ").")
+thesis_parameters_note = ParametersNote(THESIS, PAGE, "mu = 0.4, 10 bar, inboard pad, both abutments")
 
 # %% [markdown]
 # ## 1 The model

@@ -52,6 +52,7 @@ import pandas as pd
 from IPython.display import HTML
 
 from squeal import declared_deviations, load_table, published
+from squeal.chapters.ch6 import ParametersNote
 from squeal.chapters.ch6 import appendix as ap
 from squeal.chapters.ch6 import gw, interface_stiffness, use_book_style
 from squeal.chapters.ch6 import tables as gt
@@ -62,14 +63,7 @@ use_book_style()  # the book style: 100 dpi, >= 9 pt, Okabe-Ito colours, constra
 
 THESIS = dict(pressure_bar=10.0)
 PAGE = dict(pressure_bar=pressure_bar)
-CHANGED = {k: v for k, v in PAGE.items() if v != THESIS[k]}
-
-
-def thesis_parameters_note():
-    """One line, printed only when the parameters cell differs from the thesis."""
-    if CHANGED:
-        print("Comparison with the thesis: this section runs at the thesis's parameters (10 bar), "
-              "not at the page's (" + ", ".join(f"{k} = {v}" for k, v in CHANGED.items()) + ").")
+thesis_parameters_note = ParametersNote(THESIS, PAGE, "10 bar")
 
 # %% [markdown]
 # ## 1 The Greenwood–Williamson integrals

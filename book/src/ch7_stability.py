@@ -61,6 +61,7 @@ import pandas as pd
 from IPython.display import HTML, Markdown, display
 
 from squeal import complex_modes, coupled_model, declared_deviations, match_modes
+from squeal.chapters.ch7 import ParametersNote
 from squeal.chapters.ch7 import analysis as ca
 from squeal.chapters.ch7 import plots as ps
 from squeal.chapters.ch7 import tables as st
@@ -77,15 +78,7 @@ def mn(x):
 
 THESIS = dict(mu=0.4, kc_mn=350.0, ks_mn=24.0, band_hz=[2000.0, 11000.0], components="reduced")
 PAGE = dict(mu=mu, kc_mn=kc_mn, ks_mn=ks_mn, band_hz=[float(b) for b in band_hz], components=components)
-CHANGED = {k: v for k, v in PAGE.items() if v != THESIS[k]}
-
-
-def thesis_parameters_note():
-    """One line, printed only when the parameters cell differs from the thesis."""
-    if CHANGED:
-        print("Comparison with the thesis: this section runs at the thesis's parameters (mu = 0.4, "
-              "Kc = 350 MN/m, Ks = 24 MN/m, 2-11 kHz, reduced components), not at the page's ("
-              + ", ".join(f"{k} = {v}" for k, v in CHANGED.items()) + ").")
+thesis_parameters_note = ParametersNote(THESIS, PAGE, "mu = 0.4, Kc = 350 MN/m, Ks = 24 MN/m, 2-11 kHz, reduced components")
 
 
 # %% [markdown]
@@ -270,10 +263,7 @@ def named(ks):
     return st.letters_on(fine[ks], ks)
 
 
-BOXES = {24.0: dict(A=(100, 250, 8917, 9236), B=(150, 150, 4799, 4799), C=(150, 350, 7753, 8301),
-                    D=(350, 400, 6166, 6316), E=(450, 550, 6667, 6736), F=(400, 600, 10151, 10394)),
-         2.4: dict(A=(125, 250, 8977, 9394), C=(200, 600, 7833, 7833), F=(350, 600, 10053, 10053)),
-         240.0: dict(G=(200, 250, 3500, 3600), F=(400, 600, 9262, 9496))}
+BOXES = {ks: st.thesis_boxes(ks) for ks in (24.0, 2.4, 240.0)}   # Table 7.1, §7.3.2 (data/ch7_published.csv)
 
 # %% mystnb={"figure": {"caption": "Fig 7.7 (ours). Ks = 24 MN/m: frequency (top) and real part sigma/2pi (bottom) of our unstable branches and their coalescing partners against Kc (cf. thesis Fig 7.7). Letters: our episodes matched to the thesis modes; grey boxes: the thesis's unstable Kc and frequency ranges.", "name": "fig-ch7-locus-24"}} tags=["hide-input"]
 ps.plot_root_locus(fine[24.0], fine_ep[24.0], names=named(24.0), thesis_boxes=BOXES[24.0],

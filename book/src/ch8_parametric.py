@@ -66,6 +66,7 @@ import pandas as pd
 from IPython.display import HTML
 
 from squeal import declared_deviations, published
+from squeal.chapters.ch8 import ParametersNote
 from squeal.chapters.ch8 import plots as pp
 from squeal.chapters.ch8 import studies as pm
 from squeal.chapters.ch8 import tables as pt
@@ -79,14 +80,7 @@ TWO_PI = 2 * np.pi
 
 THESIS = dict(kc_mn=300.0, ks_mn=24.0, mu_max=0.7, mu_step=0.05)
 PAGE = dict(kc_mn=kc_mn, ks_mn=ks_mn, mu_max=mu_max, mu_step=mu_step)
-CHANGED = {k: v for k, v in PAGE.items() if v != THESIS[k]}
-
-
-def thesis_parameters_note():
-    """One line, printed only when the parameters cell differs from the thesis."""
-    if CHANGED:
-        print("Comparison with the thesis: this section runs at the thesis's parameters (Kc = 300 MN/m, Ks = 24 MN/m, mu 0-0.7), "
-              "not at the page's (" + ", ".join(f"{k} = {v}" for k, v in CHANGED.items()) + ").")
+thesis_parameters_note = ParametersNote(THESIS, PAGE, "Kc = 300 MN/m, Ks = 24 MN/m, mu 0-0.7")
 
 
 def episodes(name, cols=("p_first", "p_last", "f_first_hz", "f_last_hz", "max_sigma_ansys",
@@ -259,10 +253,10 @@ print(pv.verdict_lines(tables, "mu", mesh))
 thesis_parameters_note()
 
 # %% mystnb={"figure": {"caption": "Fig 8.5 (ours). Root loci for abutment stiffness 0.0024, 2.4 (baseline) and 2400 MN/m per pad end (cf. thesis Figs 8.5, 7.7, 8.6). Grey: the thesis's band of mode F (10.1-10.6 kHz) from its stated onset.", "name": "fig-ch8-abutment"}} tags=["hide-input"]
-boxF = {"F": (400, 600, 10100, 10600)}
+abut_boxes = pt.abutment_boxes()   # §8.4 (data/ch8_published.csv)
 fig = pp.plot_loci([res["abutment_low"], res["baseline"], res["abutment_high"]],
                    titles=["0.0024 MN/m per end", "2.4 MN/m (baseline)", "2400 MN/m per end"],
-                   boxes=[boxF, boxF, {"F": (300, 600, 10100, 10600)}])
+                   boxes=[abut_boxes[n] for n in ("abutment_low", "baseline", "abutment_high")])
 plt.show()
 
 # %% tags=["nbval-check-output"]
@@ -313,7 +307,7 @@ print("mesh verdicts of the families discussed (Convergence page):", pv.mesh_of(
 thesis_parameters_note()
 
 # %% mystnb={"figure": {"caption": "Fig 8.B (ours). Root loci for the leading-edge-biased baseline, the uniform and the trailing-edge-biased contact stiffness, and our own Chapter 5 forces (cf. thesis Figs 7.7, 8.7, 8.8). Grey: the thesis's stated Kc ranges at the Table 7.1 frequencies of the lettered modes.", "name": "fig-ch8-distribution"}} tags=["hide-input"]
-p7 = {m: (pt._ch7_mid_f(m) - 100, pt._ch7_mid_f(m) + 100) for m in "CDEF"}
+p7 = {m: (pt.ch7_mid_frequency(m) - 100, pt.ch7_mid_frequency(m) + 100) for m in "CDEF"}
 fig = pp.plot_loci([res["baseline"], res["uniform"], res["trailing"], res["ch5"]],
                    titles=["leading-edge biased (baseline)", "uniform", "trailing-edge biased",
                            "our Ch 5 forces"],
@@ -325,7 +319,7 @@ plt.show()
 # %% mystnb={"figure": {"caption": "Fig 8.C (ours). Largest real part sigma/2pi of each case (ours) and the thesis's largest printed real part where it gives one.", "name": "fig-ch8-maxreal"}} tags=["hide-input"]
 order = ["baseline", "uniform", "trailing", "ch5", "abutment_low", "abutment_high", "rigid_pads",
          "almmc", "e8000", "rigid_disc"]
-thesis_max = {"baseline": 107, "uniform": 175, "trailing": 70, "rigid_pads": 42, "rigid_disc": 245}
+thesis_max = pt.thesis_max_real_parts()   # §8.5-8.7 (data/ch8_published.csv)
 fig = pp.plot_max_real_parts({k: res[k].significant()["max_sigma_ansys"].max() for k in order}, thesis_max)
 plt.show()
 
@@ -488,14 +482,14 @@ th_split = {}
 for n in pt.SLOT_COUNTS:
     rows = [(k, pub.loc[f"t84_s{n}_o{k}_f2", "value"] - pub.loc[f"t84_s{n}_o{k}_f1", "value"]) for k in range(2, 9)]
     th_split[n] = pd.DataFrame(rows, columns=["order", "split_hz"])
-ours_split = {n: pt._doublets(n) for n in pt.SLOT_COUNTS}
-var_split = {n: pt._doublets(n, pt.RUBBING_R_MIN_M) if n else pt._doublets(0) for n in pt.SLOT_COUNTS}
+ours_split = {n: pt.slotted_doublets(n) for n in pt.SLOT_COUNTS}
+var_split = {n: pt.slotted_doublets(n, pt.RUBBING_R_MIN_M) if n else pt.slotted_doublets(0) for n in pt.SLOT_COUNTS}
 fig = pp.plot_slot_splits(ours_split, th_split, variant=var_split)
 plt.show()
 
 # %% mystnb={"figure": {"caption": "Figs 8.14-8.16 (ours). The two 6D modes of our six-slot disc (slots hatched, inner hat ring not slotted): the lower has its antinodes over the slots, the upper its nodes (cf. thesis Figs 8.14-8.16).", "name": "fig-ch8-slot-modes"}} tags=["hide-input"]
 d6 = pm.slotted_disc_model(6)
-f6 = pt._doublets(6).set_index("order").loc[6, ["f1_hz", "f2_hz"]].to_list()
+f6 = pt.slotted_doublets(6).set_index("order").loc[6, ["f1_hz", "f2_hz"]].to_list()
 fig = pp.plot_slotted_modes(d6, f6, titles=[f"lower 6D, {f6[0]:.0f} Hz", f"upper 6D, {f6[1]:.0f} Hz"])
 plt.show()
 

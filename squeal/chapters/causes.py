@@ -40,13 +40,13 @@ from __future__ import annotations
 import copy
 import dataclasses
 import re
-from functools import lru_cache
 
 import numpy as np
 import pandas as pd
 
 from squeal.chapters import readings as rd
 from squeal.chapters.beyond import convergence as cv
+from squeal.chapters.caching import cached_copy
 from squeal.chapters.ch7 import tables as ch7_tables
 from squeal.chapters.ch8 import studies as pm
 from squeal.chapters.ch8 import tables as ch8_tables
@@ -55,7 +55,7 @@ from squeal.validation import claims
 from squeal.validation.published import published
 from squeal.validation.table import Row
 
-__all__ = ["CAUSES", "MESH_CAUSE_VERDICTS", "MESH_LEVELS", "MESH_WITH_PADS", "Conflict", "CONFLICTS",
+__all__ = ["clear_caches", "CAUSES", "MESH_CAUSE_VERDICTS", "MESH_LEVELS", "MESH_WITH_PADS", "Conflict", "CONFLICTS",
            "CauseEvidence", "cause_evidence", "row_family", "explain", "cause_counts", "family_verdicts"]
 
 #: The declared causes, in the order they are tried.
@@ -212,7 +212,7 @@ def _compute(executor=None) -> CauseEvidence:
                          slot_variant=_slot_variant(), full=full, mesh=family_verdicts(mesh))
 
 
-@lru_cache(maxsize=1)
+@cached_copy(maxsize=1)
 def _cached() -> CauseEvidence:
     return _compute()
 
@@ -260,7 +260,7 @@ def _ch7_value(table, q, m):
     return None if fam is None else float(fam[_MODE_ITEM[x["item"]]])
 
 
-@lru_cache(maxsize=1)
+@cached_copy(maxsize=1)
 def _slot_quantities() -> dict:
     p = published(8)
     out = {}
@@ -405,3 +405,9 @@ def cause_counts(explained: pd.DataFrame) -> pd.DataFrame:
     if counts is not None:
         frame.loc[counts.index, counts.columns] = counts.to_numpy()
     return frame.astype(int)
+
+
+def clear_caches() -> None:
+    """Empty this module's caches (the next call recomputes)."""
+    for f in (_cached, _slot_quantities):
+        f.cache_clear()

@@ -40,6 +40,7 @@ from squeal.thesis.matching import episode_letters
 from squeal.validation import claims
 
 __all__ = [
+    "reading_row",
     "unpaired_back_face_nodes",
     "Reading",
     "READINGS",
@@ -259,7 +260,23 @@ def _fmt_range(v):
     return "-" if v is None else f"{v[0]:g}-{v[1]:g}"
 
 
-def _row(key, role, m, splits):
+def reading_row(key: str, role: str, m: dict, splits: dict) -> dict:
+    """One row of :func:`readings_study`: a reading's metrics as the table prints them.
+
+    Parameters
+    ----------
+    key, role : str
+        The reading's name and its role (``'primary'``, ``'variant'``, ...).
+    m : dict
+        :func:`reading_metrics` of the reading (with ``error`` set, the row
+        carries only the error: a failing variant is reported, not dropped).
+    splits : dict
+        ``{slots: 6D frequency split (Hz)}`` of the slotted discs.
+
+    Returns
+    -------
+    dict
+    """
     row = {"reading": key, "role": role}
     if m.get("error"):
         row["error"] = m["error"]
@@ -361,7 +378,7 @@ def readings_study(executor=None, keys=None) -> pd.DataFrame:
     rows = []
     for (k, role, o), m in zip(jobs, results):
         red = o.get("components") == "reduced"
-        rows.append(_row(k, role, m, base_splits if red == (prim.get("components") == "reduced")
+        rows.append(reading_row(k, role, m, base_splits if red == (prim.get("components") == "reduced")
                          else disc_splits(None, reduced=red)))
     if "slot_extent" in keys:
         r = reading("slot_extent")

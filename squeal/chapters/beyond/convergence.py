@@ -51,11 +51,11 @@ Results are cached per (level, K_s, options).
 from __future__ import annotations
 
 import time
-from functools import lru_cache
 
 import numpy as np
 import pandas as pd
 
+from squeal.chapters.caching import cached_copy
 from squeal.solve.tracking import gated_assignment
 from squeal.thesis import coupled_analysis as ca
 from squeal.thesis import letters
@@ -63,7 +63,7 @@ from squeal.thesis.coupled import coupled_model
 from squeal.thesis.letters import MATCH_FREQ_GATE
 from squeal.validation import claims
 
-__all__ = ["DISC_LADDER", "PAD_STEP", "FREQ_TOL", "REAL_TOL", "LEVEL_SECONDS", "level_families",
+__all__ = ["clear_caches", "DISC_LADDER", "PAD_STEP", "FREQ_TOL", "REAL_TOL", "level_families",
            "convergence_table", "summarise", "verdict", "observed_rate", "baseline_families", "support_study",
            "mesh_dependence", "ORDER_MARGIN", "dominant_order", "level_model", "families_of",
            "mesh_verdicts", "follow_families", "CHAIN", "THESIS_LETTERS", "PAGE_WITH_PADS",
@@ -77,8 +77,6 @@ PAD_STEP = (4, 2)
 PAGE_WITH_PADS = True
 #: Convergence tolerances between the two finest levels (issue 13): frequency, real part.
 FREQ_TOL, REAL_TOL = 0.01, 0.10
-#: Measured seconds per level (build + 12-point projected K_c sweep), filled by the study run.
-LEVEL_SECONDS: dict = {}
 _LETTERS = {24.0: "ABCDEF", 2.4: "ACF", 240.0: "GF"}
 
 
@@ -159,7 +157,7 @@ def level_families(level, ks_mn=24.0, **options) -> pd.DataFrame:
                          tuple(sorted(options.items()))).copy()
 
 
-@lru_cache(maxsize=32)
+@cached_copy(maxsize=32)
 def _level_cached(level, ks_mn, options):
     return _level_families(level, ks_mn, **dict(options))
 
@@ -179,7 +177,6 @@ def _level_families(level, ks_mn=24.0, **options) -> pd.DataFrame:
     m = level_model(level, ks_mn, **options)
     sw = ca.sweep_kc(model=m)
     seconds = time.perf_counter() - t0
-    LEVEL_SECONDS[(tuple(level), float(ks_mn))] = seconds
     return families_of(m, sw, level, ks_mn, seconds)
 
 
@@ -511,3 +508,9 @@ def support_statements(support: pd.DataFrame) -> str:
         f"Disc ×{q}, pads ×{p}: " + claims.support_statement(a, b, "this level")
         for q, p, a, b in zip(support["disc_refine"], support["pad_refine"], support["re_max_ks24"],
                               support["re_max_ks240"]))
+
+
+def clear_caches() -> None:
+    """Empty this module's caches (the next call recomputes)."""
+    for f in (_level_cached,):
+        f.cache_clear()

@@ -56,11 +56,12 @@ from __future__ import annotations
 
 import statistics
 import time
-from functools import lru_cache, partial
+from functools import partial
 
 import numpy as np
 import pandas as pd
 
+from squeal.chapters.caching import cached_copy
 from squeal.fe.assembly import assemble, cylindrical_frames
 from squeal.io import deck
 from squeal.io.export import ccx_available, inp_text, run_calculix
@@ -82,6 +83,9 @@ from squeal.validation.table import NO_COUNTERPART, ComparisonTable, Row, compar
 from squeal.validation.tolerances import round_sig
 
 __all__ = [
+    "clear_caches",
+    "base_label",
+    "experimental_frequencies",
     "ANGLES_DEG",
     "REFINEMENTS",
     "ORDERS",
@@ -149,7 +153,7 @@ def _claim(quantity, holds: bool, source, reason) -> Row:
 
 def _has_counterpart(thesis_label, *ours_labels) -> bool:
     """Our partner(s) of a thesis pad mode carry its label (suffix a/b dropped)."""
-    return all(o is not None and _base_label(thesis_label) == o for o in ours_labels)
+    return all(o is not None and base_label(thesis_label) == o for o in ours_labels)
 
 
 def _paired_rows(quantity, thesis_label, ours_labels, thesis, ours, kind, source, reason, unit, sig=4,
@@ -164,7 +168,7 @@ def _paired_rows(quantity, thesis_label, ours_labels, thesis, ours, kind, source
     ours_txt = "/".join(dict.fromkeys(str(o) for o in labs))
     if _has_counterpart(thesis_label, *labs):
         return [_row(f"{quantity} (ours {ours_txt})", thesis, ours, kind, source, reason, unit, sig, scale)]
-    why = (f"{NO_COUNTERPART}: no mode of ours of the thesis's type ({_base_label(thesis_label)}) is paired "
+    why = (f"{NO_COUNTERPART}: no mode of ours of the thesis's type ({base_label(thesis_label)}) is paired "
            f"with it; the pairing rule gives our {ours_txt}, by our label rule another type of mode")
     out = [_row(f"{quantity} (no counterpart)", thesis, None, kind, source, why, unit, sig, scale,
                 no_counterpart=True)]
@@ -179,14 +183,14 @@ def _exp_key(n):
 
 
 # --------------------------------------------------------------------------- models
-@lru_cache(maxsize=32)
+@cached_copy(maxsize=32)
 def thesis_disc(n_segments: int = 60, refine: int = 1, **kw) -> DiscModel:
     """Cached :func:`squeal.thesis.components.disc_model` (``refine`` splits each deck ring in ``refine``)."""
     radii = None if refine == 1 else refined_radii(refine)
     return disc_model(radii_m=radii, n_segments=n_segments, **kw)
 
 
-@lru_cache(maxsize=32)
+@cached_copy(maxsize=32)
 def thesis_pad(side: str = "inboard", backplate_m: float | None = None, **kw) -> PadModel:
     """Cached :func:`squeal.thesis.components.pad_model` (or :func:`pad_model_backplate`)."""
     if backplate_m is None:
@@ -324,7 +328,7 @@ def disc_experiment_table() -> ComparisonTable:
 
 
 # --------------------------------------------------------------------------- Fig 4.3 and convergence
-@lru_cache(maxsize=1)
+@cached_copy(maxsize=1)
 def angular_study() -> pd.DataFrame:
     """Fig 4.3: 2D-8D for 20, 15, 12, 10, 8, 6 degree segments (deck radial stations)."""
     rows = []
@@ -336,7 +340,14 @@ def angular_study() -> pd.DataFrame:
     return pd.DataFrame(rows).set_index("angle_deg")
 
 
-def _exp_series():
+def experimental_frequencies() -> pd.Series:
+    """The thesis's experimental free-disc frequencies (Hz) by diametral order (``'2D'`` ... ``'8D'``; Fig 4.3).
+
+    Returns
+    -------
+    Series
+        From ``data/ch4_published.csv`` (ids ``disc_exp_<n>d``), indexed by order label.
+    """
     p = published(4)
     return pd.Series({f"{n}D": float(p.loc[_exp_key(n), "value"]) for n in ORDERS})
 
@@ -344,7 +355,7 @@ def _exp_series():
 def angular_table() -> ComparisonTable:
     """The four statements of §4.3.1 about Fig 4.3, tested on our angular study."""
     a = angular_study()
-    exp = _exp_series()
+    exp = experimental_frequencies()
     below = ["2D", "3D", "4D"]
     above = ["6D", "7D", "8D"]
     err = (a[exp.index] - exp).abs() / exp
@@ -373,7 +384,7 @@ def angular_table() -> ComparisonTable:
     return compare("Angular definition (Fig 4.3, §4.3.1): the thesis's statements", rows)
 
 
-@lru_cache(maxsize=1)
+@cached_copy(maxsize=1)
 def convergence_study() -> pd.DataFrame:
     """2D-8D on meshes refined q times in both directions (q x 60 segments, q x 5 rings).
 
@@ -399,7 +410,7 @@ def convergence_table() -> ComparisonTable:
     """A better disc model against the experiment (§4.3.1: the full brick model, Fig 4.6)."""
     c = convergence_study()
     conv = c.loc["extrapolated"]
-    exp = _exp_series()
+    exp = experimental_frequencies()
     coarse = c.loc[1]
     rows = []
     v, src = _pub("full_8d_hz")
@@ -424,7 +435,7 @@ def convergence_table() -> ComparisonTable:
     return compare("Converged disc against the experiment (§4.3.1, Fig 4.6)", rows)
 
 
-@lru_cache(maxsize=1)
+@cached_copy(maxsize=1)
 def kirchhoff_reference() -> pd.DataFrame:
     """Kirchhoff annular plate (uniform 10.2 mm, pinned at 68 mm, free at 120 mm) against the FE.
 
@@ -456,7 +467,7 @@ def kirchhoff_reference() -> pd.DataFrame:
     return pd.DataFrame(rows).set_index("order")
 
 
-@lru_cache(maxsize=8)
+@cached_copy(maxsize=8)
 def _disc_no_rotary(n_segments: int, refine: int, thickness_m=None, **kw) -> DiscModel:
     """The thesis disc assembled without the shells' rotary inertia (Kirchhoff mass)."""
     radii = None if refine == 1 else refined_radii(refine)
@@ -478,12 +489,12 @@ _DISC_VARIANTS = {
 }
 
 
-@lru_cache(maxsize=1)
+@cached_copy(maxsize=1)
 def disc_variants() -> pd.DataFrame:
     """2D-8D of labelled disc variants on the thesis mesh, with the deviation from Fig 4.7 (%)."""
     p = published(4)
     th = pd.Series({f"{n}D": float(p.loc[f"disc_fe_{n}d", "value"]) for n in ORDERS})
-    exp = _exp_series()
+    exp = experimental_frequencies()
     rows = []
     for name, kw in _DISC_VARIANTS.items():
         model = _disc_no_rotary(60, 1) if kw == "no_rotary" else thesis_disc(**kw)
@@ -497,7 +508,7 @@ def disc_variants() -> pd.DataFrame:
     return pd.DataFrame(rows).set_index("variant")
 
 
-@lru_cache(maxsize=1)
+@cached_copy(maxsize=1)
 def disc_guyan() -> pd.DataFrame:
     """Full vs Guyan-reduced (300 UZ masters of SUBDISC) diametral frequencies of the thesis disc."""
     d = thesis_disc()
@@ -521,7 +532,7 @@ def _thesis_pad_list(group: str) -> pd.DataFrame:
     return g[["label", "value", "provenance"]].rename(columns={"value": "freq_hz"})
 
 
-@lru_cache(maxsize=8)
+@cached_copy(maxsize=8)
 def pad_modes(kind: str = "full", masters: str = "deck") -> pd.DataFrame:
     """Modes of the inboard pad in 1-14 kHz with their labels and label features.
 
@@ -536,7 +547,14 @@ def pad_modes(kind: str = "full", masters: str = "deck") -> pd.DataFrame:
     return p.mode_features(modes=p.guyan_modes(_master_sets(p)[masters], *_BAND))
 
 
-def _base_label(lab: str) -> str:
+def base_label(lab: str) -> str:
+    """A thesis pad-mode label without its doublet suffix (``'3Ba'`` -> ``'3B'``), the type pairing compares.
+
+    Examples
+    --------
+    >>> base_label("3Ba"), base_label("3B"), base_label("Ta")
+    ('3B', '3B', 'Ta')
+    """
     return lab[:-1] if len(lab) > 2 and lab[-1] in "ab" else lab
 
 
@@ -547,7 +565,7 @@ def pair_modes(thesis_labels, ours_labels) -> list[tuple[int, int]]:
     each list pairs directly; (ii) the remaining modes pair in frequency
     order, as far as both lists reach.
     """
-    tl = [_base_label(x) for x in thesis_labels]
+    tl = [base_label(x) for x in thesis_labels]
     ol = list(ours_labels)
     pairs = []
     for lab in dict.fromkeys(tl):
@@ -559,7 +577,7 @@ def pair_modes(thesis_labels, ours_labels) -> list[tuple[int, int]]:
     return sorted(pairs)
 
 
-@lru_cache(maxsize=1)
+@cached_copy(maxsize=1)
 def pad_pairing() -> pd.DataFrame:
     """Thesis FE modes (§4.4.2) with their experimental (Table 4.3) and our full / Guyan partners."""
     th = _thesis_pad_list("pad_fe").reset_index(drop=True)
@@ -591,7 +609,7 @@ def pad_fe_table(kind: str = "guyan") -> ComparisonTable:
     rows = []
     for i, r in pp.iterrows():
         ours_lab = r[f"{kind}_label"]
-        same = ours_lab is not None and _base_label(r["thesis_label"]) == ours_lab
+        same = ours_lab is not None and base_label(r["thesis_label"]) == ours_lab
         note = {
             "IP": "our partner is an in-plane mode (transverse share below 0.5); compare its Guyan "
                   "shift with the thesis's reduced-vs-full gap for T2a (pad_reduction_table)",
@@ -727,7 +745,7 @@ _PAD_VARIANTS = {
 _PEG = "peg elements 315-318 as friction material"
 
 
-@lru_cache(maxsize=1)
+@cached_copy(maxsize=1)
 def pad_variants() -> pd.DataFrame:
     """Full-model pad frequencies of labelled variants, paired with the thesis FE by label (Hz)."""
     th = _thesis_pad_list("pad_fe").reset_index(drop=True)
@@ -754,7 +772,7 @@ def _master_sets(p: PadModel) -> dict:
     return {"deck": deckm, "UZ + abutment UX/UY (§4.7)": no_face_uy, "UZ only": uz}
 
 
-@lru_cache(maxsize=1)
+@cached_copy(maxsize=1)
 def pad_master_variants() -> pd.DataFrame:
     """Guyan-reduced pad frequencies (1-16 kHz) for three master sets, beside the full model.
 
@@ -958,3 +976,9 @@ def all_tables() -> dict[str, ComparisonTable]:
 def supporting_tables() -> dict[str, ComparisonTable]:
     """Second views of numbers already in :func:`all_tables` (reduced disc, full pad)."""
     return {"disc_reduced": disc_reduced_table(), "pad_fe_full": pad_fe_table("full")}
+
+
+def clear_caches() -> None:
+    """Empty this module's caches (the next call recomputes)."""
+    for f in (thesis_disc, thesis_pad, angular_study, convergence_study, kirchhoff_reference, _disc_no_rotary, disc_variants, disc_guyan, pad_modes, pad_pairing, pad_variants, pad_master_variants):
+        f.cache_clear()

@@ -45,11 +45,12 @@ II sums: the half-units of their printed digits), ``claim`` (``yes=1`` rows).
 
 from __future__ import annotations
 
-from functools import lru_cache, partial
+from functools import partial
 
 import numpy as np
 import pandas as pd
 
+from squeal.chapters.caching import cached_copy
 from squeal.io import deck
 from squeal.io.data import load_table, read_csv
 from squeal.thesis import pad_contact as ct
@@ -61,6 +62,7 @@ from squeal.validation.table import ComparisonTable, Row, compare, row
 from squeal.validation.tolerances import round_sig
 
 __all__ = [
+    "clear_caches",
     "MODULI_PA",
     "PRESSURES_BAR",
     "solve",
@@ -107,7 +109,7 @@ def thesis_forces(side: str) -> pd.Series:
     return deck.nodal_forces(side)
 
 
-@lru_cache(maxsize=2)
+@cached_copy(maxsize=2)
 def _face(side: str) -> pd.DataFrame:
     d = deck.pad_deck(side)
     face = deck.friction_face_nodes(side)
@@ -589,7 +591,7 @@ def pressure_table() -> ComparisonTable:
     return compare("Chapter 5.4.2: effect of the line pressure (piston load, 1-10 bar)", rows)
 
 
-@lru_cache(maxsize=3)
+@cached_copy(maxsize=3)
 def _through(abutment: str) -> ThesisPadContact:
     return pad_contact_variant("inboard", 0.4, 10.0, abutment, abutment_levels="through")
 
@@ -671,3 +673,9 @@ def all_tables() -> dict[str, ComparisonTable]:
         "abutment": abutment_table(),
         "modulus": modulus_table(),
     }
+
+
+def clear_caches() -> None:
+    """Empty this module's caches (the next call recomputes)."""
+    for f in (_face, _through):
+        f.cache_clear()

@@ -36,12 +36,13 @@ maximum real part is compared both as ``sigma / 2 pi`` and as ``sigma``.
 
 from __future__ import annotations
 
-from functools import lru_cache, partial
+from functools import partial
 
 import numpy as np
 import pandas as pd
 
 from squeal.chapters.beyond import convergence
+from squeal.chapters.caching import cached_copy
 from squeal.thesis import coupled_analysis as ca
 from squeal.thesis import letters, matching
 from squeal.thesis.components import disc_model
@@ -416,7 +417,7 @@ SUPPORT_MODELS = (("as run (reduced, deck pairs)", dict(components="reduced", di
                                                                  pad_nodes="literal")))
 
 
-@lru_cache(maxsize=4)
+@cached_copy(maxsize=4)
 def _support_by_model() -> pd.DataFrame:
     rows = []
     for label, kw in SUPPORT_MODELS:

@@ -45,10 +45,11 @@ that before comparing.
 
 from __future__ import annotations
 
-from functools import lru_cache, partial
+from functools import partial
 
 import numpy as np
 
+from squeal.chapters.caching import cached_copy
 from squeal.chapters.ch8 import studies as pm
 from squeal.thesis.components import disc_model
 from squeal.thesis.coupled import CoupledOptions
@@ -58,6 +59,7 @@ from squeal.validation.table import NO_COUNTERPART, ComparisonTable, Row, compar
 from squeal.validation.tolerances import round_sig
 
 __all__ = [
+    "clear_caches",
     "THESIS_ANGLE_OFFSET_DEG",
     "SLOT_COUNTS",
     "results",
@@ -97,7 +99,7 @@ def _sig(x, digits=6):
 _pv = partial(published_value, 8)
 
 
-@lru_cache(maxsize=1)
+@cached_copy(maxsize=1)
 def _default_results():
     return pm.run_cases(pm.study_cases())
 
@@ -543,7 +545,7 @@ def rigid_pads_table(res=None) -> ComparisonTable:
 # ----------------------------------------------------------------------------- 8.7 material
 
 
-@lru_cache(maxsize=8)
+@cached_copy(maxsize=8)
 def _free_disc(case):
     mat = pm.DISC_MATERIALS[case]
     d = disc_model(E_pa=mat["disc_E_pa"], rho=mat["disc_rho"], allow_extreme=mat.get("allow_extreme", False))
@@ -640,7 +642,7 @@ def material_table(res=None) -> ComparisonTable:
 
 
 # ----------------------------------------------------------------------------- 8.8 slots
-@lru_cache(maxsize=16)
+@cached_copy(maxsize=16)
 def slotted_doublets(slots: int, r_min=None):
     """The two lowest frequencies of each diametral order of the free disc with ``slots`` slots (Table 8.4).
 
@@ -831,3 +833,9 @@ def results_form(res) -> str:
     if len(forms) != 1:
         raise ValueError(f"case results mix model forms {sorted(forms)}")
     return forms.pop()
+
+
+def clear_caches() -> None:
+    """Empty this module's caches (the next call recomputes)."""
+    for f in (_default_results, _free_disc, slotted_doublets):
+        f.cache_clear()

@@ -31,7 +31,7 @@ def test_pad_modes_of_another_type_are_stand_ins(tables):
     rows = {r.quantity: r for r in tables["pad_fe"].rows}
     for _, p in pp.iterrows():
         lab, ours = p["thesis_label"], p["guyan_label"]
-        if ours is not None and mt._base_label(lab) == ours:
+        if ours is not None and mt.base_label(lab) == ours:
             assert rows[f"{lab} (ours {ours})"].counted
         else:
             assert rows[f"{lab} (no counterpart)"].status == "differs"
