@@ -149,3 +149,159 @@ def test_no_file_read_at_import_time():
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[] 0"
+
+
+# ----------------------------------------------------------------------------- private names
+ROOT = PKG.parent
+#: Where a private name of a squeal module must not be used from another module.
+SOURCE_DIRS = ("squeal", "book/src", "benchmarks", "tests", "tools")
+#: Cross-module private names still used on this branch that belong to the modules of the two
+#: other branches of issue 18 (io, fe, physics, solve, validation except published, thesis
+#: except letters / matching, brake), which are removing them at the same time.  TEMPORARY:
+#: this list must end empty; it is emptied when the branches are integrated.
+ALLOWED_PRIVATE = {
+    "benchmarks/bench_coupled.py": ("squeal.thesis.coupled._reduction", "squeal.thesis.coupled._structure"),
+    "benchmarks/bench_refine.py": ("squeal.thesis.coupled._structure",),
+    "benchmarks/bench_scale.py": ("squeal.thesis.coupled._disc_part", "squeal.thesis.coupled._pair_table", "squeal.thesis.coupled._reduction", "squeal.thesis.coupled._structure"),
+    "squeal/chapters/ch5/plots.py": ("squeal.thesis.pad_contact._ear_nodes", "squeal.thesis.pad_contact._load_nodes"),
+    "squeal/chapters/ch5/tables.py": ("squeal.thesis.pad_contact._load_nodes",),
+    "squeal/chapters/ch8/studies.py": ("squeal.thesis.coupled._disc_part",),
+    "squeal/fe/refine.py": ("squeal.fe.elements._quad",),
+    "squeal/solve/cea.py": ("squeal.solve.modal._check_square", "squeal.solve.modal._dense", "squeal.solve.projection._modal_loads", "squeal.solve.projection._normal_modes", "squeal.solve.projection._sym_check"),
+    "squeal/solve/damping.py": ("squeal.solve.modal._check_square", "squeal.solve.modal._dense"),
+    "squeal/solve/projection.py": ("squeal.solve.modal._Shift", "squeal.solve.modal._check_square", "squeal.solve.modal._dense", "squeal.solve.modal._ritz"),
+    "squeal/solve/sensitivity.py": ("squeal.solve.modal._check_square", "squeal.solve.modal._dense"),
+    "squeal/thesis/gw_appendix.py": ("squeal.physics.gw._finite", "squeal.physics.gw._out", "squeal.physics.gw._positive"),
+    "squeal/thesis/interface_stiffness.py": ("squeal.physics.gw._finite", "squeal.physics.gw._out"),
+    "squeal/thesis/pad_contact_variants.py": ("squeal.thesis.pad_contact._check_common", "squeal.thesis.pad_contact._pad_system", "squeal.thesis.pad_contact._solve"),
+    "squeal/validation/table.py": ("squeal.validation.tolerances._is_missing",),
+    "tests/brake/test_build.py": ("squeal.thesis.pad_contact._ear_nodes", "squeal.thesis.pad_contact._load_nodes"),
+    "tests/chapters/ch8/test_ch8_studies.py": ("squeal.thesis.coupled._disc_part", "squeal.thesis.coupled._reduction", "squeal.thesis.coupled._structure"),
+    "tests/io/test_manifest.py": ("squeal.io.data._checked", "squeal.io.data._modified", "squeal.io.data._parse", "squeal.io.data._read", "squeal.io.data._state"),
+    "tests/solve/test_block_lanczos.py": ("squeal.solve.modal._Shift", "squeal.solve.modal._block_lanczos", "squeal.solve.modal._scale"),
+    "tests/solve/test_lcp.py": ("squeal.solve.lcp._active_set",),
+    "tests/solve/test_modal.py": ("squeal.solve.modal._Shift", "squeal.solve.modal._dense_pairs"),
+    "tests/test_bad_inputs.py": ("squeal.io.data._checked", "squeal.io.data._modified", "squeal.io.data._read", "squeal.io.data._state"),
+}
+
+
+def _is_private(name):
+    return name.startswith("_") and not (name.startswith("__") and name.endswith("__"))
+
+
+def _module_name(path):
+    if not path.is_relative_to(PKG):
+        return None
+    rel = path.relative_to(ROOT).with_suffix("")
+    parts = list(rel.parts)
+    if parts[0] != "squeal":
+        return None
+    if parts[-1] == "__init__":
+        parts = parts[:-1]
+    return ".".join(parts)
+
+
+def _private_module_ok(user, target):
+    """A private module (``pkg._x``) may be used by the modules of its own package."""
+    pkg = target.rpartition(".")[0]
+    return user is not None and (user == pkg or user.startswith(pkg + "."))
+
+
+def _private_uses(path):
+    """``(line, 'module.name')`` of every private name of another squeal module that ``path`` uses."""
+    user = _module_name(path)
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    alias, found = {}, []
+
+    def absolute(node):
+        if not node.level:
+            return node.module or ""
+        base = (user if path.name == "__init__.py" else user.rpartition(".")[0]).split(".")
+        base = base[: len(base) - node.level + 1]
+        return ".".join(base + ([node.module] if node.module else []))
+
+    def check_module(line, mod):
+        parts = mod.split(".")
+        for i, part in enumerate(parts[1:], 1):
+            target = ".".join(parts[: i + 1])
+            if _is_private(part) and target in MODULES and not _private_module_ok(user, target):
+                found.append((line, target))
+
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            for a in node.names:
+                if a.name == "squeal" or a.name.startswith("squeal."):
+                    check_module(node.lineno, a.name)
+                    if a.asname:
+                        alias[a.asname] = a.name
+                    else:
+                        alias["squeal"] = "squeal"
+        elif isinstance(node, ast.ImportFrom):
+            mod = absolute(node)
+            if not (mod == "squeal" or mod.startswith("squeal.")):
+                continue
+            check_module(node.lineno, mod)
+            for a in node.names:
+                sub = f"{mod}.{a.name}"
+                if sub in MODULES:
+                    check_module(node.lineno, sub)
+                    alias[a.asname or a.name] = sub
+                elif _is_private(a.name) and mod != user:
+                    found.append((node.lineno, sub))
+
+    def resolve(node):
+        """The squeal module an expression names (``alias.sub.sub``), or None."""
+        if isinstance(node, ast.Name):
+            return alias.get(node.id)
+        if isinstance(node, ast.Attribute):
+            base = resolve(node.value)
+            if base is not None and f"{base}.{node.attr}" in MODULES:
+                return f"{base}.{node.attr}"
+        return None
+
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Attribute) and _is_private(node.attr):
+            mod = resolve(node.value)
+            if mod is not None and mod != user and f"{mod}.{node.attr}" not in MODULES:
+                found.append((node.lineno, f"{mod}.{node.attr}"))
+        elif isinstance(node, ast.Call) and len(node.args) >= 2:   # setattr / monkeypatch.setattr(mod, "_x")
+            f = node.func
+            fname = f.attr if isinstance(f, ast.Attribute) else getattr(f, "id", "")
+            name = node.args[1]
+            if fname in ("setattr", "getattr", "delattr") and isinstance(name, ast.Constant) \
+                    and isinstance(name.value, str) and _is_private(name.value):
+                mod = resolve(node.args[0])
+                if mod is not None and mod != user:
+                    found.append((node.lineno, f"{mod}.{name.value}"))
+    return sorted(set(found))
+
+
+SOURCES = sorted(p for d in SOURCE_DIRS for p in (ROOT / d).rglob("*.py"))
+
+
+@pytest.mark.parametrize("path", SOURCES, ids=[str(p.relative_to(ROOT)) for p in SOURCES])
+def test_no_private_name_crosses_a_module_boundary(path):
+    """No module uses another squeal module's ``_private`` name (import, attribute, setattr)."""
+    rel = str(path.relative_to(ROOT))
+    uses = [f"{line}: {name}" for line, name in _private_uses(path) if name not in ALLOWED_PRIVATE.get(rel, ())]
+    assert uses == [], f"{rel} uses private names of other modules: {uses}"
+
+
+def test_the_private_name_allow_list_is_current():
+    """Every allowed name is still used where it is listed (the list only shrinks)."""
+    stale = {rel: sorted(set(names) - {n for _, n in _private_uses(ROOT / rel)})
+             for rel, names in ALLOWED_PRIVATE.items()}
+    assert {k: v for k, v in stale.items() if v} == {}
+
+
+def test_the_private_name_check_sees_imports_attributes_and_setattr(tmp_path):
+    src = tmp_path / "user.py"
+    src.write_text("import squeal.solve.modal\n"
+                   "from squeal.solve import modal as m\n"
+                   "from squeal.io.data import _read, load_table\n"
+                   "m._dense(1)\n"
+                   "squeal.solve.modal._ritz\n"
+                   "monkeypatch.setattr(m, '_Shift', None)\n"
+                   "m.solve_modes, m.__name__\n", encoding="utf-8")
+    assert [n for _, n in _private_uses(src)] == ["squeal.io.data._read", "squeal.solve.modal._dense",
+                                                   "squeal.solve.modal._ritz", "squeal.solve.modal._Shift"]
