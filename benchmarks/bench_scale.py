@@ -22,11 +22,7 @@ SuperLU with its default column ordering (COLAMD, the basis before this benchmar
 written) and with the symmetric-mode minimum-degree ordering on A + A^T (what the basis uses
 now): a paired ratio, insensitive to the load of the machine.
 
-Refined models: ``coupled_model(..., disc_refine=q, pad_refine=p)`` where the installed
-squeal has it; otherwise the disc-only refinement is built here from public pieces
-(:func:`squeal.thesis.components.disc_mesh` with ``n_segments = 60 q`` and
-:func:`squeal.chapters.ch4.tables.refined_radii`), interface pairs mapped to the refined
-disc's nodes at the deck positions (pads unrefined).
+Refined models: ``coupled_model(..., disc_refine=q, pad_refine=p)``.
 """
 
 from __future__ import annotations
@@ -39,10 +35,8 @@ import numpy as np
 import pandas as pd
 import scipy.sparse.linalg as spla
 
-from squeal.chapters.ch4.tables import refined_radii
 from squeal.solve.cea import complex_modes, match_modes
 from squeal.thesis import coupled as cp
-from squeal.thesis.components import disc_mesh
 
 __all__ = ["bench_scale", "fit_exponents", "factorisation_ratio", "refined_model"]
 
@@ -53,45 +47,11 @@ SWEEP_KC = np.arange(50e6, 650e6, 50e6)         # the thesis's 12 values, 50-600
 
 
 # ----------------------------------------------------------------------------- models
-def _has_refine() -> bool:
-    return "disc_refine" in cp.CoupledOptions.__dataclass_fields__
-
-
-_ORIG = {"disc": cp._disc_part, "pairs": cp._pair_table}
-
-
-def _install_disc_refine(q):
-    """Disc-only refinement without ``disc_refine`` (fallback; pads unrefined)."""
-    cp._structure.cache_clear()
-    cp._reduction.cache_clear()
-    if q == 1:
-        cp._disc_part, cp._pair_table = _ORIG["disc"], _ORIG["pairs"]
-        return
-
-    def disc_part(o):
-        return disc_mesh(radii_m=refined_radii(q), n_segments=60 * q, E_pa=o.disc_E_pa,
-                         rho=o.disc_rho)
-
-    def pair_table(steps):
-        p = _ORIG["pairs"](steps)
-        d = p["disc_node"].to_numpy() - 20010          # deck node 20010 + 100 k + 2 j
-        p["disc_node"] = 20010 + 100 * q * (d // 100) + 2 * q * ((d % 100) // 2)
-        return p
-
-    cp._disc_part, cp._pair_table = disc_part, pair_table
-
-
 def refined_model(q=1, p=1, kc=KC, fresh=True):
     """The full coupled model with the disc refined q times and the pads p times."""
     if fresh:
-        cp._structure.cache_clear()
-        cp._reduction.cache_clear()
-    if _has_refine():
-        return cp.coupled_model(kc=kc, components="full", disc_refine=q, pad_refine=p)
-    if p != 1:
-        raise ValueError("pad_refine needs coupled_model(..., pad_refine=p) (refine branch)")
-    _install_disc_refine(q)
-    return cp.coupled_model(kc=kc, components="full")
+        cp.clear_caches()
+    return cp.coupled_model(kc=kc, components="full", disc_refine=q, pad_refine=p)
 
 
 # ----------------------------------------------------------------------------- timing
@@ -183,9 +143,7 @@ def bench_scale(levels=None, repeats=3):
     Returns ``(table, exponents, factorisation)``.
     """
     if levels is None:
-        levels = [(1, 1), (2, 1), (4, 1), (8, 1)]
-        if _has_refine():
-            levels += [(2, 2), (8, 2)]
+        levels = [(1, 1), (2, 1), (4, 1), (8, 1), (2, 2), (8, 2)]
     rows = [bench_level(q, p, repeats) for q, p in levels]
     table = pd.DataFrame(rows).sort_values("n_dof", ignore_index=True)
     return table, fit_exponents(table), factorisation_ratio(

@@ -114,8 +114,9 @@ from squeal.fe.mesh import Mesh
 from squeal.fe.refine import check_refine, map_face_quantity, refine_hex8
 from squeal.io import checks, deck
 from squeal.solve.modal import guyan
-from squeal.thesis.components import disc_thickness_m, pad_mesh, refined_disc_mesh
+from squeal.thesis.components import pad_mesh
 from squeal.thesis.pad_contact import ch5_force_distribution
+from squeal.thesis.slotted import SEGMENT_DEG, check_slots, slotted_disc_mesh
 
 __all__ = [
     "ftot_n",
@@ -127,6 +128,8 @@ __all__ = [
     "coupled_model",
     "interface_forces",
     "rigid_pad_factor",
+    "build_structure",
+    "clear_caches",
     "ABUTMENT_NODES",
 ]
 
@@ -136,6 +139,19 @@ __all__ = [
 def _par():
     """The STABILITY deck parameters (read on first use, not at import)."""
     return deck.stability_parameters()
+
+
+def clear_caches() -> None:
+    """Empty the caches of the coupled model (structures, reductions, deck parameters).
+
+    Models built afterwards rebuild their structure; models that exist keep theirs.
+
+    Examples
+    --------
+    >>> clear_caches()
+    """
+    for f in (_par, _structure, _reduction):
+        f.cache_clear()
 
 
 def ftot_n() -> float:
@@ -167,7 +183,6 @@ _PAD_NODES = ("primary", "literal", "mirror")
 #: (``'ear_end'``: the two extreme-theta nodes of each ear) and the next pair along the
 #: ear's end edge (``'ear_outer'``), a reading variant (Appendix II line 4534, §8.4).
 ABUTMENT_NODES = {"ear_end": ((1, 2), (1040, 1042)), "ear_outer": ((2, 3), (1042, 1044))}
-_DISC_SEG_DEG = 6.0
 #: Factor on both pad moduli for ``rigid_pads=True`` (lowest flexible pad mode ~ 80 kHz).
 _RIGID_FACTOR = 1e3
 #: Options that define the full structure (K_s, M) -- the key of :func:`_structure`.
@@ -304,20 +319,7 @@ class CoupledOptions:
                              "use disc_points='beneath'")
 
     def _validate_slots(self):
-        checks.integer("slots", self.slots, 0)
-        checks.real("slot_depth_m", self.slot_depth_m, 0.0, unit="m")
-        checks.real("slot_rotation_deg", self.slot_rotation_deg, unit="deg")
-        if not (isinstance(self.slots, (int, np.integer)) and self.slots >= 0
-                and (self.slots == 0 or 60 % self.slots == 0)):
-            raise ValueError("slots must be 0 or a divisor of 60 (equispaced 6-degree sectors), "
-                             f"got {self.slots!r}")
-        if not (np.isfinite(self.slot_depth_m) and 0 <= self.slot_depth_m < disc_thickness_m()[1]):
-            raise ValueError(f"slot_depth_m must lie in [0, {disc_thickness_m()[1]}) m, "
-                             f"got {self.slot_depth_m!r}")
-        steps = self.slot_rotation_deg / _DISC_SEG_DEG
-        if not (np.isfinite(steps) and abs(steps - round(steps)) < 1e-9):
-            raise ValueError("slot_rotation_deg must be a multiple of 6 degrees (the disc mesh "
-                             f"must stay compatible with the pads), got {self.slot_rotation_deg!r}")
+        check_slots(self.slots, self.slot_depth_m, self.slot_rotation_deg)
 
     def _validate_form(self):
         _choice("components", self.components, _FORMS)
@@ -402,29 +404,6 @@ def interface_forces(side, distribution="thesis") -> pd.Series:
 # ----------------------------------------------------------------------------- structure
 #: First id of the nodes a pad refinement adds (inboard, outboard): above every deck number.
 _NEW_PAD_IDS = {"inboard": 100000, "outboard": 200000}
-
-
-def _disc_part(o: CoupledOptions):
-    """The disc mesh (refined ``disc_refine`` times) with slots and rotation, and its refinement.
-
-    Slots thin the 6-deg sectors of the rubbing rings (deck rings 2-5); on a
-    refined disc the sub-elements of those sectors and rings.
-    """
-    q = o.disc_refine
-    m, ref = refined_disc_mesh(q, E_pa=o.disc_E_pa, rho=o.disc_rho)
-    blk = m.blocks[0]
-    n_ring = disc_thickness_m().size * q
-    if o.slots:
-        seg = np.arange(blk.n_el) // n_ring // q                 # deck segment of each element
-        ring = np.arange(blk.n_el) % n_ring // q                 # deck ring
-        slotted = (seg % (60 // o.slots) == 0) & (ring >= 1)     # rubbing rings (real 14)
-        blk.props["thickness"][slotted] -= o.slot_depth_m
-    rot = np.radians(o.slot_rotation_deg)
-    if rot:
-        c, s = np.cos(rot), np.sin(rot)
-        x, y = m.coords[:, 0].copy(), m.coords[:, 1].copy()
-        m.coords[:, 0], m.coords[:, 1] = c * x - s * y, s * x + c * y
-    return m, ref
 
 
 def _merge(parts) -> Mesh:
@@ -627,9 +606,40 @@ def _pads(o: CoupledOptions):
 @lru_cache(maxsize=8)
 def _structure(key) -> _Structure:
     """The full structure for :meth:`CoupledOptions.full_key` ``key`` (cached)."""
-    o = CoupledOptions(**dict(zip(_FULL_FIELDS, key)))
+    return build_structure(CoupledOptions(**dict(zip(_FULL_FIELDS, key))))
+
+
+def build_structure(options: CoupledOptions, disc=None):
+    """The full structure (mesh, free DOFs, K_s, M, interface pairs) of ``options``; not cached.
+
+    Parameters
+    ----------
+    options : CoupledOptions
+        Only the fields of the full structure are used (not kc, mu,
+        distribution, ftot, form, masters).
+    disc : (Mesh, Refinement or None), optional
+        The disc part to use instead of
+        :func:`squeal.thesis.slotted.slotted_disc_mesh` of the options (a
+        verification seam: e.g. a slot pattern built another way); it must
+        have the deck's node numbering.
+
+    Returns
+    -------
+    object
+        The structure; pass it to :class:`CoupledModel` (``structure=``).
+
+    Examples
+    --------
+    >>> st = build_structure(CoupledOptions())
+    >>> CoupledModel(CoupledOptions(), structure=st).n_dof
+    794
+    """
+    o = options
     pads = _pads(o)
-    disc, disc_ref = _disc_part(o)
+    if disc is None:
+        disc = slotted_disc_mesh(o.slots, o.slot_depth_m, o.slot_rotation_deg,
+                                 disc_refine=o.disc_refine, E_pa=o.disc_E_pa, rho=o.disc_rho)
+    disc, disc_ref = disc
     mesh = _merge([disc] + [pads[s][2] for s in _SIDES])
     _add_springs(mesh, o, pads)
     asm = assemble(mesh, frames=_frames(mesh, disc, o, pads))
@@ -642,7 +652,7 @@ def _structure(key) -> _Structure:
     labels = (node[system.free], dof[system.free])
     refs = {"disc": (None, disc_ref), **{s: pads[s][:2] for s in _SIDES}}
     if o.disc_points == "deck":
-        pairs = _pair_table(int(round(o.slot_rotation_deg / _DISC_SEG_DEG)), o.disc_refine)
+        pairs = _pair_table(int(round(o.slot_rotation_deg / SEGMENT_DEG)), o.disc_refine)
         return _Structure(mesh, system, pairs, _pair_dofs(system, pairs, o.disc_inplane),
                           system.K, system.M, labels, _split(labels[0]), refinements=refs)
     pairs = _beneath_pairs(disc, o, pads)
@@ -742,7 +752,11 @@ def _added_table(st: _Structure, extra) -> pd.DataFrame:
 @lru_cache(maxsize=8)
 def _reduction(key, masters, extra) -> _Reduced:
     """Guyan superelements for full-structure ``key``; ``masters`` 'deck' (+ ``extra``) or 'all'."""
-    st = _structure(key)
+    return _reduce(_structure(key), masters, extra)
+
+
+def _reduce(st: _Structure, masters, extra) -> _Reduced:
+    """Guyan superelements of ``st``; ``masters`` 'deck' (+ ``extra``) or 'all'."""
     n = st.K.shape[0]
     extra = np.asarray(extra, np.int64)
     chosen = np.arange(n) if masters == "all" else np.union1d(_deck_masters(st), extra)
@@ -767,12 +781,14 @@ def _reduction(key, masters, extra) -> _Reduced:
     return red
 
 
-def _space(st: _Structure, o: CoupledOptions, active):
-    """The structure the model works in: the full one or its reduction (cached)."""
+def _space(st: _Structure, o: CoupledOptions, active, cached=True):
+    """The structure the model works in: the full one or its reduction (cached if ``cached``)."""
     if o.components == "full":
         return st
     extra = () if o.masters == "all" else tuple(
         np.setdiff1d(_required_masters(st, active), _deck_masters(st)).tolist())
+    if not cached:
+        return _reduce(st, o.masters, extra)
     return _reduction(o.full_key(), o.masters, extra)
 
 
@@ -827,13 +843,13 @@ class CoupledModel(BrakeModel):
         ``distribution='uniform'``); empty for the full model.
     """
 
-    def __init__(self, options: CoupledOptions):
+    def __init__(self, options: CoupledOptions, structure=None):
         self.options = options.validate()
-        st = _structure(options.full_key())
+        st = _structure(options.full_key()) if structure is None else structure
         self.mesh, self.system = st.mesh, st.system
         self.pairs = _pairs_with_forces(st, options)
         unit = self.pairs["force_n"].to_numpy() / options.ftot
-        self._st = _space(st, options, unit > 0)
+        self._st = _space(st, options, unit > 0, cached=structure is None)
         self.K_struct, self.M = self._st.K, self._st.M
         self.interface_dofs = self._st.dofs
         n, side = self.K_struct.shape[0], self.pairs["side"].to_numpy()

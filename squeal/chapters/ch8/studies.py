@@ -61,15 +61,14 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import brentq
 
-from squeal.fe.assembly import assemble, cylindrical_frames
 from squeal.solve.cea import complex_modes, instability_threshold
 from squeal.solve.modal import solve_modes
 from squeal.solve.tracking import link_unstable_points
-from squeal.thesis import coupled as _coupled
 from squeal.thesis import coupled_analysis as ca
 from squeal.thesis import letters
-from squeal.thesis.components import DiscModel, disc_mesh, disc_radii_m, disc_thickness_m
+from squeal.thesis.components import DiscModel
 from squeal.thesis.coupled import CoupledOptions, coupled_model
+from squeal.thesis.slotted import slotted_disc_model
 
 __all__ = [
     "BASELINE_ABUTMENT_N_PER_M",
@@ -545,56 +544,6 @@ def _episode_onset(model, sw, e):
 
 
 # ----------------------------------------------------------------------------- slotted disc
-def slotted_disc_model(slots: int = 0, slot_depth_m: float = 5.5e-3, *, E_pa=None, rho=None,
-                       slot_r_min_m=None) -> DiscModel:
-    """The free disc (inner edge pinned as the deck) with ``slots`` equispaced 6-degree slots (§8.8).
-
-    Parameters
-    ----------
-    slots : int
-        0 or a divisor of 60 (the slots are whole 6-degree element sectors).
-    slot_depth_m : float
-        Total depth removed from the shell thickness (symmetric about the
-        mid-plane), m; 5.5 mm in §8.8.
-    E_pa, rho : float, optional
-        Disc material (default the deck's).
-    slot_r_min_m : float, optional
-        ``None``: the slots span every ring of the 10.2 mm rubbing annulus
-        (r >= 78.5 mm), exactly as :mod:`squeal.thesis.coupled` builds the slotted
-        disc of the coupled model.  A radius: only rings lying wholly outside
-        it are slotted (e.g. 0.0895 for the friction path under the pad face,
-        r = 89.5-120 mm) -- a reading variant.
-
-    Returns
-    -------
-    DiscModel
-    """
-    if slot_r_min_m is None:
-        o = CoupledOptions(slots=slots, slot_depth_m=slot_depth_m, disc_E_pa=E_pa,
-                           disc_rho=rho).validate()
-        mesh, _ = _coupled._disc_part(o)
-    else:
-        if not (isinstance(slots, (int, np.integer)) and slots >= 0 and (slots == 0 or 60 % slots == 0)):
-            raise ValueError(f"slots must be 0 or a divisor of 60, got {slots!r}")
-        if not (0 <= slot_depth_m < disc_thickness_m()[1]):
-            raise ValueError(f"slot_depth_m must lie in [0, {disc_thickness_m()[1]}) m")
-        r_min = float(slot_r_min_m)
-        if not (disc_radii_m()[0] <= r_min < disc_radii_m()[-1]):
-            raise ValueError(f"slot_r_min_m must lie in [{disc_radii_m()[0]}, {disc_radii_m()[-1]}) m")
-        mesh = disc_mesh(E_pa=E_pa, rho=rho)
-        blk = mesh.blocks[0]
-        n_ring = disc_thickness_m().size
-        seg, ring = np.arange(blk.n_el) // n_ring, np.arange(blk.n_el) % n_ring
-        inner_r = disc_radii_m()[ring]
-        if slots:
-            sel = (seg % (60 // slots) == 0) & (inner_r >= r_min - 1e-12)
-            blk.props["thickness"][sel] -= slot_depth_m
-    asm = assemble(mesh, frames=cylindrical_frames(mesh))
-    r, _, _ = mesh.cylindrical()
-    system = asm.constrain([(mesh.node_ids[np.isclose(r, r.min())], ("ux", "uy", "uz"))])
-    return DiscModel("disc", mesh, asm, system)
-
-
 def doublets(disc: DiscModel, orders=range(2, 9), fmax_hz=14000.0, reduced=False) -> pd.DataFrame:
     """Lower and upper frequency of the first diametral pair of each order.
 

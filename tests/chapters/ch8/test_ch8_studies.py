@@ -11,6 +11,7 @@ from squeal.solve.cea import complex_modes
 from squeal.thesis import coupled as cp
 from squeal.thesis.components import disc_thickness_m
 from squeal.thesis.coupled import coupled_model
+from squeal.thesis.slotted import slotted_disc_mesh
 
 ORDERS = range(2, 9)
 
@@ -54,7 +55,7 @@ def test_slotted_disc_is_the_coupled_models_disc():
     for n in (4, 6, 12):
         a = pm.slotted_disc_model(n).mesh.blocks[0].props["thickness"]
         b = pm.slotted_disc_model(n, slot_r_min_m=0.0785).mesh.blocks[0].props["thickness"]
-        c = cp._disc_part(cp.CoupledOptions(slots=n))[0].blocks[0].props["thickness"]
+        c = coupled_model(slots=n).mesh.blocks[0].props["thickness"]
         np.testing.assert_array_equal(a, b)
         np.testing.assert_array_equal(a, c)
         assert np.sum(a < np.tile(disc_thickness_m(), 60) - 1e-9) == n * 4   # four rubbing rings per slot
@@ -109,27 +110,16 @@ def test_rotation_pairs_each_pad_node_with_the_disc_node_now_under_it():
         np.testing.assert_array_equal(m.pairs["disc_node"], 20010 + 100 * ((row0 - k) % 60) + rest)
 
 
-def test_rotation_equals_an_independently_built_shifted_slot_pattern(monkeypatch):
+def test_rotation_equals_an_independently_built_shifted_slot_pattern():
     """Rotating the disc by +6 deg = slots one sector further on, pads and pairing unchanged."""
     rotated = _eigs(coupled_model(slots=6, slot_rotation_deg=6.0))
-    orig = cp._disc_part
-
-    def shifted(o):
-        m, refinement = orig(cp.CoupledOptions(disc_E_pa=o.disc_E_pa, disc_rho=o.disc_rho))
-        blk = m.blocks[0]
-        n_ring = disc_thickness_m().size
-        seg, ring = np.arange(blk.n_el) // n_ring, np.arange(blk.n_el) % n_ring
-        blk.props["thickness"][(seg % 10 == 1) & (ring >= 1)] -= o.slot_depth_m
-        return m, refinement
-
-    cp._structure.cache_clear()
-    cp._reduction.cache_clear()
-    monkeypatch.setattr(cp, "_disc_part", shifted)
-    try:
-        built = _eigs(coupled_model(slots=6))
-    finally:
-        cp._structure.cache_clear()
-        cp._reduction.cache_clear()
+    o = cp.CoupledOptions(slots=6)
+    m, refinement = slotted_disc_mesh(0)                       # the plain disc, slotted here
+    blk = m.blocks[0]
+    n_ring = disc_thickness_m().size
+    seg, ring = np.arange(blk.n_el) // n_ring, np.arange(blk.n_el) % n_ring
+    blk.props["thickness"][(seg % 10 == 1) & (ring >= 1)] -= o.slot_depth_m
+    built = _eigs(cp.CoupledModel(o, structure=cp.build_structure(o, disc=(m, refinement))))
     np.testing.assert_allclose(built, rotated, rtol=1e-9, atol=1e-6)
 
 
