@@ -38,7 +38,7 @@ def _load():
 
 
 def _model():
-    return coupled_model(kc=250e6, components="full", disc_refine=8, pad_refine=2)
+    return coupled_model(kc=250e6, form="full", disc_refine=8, pad_refine=2)
 
 
 def bench_basis(repeats=3):

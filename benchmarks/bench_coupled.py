@@ -4,7 +4,7 @@ Call :func:`bench_coupled` or run this file.  On the baseline model (K_c = 350 M
 K_s = 24 MN/m, mu = 0.4, 2598 free DOFs) it reports, as medians of repeated runs:
 
 * one direct solve over 2-11 kHz (sparse shift-invert on the full matrices,
-  ``components='full'``),
+  ``form='full'``),
 * the one-off cost of the projection basis (component modes + interface vectors),
 * one projected point (the reduced family evaluated once: a small dense eigenproblem),
 * the full thesis sweep, 12 K_c values x 3 support stiffnesses, projected and tracked
@@ -13,7 +13,7 @@ K_s = 24 MN/m, mu = 0.4, 2598 free DOFs) it reports, as medians of repeated runs
   two paths over the sweep at K_s = 24 MN/m.
 
 :func:`bench_coupled_reduced` does the same for the substructured model
-(``components='reduced'``, 794 master DOFs): the Guyan reduction (with and without
+(``form='reduced'``, 794 master DOFs): the Guyan reduction (with and without
 the full assembly), one direct solve (sparse shift-invert and, for comparison,
 dense LAPACK), the basis, one projected point and the projected 12-point sweep,
 with the projected-direct differences over that sweep.
@@ -44,12 +44,12 @@ def bench_coupled(repeats=5, sweep_repeats=3, kc=350e6, cutoff_factor=3.0):
         (eigenvalue differences projected - direct over the 12-point sweep at
         K_s = 24 MN/m; sigma in 1/s).
     """
-    model = cp.coupled_model(kc=kc, components="full")
+    model = cp.coupled_model(kc=kc, form="full")
     t_direct, (sd, _) = median_time(lambda: model.complex_modes(), repeats)
 
     def new_basis():
         _clear_caches()
-        m = cp.coupled_model(kc=kc, components="full")
+        m = cp.coupled_model(kc=kc, form="full")
         return m, m.basis(cutoff_factor=cutoff_factor)
 
     t_basis, (model, basis) = median_time(new_basis, max(1, repeats // 2))
@@ -59,7 +59,7 @@ def bench_coupled(repeats=5, sweep_repeats=3, kc=350e6, cutoff_factor=3.0):
 
     def full_sweep():
         _clear_caches()
-        return [ca.sweep_kc(ca.THESIS_KC_N_PER_M, ks=ks, components="full")
+        return [ca.sweep_kc(ca.THESIS_KC_N_PER_M, ks=ks, form="full")
                 for ks in ca.THESIS_KS_N_PER_M]
 
     t_sweep, sweeps = median_time(full_sweep, sweep_repeats)
@@ -102,7 +102,7 @@ def bench_coupled_reduced(repeats=5, kc=350e6, cutoff_factor=3.0):
         LAPACK), ``t_basis_s, t_projected_point_s, t_sweep_12_s`` (projected, tracked,
         basis cached), ``max_dsigma, max_df_hz`` over that sweep.
     """
-    opts = dict(kc=kc, components="reduced")
+    opts = dict(kc=kc, form="reduced")
 
     def build_all():
         _clear_caches()
@@ -142,4 +142,4 @@ def _print(title, res):
 
 if __name__ == "__main__":
     _print("full model", bench_coupled())
-    _print("reduced model (components='reduced')", bench_coupled_reduced())
+    _print("reduced model (form='reduced')", bench_coupled_reduced())

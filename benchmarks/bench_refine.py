@@ -23,7 +23,7 @@ LEVELS = ((1, 1), (2, 1), (4, 1), (1, 2), (2, 2), (4, 2))
 
 def _build(q, p):
     cp._structure.cache_clear()
-    return cp.coupled_model(components="full", disc_points="beneath", disc_refine=q, pad_refine=p)
+    return cp.coupled_model(form="full", disc_points="beneath", disc_refine=q, pad_refine=p)
 
 
 def bench_refine(repeats=1, levels=LEVELS):

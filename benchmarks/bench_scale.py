@@ -2,7 +2,7 @@
 
 Call :func:`bench_scale` (``make bench`` does, through ``benchmarks/run.py``) or run this
 file (``--levels 1,2,4,8 --repeats 3``).  For each refinement level of the *full* coupled
-model (``components='full'``; disc segments and rings x q, pads split p x p x p where the
+model (``form='full'``; disc segments and rings x q, pads split p x p x p where the
 model supports it) it reports, as the median (and the minimum) of repeated runs:
 
 * ``build``: the model from scratch (mesh, assembly, constraints; caches cleared),
@@ -51,7 +51,7 @@ def refined_model(q=1, p=1, kc=KC, fresh=True):
     """The full coupled model with the disc refined q times and the pads p times."""
     if fresh:
         cp.clear_caches()
-    return cp.coupled_model(kc=kc, components="full", disc_refine=q, pad_refine=p)
+    return cp.coupled_model(kc=kc, form="full", disc_refine=q, pad_refine=p)
 
 
 # ----------------------------------------------------------------------------- timing

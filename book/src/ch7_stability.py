@@ -49,7 +49,7 @@ mu = 0.4               # friction coefficient (thesis §7.2: 0.4)
 kc_mn = 350.0          # total contact stiffness K_c for the single-point studies, MN/m (deck: 350)
 ks_mn = 24.0           # support stiffness K_s per pad, MN/m (§7.2: 24)
 band_hz = [2000.0, 11000.0]  # eigenvalue band, Hz (§7.2: 2-11 kHz)
-components = "reduced"  # "reduced" (Guyan superelements, as the thesis ran) or "full"
+form = "reduced"  # model form: "reduced" (Guyan superelements, as the thesis ran) or "full"
 
 # %% tags=["remove-cell"]
 # %matplotlib inline
@@ -75,8 +75,8 @@ def mn(x):
     return np.round(np.asarray(x) / 1e6, 1)
 
 
-THESIS = dict(mu=0.4, kc_mn=350.0, ks_mn=24.0, band_hz=[2000.0, 11000.0], components="reduced")
-PAGE = dict(mu=mu, kc_mn=kc_mn, ks_mn=ks_mn, band_hz=[float(b) for b in band_hz], components=components)
+THESIS = dict(mu=0.4, kc_mn=350.0, ks_mn=24.0, band_hz=[2000.0, 11000.0], form="reduced")
+PAGE = dict(mu=mu, kc_mn=kc_mn, ks_mn=ks_mn, band_hz=[float(b) for b in band_hz], form=form)
 CHANGED = {k: v for k, v in PAGE.items() if v != THESIS[k]}
 
 
@@ -84,7 +84,7 @@ def thesis_parameters_note():
     """One line, printed only when the parameters cell differs from the thesis."""
     if CHANGED:
         print("Comparison with the thesis: this section runs at the thesis's parameters (mu = 0.4, "
-              "Kc = 350 MN/m, Ks = 24 MN/m, 2-11 kHz, reduced components), not at the page's ("
+              "Kc = 350 MN/m, Ks = 24 MN/m, 2-11 kHz, reduced form), not at the page's ("
               + ", ".join(f"{k} = {v}" for k, v in CHANGED.items()) + ").")
 
 
@@ -101,17 +101,17 @@ def thesis_parameters_note():
 # axes — the pad decks rotate only their ground nodes), the support springs (each pad's
 # springs sum to $K_s$: the deck's spring constant set is never defined, so the text's
 # "24 MN/m for both" governs), the reconstructed abutment springs, and the interface elements
-# with the Appendix II nodal forces. By default (`components='reduced'`) each component is
+# with the Appendix II nodal forces. By default (`form='reduced'`) each component is
 # Guyan-reduced onto the deck's master DOFs — disc UZ; pads back-face UZ, ear UX/UY and
 # friction-face UY/UZ — and the springs and interface elements act on those masters, as in the
-# thesis's run; `components='full'` keeps every DOF. Every parameter is an argument.
+# thesis's run; `form='full'` keeps every DOF. Every parameter is an argument.
 
 # %%
-model = coupled_model(kc=kc_mn * 1e6, ks=ks_mn * 1e6, mu=mu, components=components)
+model = coupled_model(kc=kc_mn * 1e6, ks=ks_mn * 1e6, mu=mu, form=form)
 print(model)
 print("DOFs per component:", {k: len(v) for k, v in model.component_dofs().items()})
 print("full model DOFs per component:",
-      {k: len(v) for k, v in coupled_model(components="full").component_dofs().items()})
+      {k: len(v) for k, v in coupled_model(form="full").component_dofs().items()})
 k_side = model.pairs.groupby("side")["k_n_per_m"].sum() / 1e6
 print(f"sum of nodal contact stiffness at Kc = {kc_mn:g} MN/m (MN/m):", k_side.round(2).to_dict())
 A = model.K - model.K.T
@@ -176,7 +176,7 @@ pd.DataFrame(rows)
 # %%
 s_page, _ = model.complex_modes(fmin_hz=band_hz[0], fmax_hz=band_hz[1], vectors=False)
 unst = s_page[s_page.real > 1e-6 * np.abs(s_page)]
-print(f"eigenvalues at mu = {mu:g}, Kc = {kc_mn:g} MN/m, Ks = {ks_mn:g} MN/m ({components} components),\n"
+print(f"eigenvalues at mu = {mu:g}, Kc = {kc_mn:g} MN/m, Ks = {ks_mn:g} MN/m ({form} form),\n"
       f"  {band_hz[0] / 1e3:g}-{band_hz[1] / 1e3:g} kHz: {len(s_page)} modes, {len(unst)} unstable")
 top = s_page[np.argsort(-s_page.real)][:max(6, len(unst))]  # the unstable modes and the least damped
 pd.DataFrame({"f (Hz)": np.round(top.imag / TWO_PI, 1), "sigma/2pi (1/s)": np.round(top.real / TWO_PI, 2),

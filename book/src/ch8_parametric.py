@@ -107,7 +107,7 @@ def episodes(name, cols=("p_first", "p_last", "f_first_hz", "f_last_hz", "max_si
 #
 # Each study is a list of *cases* (`squeal.chapters.ch8.studies.Case`: options of
 # `squeal.thesis.coupled.coupled_model`, the swept parameter and its values). Unless told otherwise
-# (Section 10 passes `components='full'`), every case is a variant of the primary as-run
+# (Section 10 passes `form='full'`), every case is a variant of the primary as-run
 # model: Guyan-reduced disc and pads, pad node 838 at 57°, $K_s$ per pad. A case builds its
 # model, its projection basis (component modes plus interface residual-flexibility vectors,
 # independent of $K_c$ and μ, so the whole sweep reuses it) and sweeps it; what comes back is
@@ -613,7 +613,7 @@ thesis_parameters_note()
 
 # %%
 with ProcessPoolExecutor(max_workers=2) as ex:
-    res_full = pm.run_cases(pm.study_cases(components="full"), executor=ex)
+    res_full = pm.run_cases(pm.study_cases(form="full"), executor=ex)
 tables_full = pt.all_tables(res_full)
 
 # %% tags=["nbval-check-output"]

@@ -86,7 +86,7 @@ class BrakeModel:
 
     @property
     def n_dof(self) -> int:
-        """Number of DOFs of the model (the reduced ones for ``components='reduced'``)."""
+        """Number of DOFs of the model (the reduced ones for ``form='reduced'``)."""
         return self.K_struct.shape[0]
 
     def stiffness(self, kc=None, mu=None) -> sp.csr_matrix:
@@ -191,7 +191,7 @@ class BrakeModel:
         if np.any(out < 0):
             bad = np.atleast_1d(node_ids)[np.atleast_1d(out) < 0]
             raise ValueError(f"{dof} at nodes {bad[:5].tolist()} is not a master DOF of the "
-                             "reduced model (components='reduced'); see dof_labels()")
+                             "reduced model (form='reduced'); see dof_labels()")
         return out
 
     def dof_labels(self):

@@ -21,7 +21,7 @@ the first whose evidence holds is the row's cause (``causes`` lists every one th
     :data:`MESH_LEVELS` and pad step);
 ``model form``
     the same row is within tolerance on the full FE model (``squeal.chapters.ch7.tables.
-    all_tables('full')``, the Ch 8 studies with ``components='full'``) and not on the
+    all_tables('full')``, the Ch 8 studies with ``form='full'``) and not on the
     as-run reduced model the chapter tables use;
 ``thesis inconsistent``
     two statements of the thesis conflict (:data:`CONFLICTS`, both cited) and the row is
@@ -200,11 +200,11 @@ def _compute(executor=None) -> CauseEvidence:
     if executor is None:
         mesh = cv.mesh_verdicts(24.0, levels=MESH_LEVELS, with_pads=MESH_WITH_PADS)
         metrics = [rd.reading_families(i) for i in items]
-        res_full = pm.run_cases(pm.study_cases(components="full"))
+        res_full = pm.run_cases(pm.study_cases(form="full"))
     else:
         f_mesh = executor.submit(cv.mesh_verdicts, 24.0, MESH_LEVELS, MESH_WITH_PADS)
         f_metrics = [executor.submit(rd.reading_families, i) for i in items]
-        res_full = pm.run_cases(pm.study_cases(components="full"), executor=executor)
+        res_full = pm.run_cases(pm.study_cases(form="full"), executor=executor)
         metrics = [f.result() for f in f_metrics]
         mesh = f_mesh.result()
     full = {7: ch7_tables.all_tables("full"), 8: ch8_tables.all_tables(res_full)}

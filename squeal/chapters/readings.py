@@ -84,7 +84,7 @@ class Reading:
         ``'on thesis evidence'`` (before its effect was seen), or a
         statement of what was chosen after seeing an effect.
     context : dict
-        Other options the comparison needs (e.g. the full components for a
+        Other options the comparison needs (e.g. the full form for a
         reading that only exists in the full model).
     """
 
@@ -114,7 +114,7 @@ READINGS = (
             "deck spring count: each spring K_s/20 (outboard 1.5 K_s)",
             "the real constant set of the springs is never defined (R,10 lines 3852/4174); "
             "the text governs: '24 MN/m for both' (§7.2) and 'total stiffness K_s' (§7.3.2)"),
-    Reading("components", "substructuring of the coupled run", "components", "reduced", "full",
+    Reading("components", "substructuring of the coupled run", "form", "reduced", "full",
             "Guyan superelements on the deck masters (as run)", "full FE DOFs of disc and pads",
             "§7.2: the reduced (substructured) pad and disc models are coupled; deck M commands"),
     Reading("friction_frame", "direction of the pad friction force", "pad_friction_frame",
@@ -128,7 +128,7 @@ READINGS = (
     Reading("disc_membrane", "disc membrane DOFs and disc-side friction", "disc_inplane", False, True,
             "left out (SUBDISC masters are UZ only)", "kept, with the disc-side friction row",
             "deck M commands of SUBDISC (lines 3566-3570); exists only in the full model",
-            context={"components": "full"}),
+            context={"form": "full"}),
     Reading("disc_points", "interface pairing rule", "disc_points", "deck", "beneath",
             "the deck's node-to-node pairs (each friction-face node to its disc node)",
             "each friction-face node to the disc point beneath it (bilinear interpolation)",
@@ -357,16 +357,16 @@ def readings_study(executor=None, keys=None) -> pd.DataFrame:
         futures = [executor.submit(reading_metrics, i) for i in items]
         results = [f.result() for f in futures]
     prim = _primary_options()
-    base_splits = disc_splits(None, reduced=prim.get("components") == "reduced")
+    base_splits = disc_splits(None, reduced=prim.get("form") == "reduced")
     rows = []
     for (k, role, o), m in zip(jobs, results):
-        red = o.get("components") == "reduced"
-        rows.append(_row(k, role, m, base_splits if red == (prim.get("components") == "reduced")
+        red = o.get("form") == "reduced"
+        rows.append(_row(k, role, m, base_splits if red == (prim.get("form") == "reduced")
                          else disc_splits(None, reduced=red)))
     if "slot_extent" in keys:
         r = reading("slot_extent")
         row = dict(rows[0], reading="slot_extent", role="variant")
-        for n, v in disc_splits(r.variant, reduced=prim.get("components") == "reduced").items():
+        for n, v in disc_splits(r.variant, reduced=prim.get("form") == "reduced").items():
             row[f"split_6d_{n}slots_hz"] = round(v, 1)
         rows.append(row)
     return pd.DataFrame([thesis_row()] + rows)

@@ -92,7 +92,7 @@ def export(ctx, model, output, fmt, side, modes, band, n_modes, model_file):
             m = pad_model(side)
             mesh, assembly, system = m.mesh, m.assembly, m.system
         else:
-            m = coupled_model(components="full")
+            m = coupled_model(form="full")
             mesh, system = m.mesh, m.system
             assembly = system.parent
         bar.step(f"writing {output}")

@@ -10,11 +10,12 @@ from __future__ import annotations
 import click
 
 from squeal.cli.common import GPA, MN
+from squeal.thesis.forms import FORMS, form_from_alias
 
 __all__ = ["model_options", "coupled_kwargs"]
 
 _CHOICES = [
-    ("--components", "components", ("reduced", "full"),
+    ("--form", "form", FORMS,
      "Form of the structure: 'reduced' = the Guyan superelements as run (§7.2, default), "
      "'full' = every FE DOF."),
     ("--masters", "masters", ("deck", "all"),
@@ -54,6 +55,8 @@ def model_options(fn):
     """Decorator adding the coupled-model options (keyword ``model`` dict of raw values)."""
     for flag, key, choices, text in reversed(_CHOICES):
         fn = click.option(flag, key, type=click.Choice(choices), default=None, help=text)(fn)
+    fn = click.option("--components", "components", type=click.Choice(FORMS), default=None,
+                      hidden=True, help="Deprecated name of --form.")(fn)
     fn = click.option("--disc-inplane", "disc_inplane", is_flag=True, default=None,
                       help="Keep the disc's in-plane DOFs and the disc-side friction (full model only).")(fn)
     fn = click.option("--disc-refine", "disc_refine", type=int, default=None, metavar="Q",
@@ -75,9 +78,11 @@ def coupled_kwargs(raw: dict) -> dict:
         if value is None:
             continue
         out[key] = value * scale[key] if key in scale else value
+    if "components" in out:             # --components: the deprecated name of --form
+        out["form"] = form_from_alias(out.get("form"), out.pop("components"), stacklevel=2)
     return out
 
 
 #: The option keys :func:`model_options` adds (to pop them from a command's keywords).
 MODEL_KEYS = tuple(k for _, k, _, _ in _CHOICES) + tuple(k for _, k, _, _, _ in _NUMBERS) + (
-    "disc_inplane", "slots", "disc_refine", "pad_refine")
+    "disc_inplane", "slots", "disc_refine", "pad_refine", "components")

@@ -3,7 +3,7 @@
 ``squeal modal|cea|sweep|export --model FILE`` read the model file and run on
 that brake instead of the thesis's.  Values given on the command line
 (``--kc``, ``--ks``, ``--mu``, ``--band``) replace the file's; the thesis
-model's options (``--components``, ``--pad-refine``, ...) do not apply and
+model's options (``--form``, ``--pad-refine``, ...) do not apply and
 are refused.  A bad model file ends the command with one line on stderr and
 exit status 2 (:func:`squeal.cli.common.package_errors`).
 """

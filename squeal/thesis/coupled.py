@@ -15,7 +15,7 @@ The nodal contact stiffness is eq 3.3, :math:`k_i = (F_i / F_{TOT})\,K_c`,
 with the Appendix II nodal forces :math:`F_i` and :math:`F_{TOT} = 1734.9` N
 (deck line 4259).
 
-Two forms of the structure (option ``components``)
+Two forms of the structure (option ``form``, :mod:`squeal.thesis.forms`)
     ``'reduced'`` (the default, the book's primary model) and ``'full'`` (the
     physics check: the disc shells and the full brick pads, every FE DOF).
     ``'reduced'`` is the model *as run* (§7.2: "the reduced (substructured)
@@ -99,7 +99,7 @@ All quantities SI (N/m, Pa, kg/m^3); Hz only for band limits.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import InitVar, dataclass, field, replace
 from functools import lru_cache
 
 import numpy as np
@@ -115,6 +115,7 @@ from squeal.fe.refine import check_refine, map_face_quantity, refine_hex8
 from squeal.io import checks, deck
 from squeal.solve.modal import guyan
 from squeal.thesis.components import pad_mesh
+from squeal.thesis.forms import check_form, form_from_alias
 from squeal.thesis.pad_contact import ch5_force_distribution
 from squeal.thesis.slotted import SEGMENT_DEG, check_slots, slotted_disc_mesh
 
@@ -175,7 +176,6 @@ DISTRIBUTIONS = ("thesis", "uniform", "trailing", "ch5")
 COMPONENTS = ("disc", "inboard", "outboard")
 _SIDES = ("inboard", "outboard")
 _ABUTMENTS = ("both", "leading", "trailing", "none")
-_FORMS = ("full", "reduced")
 _MASTERS = ("deck", "all")
 _SUPPORT_MODES = ("total", "per_node")
 _PAD_NODES = ("primary", "literal", "mirror")
@@ -253,14 +253,16 @@ class CoupledOptions:
     disc_inplane: bool = False
     pad_nodes: str = "primary"
     abutment_nodes: str = "ear_end"
-    components: str = "reduced"         # primary: the as-run substructured model (§7.2)
+    form: str = None                    # 'reduced' (None): the as-run substructured model (§7.2)
     masters: str = "deck"
     disc_refine: int = 1                # q: q x the 60 segments and q x the 5 rings
     pad_refine: int = 1                 # p: each brick split p x p x p
     disc_points: str = None             # 'deck' (p = 1) / 'beneath' (needed for p > 1)
     allow_extreme: bool = False         # accept implausible values (squeal.io.checks.QUANTITIES)
+    components: InitVar[str] = None     # deprecated name of ``form`` (FutureWarning)
 
-    def __post_init__(self):
+    def __post_init__(self, components=None):
+        object.__setattr__(self, "form", form_from_alias(self.form, components, stacklevel=4))
         for name, key in _DECK_DEFAULTS.items():
             if getattr(self, name) is None:
                 object.__setattr__(self, name, float(_par()[key]))
@@ -274,7 +276,7 @@ class CoupledOptions:
 
     def structural_key(self):
         """The options that change K_s or M (not kc, mu, distribution, ftot)."""
-        return self.full_key() + (self.components, self.masters)
+        return self.full_key() + (self.form, self.masters)
 
     def validate(self):
         """Check every option; returns ``self``, raises naming the bad one.
@@ -322,13 +324,13 @@ class CoupledOptions:
         check_slots(self.slots, self.slot_depth_m, self.slot_rotation_deg)
 
     def _validate_form(self):
-        _choice("components", self.components, _FORMS)
+        check_form(self.form)
         _choice("masters", self.masters, _MASTERS)
-        if self.components == "full" and self.masters != "deck":
-            raise ValueError(f"masters={self.masters!r} needs components='reduced' "
+        if self.form == "full" and self.masters != "deck":
+            raise ValueError(f"masters={self.masters!r} needs form='reduced' "
                              "(the full model has no masters)")
-        if self.components == "reduced" and self.disc_inplane:
-            raise ValueError("disc_inplane=True needs components='full': the SUBDISC masters "
+        if self.form == "reduced" and self.disc_inplane:
+            raise ValueError("disc_inplane=True needs form='full': the SUBDISC masters "
                              "are UZ only, so the reduced disc has no in-plane DOFs")
 
 
@@ -783,7 +785,7 @@ def _reduce(st: _Structure, masters, extra) -> _Reduced:
 
 def _space(st: _Structure, o: CoupledOptions, active, cached=True):
     """The structure the model works in: the full one or its reduction (cached if ``cached``)."""
-    if o.components == "full":
+    if o.form == "full":
         return st
     extra = () if o.masters == "all" else tuple(
         np.setdiff1d(_required_masters(st, active), _deck_masters(st)).tolist())
@@ -870,14 +872,14 @@ class CoupledModel(BrakeModel):
 
     def __repr__(self):
         o = self.options
-        return (f"CoupledModel(components={o.components!r}, n_dof={self.n_dof}, "
+        return (f"CoupledModel(form={o.form!r}, n_dof={self.n_dof}, "
                 f"kc={o.kc / 1e6:g} MN/m, ks={o.ks / 1e6:g} MN/m, mu={o.mu:g}, distribution="
                 f"{o.distribution if isinstance(o.distribution, str) else 'custom'})")
 
     @property
     def reduction(self):
         """The Guyan reduction (None for the full model)."""
-        return None if self.options.components == "full" else self._st
+        return None if self.options.form == "full" else self._st
 
     @property
     def added_masters(self) -> pd.DataFrame:
@@ -886,6 +888,9 @@ class CoupledModel(BrakeModel):
 
     def with_(self, **changes) -> "CoupledModel":
         """A model with some options changed (the structure is shared when it can be)."""
+        if "components" in changes:
+            changes["form"] = form_from_alias(changes.get("form"), changes.pop("components"),
+                                              given=True)
         return CoupledModel(replace(self.options, **changes))
 
     def component_nodes(self) -> dict:
@@ -941,13 +946,13 @@ def coupled_model(kc=350e6, ks=24e6, mu=0.4, **options) -> CoupledModel:
     ValueError
         For NaN / inf, a negative stiffness, mu outside [0, 1), an unknown
         option or option value, ``disc_inplane=True`` with
-        ``components='reduced'``, or an implausible value (K_c below 1 MN/m,
+        ``form='reduced'``, or an implausible value (K_c below 1 MN/m,
         probably MN/m given as N/m; see :data:`squeal.io.checks.QUANTITIES`)
         unless ``allow_extreme=True``.
 
     Examples
     --------
-    >>> m = coupled_model(components="reduced")
+    >>> m = coupled_model(form="reduced")
     >>> m.n_dof
     794
     >>> s, V = m.complex_modes(2000.0, 11000.0)
@@ -958,4 +963,8 @@ def coupled_model(kc=350e6, ks=24e6, mu=0.4, **options) -> CoupledModel:
     for name, v in (("kc", kc), ("ks", ks), ("mu", mu)):
         if v is None:          # no default here (in CoupledOptions None means the deck's value)
             checks.real(name, v)
+    if "components" in options:
+        options["form"] = form_from_alias(options.get("form"), options.pop("components"), given=True)
+    if "form" in options:       # None is no default here either
+        check_form(options["form"])
     return CoupledModel(CoupledOptions(kc=kc, ks=ks, mu=mu, **options))

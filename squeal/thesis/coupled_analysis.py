@@ -18,7 +18,7 @@ r"""Sweeps and post-processing of the coupled pad–disc CEA (thesis Ch 7).
 * :func:`line_pressure_bar` -- K_c to line pressure (Ch 6 relation) for Fig 7.17.
 
 Every function works on both forms of :class:`squeal.thesis.coupled.CoupledModel`
-(``components='full'`` or ``'reduced'``): vectors are in the model's DOFs and
+(``form='full'`` or ``'reduced'``): vectors are in the model's DOFs and
 are mapped to the nodes by ``model.nodal_field`` (the Guyan expansion
 u = T u_m for the reduced model), DOFs are matched by ``model.dof_labels()``.
 

@@ -89,7 +89,7 @@ def test_pad_read_from_inp_reproduces_the_thesis_pad_modes(tmp_path):
 
 
 def test_own_brake_with_the_thesis_geometry_is_the_thesis_model(thesis_as_own):
-    th = coupled_model(kc=250e6, components="full", disc_points="beneath")
+    th = coupled_model(kc=250e6, form="full", disc_points="beneath")
     assert thesis_as_own.n_dof == th.n_dof
     s_own, _ = thesis_as_own.complex_modes(*BAND)
     s_th, _ = th.complex_modes(*BAND)
@@ -102,7 +102,7 @@ def test_own_brake_with_the_thesis_geometry_is_the_thesis_model(thesis_as_own):
 
 def test_thesis_model_with_sliding_friction_is_the_tangential_reading(thesis_as_own):
     own = thesis_as_own.with_(friction_direction="sliding")
-    th = coupled_model(kc=250e6, components="full", disc_points="beneath",
+    th = coupled_model(kc=250e6, form="full", disc_points="beneath",
                        pad_friction_frame="tangential")
     s_own, _ = own.complex_modes(2000.0, 11000.0)
     s_th, _ = th.complex_modes(2000.0, 11000.0)

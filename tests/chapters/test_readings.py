@@ -37,8 +37,8 @@ def test_decided_after_effect_is_labelled():
 
 
 def test_failing_variant_is_reported_not_dropped():
-    m = rd.reading_metrics({"components": "nonsense"})
-    assert "components" in m["error"]
+    m = rd.reading_metrics({"form": "nonsense"})
+    assert "form" in m["error"]
     row = rd._row("bad", "variant", m, {4: 1.0})
     assert row["error"] and row["reading"] == "bad"
 

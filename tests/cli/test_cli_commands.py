@@ -71,9 +71,9 @@ def test_cea_baseline_equals_api(run, method):
 
 
 def test_cea_point_and_options_equal_api(run):
-    t = csv(run("cea", "--kc", 150, "--ks", 240, "--mu", 0.3, "--components", "full",
+    t = csv(run("cea", "--kc", 150, "--ks", 240, "--mu", 0.3, "--form", "full",
                 "--band", "4000:10000", "--abutments", "leading"))
-    m = coupled_model(kc=150e6, ks=240e6, mu=0.3, components="full", abutments="leading")
+    m = coupled_model(kc=150e6, ks=240e6, mu=0.3, form="full", abutments="leading")
     s, _ = m.complex_modes(4000.0, 10000.0)
     assert np.allclose(t["f_hz"], s.imag / TWO_PI, rtol=1e-9)
     assert np.allclose(t["sigma_per_s"], s.real, rtol=1e-8, atol=1e-6)
@@ -223,7 +223,7 @@ def test_export_vtu_with_modes(run, tmp_path):
 def test_export_coupled_vtu_and_inp(run, tmp_path):
     run("export", "coupled", "-o", tmp_path / "c.vtu")
     m = meshio.read(tmp_path / "c.vtu")
-    assert m.points.shape[0] == coupled_model(components="full").mesh.n_nodes
+    assert m.points.shape[0] == coupled_model(form="full").mesh.n_nodes
     run("export", "coupled", "-o", tmp_path / "c.inp")
     text = (tmp_path / "c.inp").read_text()
     assert "*BOUNDARY" in text and "SPRING1" in text and "*TRANSFORM" in text

@@ -42,7 +42,7 @@ def test_block_lanczos_gives_up_when_capped():
 
 @pytest.fixture(scope="module")
 def model():
-    return coupled_model(kc=250e6, components="full", disc_refine=2, pad_refine=2)
+    return coupled_model(kc=250e6, form="full", disc_refine=2, pad_refine=2)
 
 
 def test_basis_with_block_lanczos_equals_arpack_basis(model, monkeypatch):

@@ -57,7 +57,7 @@ def test_static_vectors_blockwise_equal_dense_solve():
 
 def test_component_basis_equals_separate_solves():
     """One factorisation per component (count, Lanczos, static) = modes and static solved apart."""
-    m = coupled_model(components="full")
+    m = coupled_model(form="full")
     active = m.pairs["force_n"].to_numpy() > 0
     L = interface_loads(m.n_dof, pairs=m.interface_dofs[active])
     comps = list(m.component_dofs().values())
@@ -81,7 +81,7 @@ def test_component_basis_equals_separate_solves():
 
 
 def test_component_basis_validates():
-    m = coupled_model(components="reduced")
+    m = coupled_model(form="reduced")
     L = interface_loads(m.n_dof, pairs=m.interface_dofs)
     with pytest.raises(ValueError, match="interface"):
         component_basis(m.K_struct, m.M, CUT, L, interface="modal")
@@ -94,7 +94,7 @@ def test_component_basis_validates():
 @pytest.fixture(scope="module")
 def refined():
     """Disc x2 and pads x2 (13 302 DOF, 370 pairs): a moderately refined model."""
-    m = coupled_model(kc=KC, components="full", disc_refine=2, pad_refine=2)
+    m = coupled_model(kc=KC, form="full", disc_refine=2, pad_refine=2)
     s_dir, _ = m.complex_modes(*BAND, vectors=False)
     return m, s_dir
 

@@ -194,7 +194,7 @@ def test_basis_is_shared_across_kc_and_mu(model):
 def test_disc_side_friction_cannot_change_eigenvalues():
     # with the disc's in-plane DOFs kept, the disc-side friction (disc UY rows) only
     # loads the membrane block, which feeds nothing back: block-triangular system
-    m = coupled_model(disc_inplane=True, components="full")
+    m = coupled_model(disc_inplane=True, form="full")
     assert np.all(m.interface_dofs[:, 0] >= 0)
     K_with = m.K
     d = m.interface_dofs.copy()
@@ -208,7 +208,7 @@ def test_disc_side_friction_cannot_change_eigenvalues():
     assert s1.size == s2.size
     np.testing.assert_allclose(s1, s2, rtol=0, atol=1e-7 * np.abs(s1).max())
     # and the membrane-free literal model has the same eigenvalues minus the membrane modes
-    s0, _ = coupled_model(components="full").complex_modes(vectors=False)
+    s0, _ = coupled_model(form="full").complex_modes(vectors=False)
     i, j = match_modes(s0, s1)
     np.testing.assert_allclose(s1[j], s0[i], rtol=1e-7)
     assert s1.size - s0.size == 3      # in-plane disc modes at 7.8 kHz and 9.6 kHz (doublet)

@@ -1,4 +1,4 @@
-"""Verification of the substructured ("as run") coupled model, ``components='reduced'`` (§7.2).
+"""Verification of the substructured ("as run") coupled model, ``form='reduced'`` (§7.2).
 
 The reduced model couples Guyan superelements of the disc and the two pads
 (thesis §4.2.2, eqs 4.5-4.11) on the decks' master DOFs.  Checks:
@@ -29,12 +29,12 @@ TWO_PI = 2 * np.pi
 
 @pytest.fixture(scope="module")
 def red():
-    return coupled_model(components="reduced")
+    return coupled_model(form="reduced")
 
 
 @pytest.fixture(scope="module")
 def full():
-    return coupled_model(components="full")
+    return coupled_model(form="full")
 
 
 def _amax(A):
@@ -49,7 +49,7 @@ def test_masters_per_component(red):
     node, dof = red.dof_labels()
     assert set(dof[node >= 20000]) == {"uz"}
     assert red.added_masters.empty                  # 'thesis' forces: node 4824 carries 0 N
-    assert red.reduction is not None and coupled_model(components="full").reduction is None
+    assert red.reduction is not None and coupled_model(form="full").reduction is None
 
 
 def test_superelements_are_the_guyan_projection(red, full):
@@ -70,8 +70,8 @@ def test_superelements_are_the_guyan_projection(red, full):
 def test_springs_sit_on_masters():
     # support springs (inside SUBPAD1/2) and abutments act on master DOFs, so reducing with or
     # without them gives the same T and M, and K_hat differs by the springs on the diagonal
-    a = coupled_model(components="reduced")
-    b = coupled_model(components="reduced", ks=0.0, abutment_stiffness=0.0)
+    a = coupled_model(form="reduced")
+    b = coupled_model(form="reduced", ks=0.0, abutment_stiffness=0.0)
     assert _amax(a.reduction.T - b.reduction.T) <= 1e-12
     assert _amax(a.M - b.M) == 0.0
     D = (a.K_struct - b.K_struct).tocoo()
@@ -82,13 +82,13 @@ def test_springs_sit_on_masters():
 
 
 def test_reduction_is_cached(red):
-    assert coupled_model(components="reduced", kc=100e6, mu=0.2).reduction is red.reduction
-    assert coupled_model(components="reduced", ks=240e6).reduction is not red.reduction
+    assert coupled_model(form="reduced", kc=100e6, mu=0.2).reduction is red.reduction
+    assert coupled_model(form="reduced", ks=240e6).reduction is not red.reduction
 
 
 def test_loaded_slave_dofs_become_masters(red):
     # 'uniform' loads node 4824 (14824), whose UY/UZ the deck does not make masters
-    u = coupled_model(components="reduced", distribution="uniform")
+    u = coupled_model(form="reduced", distribution="uniform")
     added = u.added_masters
     assert sorted(zip(added["node"], added["dof"])) == [(4824, "uy"), (4824, "uz"),
                                                         (14824, "uy"), (14824, "uz")]
@@ -108,7 +108,7 @@ def test_a_mu_zero_gives_no_instability(red):
     assert np.max(np.abs(s.real) / np.abs(s)) < 1e-9
     sp_, _ = red.complex_modes(mu=0.0, method="projected", **BAND)
     assert np.max(np.abs(sp_.real) / np.abs(sp_)) < 1e-9
-    sw = ca.sweep_kc([100e6, 300e6, 600e6], mu=0.0, components="reduced")
+    sw = ca.sweep_kc([100e6, 300e6, 600e6], mu=0.0, form="reduced")
     assert not sw.table["unstable"].any()
 
 
@@ -121,7 +121,7 @@ def test_b_uncoupled_modes_are_the_component_guyan_modes():
              if b.kind == "spring_ground"][0]
         assert k.size == n and np.allclose(k, 24e6 / 20)
     m = coupled_model(kc=0.0, ks=24e6, support_mode="per_node", abutments="none",
-                      components="reduced")
+                      form="reduced")
     s, _ = m.complex_modes(1000.0, 14000.0, mu=0.0)
     f = np.sort(s.imag / TWO_PI)
     disc = disc_model()
@@ -136,7 +136,7 @@ def test_b_uncoupled_modes_are_the_component_guyan_modes():
 
 # ------------------------------------------------------------------ (c) all masters
 def test_c_all_masters_is_the_full_model(full):
-    m = coupled_model(components="reduced", masters="all")
+    m = coupled_model(form="reduced", masters="all")
     assert m.n_dof == full.n_dof and m.added_masters.empty
     s, _ = m.complex_modes(vectors=False, **BAND)
     sf, _ = full.complex_modes(vectors=False, **BAND)
@@ -180,14 +180,14 @@ def test_e_projected_matches_direct_over_the_sweep(red):
 
 # ------------------------------------------------------------------ (f) errors
 def test_f_bad_options_raise():
-    for kw, word in [(dict(components="partial"), "components"),
-                     (dict(components="reduced", masters="some"), "masters"),
-                     (dict(components="full", masters="all"), "masters"),
-                     (dict(components="reduced", disc_inplane=True), "disc_inplane")]:
+    for kw, word in [(dict(form="partial"), "form"),
+                     (dict(form="reduced", masters="some"), "masters"),
+                     (dict(form="full", masters="all"), "masters"),
+                     (dict(form="reduced", disc_inplane=True), "disc_inplane")]:
         with pytest.raises(ValueError, match=word):
             coupled_model(**kw)
-    with pytest.raises(TypeError, match="components"):     # not a string: a TypeError
-        coupled_model(components=None)
+    with pytest.raises(TypeError, match="form"):           # not a string: a TypeError
+        coupled_model(form=None)
 
 
 def test_f_slave_dofs_and_bad_vectors_raise(red):
@@ -220,8 +220,8 @@ def test_expansion_and_post_processing_on_reduced_vectors(red, full):
 
 
 def test_parametric_case_runs_on_the_reduced_model():
-    res = pm.run_case(pm.Case.make("red_slots", components="reduced", slots=6,
+    res = pm.run_case(pm.Case.make("red_slots", form="reduced", slots=6,
                                    values=(100e6, 300e6, 500e6)))
     assert len(res.table) > 0
-    f, order, Phi = pm.free_disc_modes(coupled_model(components="reduced", slots=6))
+    f, order, Phi = pm.free_disc_modes(coupled_model(form="reduced", slots=6))
     assert Phi.shape[0] == 794 and np.all(np.diff(f) >= 0) and (order == 6).sum() >= 2

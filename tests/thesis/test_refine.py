@@ -35,12 +35,12 @@ def test_refine_one_is_the_thesis_mesh_exactly():
 # ----------------------------------------------------------------------------- totals
 @pytest.fixture(scope="module")
 def refined():
-    return coupled_model(components="full", disc_refine=2, pad_refine=2)
+    return coupled_model(form="full", disc_refine=2, pad_refine=2)
 
 
 @pytest.mark.parametrize("distribution", ["thesis", "uniform", "trailing"])
 def test_total_force_and_contact_stiffness_are_kept(distribution):
-    m = coupled_model(components="full", disc_refine=2, pad_refine=2, distribution=distribution)
+    m = coupled_model(form="full", disc_refine=2, pad_refine=2, distribution=distribution)
     for side in SIDES:
         p = m.pairs[m.pairs["side"] == side]
         F0 = interface_forces(side, distribution)
@@ -67,7 +67,7 @@ def test_uniform_pressure_stays_uniform():
 def test_total_support_and_abutment_stiffness_are_kept(mode):
     ks = 24e6
     for kw in (dict(), dict(pad_refine=2)):
-        m = coupled_model(components="full", support_mode=mode, ks=ks, **kw)
+        m = coupled_model(form="full", support_mode=mode, ks=ks, **kw)
         for side, n_deck in (("inboard", 20), ("outboard", 30)):
             sup = [b for b in m.mesh.blocks if b.name == f"support_{side}"][0]
             want = ks if mode == "total" else ks * n_deck / 20
@@ -117,7 +117,7 @@ def test_refined_structure_is_symmetric_and_disc_points_interpolate(refined):
 
 
 def test_reduced_refined_model_masters():
-    m = coupled_model(disc_refine=2, components="reduced")
+    m = coupled_model(disc_refine=2, form="reduced")
     node, dof = m.dof_labels()
     disc = node >= 20000
     r = np.hypot(*m.mesh.coords_of(node[disc])[:, :2].T)
@@ -126,8 +126,8 @@ def test_reduced_refined_model_masters():
     n_sta = 5 * 2 + 1
     assert disc.sum() == 120 * (n_sta - 2)              # every node from 78.5 mm outwards
     # masters='all' makes the reduced model the full one
-    a = coupled_model(disc_refine=2, components="reduced", masters="all")
-    f = coupled_model(disc_refine=2, components="full")
+    a = coupled_model(disc_refine=2, form="reduced", masters="all")
+    f = coupled_model(disc_refine=2, form="full")
     sa, _ = a.complex_modes(2000, 6000)
     sf, _ = f.complex_modes(2000, 6000)
     np.testing.assert_allclose(np.sort(sa.imag), np.sort(sf.imag), rtol=1e-9)
@@ -162,7 +162,7 @@ def test_bad_refinement_is_refused(kw, match):
 
 @pytest.mark.parametrize("rot", [0.0, 12.0])
 def test_deck_pairs_keep_their_disc_points_on_a_refined_rotated_slotted_disc(rot):
-    kw = dict(components="full", slots=4, slot_rotation_deg=rot)
+    kw = dict(form="full", slots=4, slot_rotation_deg=rot)
     a, b = coupled_model(**kw), coupled_model(disc_refine=2, **kw)
     xa = a.mesh.coords_of(a.pairs["disc_node"].to_numpy())
     xb = b.mesh.coords_of(b.pairs["disc_node"].to_numpy())

@@ -12,7 +12,7 @@ Baseline
     The settled readings, i.e. the current defaults of ``coupled_model``
     (node 838 at 57 deg, ``support_mode='total'``, abutments ``'ear_end'``,
     ``distribution='thesis'``, mu = 0.4), with two choices the refinement
-    forces: the **full** FE model (``components='full'``: on a refined mesh a
+    forces: the **full** FE model (``form='full'``: on a refined mesh a
     Guyan reduction is a second approximation whose masters grow with the
     mesh) and ``disc_points='beneath'`` (each friction-face node coupled to
     the disc point beneath it, bilinear interpolation of the disc shell; the
@@ -148,7 +148,7 @@ def level_model(level, ks_mn=24.0, **options):
     """The coupled model of one refinement level ``(disc_refine, pad_refine)`` on the study's baseline."""
     ks = float(ks_mn) * 1e6
     q, p = level
-    kw = dict(components="full", disc_points="beneath", disc_refine=q, pad_refine=p, ks=ks)
+    kw = dict(form="full", disc_points="beneath", disc_refine=q, pad_refine=p, ks=ks)
     kw.update(options)
     return coupled_model(**kw)
 
@@ -212,8 +212,8 @@ def families_of(m, sw, level, ks_mn=24.0, seconds=float("nan")) -> pd.DataFrame:
 
 #: The models before the ladder, through which the Ch 7 letters are carried to level 0:
 #: the as-run model of Ch 7 (reduced, deck pairs), then the full model with deck pairs.
-CHAIN = (("as run (reduced, deck pairs)", dict(components="reduced", disc_points="deck")),
-         ("full, deck pairs", dict(components="full", disc_points="deck")))
+CHAIN = (("as run (reduced, deck pairs)", dict(form="reduced", disc_points="deck")),
+         ("full, deck pairs", dict(form="full", disc_points="deck")))
 #: The thesis's mode letters (family names that are letters).
 THESIS_LETTERS = tuple("ABCDEFG")
 #: Decision margin of following a family from one model to the next (cost units).
@@ -369,7 +369,7 @@ def summarise(per_level, levels, chain=()) -> pd.DataFrame:
         rows.append(row)
     table = pd.DataFrame(rows)
     table.attrs["levels"] = [tuple(lv) for lv in levels]
-    table.attrs["baseline"] = ("settled readings (coupled_model defaults), components='full', "
+    table.attrs["baseline"] = ("settled readings (coupled_model defaults), form='full', "
                                "disc_points='beneath' at every level")
     return table
 

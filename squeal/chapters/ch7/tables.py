@@ -46,6 +46,7 @@ from squeal.chapters.beyond import convergence
 from squeal.thesis import coupled_analysis as ca
 from squeal.thesis import letters
 from squeal.thesis.components import disc_model
+from squeal.thesis.forms import DEFAULT_FORM, check_form, form_from_alias
 from squeal.validation import claims
 from squeal.validation.published import published, published_value
 from squeal.validation.table import NO_COUNTERPART, ComparisonTable, Row, compare, row
@@ -96,12 +97,11 @@ _pv = partial(published_value, 7)
 # ----------------------------------------------------------------------------- sweeps
 #: The coupled-model form the tables use (``'reduced'``: the as-run superelements, primary;
 #: ``'full'``: every FE DOF, the physics check).  Set only through :func:`model_form`.
-_FORM = {"components": "reduced"}
-_FORMS = ("reduced", "full")
+_FORM = {"form": DEFAULT_FORM}
 
 
 @contextmanager
-def model_form(components: str):
+def model_form(form: str):
     """Compute the tables of this module on the ``'reduced'`` or the ``'full'`` coupled model.
 
     The sweeps are cached per form, so switching back costs nothing::
@@ -109,25 +109,24 @@ def model_form(components: str):
         with model_form("full"):
             t = table_7_1()
     """
-    if components not in _FORMS:
-        raise ValueError(f"components must be one of {_FORMS}, got {components!r}")
-    old = _FORM["components"]
-    _FORM["components"] = components
+    check_form(form)
+    old = _FORM["form"]
+    _FORM["form"] = form
     try:
-        yield components
+        yield form
     finally:
-        _FORM["components"] = old
+        _FORM["form"] = old
 
 
 def current_form() -> str:
     """The form the tables are computed on now (:func:`model_form`)."""
-    return _FORM["components"]
+    return _FORM["form"]
 
 
 @lru_cache(maxsize=16)
-def _sweep(ks_mn, kc_mn, components) -> ca.CoupledSweep:
+def _sweep(ks_mn, kc_mn, form) -> ca.CoupledSweep:
     kc = ca.THESIS_KC_N_PER_M if kc_mn is None else np.asarray(kc_mn, float) * 1e6
-    return ca.sweep_kc(kc, ks=ks_mn * 1e6, components=components)
+    return ca.sweep_kc(kc, ks=ks_mn * 1e6, form=form)
 
 
 def thesis_sweep(ks_mn: float = 24.0, kc_mn: tuple | None = None) -> ca.CoupledSweep:
@@ -140,8 +139,8 @@ def thesis_sweep(ks_mn: float = 24.0, kc_mn: tuple | None = None) -> ca.CoupledS
 
 
 @lru_cache(maxsize=16)
-def _episodes(ks_mn, kc_mn, components) -> pd.DataFrame:
-    ep = ca.unstable_episodes(_sweep(ks_mn, kc_mn, components))
+def _episodes(ks_mn, kc_mn, form) -> pd.DataFrame:
+    ep = ca.unstable_episodes(_sweep(ks_mn, kc_mn, form))
     for c in ("p_first", "p_last", "p_at_max"):
         ep[c] = ep[c] / 1e6
     return ep.rename(columns={"p_first": "kc_first", "p_last": "kc_last", "p_at_max": "kc_at_max"})
@@ -185,8 +184,8 @@ def match_flags(ks_mn: float = 24.0, kc_mn: tuple | None = None) -> dict:
 
 
 @lru_cache(maxsize=16)
-def _matches(ks_mn, kc_mn, components) -> dict:
-    ep = _episodes(ks_mn, kc_mn, components)
+def _matches(ks_mn, kc_mn, form) -> dict:
+    ep = _episodes(ks_mn, kc_mn, form)
     return {m: (None if j is None else ep.iloc[j]) for m, j in label_episodes(ep, ks_mn).items()}
 
 
@@ -469,11 +468,11 @@ def support_trend() -> str:
 
 
 #: The models on which §9.1 (v) is stated: (label, coupled-model options).
-SUPPORT_MODELS = (("as run (reduced, deck pairs)", dict(components="reduced", disc_points="deck")),
-                  ("reduced, disc points beneath", dict(components="reduced", disc_points="beneath")),
-                  ("full, deck pairs", dict(components="full", disc_points="deck")),
-                  ("full, disc points beneath", dict(components="full", disc_points="beneath")),
-                  ("as run, node 838 at its printed 60 deg", dict(components="reduced", disc_points="deck",
+SUPPORT_MODELS = (("as run (reduced, deck pairs)", dict(form="reduced", disc_points="deck")),
+                  ("reduced, disc points beneath", dict(form="reduced", disc_points="beneath")),
+                  ("full, deck pairs", dict(form="full", disc_points="deck")),
+                  ("full, disc points beneath", dict(form="full", disc_points="beneath")),
+                  ("as run, node 838 at its printed 60 deg", dict(form="reduced", disc_points="deck",
                                                                  pad_nodes="literal")))
 
 
@@ -766,16 +765,26 @@ def setup_table() -> ComparisonTable:
     return compare("Sec 7.2-7.3.1: set-up numbers", rows)
 
 
-def all_tables(components: str = "reduced") -> dict[str, ComparisonTable]:
-    """Every Chapter 7 comparison table, by name, on the ``components`` form of the model.
+def all_tables(form: str = None, *, components: str = None) -> dict[str, ComparisonTable]:
+    """Every Chapter 7 comparison table, by name, on the ``form`` of the model.
 
-    ``'reduced'`` (the as-run model, primary) titles the tables as they are;
-    ``'full'`` adds "(full model)" to each title.
+    Parameters
+    ----------
+    form : {'reduced', 'full'}
+        ``'reduced'`` (the as-run model, primary, the default) titles the tables
+        as they are; ``'full'`` adds "(full model)" to each title.
+    components : str, optional
+        Deprecated name of ``form`` (FutureWarning).
+
+    Returns
+    -------
+    dict of str to ComparisonTable
     """
-    with model_form(components):
+    form = form_from_alias(form, components)
+    with model_form(form):
         out = {"setup": setup_table(), "splane": splane_table(), "table_7_1": table_7_1(),
                "support": support_table(), "shapes": shapes_table(), "phase": phase_table()}
-    if components == "full":
+    if form == "full":
         for t in out.values():
             t.title += " (full model)"
     return out

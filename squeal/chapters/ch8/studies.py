@@ -68,6 +68,7 @@ from squeal.thesis import coupled_analysis as ca
 from squeal.thesis import letters
 from squeal.thesis.components import DiscModel
 from squeal.thesis.coupled import CoupledOptions, coupled_model
+from squeal.thesis.forms import form_from_alias
 from squeal.thesis.slotted import slotted_disc_model
 
 __all__ = [
@@ -441,9 +442,12 @@ def study_cases(which=None, **common) -> list:
     ``which``: iterable of study names among ``'baseline', 'mu', 'abutment',
     'distribution', 'rigid_pads', 'material', 'rotation'`` (default all).
     ``**common``: options of :func:`squeal.thesis.coupled.coupled_model` added to
-    every case, e.g. ``components='full'`` to run every study on the full
-    model (the physics check beside the as-run reduced model).
+    every case, e.g. ``form='full'`` to run every study on the full
+    model (the physics check beside the as-run reduced model); ``components=``
+    is the deprecated name of ``form=`` (FutureWarning).
     """
+    if "components" in common:
+        common["form"] = form_from_alias(common.get("form"), common.pop("components"), given=True)
     studies = _studies(common)
     which = list(studies) if which is None else list(which)
     bad = sorted(set(which) - set(studies))

@@ -730,7 +730,7 @@ def all_tables(res=None) -> dict[str, ComparisonTable]:
 
 def results_form(res) -> str:
     """Coupled-model form (``'reduced'`` or ``'full'``) the case results were computed on."""
-    forms = {dict(r.case.options).get("components", CoupledOptions().components)
+    forms = {dict(r.case.options).get("form", CoupledOptions().form)
              for r in res.values()}
     if len(forms) != 1:
         raise ValueError(f"case results mix model forms {sorted(forms)}")

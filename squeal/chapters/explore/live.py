@@ -40,6 +40,7 @@ from squeal.solve.sweeps import sweep
 from squeal.solve.threads import dense_blas_limit
 from squeal.thesis import coupled_analysis as ca
 from squeal.thesis.coupled import DISTRIBUTIONS, coupled_model
+from squeal.thesis.forms import DEFAULT_FORM, check_form
 
 __all__ = ["Structure", "LiveModel", "KC_LOCUS_N_PER_M", "MU_LOCUS", "SOLVE_BAND_HZ",
            "BASIS_FMAX_HZ", "energy_shares"]
@@ -68,8 +69,8 @@ class Structure:
         Factor on the friction-material modulus of both pads (1 = the deck's 8 GPa).
     distribution : str
         Contact-stiffness distribution (``'thesis'``, ``'uniform'``, ``'trailing'``, ``'ch5'``).
-    components : str
-        ``'reduced'`` (the as-run Guyan superelements) or ``'full'``.
+    form : str
+        ``'reduced'`` (the as-run Guyan superelements) or ``'full'`` (:mod:`squeal.thesis.forms`).
     pad_friction_frame : str
         ``'literal'`` (friction along the deck's global Y) or ``'tangential'``.
     """
@@ -77,7 +78,7 @@ class Structure:
     ks: float = 24e6
     pad_modulus: float = 1.0
     distribution: str = "thesis"
-    components: str = "reduced"
+    form: str = DEFAULT_FORM
     pad_friction_frame: str = "literal"
 
     def checked(self) -> "Structure":
@@ -86,7 +87,7 @@ class Structure:
         checks.real("pad_modulus (friction-material modulus factor)", self.pad_modulus, 0.0,
                     lo_open=True)
         checks.choice("distribution", self.distribution, DISTRIBUTIONS)
-        checks.choice("components", self.components, ("reduced", "full"))
+        check_form(self.form)
         checks.choice("pad_friction_frame", self.pad_friction_frame, ("literal", "tangential"))
         return self
 

@@ -46,12 +46,13 @@ from squeal.solve.cea import instability_threshold
 from squeal.thesis import coupled_analysis as ca
 from squeal.thesis import letters as thesis_letters
 from squeal.thesis.coupled import DISTRIBUTIONS
+from squeal.thesis.forms import form_from_alias
 
 __all__ = ["Explorer", "explore", "DEFAULTS"]
 
 #: Starting values of the controls (the Ch 7 baseline at K_c = 300 MN/m).
 DEFAULTS = dict(mu=0.4, kc_mn=300.0, ks_mn=24.0, pad_modulus=1.0, distribution="thesis",
-                components="reduced", friction="literal", locus="kc")
+                form="reduced", friction="literal", locus="kc")
 _TWO_PI = 2 * np.pi
 _CACHE = 8          # structures and loci kept
 _DPI = 80
@@ -71,7 +72,7 @@ class Explorer(W.VBox):
     ----------
     controls : dict
         The input widgets by name: ``mu``, ``kc``, ``ks``, ``pad_modulus``,
-        ``distribution``, ``components``, ``friction``, ``locus``, ``mode``.
+        ``distribution``, ``form``, ``friction``, ``locus``, ``mode``.
     status : ipywidgets.HTML
         What is computed now (the busy indicator) and the last update's time.
     live : LiveModel
@@ -103,9 +104,9 @@ class Explorer(W.VBox):
                                          readout_format=".1f", description="pad modulus ×", **st),
             "distribution": W.Dropdown(options=list(DISTRIBUTIONS), value=v["distribution"],
                                        description="distribution", style=st["style"]),
-            "components": W.ToggleButtons(options=[("as run (reduced)", "reduced"),
+            "form": W.ToggleButtons(options=[("as run (reduced)", "reduced"),
                                                    ("full FE", "full")],
-                                          value=v["components"], description="model form",
+                                          value=v["form"], description="model form",
                                           style=st["style"]),
             "friction": W.ToggleButtons(options=[("global Y (deck)", "literal"),
                                                  ("tangential", "tangential")],
@@ -128,14 +129,14 @@ class Explorer(W.VBox):
         self._mode_fig = Figure(figsize=(10.5, 3.2), layout="none")
         self._ax = None
         left = W.VBox([c["mu"], c["kc"], c["ks"], c["pad_modulus"], c["distribution"]])
-        right = W.VBox([c["components"], c["friction"], c["locus"], c["mode"]])
+        right = W.VBox([c["form"], c["friction"], c["locus"], c["mode"]])
         super().__init__([W.HBox([left, right]), self.status, self.figure, self.mode_text,
                           self.mode_figure])
         self.add_class("sq-explorer")
         self.figure.add_class("sq-explorer-figure")
         self.status.add_class("sq-explorer-status")
         self._update("start")
-        for name in ("mu", "kc", "ks", "pad_modulus", "distribution", "components", "friction",
+        for name in ("mu", "kc", "ks", "pad_modulus", "distribution", "form", "friction",
                      "locus", "mode"):
             c[name].observe(self._on_change(name), names="value")
 
@@ -155,7 +156,7 @@ class Explorer(W.VBox):
         c = self.controls
         return Structure(ks=float(np.round(c["ks"].value, 6)) * 1e6,
                          pad_modulus=float(np.round(c["pad_modulus"].value, 6)),
-                         distribution=c["distribution"].value, components=c["components"].value,
+                         distribution=c["distribution"].value, form=c["form"].value,
                          pad_friction_frame=c["friction"].value)
 
     def _busy(self, text):
@@ -171,7 +172,7 @@ class Explorer(W.VBox):
         key = self.structure()
         if key not in self._lives:
             self._busy(f"rebuilding the model and its projection basis (K_s = {key.ks / 1e6:.3g} MN/m, "
-                       f"pad modulus × {key.pad_modulus:g}, {key.distribution}, {key.components}, "
+                       f"pad modulus × {key.pad_modulus:g}, {key.distribution}, {key.form}, "
                        f"{key.pad_friction_frame}) ...")
             try:
                 self._lives[key] = LiveModel(key)
@@ -205,7 +206,7 @@ class Explorer(W.VBox):
         st = live.structure
         ks_mn = round(st.ks / 1e6, 6)
         if (sw.param != "kc" or ks_mn not in thesis_letters.MODES_AT or st.pad_modulus != 1.0
-                or st.components != "reduced"):
+                or st.form != "reduced"):
             return {}
         return ch7_tables.letters_on(sw, ks_mn)
 
@@ -415,7 +416,7 @@ def explore(**values) -> Explorer:
     ----------
     **values
         Starting values of the controls (default :data:`DEFAULTS`): ``mu``,
-        ``kc_mn``, ``ks_mn``, ``pad_modulus``, ``distribution``, ``components``
+        ``kc_mn``, ``ks_mn``, ``pad_modulus``, ``distribution``, ``form``
         (``'reduced'`` / ``'full'``), ``friction`` (``'literal'`` / ``'tangential'``),
         ``locus`` (``'kc'`` / ``'mu'``).
 
@@ -430,6 +431,8 @@ def explore(**values) -> Explorer:
     >>> round(ex.kc / 1e6)
     200
     """
+    if "components" in values:          # the deprecated name of ``form``
+        values["form"] = form_from_alias(values.get("form"), values.pop("components"), given=True)
     bad = sorted(set(values) - set(DEFAULTS))
     if bad:
         raise ValueError(f"unknown control(s) {bad}; valid: {sorted(DEFAULTS)}")
