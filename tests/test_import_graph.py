@@ -162,10 +162,8 @@ SOURCE_DIRS = ("squeal", "book/src", "benchmarks", "tests", "tools")
 ALLOWED_PRIVATE = {
     "benchmarks/bench_coupled.py": ("squeal.thesis.coupled._reduction", "squeal.thesis.coupled._structure"),
     "benchmarks/bench_refine.py": ("squeal.thesis.coupled._structure",),
-    "benchmarks/bench_scale.py": ("squeal.thesis.coupled._disc_part", "squeal.thesis.coupled._pair_table", "squeal.thesis.coupled._reduction", "squeal.thesis.coupled._structure"),
     "squeal/chapters/ch5/plots.py": ("squeal.thesis.pad_contact._ear_nodes", "squeal.thesis.pad_contact._load_nodes"),
     "squeal/chapters/ch5/tables.py": ("squeal.thesis.pad_contact._load_nodes",),
-    "squeal/chapters/ch8/studies.py": ("squeal.thesis.coupled._disc_part",),
     "squeal/fe/refine.py": ("squeal.fe.elements._quad",),
     "squeal/solve/cea.py": ("squeal.solve.modal._check_square", "squeal.solve.modal._dense", "squeal.solve.projection._modal_loads", "squeal.solve.projection._normal_modes", "squeal.solve.projection._sym_check"),
     "squeal/solve/damping.py": ("squeal.solve.modal._check_square", "squeal.solve.modal._dense"),
@@ -176,7 +174,6 @@ ALLOWED_PRIVATE = {
     "squeal/thesis/pad_contact_variants.py": ("squeal.thesis.pad_contact._check_common", "squeal.thesis.pad_contact._pad_system", "squeal.thesis.pad_contact._solve"),
     "squeal/validation/table.py": ("squeal.validation.tolerances._is_missing",),
     "tests/brake/test_build.py": ("squeal.thesis.pad_contact._ear_nodes", "squeal.thesis.pad_contact._load_nodes"),
-    "tests/chapters/ch8/test_ch8_studies.py": ("squeal.thesis.coupled._disc_part", "squeal.thesis.coupled._reduction", "squeal.thesis.coupled._structure"),
     "tests/io/test_manifest.py": ("squeal.io.data._checked", "squeal.io.data._modified", "squeal.io.data._parse", "squeal.io.data._read", "squeal.io.data._state"),
     "tests/solve/test_block_lanczos.py": ("squeal.solve.modal._Shift", "squeal.solve.modal._block_lanczos", "squeal.solve.modal._scale"),
     "tests/solve/test_lcp.py": ("squeal.solve.lcp._active_set",),

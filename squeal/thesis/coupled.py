@@ -15,7 +15,7 @@ The nodal contact stiffness is eq 3.3, :math:`k_i = (F_i / F_{TOT})\,K_c`,
 with the Appendix II nodal forces :math:`F_i` and :math:`F_{TOT} = 1734.9` N
 (deck line 4259).
 
-Two forms of the structure (option ``components``)
+Two forms of the structure (option ``form``, :mod:`squeal.thesis.forms`)
     ``'reduced'`` (the default, the book's primary model) and ``'full'`` (the
     physics check: the disc shells and the full brick pads, every FE DOF).
     ``'reduced'`` is the model *as run* (§7.2: "the reduced (substructured)
@@ -99,7 +99,7 @@ All quantities SI (N/m, Pa, kg/m^3); Hz only for band limits.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import InitVar, dataclass, field, replace
 from functools import lru_cache
 
 import numpy as np
@@ -114,8 +114,10 @@ from squeal.fe.mesh import Mesh
 from squeal.fe.refine import check_refine, map_face_quantity, refine_hex8
 from squeal.io import checks, deck
 from squeal.solve.modal import guyan
-from squeal.thesis.components import disc_thickness_m, pad_mesh, refined_disc_mesh
+from squeal.thesis.components import pad_mesh
+from squeal.thesis.forms import check_form, form_from_alias
 from squeal.thesis.pad_contact import ch5_force_distribution
+from squeal.thesis.slotted import SEGMENT_DEG, check_slots, slotted_disc_mesh
 
 __all__ = [
     "ftot_n",
@@ -127,6 +129,8 @@ __all__ = [
     "coupled_model",
     "interface_forces",
     "rigid_pad_factor",
+    "build_structure",
+    "clear_caches",
     "ABUTMENT_NODES",
 ]
 
@@ -136,6 +140,19 @@ __all__ = [
 def _par():
     """The STABILITY deck parameters (read on first use, not at import)."""
     return deck.stability_parameters()
+
+
+def clear_caches() -> None:
+    """Empty the caches of the coupled model (structures, reductions, deck parameters).
+
+    Models built afterwards rebuild their structure; models that exist keep theirs.
+
+    Examples
+    --------
+    >>> clear_caches()
+    """
+    for f in (_par, _structure, _reduction):
+        f.cache_clear()
 
 
 def ftot_n() -> float:
@@ -159,7 +176,6 @@ DISTRIBUTIONS = ("thesis", "uniform", "trailing", "ch5")
 COMPONENTS = ("disc", "inboard", "outboard")
 _SIDES = ("inboard", "outboard")
 _ABUTMENTS = ("both", "leading", "trailing", "none")
-_FORMS = ("full", "reduced")
 _MASTERS = ("deck", "all")
 _SUPPORT_MODES = ("total", "per_node")
 _PAD_NODES = ("primary", "literal", "mirror")
@@ -167,7 +183,6 @@ _PAD_NODES = ("primary", "literal", "mirror")
 #: (``'ear_end'``: the two extreme-theta nodes of each ear) and the next pair along the
 #: ear's end edge (``'ear_outer'``), a reading variant (Appendix II line 4534, §8.4).
 ABUTMENT_NODES = {"ear_end": ((1, 2), (1040, 1042)), "ear_outer": ((2, 3), (1042, 1044))}
-_DISC_SEG_DEG = 6.0
 #: Factor on both pad moduli for ``rigid_pads=True`` (lowest flexible pad mode ~ 80 kHz).
 _RIGID_FACTOR = 1e3
 #: Options that define the full structure (K_s, M) -- the key of :func:`_structure`.
@@ -238,14 +253,16 @@ class CoupledOptions:
     disc_inplane: bool = False
     pad_nodes: str = "primary"
     abutment_nodes: str = "ear_end"
-    components: str = "reduced"         # primary: the as-run substructured model (§7.2)
+    form: str = None                    # 'reduced' (None): the as-run substructured model (§7.2)
     masters: str = "deck"
     disc_refine: int = 1                # q: q x the 60 segments and q x the 5 rings
     pad_refine: int = 1                 # p: each brick split p x p x p
     disc_points: str = None             # 'deck' (p = 1) / 'beneath' (needed for p > 1)
     allow_extreme: bool = False         # accept implausible values (squeal.io.checks.QUANTITIES)
+    components: InitVar[str] = None     # deprecated name of ``form`` (FutureWarning)
 
-    def __post_init__(self):
+    def __post_init__(self, components=None):
+        object.__setattr__(self, "form", form_from_alias(self.form, components, stacklevel=4))
         for name, key in _DECK_DEFAULTS.items():
             if getattr(self, name) is None:
                 object.__setattr__(self, name, float(_par()[key]))
@@ -259,7 +276,7 @@ class CoupledOptions:
 
     def structural_key(self):
         """The options that change K_s or M (not kc, mu, distribution, ftot)."""
-        return self.full_key() + (self.components, self.masters)
+        return self.full_key() + (self.form, self.masters)
 
     def validate(self):
         """Check every option; returns ``self``, raises naming the bad one.
@@ -304,29 +321,16 @@ class CoupledOptions:
                              "use disc_points='beneath'")
 
     def _validate_slots(self):
-        checks.integer("slots", self.slots, 0)
-        checks.real("slot_depth_m", self.slot_depth_m, 0.0, unit="m")
-        checks.real("slot_rotation_deg", self.slot_rotation_deg, unit="deg")
-        if not (isinstance(self.slots, (int, np.integer)) and self.slots >= 0
-                and (self.slots == 0 or 60 % self.slots == 0)):
-            raise ValueError("slots must be 0 or a divisor of 60 (equispaced 6-degree sectors), "
-                             f"got {self.slots!r}")
-        if not (np.isfinite(self.slot_depth_m) and 0 <= self.slot_depth_m < disc_thickness_m()[1]):
-            raise ValueError(f"slot_depth_m must lie in [0, {disc_thickness_m()[1]}) m, "
-                             f"got {self.slot_depth_m!r}")
-        steps = self.slot_rotation_deg / _DISC_SEG_DEG
-        if not (np.isfinite(steps) and abs(steps - round(steps)) < 1e-9):
-            raise ValueError("slot_rotation_deg must be a multiple of 6 degrees (the disc mesh "
-                             f"must stay compatible with the pads), got {self.slot_rotation_deg!r}")
+        check_slots(self.slots, self.slot_depth_m, self.slot_rotation_deg)
 
     def _validate_form(self):
-        _choice("components", self.components, _FORMS)
+        check_form(self.form)
         _choice("masters", self.masters, _MASTERS)
-        if self.components == "full" and self.masters != "deck":
-            raise ValueError(f"masters={self.masters!r} needs components='reduced' "
+        if self.form == "full" and self.masters != "deck":
+            raise ValueError(f"masters={self.masters!r} needs form='reduced' "
                              "(the full model has no masters)")
-        if self.components == "reduced" and self.disc_inplane:
-            raise ValueError("disc_inplane=True needs components='full': the SUBDISC masters "
+        if self.form == "reduced" and self.disc_inplane:
+            raise ValueError("disc_inplane=True needs form='full': the SUBDISC masters "
                              "are UZ only, so the reduced disc has no in-plane DOFs")
 
 
@@ -402,29 +406,6 @@ def interface_forces(side, distribution="thesis") -> pd.Series:
 # ----------------------------------------------------------------------------- structure
 #: First id of the nodes a pad refinement adds (inboard, outboard): above every deck number.
 _NEW_PAD_IDS = {"inboard": 100000, "outboard": 200000}
-
-
-def _disc_part(o: CoupledOptions):
-    """The disc mesh (refined ``disc_refine`` times) with slots and rotation, and its refinement.
-
-    Slots thin the 6-deg sectors of the rubbing rings (deck rings 2-5); on a
-    refined disc the sub-elements of those sectors and rings.
-    """
-    q = o.disc_refine
-    m, ref = refined_disc_mesh(q, E_pa=o.disc_E_pa, rho=o.disc_rho)
-    blk = m.blocks[0]
-    n_ring = disc_thickness_m().size * q
-    if o.slots:
-        seg = np.arange(blk.n_el) // n_ring // q                 # deck segment of each element
-        ring = np.arange(blk.n_el) % n_ring // q                 # deck ring
-        slotted = (seg % (60 // o.slots) == 0) & (ring >= 1)     # rubbing rings (real 14)
-        blk.props["thickness"][slotted] -= o.slot_depth_m
-    rot = np.radians(o.slot_rotation_deg)
-    if rot:
-        c, s = np.cos(rot), np.sin(rot)
-        x, y = m.coords[:, 0].copy(), m.coords[:, 1].copy()
-        m.coords[:, 0], m.coords[:, 1] = c * x - s * y, s * x + c * y
-    return m, ref
 
 
 def _merge(parts) -> Mesh:
@@ -627,9 +608,40 @@ def _pads(o: CoupledOptions):
 @lru_cache(maxsize=8)
 def _structure(key) -> _Structure:
     """The full structure for :meth:`CoupledOptions.full_key` ``key`` (cached)."""
-    o = CoupledOptions(**dict(zip(_FULL_FIELDS, key)))
+    return build_structure(CoupledOptions(**dict(zip(_FULL_FIELDS, key))))
+
+
+def build_structure(options: CoupledOptions, disc=None):
+    """The full structure (mesh, free DOFs, K_s, M, interface pairs) of ``options``; not cached.
+
+    Parameters
+    ----------
+    options : CoupledOptions
+        Only the fields of the full structure are used (not kc, mu,
+        distribution, ftot, form, masters).
+    disc : (Mesh, Refinement or None), optional
+        The disc part to use instead of
+        :func:`squeal.thesis.slotted.slotted_disc_mesh` of the options (a
+        verification seam: e.g. a slot pattern built another way); it must
+        have the deck's node numbering.
+
+    Returns
+    -------
+    object
+        The structure; pass it to :class:`CoupledModel` (``structure=``).
+
+    Examples
+    --------
+    >>> st = build_structure(CoupledOptions())
+    >>> CoupledModel(CoupledOptions(), structure=st).n_dof
+    794
+    """
+    o = options
     pads = _pads(o)
-    disc, disc_ref = _disc_part(o)
+    if disc is None:
+        disc = slotted_disc_mesh(o.slots, o.slot_depth_m, o.slot_rotation_deg,
+                                 disc_refine=o.disc_refine, E_pa=o.disc_E_pa, rho=o.disc_rho)
+    disc, disc_ref = disc
     mesh = _merge([disc] + [pads[s][2] for s in _SIDES])
     _add_springs(mesh, o, pads)
     asm = assemble(mesh, frames=_frames(mesh, disc, o, pads))
@@ -642,7 +654,7 @@ def _structure(key) -> _Structure:
     labels = (node[system.free], dof[system.free])
     refs = {"disc": (None, disc_ref), **{s: pads[s][:2] for s in _SIDES}}
     if o.disc_points == "deck":
-        pairs = _pair_table(int(round(o.slot_rotation_deg / _DISC_SEG_DEG)), o.disc_refine)
+        pairs = _pair_table(int(round(o.slot_rotation_deg / SEGMENT_DEG)), o.disc_refine)
         return _Structure(mesh, system, pairs, _pair_dofs(system, pairs, o.disc_inplane),
                           system.K, system.M, labels, _split(labels[0]), refinements=refs)
     pairs = _beneath_pairs(disc, o, pads)
@@ -742,7 +754,11 @@ def _added_table(st: _Structure, extra) -> pd.DataFrame:
 @lru_cache(maxsize=8)
 def _reduction(key, masters, extra) -> _Reduced:
     """Guyan superelements for full-structure ``key``; ``masters`` 'deck' (+ ``extra``) or 'all'."""
-    st = _structure(key)
+    return _reduce(_structure(key), masters, extra)
+
+
+def _reduce(st: _Structure, masters, extra) -> _Reduced:
+    """Guyan superelements of ``st``; ``masters`` 'deck' (+ ``extra``) or 'all'."""
     n = st.K.shape[0]
     extra = np.asarray(extra, np.int64)
     chosen = np.arange(n) if masters == "all" else np.union1d(_deck_masters(st), extra)
@@ -767,12 +783,14 @@ def _reduction(key, masters, extra) -> _Reduced:
     return red
 
 
-def _space(st: _Structure, o: CoupledOptions, active):
-    """The structure the model works in: the full one or its reduction (cached)."""
-    if o.components == "full":
+def _space(st: _Structure, o: CoupledOptions, active, cached=True):
+    """The structure the model works in: the full one or its reduction (cached if ``cached``)."""
+    if o.form == "full":
         return st
     extra = () if o.masters == "all" else tuple(
         np.setdiff1d(_required_masters(st, active), _deck_masters(st)).tolist())
+    if not cached:
+        return _reduce(st, o.masters, extra)
     return _reduction(o.full_key(), o.masters, extra)
 
 
@@ -827,13 +845,13 @@ class CoupledModel(BrakeModel):
         ``distribution='uniform'``); empty for the full model.
     """
 
-    def __init__(self, options: CoupledOptions):
+    def __init__(self, options: CoupledOptions, structure=None):
         self.options = options.validate()
-        st = _structure(options.full_key())
+        st = _structure(options.full_key()) if structure is None else structure
         self.mesh, self.system = st.mesh, st.system
         self.pairs = _pairs_with_forces(st, options)
         unit = self.pairs["force_n"].to_numpy() / options.ftot
-        self._st = _space(st, options, unit > 0)
+        self._st = _space(st, options, unit > 0, cached=structure is None)
         self.K_struct, self.M = self._st.K, self._st.M
         self.interface_dofs = self._st.dofs
         n, side = self.K_struct.shape[0], self.pairs["side"].to_numpy()
@@ -854,14 +872,14 @@ class CoupledModel(BrakeModel):
 
     def __repr__(self):
         o = self.options
-        return (f"CoupledModel(components={o.components!r}, n_dof={self.n_dof}, "
+        return (f"CoupledModel(form={o.form!r}, n_dof={self.n_dof}, "
                 f"kc={o.kc / 1e6:g} MN/m, ks={o.ks / 1e6:g} MN/m, mu={o.mu:g}, distribution="
                 f"{o.distribution if isinstance(o.distribution, str) else 'custom'})")
 
     @property
     def reduction(self):
         """The Guyan reduction (None for the full model)."""
-        return None if self.options.components == "full" else self._st
+        return None if self.options.form == "full" else self._st
 
     @property
     def added_masters(self) -> pd.DataFrame:
@@ -870,6 +888,9 @@ class CoupledModel(BrakeModel):
 
     def with_(self, **changes) -> "CoupledModel":
         """A model with some options changed (the structure is shared when it can be)."""
+        if "components" in changes:
+            changes["form"] = form_from_alias(changes.get("form"), changes.pop("components"),
+                                              given=True)
         return CoupledModel(replace(self.options, **changes))
 
     def component_nodes(self) -> dict:
@@ -925,13 +946,13 @@ def coupled_model(kc=350e6, ks=24e6, mu=0.4, **options) -> CoupledModel:
     ValueError
         For NaN / inf, a negative stiffness, mu outside [0, 1), an unknown
         option or option value, ``disc_inplane=True`` with
-        ``components='reduced'``, or an implausible value (K_c below 1 MN/m,
+        ``form='reduced'``, or an implausible value (K_c below 1 MN/m,
         probably MN/m given as N/m; see :data:`squeal.io.checks.QUANTITIES`)
         unless ``allow_extreme=True``.
 
     Examples
     --------
-    >>> m = coupled_model(components="reduced")
+    >>> m = coupled_model(form="reduced")
     >>> m.n_dof
     794
     >>> s, V = m.complex_modes(2000.0, 11000.0)
@@ -942,4 +963,8 @@ def coupled_model(kc=350e6, ks=24e6, mu=0.4, **options) -> CoupledModel:
     for name, v in (("kc", kc), ("ks", ks), ("mu", mu)):
         if v is None:          # no default here (in CoupledOptions None means the deck's value)
             checks.real(name, v)
+    if "components" in options:
+        options["form"] = form_from_alias(options.get("form"), options.pop("components"), given=True)
+    if "form" in options:       # None is no default here either
+        check_form(options["form"])
     return CoupledModel(CoupledOptions(kc=kc, ks=ks, mu=mu, **options))

@@ -118,7 +118,7 @@ def episode_letters(ep: pd.DataFrame, ks_mn: float = 24.0) -> dict:
 @lru_cache(maxsize=16)
 def _sweep(ks_mn, kc_mn, form) -> ca.CoupledSweep:
     kc = ca.THESIS_KC_N_PER_M if kc_mn is None else np.asarray(kc_mn, float) * 1e6
-    return ca.sweep_kc(kc, ks=ks_mn * 1e6, components=form)
+    return ca.sweep_kc(kc, ks=ks_mn * 1e6, form=form)
 
 
 def thesis_sweep(ks_mn: float = 24.0, kc_mn: tuple | None = None, form: str = "reduced") -> ca.CoupledSweep:

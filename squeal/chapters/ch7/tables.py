@@ -46,6 +46,7 @@ from squeal.chapters.caching import cached_copy
 from squeal.thesis import coupled_analysis as ca
 from squeal.thesis import letters, matching
 from squeal.thesis.components import disc_model
+from squeal.thesis.forms import FORMS, check_form, form_from_alias
 from squeal.thesis.matching import letters_on, match_flags, mode_matches, thesis_episodes, thesis_sweep
 from squeal.validation import claims
 from squeal.validation.published import published, published_value, unstable_range
@@ -95,11 +96,6 @@ _pv = partial(published_value, 7)
 
 
 # ----------------------------------------------------------------------------- sweeps
-#: The coupled-model forms every table can be computed on (``'reduced'``: the as-run
-#: superelements, primary; ``'full'``: every FE DOF, the physics check).
-FORMS = ("reduced", "full")
-
-
 #: Id prefix in ``data/ch7_published.csv`` of the modes of each support stiffness (MN/m).
 _RANGE_PREFIX = {24.0: "", 2.4: "ks2_", 240.0: "ks240_"}
 
@@ -409,11 +405,11 @@ def support_trend(form: str = "reduced") -> str:
 
 
 #: The models on which §9.1 (v) is stated: (label, coupled-model options).
-SUPPORT_MODELS = (("as run (reduced, deck pairs)", dict(components="reduced", disc_points="deck")),
-                  ("reduced, disc points beneath", dict(components="reduced", disc_points="beneath")),
-                  ("full, deck pairs", dict(components="full", disc_points="deck")),
-                  ("full, disc points beneath", dict(components="full", disc_points="beneath")),
-                  ("as run, node 838 at its printed 60 deg", dict(components="reduced", disc_points="deck",
+SUPPORT_MODELS = (("as run (reduced, deck pairs)", dict(form="reduced", disc_points="deck")),
+                  ("reduced, disc points beneath", dict(form="reduced", disc_points="beneath")),
+                  ("full, deck pairs", dict(form="full", disc_points="deck")),
+                  ("full, disc points beneath", dict(form="full", disc_points="beneath")),
+                  ("as run, node 838 at its printed 60 deg", dict(form="reduced", disc_points="deck",
                                                                  pad_nodes="literal")))
 
 
@@ -705,27 +701,29 @@ def setup_table() -> ComparisonTable:
     return compare("Sec 7.2-7.3.1: set-up numbers", rows)
 
 
-def all_tables(form: str = "reduced") -> dict[str, ComparisonTable]:
+def all_tables(form: str = None, *, components: str = None) -> dict[str, ComparisonTable]:
     """Every Chapter 7 comparison table, by name, on the ``form`` of the coupled model.
 
     Parameters
     ----------
     form : {'reduced', 'full'}
-        ``'reduced'`` (the as-run model, primary) titles the tables as they are;
-        ``'full'`` adds "(full model)" to each title.
+        ``'reduced'`` (the as-run model, primary, the default) titles the tables
+        as they are; ``'full'`` adds "(full model)" to each title
+        (:data:`squeal.thesis.forms.FORMS`).
+    components : str, optional
+        Deprecated name of ``form`` (FutureWarning).
 
     Returns
     -------
-    dict
-        ``{name: ComparisonTable}``: setup, splane, table_7_1, support, shapes, phase.
+    dict of str to ComparisonTable
+        setup, splane, table_7_1, support, shapes, phase.
 
     Raises
     ------
     ValueError
         ``form`` not one of :data:`FORMS`.
     """
-    if form not in FORMS:
-        raise ValueError(f"form must be one of {FORMS}, got {form!r}")
+    form = check_form(form_from_alias(form, components))
     out = {"setup": setup_table(), "splane": splane_table(form), "table_7_1": table_7_1(form),
            "support": support_table(form), "shapes": shapes_table(form), "phase": phase_table(form)}
     if form == "full":

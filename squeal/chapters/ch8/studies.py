@@ -61,15 +61,15 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import brentq
 
-from squeal.fe.assembly import assemble, cylindrical_frames
 from squeal.solve.cea import complex_modes, instability_threshold
 from squeal.solve.modal import solve_modes
 from squeal.solve.tracking import link_unstable_points
-from squeal.thesis import coupled as _coupled
 from squeal.thesis import coupled_analysis as ca
 from squeal.thesis import letters
-from squeal.thesis.components import DiscModel, disc_mesh, disc_radii_m, disc_thickness_m
+from squeal.thesis.components import DiscModel
 from squeal.thesis.coupled import CoupledOptions, coupled_model
+from squeal.thesis.forms import form_from_alias
+from squeal.thesis.slotted import slotted_disc_model
 
 __all__ = [
     "BASELINE_ABUTMENT_N_PER_M",
@@ -93,7 +93,6 @@ __all__ = [
     "free_disc_modes",
     "rotation_summary",
     "cyclic_peak_deg",
-    "assign",
 ]
 
 #: Abutment spring stiffness of the baseline, per node and direction (two nodes per ear), N/m (§8.2).
@@ -442,9 +441,12 @@ def study_cases(which=None, **common) -> list:
     ``which``: iterable of study names among ``'baseline', 'mu', 'abutment',
     'distribution', 'rigid_pads', 'material', 'rotation'`` (default all).
     ``**common``: options of :func:`squeal.thesis.coupled.coupled_model` added to
-    every case, e.g. ``components='full'`` to run every study on the full
-    model (the physics check beside the as-run reduced model).
+    every case, e.g. ``form='full'`` to run every study on the full
+    model (the physics check beside the as-run reduced model); ``components=``
+    is the deprecated name of ``form=`` (FutureWarning).
     """
+    if "components" in common:
+        common["form"] = form_from_alias(common.get("form"), common.pop("components"), given=True)
     studies = _studies(common)
     which = list(studies) if which is None else list(which)
     bad = sorted(set(which) - set(studies))
@@ -545,56 +547,6 @@ def _episode_onset(model, sw, e):
 
 
 # ----------------------------------------------------------------------------- slotted disc
-def slotted_disc_model(slots: int = 0, slot_depth_m: float = 5.5e-3, *, E_pa=None, rho=None,
-                       slot_r_min_m=None) -> DiscModel:
-    """The free disc (inner edge pinned as the deck) with ``slots`` equispaced 6-degree slots (§8.8).
-
-    Parameters
-    ----------
-    slots : int
-        0 or a divisor of 60 (the slots are whole 6-degree element sectors).
-    slot_depth_m : float
-        Total depth removed from the shell thickness (symmetric about the
-        mid-plane), m; 5.5 mm in §8.8.
-    E_pa, rho : float, optional
-        Disc material (default the deck's).
-    slot_r_min_m : float, optional
-        ``None``: the slots span every ring of the 10.2 mm rubbing annulus
-        (r >= 78.5 mm), exactly as :mod:`squeal.thesis.coupled` builds the slotted
-        disc of the coupled model.  A radius: only rings lying wholly outside
-        it are slotted (e.g. 0.0895 for the friction path under the pad face,
-        r = 89.5-120 mm) -- a reading variant.
-
-    Returns
-    -------
-    DiscModel
-    """
-    if slot_r_min_m is None:
-        o = CoupledOptions(slots=slots, slot_depth_m=slot_depth_m, disc_E_pa=E_pa,
-                           disc_rho=rho).validate()
-        mesh, _ = _coupled._disc_part(o)
-    else:
-        if not (isinstance(slots, (int, np.integer)) and slots >= 0 and (slots == 0 or 60 % slots == 0)):
-            raise ValueError(f"slots must be 0 or a divisor of 60, got {slots!r}")
-        if not (0 <= slot_depth_m < disc_thickness_m()[1]):
-            raise ValueError(f"slot_depth_m must lie in [0, {disc_thickness_m()[1]}) m")
-        r_min = float(slot_r_min_m)
-        if not (disc_radii_m()[0] <= r_min < disc_radii_m()[-1]):
-            raise ValueError(f"slot_r_min_m must lie in [{disc_radii_m()[0]}, {disc_radii_m()[-1]}) m")
-        mesh = disc_mesh(E_pa=E_pa, rho=rho)
-        blk = mesh.blocks[0]
-        n_ring = disc_thickness_m().size
-        seg, ring = np.arange(blk.n_el) // n_ring, np.arange(blk.n_el) % n_ring
-        inner_r = disc_radii_m()[ring]
-        if slots:
-            sel = (seg % (60 // slots) == 0) & (inner_r >= r_min - 1e-12)
-            blk.props["thickness"][sel] -= slot_depth_m
-    asm = assemble(mesh, frames=cylindrical_frames(mesh))
-    r, _, _ = mesh.cylindrical()
-    system = asm.constrain([(mesh.node_ids[np.isclose(r, r.min())], ("ux", "uy", "uz"))])
-    return DiscModel("disc", mesh, asm, system)
-
-
 def doublets(disc: DiscModel, orders=range(2, 9), fmax_hz=14000.0, reduced=False) -> pd.DataFrame:
     """Lower and upper frequency of the first diametral pair of each order.
 
@@ -709,39 +661,3 @@ def rotation_summary(results: dict, kc_op=550e6, window=0.08, min_share=0.3) -> 
             row[f"{lab}_at"] = float(at["sigma_ansys"].max()) if len(at) else 0.0
         rows.append(row)
     return pd.DataFrame(rows).sort_values("angle_deg").reset_index(drop=True)
-
-
-# ----------------------------------------------------------------------------- matching
-def assign(episodes: pd.DataFrame, refs: dict, gate=0.08, kc_weight=0.5, kc_span=550e6,
-           significant_only=True) -> dict:
-    r"""Thesis mode label -> row label of ``episodes`` (or None), one-to-one.
-
-    ``refs``: ``{label: dict(f=Hz, p=param or None, at='mid'|'first')}``: the
-    thesis's frequency and parameter value (mid-point of the unstable range,
-    or the onset with ``at='first'``).  Cost
-    ``|f_o - f_t| / f_t + kc_weight |p_o - p_t| / kc_span`` (the parameter
-    term left out where ``p`` is None), allowed only if the frequencies differ
-    by at most ``gate``; Hungarian assignment (as the Ch 7 tables,
-    :func:`squeal.chapters.ch7.tables.label_episodes`).  For a mu sweep pass
-    ``kc_span=0.6``.
-    """
-    labels = list(refs)
-    ep = episodes[episodes["significant"]] if significant_only else episodes
-    out = {m: None for m in labels}
-    if ep.empty or not labels:
-        return out
-    mid_f = 0.5 * (ep["f_first_hz"] + ep["f_last_hz"]).to_numpy(float)
-    mid_p = 0.5 * (ep["p_first"] + ep["p_last"]).to_numpy(float)
-    first_f, first_p = ep["f_first_hz"].to_numpy(float), ep["p_first"].to_numpy(float)
-    groups = {}
-    for m in labels:    # references compared at the onset and at the mid-point: one rule each
-        groups.setdefault(refs[m].get("at", "mid") == "first", []).append(m)
-    if len(groups) > 1:
-        raise ValueError("refs: compare every label at the same point ('mid' or 'first')")
-    first = next(iter(groups))
-    f_o, p_o = (first_f, first_p) if first else (mid_f, mid_p)
-    ref = {m: (refs[m].get("p"), refs[m]["f"]) for m in labels}
-    for m, x in letters.match_references(f_o, p_o, ref, gate=gate, p_weight=kc_weight,
-                                         p_span=kc_span).items():
-        out[m] = None if x.row is None else ep.index[x.row]
-    return out

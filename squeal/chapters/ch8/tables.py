@@ -11,7 +11,7 @@ Which of our unstable modes is the thesis's mode X?
     Within each study our unstable *episodes* (one unstable mode followed by mode
     shape over the grid, :func:`squeal.thesis.coupled_analysis.unstable_episodes`) with
     max sigma/2pi >= 10 1/s are assigned one-to-one to the thesis's modes by
-    :func:`squeal.chapters.ch8.studies.assign`: cost ``|df|/f + 0.5 |dp| / span`` with an
+    :func:`squeal.thesis.matching.assign_episodes`: cost ``|df|/f + 0.5 |dp| / span`` with an
     8 % frequency gate, as in Chapter 7.  The thesis's reference frequency of a
     lettered mode C-F of §8.4-8.5 is the mid-point of its Table 7.1 range (the
     Chapter 8 figures are lost; the letters refer to the Chapter 7 modes), the
@@ -53,7 +53,7 @@ from squeal.chapters.caching import cached_copy
 from squeal.chapters.ch8 import studies as pm
 from squeal.thesis.components import disc_model
 from squeal.thesis.coupled import CoupledOptions
-from squeal.thesis.matching import mode_matches
+from squeal.thesis.matching import assign_episodes, mode_matches
 from squeal.validation.published import published, published_value, published_values, unstable_range
 from squeal.validation.table import NO_COUNTERPART, ComparisonTable, Row, compare, row
 from squeal.validation.tolerances import round_sig
@@ -236,7 +236,7 @@ def matches(res: dict, name: str, refs: dict, kc_span=550e6, use_onset=False) ->
     ep = res[name].episodes.copy()
     if use_onset and "p_onset" in ep:
         ep["p_first"] = np.where(np.isfinite(ep["p_onset"]), ep["p_onset"], ep["p_first"])
-    m = pm.assign(ep, refs, kc_span=kc_span)
+    m = assign_episodes(ep, refs, kc_span=kc_span)
     return {k: (None if j is None else res[name].episodes.loc[j]) for k, j in m.items()}
 
 
@@ -828,7 +828,7 @@ def all_tables(res=None) -> dict[str, ComparisonTable]:
 
 def results_form(res) -> str:
     """Coupled-model form (``'reduced'`` or ``'full'``) the case results were computed on."""
-    forms = {dict(r.case.options).get("components", CoupledOptions().components)
+    forms = {dict(r.case.options).get("form", CoupledOptions().form)
              for r in res.values()}
     if len(forms) != 1:
         raise ValueError(f"case results mix model forms {sorted(forms)}")
