@@ -162,8 +162,8 @@ SOURCE_DIRS = ("squeal", "book/src", "benchmarks", "tests", "tools")
 ALLOWED_PRIVATE = {
     "benchmarks/bench_coupled.py": ("squeal.thesis.coupled._reduction", "squeal.thesis.coupled._structure"),
     "benchmarks/bench_refine.py": ("squeal.thesis.coupled._structure",),
+    "squeal/chapters/ch5/forces.py": ("squeal.thesis.pad_contact._load_nodes",),
     "squeal/chapters/ch5/plots.py": ("squeal.thesis.pad_contact._ear_nodes", "squeal.thesis.pad_contact._load_nodes"),
-    "squeal/chapters/ch5/tables.py": ("squeal.thesis.pad_contact._load_nodes",),
     "squeal/fe/refine.py": ("squeal.fe.elements._quad",),
     "squeal/solve/cea.py": ("squeal.solve.modal._check_square", "squeal.solve.modal._dense", "squeal.solve.projection._modal_loads", "squeal.solve.projection._normal_modes", "squeal.solve.projection._sym_check"),
     "squeal/solve/damping.py": ("squeal.solve.modal._check_square", "squeal.solve.modal._dense"),
