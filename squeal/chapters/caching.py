@@ -54,7 +54,8 @@ def cached_copy(maxsize: int | None = 128):
     >>> @cached_copy(maxsize=1)
     ... def table():
     ...     return pd.DataFrame({"a": [1, 2, 3]})
-    >>> table()["a"] = 0
+    >>> t = table()
+    >>> t["a"] = 0
     >>> int(table()["a"].sum()), table.cache_info().hits
     (6, 1)
     """

@@ -15,10 +15,10 @@ CHAPTERS = Path(__file__).resolve().parents[2] / "squeal" / "chapters"
 def test_editing_a_cached_table_does_not_change_the_next_result():
     t = mt.pad_modes("full")
     n, first = len(t), t.iloc[0].copy()
-    t.drop(index=t.index[:3], inplace=True)      # issue 18: this cut later results from 10 rows to 7
-    t[t.columns[0]] = -1
+    del t[t.columns[-1]]                          # in place, as the drop that cut later results (issue 18)
+    t.loc[t.index[0], t.columns[0]] = -1
     again = mt.pad_modes("full")
-    assert len(again) == n and again.iloc[0].equals(first)
+    assert len(again) == n and again.shape[1] == len(first) and again.iloc[0].equals(first)
 
 
 def test_editing_a_cached_support_table_does_not_change_the_next_result():

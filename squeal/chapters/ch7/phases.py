@@ -61,6 +61,16 @@ def phase_table(form: str = "reduced") -> ComparisonTable:
     ``min(|d|, 180 - |d|)`` of each phase difference d (distance from a
     standing, in- or anti-phase relation; 0 for a real, uncoupled mode), which
     does not depend on the eigenvector's global phase.  Nodes 4430 / 20520 / 14430.
+
+    Parameters
+    ----------
+    form : {'reduced', 'full'}
+        The coupled model's form (:data:`squeal.thesis.forms.FORMS`): the as-run
+        superelements (primary) or every FE DOF.
+
+    Returns
+    -------
+    ComparisonTable
     """
     sw = thesis_sweep(24.0, PHASE_GRID_MN, form)
     e = mode_matches(24.0, PHASE_GRID_MN, form).get("C")

@@ -132,7 +132,18 @@ def _significant(ks_mn, form):
 
 
 def table_7_1(form: str = "reduced") -> ComparisonTable:
-    """Table 7.1 (K_s = 24 MN/m): K_c range, frequency range and maximum real part per mode."""
+    """Table 7.1 (K_s = 24 MN/m): K_c range, frequency range and maximum real part per mode.
+
+    Parameters
+    ----------
+    form : {'reduced', 'full'}
+        The coupled model's form (:data:`squeal.thesis.forms.FORMS`): the as-run
+        superelements (primary) or every FE DOF.
+
+    Returns
+    -------
+    ComparisonTable
+    """
     rows = [count_row("number of significant unstable modes", "n_significant_ks24", _significant(24.0, form),
                      {"*": f"episodes with max sigma/2pi >= {SIGNIFICANT_SIGMA_ANSYS:g} 1/s "
                            "(the thesis: A, C, D, E, F)"})]
@@ -143,7 +154,18 @@ def table_7_1(form: str = "reduced") -> ComparisonTable:
 
 
 def support_table(form: str = "reduced") -> ComparisonTable:
-    """§7.3.2, Figs 7.8-7.9: the sweeps at K_s = 2.4 and 240 MN/m and the K_s trend."""
+    """§7.3.2, Figs 7.8-7.9: the sweeps at K_s = 2.4 and 240 MN/m and the K_s trend.
+
+    Parameters
+    ----------
+    form : {'reduced', 'full'}
+        The coupled model's form (:data:`squeal.thesis.forms.FORMS`): the as-run
+        superelements (primary) or every FE DOF.
+
+    Returns
+    -------
+    ComparisonTable
+    """
     rows = [count_row("Ks = 2.4: number of unstable modes", "ks2_n_unstable", _significant(2.4, form),
                      {"*": f"significant episodes (max sigma/2pi >= {SIGNIFICANT_SIGMA_ANSYS:g} 1/s)"})]
     for m in "ACF":
@@ -169,11 +191,37 @@ def support_table(form: str = "reduced") -> ComparisonTable:
 
 
 def largest_growth(ks_mn: float, form: str = "reduced") -> float:
-    """Largest sigma/2pi (1/s) of any unstable episode in 2-11 kHz over the K_c sweep at ``ks_mn``."""
+    """Largest sigma/2pi (1/s) of any unstable episode in 2-11 kHz over the K_c sweep at ``ks_mn``.
+
+    Parameters
+    ----------
+    ks_mn : float
+        Support stiffness per pad, MN/m.
+    form : {'reduced', 'full'}
+        The coupled model's form (:data:`squeal.thesis.forms.FORMS`): the as-run
+        superelements (primary) or every FE DOF.
+
+    Returns
+    -------
+    float
+        sigma/2pi, 1/s (0 without unstable episode).
+    """
     ep = thesis_episodes(ks_mn, form=form)
     return float(ep["max_sigma_ansys"].max()) if len(ep) else 0.0
 
 
 def support_trend(form: str = "reduced") -> str:
-    """§7.3.2 / §9.1 (v) on the current form: :func:`squeal.validation.claims.trend` from 24 to 240 MN/m."""
+    """§7.3.2 / §9.1 (v) on ``form``: :func:`squeal.validation.claims.trend` from 24 to 240 MN/m.
+
+    Parameters
+    ----------
+    form : {'reduced', 'full'}
+        The coupled model's form (:data:`squeal.thesis.forms.FORMS`): the as-run
+        superelements (primary) or every FE DOF.
+
+    Returns
+    -------
+    str
+        'lower', 'higher' or 'within tolerance'.
+    """
     return claims.trend(largest_growth(24.0, form), largest_growth(240.0, form))

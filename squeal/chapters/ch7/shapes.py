@@ -27,7 +27,26 @@ __all__ = ["unstable_point", "shapes_table"]
 
 # ----------------------------------------------------------------------------- shapes
 def unstable_point(ks_mn, letter, kc_mn, form="reduced"):
-    """(sweep, branch, kc in MN/m) of our matched mode at the thesis's K_c, or at its nearest unstable point."""
+    """(sweep, branch, kc in MN/m) of our matched mode at the thesis's K_c, or at its nearest unstable point.
+
+    Parameters
+    ----------
+    ks_mn : float
+        Support stiffness per pad, MN/m.
+    letter : str
+        Thesis mode.
+    kc_mn : float
+        The thesis's K_c, MN/m.
+    form : {'reduced', 'full'}
+        The coupled model's form (:data:`squeal.thesis.forms.FORMS`): the as-run
+        superelements (primary) or every FE DOF.
+
+    Returns
+    -------
+    tuple
+        ``(sweep, branch or None, kc_mn)``: the sweep, our matched branch (None without
+        counterpart) and the K_c it is taken at.
+    """
     sw = thesis_sweep(ks_mn, form=form)
     e = mode_matches(ks_mn, form=form).get(letter)
     if e is None:
@@ -138,6 +157,16 @@ def shapes_table(form: str = "reduced") -> ComparisonTable:
     else at its nearest unstable K_c; real shape at the principal phase.  A
     thesis mode without counterpart gets ``differs`` (no counterpart) rows; its
     order is also shown for our nearest mode, as a stand-in (not counted).
+
+    Parameters
+    ----------
+    form : {'reduced', 'full'}
+        The coupled model's form (:data:`squeal.thesis.forms.FORMS`): the as-run
+        superelements (primary) or every FE DOF.
+
+    Returns
+    -------
+    ComparisonTable
     """
     rows = []
     for m in "ABDEF":

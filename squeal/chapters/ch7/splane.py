@@ -94,6 +94,16 @@ def splane_table(form: str = "reduced") -> ComparisonTable:
     A thesis mode without counterpart (B) gets ``differs`` (no counterpart)
     rows, and our nearest-frequency eigenvalues are shown beside them as
     stand-in rows (not counted).  Real parts as sigma/2pi.
+
+    Parameters
+    ----------
+    form : {'reduced', 'full'}
+        The coupled model's form (:data:`squeal.thesis.forms.FORMS`): the as-run
+        superelements (primary) or every FE DOF.
+
+    Returns
+    -------
+    ComparisonTable
     """
     sw = thesis_sweep(24.0, form=form)
     mm = mode_matches(24.0, form=form)

@@ -47,6 +47,10 @@ def support_by_model() -> pd.DataFrame:
     thesis's K_c grid at K_s = 24 and 240 MN/m and the trend
     (:func:`squeal.validation.claims.trend`: a difference within the real-part
     tolerance is no trend).  A copy of a cached table.
+
+    Returns
+    -------
+    DataFrame
     """
     return _support_by_model().copy()
 
@@ -70,6 +74,16 @@ def mesh_verdict_table(ks_mn: float = 24.0) -> pd.DataFrame:
     "no counterpart"), ``mesh verdict``, ``rests on`` and ``finest mesh``
     (:func:`squeal.chapters.beyond.convergence.mesh_verdicts`; a letter the
     refinement does not reach says so).
+
+    Parameters
+    ----------
+    ks_mn : float
+        Support stiffness per pad, MN/m.
+
+    Returns
+    -------
+    DataFrame
+        Indexed by mode letter.
     """
     mv = convergence.mesh_verdicts(ks_mn).set_index("letter")
     mm = mode_matches(ks_mn, form="reduced")
