@@ -54,7 +54,7 @@ def bench_basis(repeats=3):
         for _ in range(repeats):
             for name, lim in (("block", keep), ("arpack", 10**12)):
                 md.BLOCK_MIN_DOF = lim
-                m._st.cache.clear()
+                m.clear_cache()
                 t, c = time.perf_counter(), time.process_time()
                 bases[name] = m.basis()
                 times[name][0].append(time.perf_counter() - t)

@@ -74,8 +74,7 @@ def bench_coupled(repeats=5, sweep_repeats=3, kc=350e6, cutoff_factor=3.0):
 
 
 def _clear_caches():
-    cp._structure.cache_clear()
-    cp._reduction.cache_clear()
+    cp.clear_caches()
 
 
 def _sweep_differences(model, sw):
@@ -109,7 +108,7 @@ def bench_coupled_reduced(repeats=5, kc=350e6, cutoff_factor=3.0):
         return cp.coupled_model(**opts)
 
     def build_reduction():
-        cp._reduction.cache_clear()
+        cp.clear_caches(structures=False)
         return cp.coupled_model(**opts)
 
     t_total, _ = median_time(build_all, max(1, repeats // 2))
@@ -118,7 +117,7 @@ def bench_coupled_reduced(repeats=5, kc=350e6, cutoff_factor=3.0):
     t_dense, _ = median_time(lambda: model.complex_modes(dense_max=model.n_dof), repeats)
 
     def new_basis():
-        model._st.cache.clear()
+        model.clear_cache()
         return model.basis(cutoff_factor=cutoff_factor)
 
     t_basis, basis = median_time(new_basis, repeats)

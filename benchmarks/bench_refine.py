@@ -22,7 +22,7 @@ LEVELS = ((1, 1), (2, 1), (4, 1), (1, 2), (2, 2), (4, 2))
 
 
 def _build(q, p):
-    cp._structure.cache_clear()
+    cp.clear_caches()
     return cp.coupled_model(form="full", disc_points="beneath", disc_refine=q, pad_refine=p)
 
 

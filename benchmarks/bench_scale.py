@@ -84,7 +84,7 @@ def bench_level(q, p=1, repeats=3, direct_repeats=None):
     row.update(n_dof=model.n_dof, build_s=tb, build_min_s=tbmin, build_cpu_s=cb)
 
     def new_basis():
-        model._st.cache.clear()
+        model.clear_cache()
         return model.basis()
 
     t, tmin, c, basis = _times(new_basis, repeats)

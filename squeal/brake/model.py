@@ -194,6 +194,19 @@ class BrakeModel:
                              "reduced model (form='reduced'); see dof_labels()")
         return out
 
+    @property
+    def cache(self) -> dict:
+        """The cache of the structure the model works in: projection bases, free component modes.
+
+        Shared by every model on the same structure (models differing only in
+        kc, mu, distribution); :meth:`clear_cache` empties it.
+        """
+        return self._st.cache
+
+    def clear_cache(self) -> None:
+        """Empty :attr:`cache` (the next :meth:`basis` is computed anew)."""
+        self._st.cache.clear()
+
     def dof_labels(self):
         """(ANSYS node id, DOF name) of every model DOF, as two arrays."""
         return self._st.labels[0].copy(), self._st.labels[1].copy()

@@ -43,6 +43,7 @@ from squeal.io import checks, deck
 from squeal.solve.modal import DiscModes, Modes, disc_mode_order, guyan, guyan_compare, solve_modes
 
 __all__ = [
+    "clear_caches",
     "disc_radii_m",
     "disc_thickness_m",
     "ComponentModel",
@@ -65,6 +66,18 @@ __all__ = [
 def _disc() -> deck.DeckModel:
     """The SUBDISC deck, read on first use (nothing is read at import time)."""
     return deck.disc_deck()
+
+
+def clear_caches() -> None:
+    """Forget the cached SUBDISC deck (read again from ``data/`` on next use).
+
+    The component models cache their own modes (per model object).
+
+    Examples
+    --------
+    >>> clear_caches()
+    """
+    _disc.cache_clear()
 
 
 def disc_radii_m() -> np.ndarray:
@@ -130,6 +143,13 @@ def _check_disc_size(radii_m, n_segments, allow_extreme):
                          "(radii_m) or pass allow_extreme=True")
 
 
+def _read_only(modes: Modes) -> Modes:
+    """The cached modes with read-only arrays (a caller cannot change the next result)."""
+    for a in (modes.freq_hz, modes.eigval, modes.shapes):
+        a.flags.writeable = False
+    return modes
+
+
 @dataclass
 class ComponentModel:
     """A constrained component with cached real modes.
@@ -156,12 +176,12 @@ class ComponentModel:
         return self.system.K.shape[0]
 
     def modes(self, fmin_hz: float = 0.0, fmax_hz: float = 14000.0) -> Modes:
-        """All real modes with fmin_hz <= f <= fmax_hz (sparse shift-invert, cached)."""
+        """All real modes with fmin_hz <= f <= fmax_hz (sparse shift-invert, cached; read-only arrays)."""
         if not (np.isfinite(fmin_hz) and np.isfinite(fmax_hz) and 0 <= fmin_hz < fmax_hz):
             raise ValueError(f"need 0 <= fmin_hz < fmax_hz, got {fmin_hz!r}, {fmax_hz!r}")
         key = (float(fmin_hz), float(fmax_hz))
         if key not in self._cache:
-            self._cache[key] = solve_modes(self.system.K, self.system.M, band_hz=key)
+            self._cache[key] = _read_only(solve_modes(self.system.K, self.system.M, band_hz=key))
         return self._cache[key]
 
     def natural_frequencies(self, fmin_hz: float = 0.0, fmax_hz: float = 14000.0) -> np.ndarray:
@@ -199,7 +219,7 @@ class ComponentModel:
             lam, Y = sla.eigh(red.K, red.M)
             f = np.sign(lam) * np.sqrt(np.abs(lam)) / (2 * np.pi)
             sel = (f >= fmin_hz) & (f <= fmax_hz)
-            self._cache[key] = Modes(f[sel], lam[sel], red.T @ Y[:, sel], 1)
+            self._cache[key] = _read_only(Modes(f[sel], lam[sel], red.T @ Y[:, sel], 1))
         return self._cache[key]
 
 

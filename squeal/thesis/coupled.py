@@ -142,17 +142,21 @@ def _par():
     return deck.stability_parameters()
 
 
-def clear_caches() -> None:
-    """Empty the caches of the coupled model (structures, reductions, deck parameters).
+def clear_caches(structures: bool = True) -> None:
+    """Empty the caches of the coupled model: reductions and (``structures``) full structures.
 
-    Models built afterwards rebuild their structure; models that exist keep theirs.
+    Models built afterwards rebuild what was cleared; models that exist keep
+    theirs.  ``structures=False`` keeps the full structures and the deck
+    parameters (e.g. to time the Guyan reduction alone).
 
     Examples
     --------
     >>> clear_caches()
     """
-    for f in (_par, _structure, _reduction):
-        f.cache_clear()
+    _reduction.cache_clear()
+    if structures:
+        _structure.cache_clear()
+        _par.cache_clear()
 
 
 def ftot_n() -> float:
@@ -655,14 +659,17 @@ def build_structure(options: CoupledOptions, disc=None):
     refs = {"disc": (None, disc_ref), **{s: pads[s][:2] for s in _SIDES}}
     if o.disc_points == "deck":
         pairs = _pair_table(int(round(o.slot_rotation_deg / SEGMENT_DEG)), o.disc_refine)
-        return _Structure(mesh, system, pairs, _pair_dofs(system, pairs, o.disc_inplane),
-                          system.K, system.M, labels, _split(labels[0]), refinements=refs)
+        dofs = _pair_dofs(system, pairs, o.disc_inplane)
+        dofs.flags.writeable = False     # shared by every model on this structure
+        return _Structure(mesh, system, pairs, dofs, system.K, system.M, labels,
+                          _split(labels[0]), refinements=refs)
     pairs = _beneath_pairs(disc, o, pads)
     G = interface_operators(system, pairs["pad_node"].to_numpy(), np.stack(pairs["_nodes"]),
                             np.stack(pairs["_w"]), o.disc_inplane)
     dofs = np.stack([np.full(len(pairs), -1), np.full(len(pairs), -1),
                      system.index(pairs["pad_node"].to_numpy(), "uy"),
                      system.index(pairs["pad_node"].to_numpy(), "uz")], 1).astype(np.int64)
+    dofs.flags.writeable = False         # shared by every model on this structure
     return _Structure(mesh, system, pairs.drop(columns=["_nodes", "_w"]), dofs, system.K,
                       system.M, labels, _split(labels[0]), G=G, refinements=refs)
 
@@ -773,6 +780,7 @@ def _reduce(st: _Structure, masters, extra) -> _Reduced:
     g2r = np.full(n, -1, np.int64)
     g2r[mast] = np.arange(mast.size)
     dofs = np.where(st.dofs >= 0, g2r[st.dofs], -1)
+    dofs.flags.writeable = False
     labels = (st.labels[0][mast], st.labels[1][mast])
     comp = {c: np.arange(offs[i], offs[i + 1]) for i, c in enumerate(COMPONENTS)}
     red = _Reduced(st, mast, T, sp.block_diag([b[2] for b in blocks], format="csr"),

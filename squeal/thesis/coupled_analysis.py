@@ -527,7 +527,7 @@ def _free_component_modes(model: CoupledModel, name: str, fmax_hz: float):
 
     Cached with the model's structure (shared by models differing in kc, mu, distribution).
     """
-    cache = model._st.cache
+    cache = model.cache
     key = ("free_modes", name, float(fmax_hz))
     if key not in cache:
         dofs = model.component_dofs()[name]
@@ -535,7 +535,10 @@ def _free_component_modes(model: CoupledModel, name: str, fmax_hz: float):
             shapes, freq, labels = _disc_modes(model, dofs, fmax_hz)
         else:
             shapes, freq, labels = _pad_modes(model, name, dofs, fmax_hz)
-        cache[key] = (dofs, shapes, np.asarray(freq), labels)
+        freq = np.array(freq, float)
+        for a in (dofs, shapes, freq):
+            a.flags.writeable = False        # shared by every model on this structure
+        cache[key] = (dofs, shapes, freq, tuple(labels))
     return cache[key]
 
 

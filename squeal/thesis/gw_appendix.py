@@ -35,6 +35,7 @@ from squeal.io.data import load_table
 from squeal.physics import gw
 
 __all__ = [
+    "clear_caches",
     "H_MM_PER_UNIT",
     "RATIO_MM_PER_UNIT",
     "READING_MM",
@@ -64,7 +65,19 @@ def _tables():
     hh = th["h_reading_mm"].to_numpy(float) / H_MM_PER_UNIT
     rh = tr["h"].to_numpy(float)
     rr = tr["ratio_reading_mm"].to_numpy(float) / RATIO_MM_PER_UNIT
+    for a in (lh, hh, rh, rr):
+        a.flags.writeable = False        # cached: shared by every caller
     return lh, hh, rh, rr
+
+
+def clear_caches() -> None:
+    """Forget the digitised graphs (read again from ``data/`` on next use).
+
+    Examples
+    --------
+    >>> clear_caches()
+    """
+    _tables.cache_clear()
 
 
 def graph_h() -> pd.DataFrame:

@@ -16,7 +16,7 @@ from squeal.io import checks
 from squeal.io.data import load_table
 from squeal.physics.gw import Interface, Surface, _finite, _out, effective_modulus
 
-__all__ = ["thesis_interface", "line_force", "max_pressure_bar", "thesis_contact_stiffness"]
+__all__ = ["clear_caches", "thesis_interface", "line_force", "max_pressure_bar", "thesis_contact_stiffness"]
 
 
 def _inputs():
@@ -159,3 +159,13 @@ def thesis_contact_stiffness(pressure_bar, *, allow_extreme: bool = False):
 @lru_cache(maxsize=1)
 def _baseline() -> Interface:
     return thesis_interface("table")
+
+
+def clear_caches() -> None:
+    """Forget the cached baseline interface (rebuilt from ``data/`` on next use).
+
+    Examples
+    --------
+    >>> clear_caches()
+    """
+    _baseline.cache_clear()

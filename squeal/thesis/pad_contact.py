@@ -39,7 +39,7 @@ solution are declared deviations ``ch5-load-area``, ``ch5-abutment-nodes`` and
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 
 import numpy as np
@@ -51,7 +51,8 @@ from squeal.solve.lcp import ContactResult, solve_contact, solve_contact_penalty
 from squeal.thesis import components as models
 
 __all__ = ["ABUTMENTS", "ThesisPadContact", "thesis_pad_contact", "piston_area", "pad_contact_cached",
-           "ch5_force_distribution"]
+           "ch5_force_distribution", "load_nodes", "ear_nodes", "pad_system", "solve_pad_contact",
+           "check_contact_inputs", "clear_caches"]
 
 #: Abutment arrangements of §5.4.3.
 ABUTMENTS = ("leading", "trailing", "both")
@@ -127,22 +128,83 @@ _TOP_OFFSET = 2000
 
 
 @lru_cache(maxsize=16)
-def _pad_system(side: str, friction_modulus_pa: float, abutment: str, nu: float = NU_CH5,
-                extra_shapes: str | None = "taylor", abutment_levels: str = "back"):
-    """Assemble the Ch 4 pad mesh with Ch 5 materials, restrain the ears (cached, pure)."""
+def pad_system(side: str, friction_modulus_pa: float, abutment: str, nu: float = NU_CH5,
+               extra_shapes: str | None = "taylor", abutment_levels: str = "back"):
+    """The Ch 4 pad mesh with Ch 5 materials, assembled, its ears restrained (cached).
+
+    Parameters
+    ----------
+    side : {'inboard', 'outboard'}
+    friction_modulus_pa : float
+        Friction-material modulus, Pa.
+    abutment : {'leading', 'trailing', 'both'}
+        Ears held radially and circumferentially (:func:`ear_nodes`).
+    nu : float
+        Poisson's ratio of both materials (0.25, §5.2.3).
+    extra_shapes : {'taylor', None}
+        Brick formulation: incompatible modes (faithful) or plain trilinear.
+    abutment_levels : {'back', 'through'}
+        Ear nodes on the back face only, or through the backplate thickness too.
+
+    Returns
+    -------
+    (Mesh, Constrained, DeckModel)
+        The mesh, its constrained system and the pad deck; shared by every
+        call with the same arguments (treat as read-only; :func:`clear_caches`).
+        The arguments are not checked here (:func:`check_contact_inputs`).
+
+    Examples
+    --------
+    >>> mesh, con, d = pad_system("inboard", 8e9, "both")
+    >>> con.K.shape[0] == con.M.shape[0]
+    True
+    """
     d = deck.pad_deck(side)
     mesh = models.pad_mesh(side, E_backplate_pa=E_BACKPLATE, E_friction_pa=friction_modulus_pa, nu=nu)
     asm = assemble(mesh, brick_options={"extra_shapes": extra_shapes})
-    ears = _ear_nodes(d, abutment)
+    ears = ear_nodes(side, abutment)
     if abutment_levels == "through":
         ears = np.concatenate([ears, ears + _TOP_OFFSET])  # outboard ears are +10000 already
     con = asm.constrain([(ears, ("ux", "uy"))])
     return mesh, con, d
 
 
-def _solve(system, side, mu, pressure_bar, abutment, friction_modulus_pa, *, penalty=None, gap=0.0,
-           tol=1e-10, max_iter=100) -> "ThesisPadContact":
-    """Load the assembled pad with p A on the load nodes and solve the contact (shared path)."""
+def solve_pad_contact(system, side, mu, pressure_bar, abutment, friction_modulus_pa, *, penalty=None,
+                      gap=0.0, tol=1e-10, max_iter=100) -> "ThesisPadContact":
+    """Load an assembled pad (:func:`pad_system`) with p A on its load nodes and solve the contact.
+
+    The path shared by :func:`thesis_pad_contact` and its variants
+    (:mod:`squeal.thesis.pad_contact_variants`); the arguments are not checked
+    here (:func:`check_contact_inputs`).
+
+    Parameters
+    ----------
+    system : (Mesh, Constrained, DeckModel)
+        From :func:`pad_system`.
+    side, mu, pressure_bar, abutment, friction_modulus_pa
+        As in :func:`thesis_pad_contact`.
+    penalty : float, optional
+        Gap-element stiffness, N/m; None: the exact (LCP) contact solution.
+    gap : float
+        Uniform initial gap of the gap elements, m (penalty only).
+    tol, max_iter
+        Of the contact solver (:func:`squeal.solve.lcp.solve_contact`).
+
+    Returns
+    -------
+    ThesisPadContact
+
+    Raises
+    ------
+    ContactError
+        No contact, load not carried, non-convergence, equilibrium violated.
+
+    Examples
+    --------
+    >>> r = solve_pad_contact(pad_system("inboard", 8e9, "both"), "inboard", 0.4, 10.0, "both", 8e9)
+    >>> r.n_contact
+    40
+    """
     mesh, con, d = system
     layout = deck.z_layout()
     towards_disc = float(np.sign(layout[f"{side}_friction_face"] - layout[f"{side}_back"]))
@@ -154,9 +216,9 @@ def _solve(system, side, mu, pressure_bar, abutment, friction_modulus_pa, *, pen
     e_theta = np.column_stack([-np.sin(theta), np.cos(theta)])
 
     P = pressure_bar * _BAR * piston_area()
-    load_nodes = _load_nodes(d, side)
+    loaded = load_nodes(side)
     f = np.zeros(con.K.shape[0])
-    f[con.index(load_nodes, "uz")] = towards_disc * P / load_nodes.size
+    f[con.index(loaded, "uz")] = towards_disc * P / loaded.size
 
     if penalty is None:
         res = solve_contact(con.K, f, normal, tangent, mu=mu, normal_sign=towards_disc,
@@ -185,7 +247,20 @@ def _solve(system, side, mu, pressure_bar, abutment, friction_modulus_pa, *, pen
     )
 
 
-def _check_common(side, mu, pressure_bar, abutment, friction_modulus_pa, allow_extreme=False):
+def check_contact_inputs(side, mu, pressure_bar, abutment, friction_modulus_pa, allow_extreme=False):
+    """Check the arguments of :func:`thesis_pad_contact` (io.checks rules); returns nothing.
+
+    Raises
+    ------
+    TypeError
+        A string, None or bool for a number, a non-string side or abutment.
+    ValueError
+        Unknown side or abutment, a value out of range or implausible.
+
+    Examples
+    --------
+    >>> check_contact_inputs("inboard", 0.4, 10.0, "both", 8e9)
+    """
     checks.choice("side", side, sorted(deck.SIDES))
     checks.choice("abutment", abutment, ABUTMENTS)
     ax = dict(allow_extreme=checks.flag("allow_extreme", allow_extreme))
@@ -194,7 +269,29 @@ def _check_common(side, mu, pressure_bar, abutment, friction_modulus_pa, allow_e
     checks.quantity("modulus", "friction_modulus_pa (friction material modulus, Pa)", friction_modulus_pa, **ax)
 
 
-def _ear_nodes(d: deck.DeckModel, abutment: str) -> np.ndarray:
+def ear_nodes(side: str, abutment: str = "both") -> np.ndarray:
+    """Back-face ear nodes held radially and circumferentially by the abutments (Ch 5).
+
+    The nodes the pad deck keeps as UX masters for the abutment interaction
+    (SUBPAD1 lines 3892-3893): leading ear theta < 30 deg, trailing ear > 30 deg.
+
+    Parameters
+    ----------
+    side : {'inboard', 'outboard'}
+    abutment : {'leading', 'trailing', 'both'}
+
+    Returns
+    -------
+    ndarray of int
+        ANSYS node numbers, ascending (a new array).
+
+    Examples
+    --------
+    >>> ear_nodes("inboard", "leading")[:3]
+    array([1, 2, 3])
+    """
+    checks.choice("abutment", abutment, ABUTMENTS)
+    d = deck.pad_deck(checks.choice("side", side, sorted(deck.SIDES)))
     m = d.master_dofs
     nodes = np.unique(m.loc[m["dof"] == "UX", "node"].to_numpy())
     theta = d.nodes.loc[nodes, "theta_deg"].to_numpy()
@@ -202,8 +299,27 @@ def _ear_nodes(d: deck.DeckModel, abutment: str) -> np.ndarray:
     return {"leading": lead, "trailing": trail, "both": nodes}[abutment]
 
 
-def _load_nodes(d: deck.DeckModel, side: str) -> np.ndarray:
-    sp_ = d.springs
+def load_nodes(side: str) -> np.ndarray:
+    """Backplate nodes that carry the load p A: the piston ring (inboard) or the paw fingers (outboard).
+
+    The nodes of the caliper support springs in the pad decks (§5.2.3, Fig 5.3):
+    20 piston-ring nodes (SUBPAD1), 30 paw-finger nodes (SUBPAD2).
+
+    Parameters
+    ----------
+    side : {'inboard', 'outboard'}
+
+    Returns
+    -------
+    ndarray of int
+        ANSYS node numbers, ascending (a new array).
+
+    Examples
+    --------
+    >>> load_nodes("inboard").size, load_nodes("outboard").size
+    (20, 30)
+    """
+    sp_ = deck.pad_deck(checks.choice("side", side, sorted(deck.SIDES))).springs
     role = "support (piston)" if side == "inboard" else "support (paw)"
     return np.sort(sp_.loc[sp_["role"] == role, "pad_node"].to_numpy())
 
@@ -258,18 +374,55 @@ def thesis_pad_contact(
     >>> r.n_contact
     40
     """
-    _check_common(side, mu, pressure_bar, abutment, friction_modulus_pa, allow_extreme)
-    system = _pad_system(side, float(friction_modulus_pa), abutment)
-    return _solve(system, side, mu, pressure_bar, abutment, friction_modulus_pa, tol=tol,
+    check_contact_inputs(side, mu, pressure_bar, abutment, friction_modulus_pa, allow_extreme)
+    system = pad_system(side, float(friction_modulus_pa), abutment)
+    return solve_pad_contact(system, side, mu, pressure_bar, abutment, friction_modulus_pa, tol=tol,
                   max_iter=max_iter)
 
 
 @lru_cache(maxsize=64)
-def pad_contact_cached(side: str = "inboard", mu: float = 0.4, pressure_bar: float = 10.0,
-                       abutment: str = "both", friction_modulus_pa: float = 8e9) -> ThesisPadContact:
-    """Cached :func:`thesis_pad_contact` (same arguments); do not mutate the result."""
+def _pad_contact_cached(side, mu, pressure_bar, abutment, friction_modulus_pa) -> ThesisPadContact:
     return thesis_pad_contact(side, mu=float(mu), pressure_bar=float(pressure_bar), abutment=abutment,
                               friction_modulus_pa=float(friction_modulus_pa))
+
+
+def pad_contact_cached(side: str = "inboard", mu: float = 0.4, pressure_bar: float = 10.0,
+                       abutment: str = "both", friction_modulus_pa: float = 8e9) -> ThesisPadContact:
+    """Cached :func:`thesis_pad_contact` (same arguments); its tables are copies.
+
+    Parameters
+    ----------
+    side, mu, pressure_bar, abutment, friction_modulus_pa
+        As in :func:`thesis_pad_contact`.
+
+    Returns
+    -------
+    ThesisPadContact
+        The cached solution with new copies of its Series and DataFrame (a
+        caller may change them without changing the next result).
+
+    Examples
+    --------
+    >>> a = pad_contact_cached("inboard")
+    >>> a.normal_forces[:] = 0.0
+    >>> pad_contact_cached("inboard").n_contact
+    40
+    """
+    r = _pad_contact_cached(side, mu, pressure_bar, abutment, friction_modulus_pa)
+    return replace(r, normal_forces=r.normal_forces.copy(), in_contact=r.in_contact.copy(),
+                   displacements=r.displacements.copy(), theta_deg=r.theta_deg.copy(),
+                   r_m=r.r_m.copy())
+
+
+def clear_caches() -> None:
+    """Empty the caches of this module (the assembled pads and the cached contact solutions).
+
+    Examples
+    --------
+    >>> clear_caches()
+    """
+    pad_system.cache_clear()
+    _pad_contact_cached.cache_clear()
 
 
 def ch5_force_distribution(side: str = "inboard", mu: float = 0.4, pressure_bar: float = 10.0,

@@ -89,7 +89,7 @@ def pad_contact_variant(
         Bad parameter (named in the message), in addition to those of
         :func:`thesis_pad_contact`.
     """
-    ct._check_common(side, mu, pressure_bar, abutment, friction_modulus_pa)
+    ct.check_contact_inputs(side, mu, pressure_bar, abutment, friction_modulus_pa)
     if not (np.isscalar(nu) and 0 <= nu < 0.5):
         raise ValueError(f"nu (Poisson's ratio) must be in [0, 0.5), got {nu!r}")
     if extra_shapes not in _EXTRA:
@@ -103,7 +103,7 @@ def pad_contact_variant(
     if gap and penalty is None:
         raise ValueError("gap: an initial gap needs the gap-element (penalty) solution; give penalty")
 
-    system = ct._pad_system(side, float(friction_modulus_pa), abutment, float(nu), extra_shapes,
+    system = ct.pad_system(side, float(friction_modulus_pa), abutment, float(nu), extra_shapes,
                             abutment_levels)
-    return ct._solve(system, side, mu, pressure_bar, abutment, friction_modulus_pa,
+    return ct.solve_pad_contact(system, side, mu, pressure_bar, abutment, friction_modulus_pa,
                      penalty=penalty, gap=gap)

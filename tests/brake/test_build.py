@@ -133,11 +133,10 @@ def test_missing_node_set_names_set_and_file(tmp_path):
 def test_contact_distribution_is_the_chapter_5_analysis_of_that_pad(side):
     from squeal.brake.build import pad_contact_forces
     from squeal.brake.parts import PadPart
-    from squeal.thesis.pad_contact import E_BACKPLATE, NU_CH5, _ear_nodes, _load_nodes, piston_area, thesis_pad_contact
-    d = deck.pad_deck(side)
+    from squeal.thesis.pad_contact import E_BACKPLATE, NU_CH5, ear_nodes, load_nodes, piston_area, thesis_pad_contact
     mesh = pad_mesh(side, E_backplate_pa=E_BACKPLATE, E_friction_pa=8e9, nu=NU_CH5)
-    pad = PadPart(mesh, side, deck.friction_face_nodes(side), _load_nodes(d, side),
-                  _ear_nodes(d, "both"))
+    pad = PadPart(mesh, side, deck.friction_face_nodes(side), load_nodes(side),
+                  ear_nodes(side, "both"))
     P = 10.0 * 1e5 * piston_area()
     ours = pad_contact_forces(pad, mu=0.4, load_n=P)
     ref = thesis_pad_contact(side, mu=0.4, pressure_bar=10.0).normal_forces

@@ -48,12 +48,12 @@ def model():
 def test_basis_with_block_lanczos_equals_arpack_basis(model, monkeypatch):
     """The whole projection basis: the same modes and the same projected eigenvalues."""
     m = model
-    m._st.cache.clear()
+    m.clear_cache()
     ref = m.basis()
     monkeypatch.setattr(md, "BLOCK_MIN_DOF", 1000)
-    m._st.cache.clear()
+    m.clear_cache()
     new = m.basis()
-    m._st.cache.clear()
+    m.clear_cache()
     assert (new.n_modes, new.n_static) == (ref.n_modes, ref.n_static)
     np.testing.assert_allclose(new.omega, ref.omega, rtol=1e-9)
     fr, fn = ref.reduce_family(m.family("kc")), new.reduce_family(m.family("kc"))

@@ -58,14 +58,14 @@ def model_plan(side: str = "inboard", ax=None):
     n = d.nodes
     back = n[(n["layer"] == "back_face") & n["in_elements"]]
     face = n.loc[deck.friction_face_nodes(side)]
-    load = n.loc[ct._load_nodes(d, side)]
+    load = n.loc[ct.load_nodes(side)]
     ax.scatter(back["theta_deg"], 1e3 * back["r_m"], s=6, color="0.7", label="back-face nodes")
     ax.scatter(face["theta_deg"], 1e3 * face["r_m"], s=22, facecolors="none", edgecolors="k", lw=0.7,
                label="friction-face nodes (53)")
     ax.scatter(load["theta_deg"], 1e3 * load["r_m"], s=30, marker="v", color="C3",
                label=f"load nodes ({len(load)})")
     for ab, col in (("leading", "C0"), ("trailing", "C2")):
-        e = n.loc[ct._ear_nodes(d, ab)]
+        e = n.loc[ct.ear_nodes(side, ab)]
         ax.scatter(e["theta_deg"], 1e3 * e["r_m"], s=26, marker="s", color=col, label=f"{ab} ear ({len(e)})")
     ax.set(xlabel="theta (deg)", ylabel="r (mm)")
     return ax

@@ -180,8 +180,7 @@ def mirror_asymmetry(forces, side: str | None = None) -> tuple[float, int]:
 
 
 def _load_centre(side: str) -> np.ndarray:
-    d = deck.pad_deck(side)
-    return d.xyz(ct._load_nodes(d, side))[:, :2].mean(axis=0)
+    return deck.pad_deck(side).xyz(ct.load_nodes(side))[:, :2].mean(axis=0)
 
 
 def _thickness(side: str) -> float:
