@@ -335,6 +335,12 @@ def brake_model(disc: DiscPart, pads, *, kc=350e6, mu=0.4, ks=24e6, abutment_sti
         Accept implausible stiffnesses and forces (unit-slip checks,
         :mod:`squeal.io.checks`).
 
+    Returns
+    -------
+    OwnBrakeModel
+        The coupled brake (disc, pads, springs, interface at unit K_c and mu),
+        with real modes (:meth:`OwnBrakeModel.modes`) and complex modes.
+
     Raises
     ------
     TypeError, ValueError

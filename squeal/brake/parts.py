@@ -159,6 +159,12 @@ def disc_from_geometry(inner_radius_m, outer_radius_m, thickness_m, *, inner_edg
         Accept implausible values (unit-slip checks of :mod:`squeal.io.checks`:
         radii 5 mm-1 m, thickness 0.1 mm-0.1 m, E 0.1-1000 GPa, rho 500-25 000 kg/m^3).
 
+    Returns
+    -------
+    DiscPart
+        The shell mesh (one ``shell4`` block), its inner-periphery nodes and
+        the inner-edge condition.
+
     Raises
     ------
     TypeError, ValueError
@@ -435,6 +441,12 @@ def pad_from_mesh_file(path, side, *, friction_face="FRICTION_FACE", supports="S
         are no nodes or no brick's, missing node or element set (named with the
         file), cells other than hexahedra / wedges, a degenerate brick, or
         neither/both of ``material``/``materials``.
+
+    Returns
+    -------
+    PadPart
+        The brick mesh, the side label (None: from the geometry) and the
+        friction-face, support and abutment node ids.
 
     Examples
     --------

@@ -67,6 +67,14 @@ _BAR = 1e5
 def piston_area() -> float:
     """Effective piston area A = FTOT / (10 bar), m^2 (STABILITY deck line 4255).
 
+    The thesis gives no piston diameter; the load p A at 10 bar is the deck's
+    total force FTOT = 1734.9 N (a 47.0 mm piston; declared deviation ``ch5-load-area``).
+
+    Returns
+    -------
+    float
+        A in m^2.
+
     Examples
     --------
     >>> round(piston_area() * 10e5, 1)  # load at 10 bar, N

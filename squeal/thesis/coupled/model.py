@@ -58,6 +58,20 @@ def _pairs_with_forces(st: Structure, o: CoupledOptions) -> pd.DataFrame:
 class CoupledModel(BrakeModel):
     r"""The coupled disc + two pads system at one parameter set (full or Guyan-reduced).
 
+    Parameters
+    ----------
+    options : CoupledOptions
+        Checked here (:meth:`CoupledOptions.validate`).
+    structure : object, optional
+        A full structure from :func:`squeal.thesis.coupled.build_structure` to
+        use instead of the cached one of ``options`` (its reduction is then
+        not cached either); a verification seam.
+
+    Raises
+    ------
+    TypeError, ValueError
+        A bad option (:meth:`CoupledOptions.validate`).
+
     Attributes
     ----------
     options : CoupledOptions
@@ -152,28 +166,56 @@ def coupled_model(kc=350e6, ks=24e6, mu=0.4, **options) -> CoupledModel:
         Support stiffness K_s, N/m (24 MN/m baseline, §7.2).
     mu : float
         Friction coefficient, 0 <= mu < 1 (0.4, §7.2).
-    **options
-        ``components`` ('full': every FE DOF; 'reduced': the Guyan
-        superelements on the deck masters, as run, §7.2), ``masters``
-        ('deck', or 'all' = every DOF a master, reduced only),
-        ``support_mode`` ('total': each pad's springs sum to ks, the primary
-        reading; 'per_node': each deck spring ks/20, outboard total 1.5 ks),
-        ``abutment_stiffness`` (N/m per node and direction, 1.2 MN/m),
-        ``abutments`` ('both', 'leading', 'trailing', 'none'),
-        ``abutment_nodes`` ('ear_end': the reconstructed deck nodes 1, 2 /
-        1040, 1042, primary; 'ear_outer': 2, 3 / 1042, 1044, a variant),
-        ``pad_nodes`` (pad node reading: 'primary' = node 838 at 57 deg,
-        'literal' = 60 deg as printed, 'mirror' = also 842, 1042, 1048 on the
-        mirror pattern; :func:`squeal.thesis.components.pad_mesh` ``node_reading``),
-        ``distribution`` ('thesis', 'uniform', 'trailing', 'ch5' or forces by
-        pad node), ``ftot`` (N, 1734.9), ``rigid_pads`` (bool or modulus
-        factor), ``disc_E_pa``, ``disc_rho``, ``slots`` (0 or a divisor of 60),
-        ``slot_depth_m`` (5.5 mm, §8.8), ``slot_rotation_deg`` (multiple of 6),
-        ``pad_friction_frame`` ('literal', 'tangential'), ``disc_inplane``
-        (bool, full model only), ``disc_refine`` (1-8: q x the segments and
-        rings), ``pad_refine`` (1-2: bricks split p x p x p), ``disc_points``
-        ('deck' node-to-node pairs, default for pad_refine=1; 'beneath' the
-        interpolated disc point under each pad node; module docstring).
+    form : {'reduced', 'full'}, optional
+        'reduced' (default): the Guyan superelements on the deck masters, as
+        run (§7.2); 'full': every FE DOF.
+    masters : {'deck', 'all'}, optional
+        Masters of the reduced form: the deck's (default) or every DOF.
+    support_mode : {'total', 'per_node'}, optional
+        'total' (default, primary reading): each pad's springs sum to ``ks``;
+        'per_node': each deck spring ks/20, outboard total 1.5 ks.
+    abutment_stiffness : float, optional
+        N/m per node and direction (deck 1.2 MN/m).
+    abutments : {'both', 'leading', 'trailing', 'none'}, optional
+        Ears carrying abutment springs (default 'both').
+    abutment_nodes : {'ear_end', 'ear_outer'}, optional
+        The reconstructed deck nodes 1, 2 / 1040, 1042 (default) or 2, 3 / 1042, 1044.
+    pad_nodes : {'primary', 'literal', 'mirror'}, optional
+        Pad node reading: node 838 at 57 deg (default), at the printed 60 deg,
+        or also 842, 1042, 1048 on the mirror pattern.
+    distribution : {'thesis', 'uniform', 'trailing', 'ch5'} or Series or dict, optional
+        Nodal forces behind the contact stiffness (default the Appendix II
+        forces; :func:`interface_forces`).
+    ftot : float, optional
+        F_TOT of eq 3.3, N (deck 1734.9 N).
+    rigid_pads : bool or float, optional
+        True: both pad moduli x 1e3 (§8.6); a number >= 1: that factor (default False).
+    disc_E_pa, disc_rho : float, optional
+        Disc modulus (Pa) and density (kg/m^3) (default the deck's 120 GPa, 7520 kg/m^3).
+    slots : int, optional
+        Equispaced disc slots, 0 (default) or a divisor of 60 (§8.8).
+    slot_depth_m : float, optional
+        Slot depth, m, in [0, 10.2 mm) (default 5.5 mm, §8.8).
+    slot_rotation_deg : float, optional
+        Disc rotation relative to the pads, a multiple of 6 deg (default 0).
+    pad_friction_frame : {'literal', 'tangential'}, optional
+        Pad friction along global Y (default) or e_theta.
+    disc_inplane : bool, optional
+        Keep the disc's membrane DOFs and disc-side friction (full form only; default False).
+    disc_refine : int, optional
+        q, 1-8: q x the disc's segments and rings (default 1, the deck's mesh).
+    pad_refine : int, optional
+        p, 1-2: pad bricks split p x p x p (default 1).
+    disc_points : {'deck', 'beneath'}, optional
+        Node-to-node pairs (default for pad_refine=1) or the disc point beneath
+        each pad node (default for pad_refine > 1).
+    allow_extreme : bool, optional
+        Accept implausible values (:data:`squeal.io.checks.QUANTITIES`; default False).
+    components : str, optional
+        Deprecated name of ``form`` (FutureWarning).
+
+    Every option is a field of :class:`CoupledOptions` (more detail there
+    and in the module docstring of :mod:`squeal.thesis.coupled`).
 
     Returns
     -------

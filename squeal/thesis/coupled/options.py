@@ -84,17 +84,85 @@ def rigid_pad_factor(rigid_pads) -> float:
 
 @dataclass(frozen=True)
 class CoupledOptions:
-    """Every parameter of the coupled model (SI units); see :func:`coupled_model`.
+    """Every parameter of the coupled model (SI units), checked by :meth:`validate`.
 
-    ``components`` ('full' or 'reduced', the Guyan superelements of §7.2) and
-    ``masters`` ('deck' or 'all', reduced model only) choose the form of the
-    structure (module docstring).  ``support_mode='total'`` (default, the
-    primary reading of §7.2 / §7.3.2): each pad's support springs sum to
-    ``ks`` (inboard 20 springs of ks/20, outboard 30 of ks/30);
-    ``'per_node'`` (labelled variant): every spring ks/20, outboard total 1.5 ks.
-    ``allow_extreme=True`` accepts values outside the plausible ranges of
-    :data:`squeal.io.checks.QUANTITIES` (e.g. a K_c below 1 MN/m, a 'rigid'
-    disc of 120 TPa); it changes no result.
+    Built by :func:`squeal.thesis.coupled.coupled_model` (which documents the
+    same options); ``None`` for ``kc``, ``mu``, ``abutment_stiffness`` and
+    ``ftot`` means the STABILITY deck's value, read on first use.
+
+    Parameters
+    ----------
+    kc : float, optional
+        Total contact stiffness K_c, N/m (eq 3.3; deck KC = 350 MN/m).
+    ks : float
+        Support stiffness K_s, N/m (24 MN/m, §7.2); see ``support_mode``.
+    mu : float, optional
+        Friction coefficient, 0 <= mu < 1 (deck MU = 0.4).
+    support_mode : {'total', 'per_node'}
+        'total' (primary reading of §7.2 / §7.3.2): each pad's support springs
+        sum to ``ks`` (inboard 20 springs of ks/20, outboard 30 of ks/30);
+        'per_node' (labelled variant, the deck's spring count): every spring
+        ks/20, outboard total 1.5 ks.
+    abutment_stiffness : float, optional
+        Abutment spring stiffness per node and direction (UX, UY), N/m (deck KA = 1.2 MN/m).
+    abutments : {'both', 'leading', 'trailing', 'none'}
+        Which ears carry abutment springs (§8.4).
+    distribution : {'thesis', 'uniform', 'trailing', 'ch5'} or Series or dict
+        Nodal forces F_i behind k_i = F_i K_c / F_TOT
+        (:func:`squeal.thesis.coupled.interface_forces`): the Appendix II
+        forces, their mean, their mirror image (§8.5), our Ch 5 contact
+        solution, or forces by pad node (a Series, or ``{side: Series}``).
+    ftot : float, optional
+        F_TOT of eq 3.3, N (deck FTOT = 1734.9 N).
+    rigid_pads : bool or float
+        False: the deck's pad moduli; True: both moduli x 1e3 (§8.6, lowest
+        flexible pad mode near 80 kHz); a number >= 1: that factor.
+    disc_E_pa, disc_rho : float, optional
+        Disc modulus (Pa) and density (kg/m^3); None: the deck's 120 GPa,
+        7520 kg/m^3 (§8.7 materials).
+    slots : int
+        Equispaced disc slots, 0 or a divisor of 60 (§8.8; :mod:`squeal.thesis.slotted`).
+    slot_depth_m : float
+        Thickness removed by a slot, m, in [0, 10.2 mm) (5.5 mm, §8.8).
+    slot_rotation_deg : float
+        Rotation of the disc relative to the pads, deg, a multiple of 6.
+    pad_friction_frame : {'literal', 'tangential'}
+        Pad friction along global Y (the decks' unrotated friction-face
+        nodes, primary) or along e_theta (a labelled variant).
+    disc_inplane : bool
+        Keep the disc's membrane DOFs and the disc-side friction row (``form='full'`` only).
+    pad_nodes : {'primary', 'literal', 'mirror'}
+        Pad node reading: node 838 at 57 deg (primary), at the printed 60 deg,
+        or also 842, 1042, 1048 moved onto the mirror pattern
+        (:func:`squeal.thesis.components.pad_mesh` ``node_reading``).
+    abutment_nodes : {'ear_end', 'ear_outer'}
+        Abutment spring nodes: the reconstructed deck nodes 1, 2 / 1040, 1042
+        (rule R-AB, primary) or the next pair 2, 3 / 1042, 1044 (:data:`ABUTMENT_NODES`).
+    form : {'reduced', 'full'}, optional
+        'reduced' (None, the default): the Guyan superelements on the deck
+        masters, as run (§7.2); 'full': every FE DOF (:mod:`squeal.thesis.forms`).
+    masters : {'deck', 'all'}
+        Masters of the reduced form: the deck's, or every DOF (T = I, a verification).
+    disc_refine : int
+        q, 1-8: q x the 60 segments and q x the 5 rings of the disc.
+    pad_refine : int
+        p, 1-2: each pad brick split p x p x p.
+    disc_points : {'deck', 'beneath'}, optional
+        Disc side of the interface pairs: the deck's node-to-node pairs
+        (default for ``pad_refine=1``) or the interpolated disc point beneath
+        each pad node (default, and needed, for ``pad_refine > 1``).
+    allow_extreme : bool
+        Accept values outside the plausible ranges of
+        :data:`squeal.io.checks.QUANTITIES` (e.g. a K_c below 1 MN/m, a 'rigid'
+        disc of 120 TPa); it changes no result.
+    components : str, optional
+        Deprecated name of ``form`` (FutureWarning); not stored.
+
+    Examples
+    --------
+    >>> o = CoupledOptions(form="full", slots=6)
+    >>> o.kc, o.form, o.disc_points
+    (350000000.0, 'full', 'deck')
     """
 
     kc: float = None                    # deck KC (350 MN/m)
