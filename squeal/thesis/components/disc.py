@@ -13,7 +13,14 @@ from squeal.io import checks, deck
 from squeal.solve.modal import DiscModes, disc_mode_order
 from squeal.thesis.components.base import ComponentModel, poisson_ratio
 
-__all__ = ["clear_caches", "disc_radii_m", "disc_thickness_m", "DiscModel", "disc_mesh", "disc_model"]
+__all__ = [
+    "clear_caches",
+    "disc_radii_m",
+    "disc_thickness_m",
+    "DiscModel",
+    "disc_mesh",
+    "disc_model",
+]
 
 
 @lru_cache(maxsize=1)

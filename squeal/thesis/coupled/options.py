@@ -12,7 +12,20 @@ from squeal.io import checks, deck
 from squeal.thesis.forms import check_form, form_from_alias
 from squeal.thesis.slotted import check_slots
 
-__all__ = ["ftot_n", "deck_parameters", "SUPPORT_NODES_REFERENCE", "DISTRIBUTIONS", "COMPONENTS", "SIDES", "ABUTMENT_NODES", "FULL_FIELDS", "MAX_DISC_REFINE", "MAX_PAD_REFINE", "rigid_pad_factor", "CoupledOptions"]
+__all__ = [
+    "ftot_n",
+    "deck_parameters",
+    "SUPPORT_NODES_REFERENCE",
+    "DISTRIBUTIONS",
+    "COMPONENTS",
+    "SIDES",
+    "ABUTMENT_NODES",
+    "FULL_FIELDS",
+    "MAX_DISC_REFINE",
+    "MAX_PAD_REFINE",
+    "rigid_pad_factor",
+    "CoupledOptions",
+]
 
 
 @lru_cache(maxsize=1)
