@@ -56,7 +56,7 @@ from squeal.chapters.ch8.discs import free_disc_table, material_table
 from squeal.chapters.ch8.friction import mu_table, setup_table
 from squeal.chapters.ch8.pads import abutment_table, distribution_table, rigid_pads_table
 from squeal.chapters.ch8.references import abutment_boxes, ch7_mid_frequency, mu_references, thesis_max_real_parts
-from squeal.chapters.ch8.rows import SLOT_COUNTS, THESIS_ANGLE_OFFSET_DEG, matches, results
+from squeal.chapters.ch8.rows import RUBBING_R_MIN_M, SLOT_COUNTS, THESIS_ANGLE_OFFSET_DEG, matches, results
 from squeal.chapters.ch8.rows import clear_caches as _clear_rows
 from squeal.chapters.ch8.slots import clear_caches as _clear_slots
 from squeal.chapters.ch8.slots import rotation_table, slots_table, slots_variant_table, slotted_doublets
@@ -67,6 +67,7 @@ __all__ = [
     "clear_caches",
     "THESIS_ANGLE_OFFSET_DEG",
     "SLOT_COUNTS",
+    "RUBBING_R_MIN_M",
     "results",
     "matches",
     "ch7_mid_frequency",
