@@ -38,7 +38,7 @@ def _load():
 
 
 def _model():
-    return coupled_model(kc=250e6, components="full", disc_refine=8, pad_refine=2)
+    return coupled_model(kc=250e6, form="full", disc_refine=8, pad_refine=2)
 
 
 def bench_basis(repeats=3):
@@ -54,7 +54,7 @@ def bench_basis(repeats=3):
         for _ in range(repeats):
             for name, lim in (("block", keep), ("arpack", 10**12)):
                 md.BLOCK_MIN_DOF = lim
-                m._st.cache.clear()
+                m.clear_cache()
                 t, c = time.perf_counter(), time.process_time()
                 bases[name] = m.basis()
                 times[name][0].append(time.perf_counter() - t)

@@ -49,7 +49,7 @@ mu = 0.4               # friction coefficient (thesis §7.2: 0.4)
 kc_mn = 350.0          # total contact stiffness K_c for the single-point studies, MN/m (deck: 350)
 ks_mn = 24.0           # support stiffness K_s per pad, MN/m (§7.2: 24)
 band_hz = [2000.0, 11000.0]  # eigenvalue band, Hz (§7.2: 2-11 kHz)
-components = "reduced"  # "reduced" (Guyan superelements, as the thesis ran) or "full"
+form = "reduced"  # model form: "reduced" (Guyan superelements, as the thesis ran) or "full"
 
 # %% tags=["remove-cell"]
 # %matplotlib inline
@@ -61,6 +61,7 @@ import pandas as pd
 from IPython.display import HTML, Markdown, display
 
 from squeal import complex_modes, coupled_model, declared_deviations, match_modes
+from squeal.chapters.ch7 import ParametersNote
 from squeal.chapters.ch7 import analysis as ca
 from squeal.chapters.ch7 import plots as ps
 from squeal.chapters.ch7 import tables as st
@@ -75,17 +76,9 @@ def mn(x):
     return np.round(np.asarray(x) / 1e6, 1)
 
 
-THESIS = dict(mu=0.4, kc_mn=350.0, ks_mn=24.0, band_hz=[2000.0, 11000.0], components="reduced")
-PAGE = dict(mu=mu, kc_mn=kc_mn, ks_mn=ks_mn, band_hz=[float(b) for b in band_hz], components=components)
-CHANGED = {k: v for k, v in PAGE.items() if v != THESIS[k]}
-
-
-def thesis_parameters_note():
-    """One line, printed only when the parameters cell differs from the thesis."""
-    if CHANGED:
-        print("Comparison with the thesis: this section runs at the thesis's parameters (mu = 0.4, "
-              "Kc = 350 MN/m, Ks = 24 MN/m, 2-11 kHz, reduced components), not at the page's ("
-              + ", ".join(f"{k} = {v}" for k, v in CHANGED.items()) + ").")
+THESIS = dict(mu=0.4, kc_mn=350.0, ks_mn=24.0, band_hz=[2000.0, 11000.0], form="reduced")
+PAGE = dict(mu=mu, kc_mn=kc_mn, ks_mn=ks_mn, band_hz=[float(b) for b in band_hz], form=form)
+thesis_parameters_note = ParametersNote(THESIS, PAGE, "mu = 0.4, Kc = 350 MN/m, Ks = 24 MN/m, 2-11 kHz, reduced form")
 
 
 # %% [markdown]
@@ -101,17 +94,17 @@ def thesis_parameters_note():
 # axes — the pad decks rotate only their ground nodes), the support springs (each pad's
 # springs sum to $K_s$: the deck's spring constant set is never defined, so the text's
 # "24 MN/m for both" governs), the reconstructed abutment springs, and the interface elements
-# with the Appendix II nodal forces. By default (`components='reduced'`) each component is
+# with the Appendix II nodal forces. By default (`form='reduced'`) each component is
 # Guyan-reduced onto the deck's master DOFs — disc UZ; pads back-face UZ, ear UX/UY and
 # friction-face UY/UZ — and the springs and interface elements act on those masters, as in the
-# thesis's run; `components='full'` keeps every DOF. Every parameter is an argument.
+# thesis's run; `form='full'` keeps every DOF. Every parameter is an argument.
 
 # %%
-model = coupled_model(kc=kc_mn * 1e6, ks=ks_mn * 1e6, mu=mu, components=components)
+model = coupled_model(kc=kc_mn * 1e6, ks=ks_mn * 1e6, mu=mu, form=form)
 print(model)
 print("DOFs per component:", {k: len(v) for k, v in model.component_dofs().items()})
 print("full model DOFs per component:",
-      {k: len(v) for k, v in coupled_model(components="full").component_dofs().items()})
+      {k: len(v) for k, v in coupled_model(form="full").component_dofs().items()})
 k_side = model.pairs.groupby("side")["k_n_per_m"].sum() / 1e6
 print(f"sum of nodal contact stiffness at Kc = {kc_mn:g} MN/m (MN/m):", k_side.round(2).to_dict())
 A = model.K - model.K.T
@@ -176,7 +169,7 @@ pd.DataFrame(rows)
 # %%
 s_page, _ = model.complex_modes(fmin_hz=band_hz[0], fmax_hz=band_hz[1], vectors=False)
 unst = s_page[s_page.real > 1e-6 * np.abs(s_page)]
-print(f"eigenvalues at mu = {mu:g}, Kc = {kc_mn:g} MN/m, Ks = {ks_mn:g} MN/m ({components} components),\n"
+print(f"eigenvalues at mu = {mu:g}, Kc = {kc_mn:g} MN/m, Ks = {ks_mn:g} MN/m ({form} form),\n"
       f"  {band_hz[0] / 1e3:g}-{band_hz[1] / 1e3:g} kHz: {len(s_page)} modes, {len(unst)} unstable")
 top = s_page[np.argsort(-s_page.real)][:max(6, len(unst))]  # the unstable modes and the least damped
 pd.DataFrame({"f (Hz)": np.round(top.imag / TWO_PI, 1), "sigma/2pi (1/s)": np.round(top.real / TWO_PI, 2),
@@ -270,10 +263,7 @@ def named(ks):
     return st.letters_on(fine[ks], ks)
 
 
-BOXES = {24.0: dict(A=(100, 250, 8917, 9236), B=(150, 150, 4799, 4799), C=(150, 350, 7753, 8301),
-                    D=(350, 400, 6166, 6316), E=(450, 550, 6667, 6736), F=(400, 600, 10151, 10394)),
-         2.4: dict(A=(125, 250, 8977, 9394), C=(200, 600, 7833, 7833), F=(350, 600, 10053, 10053)),
-         240.0: dict(G=(200, 250, 3500, 3600), F=(400, 600, 9262, 9496))}
+BOXES = {ks: st.thesis_boxes(ks) for ks in (24.0, 2.4, 240.0)}   # Table 7.1, §7.3.2 (data/ch7_published.csv)
 
 # %% mystnb={"figure": {"caption": "Fig 7.7 (ours). Ks = 24 MN/m: frequency (top) and real part sigma/2pi (bottom) of our unstable branches and their coalescing partners against Kc (cf. thesis Fig 7.7). Letters: our episodes matched to the thesis modes; grey boxes: the thesis's unstable Kc and frequency ranges.", "name": "fig-ch7-locus-24"}} tags=["hide-input"]
 ps.plot_root_locus(fine[24.0], fine_ep[24.0], names=named(24.0), thesis_boxes=BOXES[24.0],
@@ -544,15 +534,14 @@ thesis_parameters_note()
 def families(ks):
     rows = []
     for form in ("reduced", "full"):
-        with st.model_form(form):
-            ep = st.thesis_episodes(ks)
-            for m, e in st.mode_matches(ks).items():
-                rows.append({"model": form, "letter": m,
-                             "Kc (MN/m)": "-" if e is None else f"{e.kc_first:.0f}-{e.kc_last:.0f}",
-                             "f (Hz)": "-" if e is None else f"{e.f_first_hz:.0f}-{e.f_last_hz:.0f}",
-                             "max sigma/2pi (1/s)": None if e is None else round(e.max_sigma_ansys, 1)})
-            rows.append({"model": form, "letter": "significant",
-                         "Kc (MN/m)": str(int((ep.max_sigma_ansys >= st.SIGNIFICANT_SIGMA_ANSYS).sum()))})
+        ep = st.thesis_episodes(ks, form=form)
+        for m, e in st.mode_matches(ks, form=form).items():
+            rows.append({"model": form, "letter": m,
+                         "Kc (MN/m)": "-" if e is None else f"{e.kc_first:.0f}-{e.kc_last:.0f}",
+                         "f (Hz)": "-" if e is None else f"{e.f_first_hz:.0f}-{e.f_last_hz:.0f}",
+                         "max sigma/2pi (1/s)": None if e is None else round(e.max_sigma_ansys, 1)})
+        rows.append({"model": form, "letter": "significant",
+                     "Kc (MN/m)": str(int((ep.max_sigma_ansys >= st.SIGNIFICANT_SIGMA_ANSYS).sum()))})
     return pd.DataFrame(rows).pivot(index="letter", columns="model").swaplevel(axis=1).sort_index(axis=1)
 
 

@@ -86,7 +86,7 @@ class BrakeModel:
 
     @property
     def n_dof(self) -> int:
-        """Number of DOFs of the model (the reduced ones for ``components='reduced'``)."""
+        """Number of DOFs of the model (the reduced ones for ``form='reduced'``)."""
         return self.K_struct.shape[0]
 
     def stiffness(self, kc=None, mu=None) -> sp.csr_matrix:
@@ -191,8 +191,21 @@ class BrakeModel:
         if np.any(out < 0):
             bad = np.atleast_1d(node_ids)[np.atleast_1d(out) < 0]
             raise ValueError(f"{dof} at nodes {bad[:5].tolist()} is not a master DOF of the "
-                             "reduced model (components='reduced'); see dof_labels()")
+                             "reduced model (form='reduced'); see dof_labels()")
         return out
+
+    @property
+    def cache(self) -> dict:
+        """The cache of the structure the model works in: projection bases, free component modes.
+
+        Shared by every model on the same structure (models differing only in
+        kc, mu, distribution); :meth:`clear_cache` empties it.
+        """
+        return self._st.cache
+
+    def clear_cache(self) -> None:
+        """Empty :attr:`cache` (the next :meth:`basis` is computed anew)."""
+        self._st.cache.clear()
 
     def dof_labels(self):
         """(ANSYS node id, DOF name) of every model DOF, as two arrays."""

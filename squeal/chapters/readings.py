@@ -13,7 +13,7 @@ otherwise) and one alternative.
 and reports its effect on the numbers that carry the book's verdicts:
 
 * the Table 7.1 families A-F found at K_s = 24 MN/m and their K_c ranges
-  (matching rule of :func:`squeal.chapters.ch7.tables.label_episodes`);
+  (matching rule of :func:`squeal.thesis.matching.episode_letters`);
 * the §7.3.2 results: the families found at K_s = 2.4 MN/m (A, C, F) and at
   K_s = 240 MN/m (G, F), and whether thesis mode B is found at 24 MN/m;
 * the §8.3 smallest critical mu at K_c = 300 MN/m (exact onsets,
@@ -32,14 +32,15 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
-from squeal.chapters.ch7.tables import label_episodes
 from squeal.chapters.ch8 import studies as pm
 from squeal.io.data import load_table
 from squeal.io.deck import unpaired_back_face_nodes
 from squeal.thesis import coupled_analysis as ca
+from squeal.thesis.matching import episode_letters
 from squeal.validation import claims
 
 __all__ = [
+    "reading_row",
     "unpaired_back_face_nodes",
     "Reading",
     "READINGS",
@@ -84,7 +85,7 @@ class Reading:
         ``'on thesis evidence'`` (before its effect was seen), or a
         statement of what was chosen after seeing an effect.
     context : dict
-        Other options the comparison needs (e.g. the full components for a
+        Other options the comparison needs (e.g. the full form for a
         reading that only exists in the full model).
     """
 
@@ -114,7 +115,7 @@ READINGS = (
             "deck spring count: each spring K_s/20 (outboard 1.5 K_s)",
             "the real constant set of the springs is never defined (R,10 lines 3852/4174); "
             "the text governs: '24 MN/m for both' (§7.2) and 'total stiffness K_s' (§7.3.2)"),
-    Reading("components", "substructuring of the coupled run", "components", "reduced", "full",
+    Reading("components", "substructuring of the coupled run", "form", "reduced", "full",
             "Guyan superelements on the deck masters (as run)", "full FE DOFs of disc and pads",
             "§7.2: the reduced (substructured) pad and disc models are coupled; deck M commands"),
     Reading("friction_frame", "direction of the pad friction force", "pad_friction_frame",
@@ -128,7 +129,7 @@ READINGS = (
     Reading("disc_membrane", "disc membrane DOFs and disc-side friction", "disc_inplane", False, True,
             "left out (SUBDISC masters are UZ only)", "kept, with the disc-side friction row",
             "deck M commands of SUBDISC (lines 3566-3570); exists only in the full model",
-            context={"components": "full"}),
+            context={"form": "full"}),
     Reading("disc_points", "interface pairing rule", "disc_points", "deck", "beneath",
             "the deck's node-to-node pairs (each friction-face node to its disc node)",
             "each friction-face node to the disc point beneath it (bilinear interpolation)",
@@ -172,7 +173,7 @@ def variant_options(key: str | None) -> dict:
 def _families(opts: dict, ks_mn: float) -> dict:
     sw = ca.sweep_kc(ca.THESIS_KC_N_PER_M, ks=ks_mn * 1e6, **opts)
     ep = ca.unstable_episodes(sw)
-    lab = label_episodes(ep, ks_mn)
+    lab = episode_letters(ep, ks_mn)
     out = {}
     for m in _FAMILIES[ks_mn]:
         j = lab.get(m)
@@ -259,7 +260,23 @@ def _fmt_range(v):
     return "-" if v is None else f"{v[0]:g}-{v[1]:g}"
 
 
-def _row(key, role, m, splits):
+def reading_row(key: str, role: str, m: dict, splits: dict) -> dict:
+    """One row of :func:`readings_study`: a reading's metrics as the table prints them.
+
+    Parameters
+    ----------
+    key, role : str
+        The reading's name and its role (``'primary'``, ``'variant'``, ...).
+    m : dict
+        :func:`reading_metrics` of the reading (with ``error`` set, the row
+        carries only the error: a failing variant is reported, not dropped).
+    splits : dict
+        ``{slots: 6D frequency split (Hz)}`` of the slotted discs.
+
+    Returns
+    -------
+    dict
+    """
     row = {"reading": key, "role": role}
     if m.get("error"):
         row["error"] = m["error"]
@@ -357,16 +374,16 @@ def readings_study(executor=None, keys=None) -> pd.DataFrame:
         futures = [executor.submit(reading_metrics, i) for i in items]
         results = [f.result() for f in futures]
     prim = _primary_options()
-    base_splits = disc_splits(None, reduced=prim.get("components") == "reduced")
+    base_splits = disc_splits(None, reduced=prim.get("form") == "reduced")
     rows = []
     for (k, role, o), m in zip(jobs, results):
-        red = o.get("components") == "reduced"
-        rows.append(_row(k, role, m, base_splits if red == (prim.get("components") == "reduced")
+        red = o.get("form") == "reduced"
+        rows.append(reading_row(k, role, m, base_splits if red == (prim.get("form") == "reduced")
                          else disc_splits(None, reduced=red)))
     if "slot_extent" in keys:
         r = reading("slot_extent")
         row = dict(rows[0], reading="slot_extent", role="variant")
-        for n, v in disc_splits(r.variant, reduced=prim.get("components") == "reduced").items():
+        for n, v in disc_splits(r.variant, reduced=prim.get("form") == "reduced").items():
             row[f"split_6d_{n}slots_hz"] = round(v, 1)
         rows.append(row)
     return pd.DataFrame([thesis_row()] + rows)

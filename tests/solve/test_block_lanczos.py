@@ -43,18 +43,18 @@ def test_block_lanczos_gives_up_when_capped():
 
 @pytest.fixture(scope="module")
 def model():
-    return coupled_model(kc=250e6, components="full", disc_refine=2, pad_refine=2)
+    return coupled_model(kc=250e6, form="full", disc_refine=2, pad_refine=2)
 
 
 def test_basis_with_block_lanczos_equals_arpack_basis(model, monkeypatch):
     """The whole projection basis: the same modes and the same projected eigenvalues."""
     m = model
-    m._st.cache.clear()
+    m.clear_cache()
     ref = m.basis()
     monkeypatch.setattr(band, "BLOCK_MIN_DOF", 1000)    # read where band_pairs is
-    m._st.cache.clear()
+    m.clear_cache()
     new = m.basis()
-    m._st.cache.clear()
+    m.clear_cache()
     assert (new.n_modes, new.n_static) == (ref.n_modes, ref.n_static)
     np.testing.assert_allclose(new.omega, ref.omega, rtol=1e-9)
     fr, fn = ref.reduce_family(m.family("kc")), new.reduce_family(m.family("kc"))

@@ -12,7 +12,7 @@ Baseline
     The settled readings, i.e. the current defaults of ``coupled_model``
     (node 838 at 57 deg, ``support_mode='total'``, abutments ``'ear_end'``,
     ``distribution='thesis'``, mu = 0.4), with two choices the refinement
-    forces: the **full** FE model (``components='full'``: on a refined mesh a
+    forces: the **full** FE model (``form='full'``: on a refined mesh a
     Guyan reduction is a second approximation whose masters grow with the
     mesh) and ``disc_points='beneath'`` (each friction-face node coupled to
     the disc point beneath it, bilinear interpolation of the disc shell; the
@@ -51,11 +51,11 @@ Results are cached per (level, K_s, options).
 from __future__ import annotations
 
 import time
-from functools import lru_cache
 
 import numpy as np
 import pandas as pd
 
+from squeal.chapters.caching import cached_copy
 from squeal.solve.tracking import gated_assignment
 from squeal.thesis import coupled_analysis as ca
 from squeal.thesis import letters
@@ -63,7 +63,7 @@ from squeal.thesis.coupled import coupled_model
 from squeal.thesis.letters import MATCH_FREQ_GATE
 from squeal.validation import claims
 
-__all__ = ["DISC_LADDER", "PAD_STEP", "FREQ_TOL", "REAL_TOL", "LEVEL_SECONDS", "level_families",
+__all__ = ["clear_caches", "DISC_LADDER", "PAD_STEP", "FREQ_TOL", "REAL_TOL", "level_families",
            "convergence_table", "summarise", "verdict", "observed_rate", "baseline_families", "support_study",
            "mesh_dependence", "ORDER_MARGIN", "dominant_order", "level_model", "families_of",
            "mesh_verdicts", "follow_families", "CHAIN", "THESIS_LETTERS", "PAGE_WITH_PADS",
@@ -77,8 +77,6 @@ PAD_STEP = (4, 2)
 PAGE_WITH_PADS = True
 #: Convergence tolerances between the two finest levels (issue 13): frequency, real part.
 FREQ_TOL, REAL_TOL = 0.01, 0.10
-#: Measured seconds per level (build + 12-point projected K_c sweep), filled by the study run.
-LEVEL_SECONDS: dict = {}
 _LETTERS = {24.0: "ABCDEF", 2.4: "ACF", 240.0: "GF"}
 
 
@@ -148,7 +146,7 @@ def level_model(level, ks_mn=24.0, **options):
     """The coupled model of one refinement level ``(disc_refine, pad_refine)`` on the study's baseline."""
     ks = float(ks_mn) * 1e6
     q, p = level
-    kw = dict(components="full", disc_points="beneath", disc_refine=q, pad_refine=p, ks=ks)
+    kw = dict(form="full", disc_points="beneath", disc_refine=q, pad_refine=p, ks=ks)
     kw.update(options)
     return coupled_model(**kw)
 
@@ -159,7 +157,7 @@ def level_families(level, ks_mn=24.0, **options) -> pd.DataFrame:
                          tuple(sorted(options.items()))).copy()
 
 
-@lru_cache(maxsize=32)
+@cached_copy(maxsize=32)
 def _level_cached(level, ks_mn, options):
     return _level_families(level, ks_mn, **dict(options))
 
@@ -179,7 +177,6 @@ def _level_families(level, ks_mn=24.0, **options) -> pd.DataFrame:
     m = level_model(level, ks_mn, **options)
     sw = ca.sweep_kc(model=m)
     seconds = time.perf_counter() - t0
-    LEVEL_SECONDS[(tuple(level), float(ks_mn))] = seconds
     return families_of(m, sw, level, ks_mn, seconds)
 
 
@@ -212,8 +209,8 @@ def families_of(m, sw, level, ks_mn=24.0, seconds=float("nan")) -> pd.DataFrame:
 
 #: The models before the ladder, through which the Ch 7 letters are carried to level 0:
 #: the as-run model of Ch 7 (reduced, deck pairs), then the full model with deck pairs.
-CHAIN = (("as run (reduced, deck pairs)", dict(components="reduced", disc_points="deck")),
-         ("full, deck pairs", dict(components="full", disc_points="deck")))
+CHAIN = (("as run (reduced, deck pairs)", dict(form="reduced", disc_points="deck")),
+         ("full, deck pairs", dict(form="full", disc_points="deck")))
 #: The thesis's mode letters (family names that are letters).
 THESIS_LETTERS = tuple("ABCDEFG")
 #: Decision margin of following a family from one model to the next (cost units).
@@ -369,7 +366,7 @@ def summarise(per_level, levels, chain=()) -> pd.DataFrame:
         rows.append(row)
     table = pd.DataFrame(rows)
     table.attrs["levels"] = [tuple(lv) for lv in levels]
-    table.attrs["baseline"] = ("settled readings (coupled_model defaults), components='full', "
+    table.attrs["baseline"] = ("settled readings (coupled_model defaults), form='full', "
                                "disc_points='beneath' at every level")
     return table
 
@@ -511,3 +508,9 @@ def support_statements(support: pd.DataFrame) -> str:
         f"Disc ×{q}, pads ×{p}: " + claims.support_statement(a, b, "this level")
         for q, p, a, b in zip(support["disc_refine"], support["pad_refine"], support["re_max_ks24"],
                               support["re_max_ks240"]))
+
+
+def clear_caches() -> None:
+    """Empty this module's caches (the next call recomputes)."""
+    for f in (_level_cached,):
+        f.cache_clear()
