@@ -34,8 +34,7 @@ With the defaults the result equals :func:`thesis_pad_contact` (tested).
 
 from __future__ import annotations
 
-import numpy as np
-
+from squeal.io import checks
 from squeal.thesis import pad_contact as ct
 from squeal.thesis.pad_contact import ABUTMENT_LEVELS as _LEVELS
 from squeal.thesis.pad_contact import ThesisPadContact
@@ -85,21 +84,19 @@ def pad_contact_variant(
 
     Raises
     ------
+    TypeError
+        A string, None or bool for a number (:mod:`squeal.io.checks`).
     ValueError
         Bad parameter (named in the message), in addition to those of
         :func:`thesis_pad_contact`.
     """
     ct.check_contact_inputs(side, mu, pressure_bar, abutment, friction_modulus_pa)
-    if not (np.isscalar(nu) and 0 <= nu < 0.5):
-        raise ValueError(f"nu (Poisson's ratio) must be in [0, 0.5), got {nu!r}")
-    if extra_shapes not in _EXTRA:
-        raise ValueError(f"extra_shapes must be one of {_EXTRA}, got {extra_shapes!r}")
-    if penalty is not None and not (np.isscalar(penalty) and np.isfinite(penalty) and penalty > 0):
-        raise ValueError(f"penalty (gap stiffness, N/m) must be a finite number > 0 or None, got {penalty!r}")
-    if not (np.isscalar(gap) and np.isfinite(gap) and gap >= 0):
-        raise ValueError(f"gap (initial gap, m) must be a finite number >= 0, got {gap!r}")
-    if abutment_levels not in _LEVELS:
-        raise ValueError(f"abutment_levels must be one of {_LEVELS}, got {abutment_levels!r}")
+    checks.real("nu (Poisson's ratio)", nu, 0.0, 0.5, hi_open=True)
+    checks.choice("extra_shapes", extra_shapes, _EXTRA)
+    if penalty is not None:
+        checks.real("penalty (gap stiffness, N/m)", penalty, 0.0, unit="N/m", lo_open=True)
+    checks.real("gap (initial gap, m)", gap, 0.0, unit="m")
+    checks.choice("abutment_levels", abutment_levels, _LEVELS)
     if gap and penalty is None:
         raise ValueError("gap: an initial gap needs the gap-element (penalty) solution; give penalty")
 

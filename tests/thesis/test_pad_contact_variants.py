@@ -59,3 +59,17 @@ def test_poisson_and_ear_variants_change_the_forces():
 def test_bad_input(kwargs, match):
     with pytest.raises(ValueError, match=match):
         pad_contact_variant(**kwargs)
+
+
+@pytest.mark.parametrize("kw, exc, match", [
+    (dict(nu=0.5), ValueError, r"nu \(Poisson's ratio\) must lie in \[0, 0.5\)"),
+    (dict(nu="0.3"), TypeError, "nu"),
+    (dict(extra_shapes="wilson"), ValueError, "extra_shapes must be one of"),
+    (dict(penalty=0.0), ValueError, "penalty"),
+    (dict(penalty="stiff"), TypeError, "penalty"),
+    (dict(penalty=1e9, gap=-1e-6), ValueError, "gap"),
+    (dict(abutment_levels="all"), ValueError, "abutment_levels must be one of"),
+])
+def test_bad_variant_options_follow_the_io_checks_rules(kw, exc, match):
+    with pytest.raises(exc, match=match):
+        pad_contact_variant("inboard", **kw)
