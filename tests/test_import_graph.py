@@ -159,21 +159,7 @@ SOURCE_DIRS = ("squeal", "book/src", "benchmarks", "tests", "tools")
 #: other branches of issue 18 (io, fe, physics, solve, validation except published, thesis
 #: except letters / matching, brake), which are removing them at the same time.  TEMPORARY:
 #: this list must end empty; it is emptied when the branches are integrated.
-ALLOWED_PRIVATE = {
-    "squeal/fe/refine.py": ("squeal.fe.elements._quad",),
-    "squeal/solve/cea.py": ("squeal.solve.modal._check_square", "squeal.solve.modal._dense", "squeal.solve.projection._modal_loads", "squeal.solve.projection._normal_modes", "squeal.solve.projection._sym_check"),
-    "squeal/solve/damping.py": ("squeal.solve.modal._check_square", "squeal.solve.modal._dense"),
-    "squeal/solve/projection.py": ("squeal.solve.modal._Shift", "squeal.solve.modal._check_square", "squeal.solve.modal._dense", "squeal.solve.modal._ritz"),
-    "squeal/solve/sensitivity.py": ("squeal.solve.modal._check_square", "squeal.solve.modal._dense"),
-    "squeal/thesis/gw_appendix.py": ("squeal.physics.gw._finite", "squeal.physics.gw._out", "squeal.physics.gw._positive"),
-    "squeal/thesis/interface_stiffness.py": ("squeal.physics.gw._finite", "squeal.physics.gw._out"),
-    "squeal/validation/table.py": ("squeal.validation.tolerances._is_missing",),
-    "tests/io/test_manifest.py": ("squeal.io.data._checked", "squeal.io.data._modified", "squeal.io.data._parse", "squeal.io.data._read", "squeal.io.data._state"),
-    "tests/solve/test_block_lanczos.py": ("squeal.solve.modal._Shift", "squeal.solve.modal._block_lanczos", "squeal.solve.modal._scale"),
-    "tests/solve/test_lcp.py": ("squeal.solve.lcp._active_set",),
-    "tests/solve/test_modal.py": ("squeal.solve.modal._Shift", "squeal.solve.modal._dense_pairs"),
-    "tests/test_bad_inputs.py": ("squeal.io.data._checked", "squeal.io.data._modified", "squeal.io.data._read", "squeal.io.data._state"),
-}
+ALLOWED_PRIVATE: dict = {}
 
 
 def _is_private(name):

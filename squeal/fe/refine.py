@@ -39,7 +39,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from squeal.fe.elements._quad import HEX_CORNERS, trilinear
+from squeal.fe.elements.quadrature import HEX_CORNERS, trilinear
 from squeal.fe.mesh import Mesh
 from squeal.io import checks
 

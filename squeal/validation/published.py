@@ -15,7 +15,7 @@ import pandas as pd
 
 from squeal.io.data import load_table, read_csv
 
-__all__ = ["CHAPTERS", "published", "published_value", "published_values", "unstable_range", "printed_unit",
+__all__ = ["clear_caches", "CHAPTERS", "published", "published_value", "published_values", "unstable_range", "printed_unit",
            "raw_table"]
 
 #: The chapters with a table of published values.
@@ -52,6 +52,15 @@ def _unit_or_nan(text) -> float:
         return printed_unit(text)
     except ValueError:
         return np.nan
+
+
+def clear_caches() -> None:
+    """Forget the parsed published tables (they are read again from ``data/`` on next use).
+
+    The cached table itself is never handed out: :func:`published` returns a copy and the
+    other accessors return numbers.
+    """
+    _table.cache_clear()
 
 
 @lru_cache(maxsize=None)

@@ -71,3 +71,12 @@ def test_installed_package_ships_the_book_style(installed, tmp_path):
     where = _run(py, "from squeal.chapters import style; print(style.STYLE); print(style.STYLE.is_file())",
                  tmp_path).split()
     assert Path(where[0]).is_relative_to(site) and where[1] == "True"
+
+
+def test_every_package_folder_is_listed_in_pyproject():
+    """A subpackage missing from ``[tool.setuptools] packages`` would be left out of a regular install."""
+    import tomllib
+
+    listed = set(tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]["packages"])
+    found = {".".join(p.parent.relative_to(ROOT).parts) for p in (ROOT / "squeal").rglob("__init__.py")}
+    assert listed - {"squeal._data"} == found

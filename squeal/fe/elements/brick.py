@@ -45,7 +45,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from squeal.fe.elements._quad import btdb, gauss_2x2x2, trilinear
+from squeal.fe.elements.quadrature import btdb, gauss_2x2x2, trilinear
 
 __all__ = ["isotropic_3d", "hex8_jacobian", "hex8_strain_operator", "hex8_matrices",
            "repeated_nodes"]

@@ -29,8 +29,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from squeal.fe.elements._quad import HEX_CORNERS, btdb
 from squeal.fe.elements.brick import isotropic_3d
+from squeal.fe.elements.quadrature import HEX_CORNERS, btdb
 
 __all__ = ["HEX20_NODES", "HEX20_EDGES", "gauss_3x3x3", "hex20_shape", "hex20_jacobian",
            "hex20_matrices", "quad8_shape"]

@@ -48,7 +48,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from squeal.fe.elements._quad import bilinear, btdb, gauss_2x2
+from squeal.fe.elements.quadrature import bilinear, btdb, gauss_2x2
 from squeal.fe.elements.shell import (
     drilling_stiffness,
     membrane_stiffness,

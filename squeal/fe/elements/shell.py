@@ -53,7 +53,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from squeal.fe.elements._quad import QUAD_CORNERS, bilinear, btdb, gauss_2x2
+from squeal.fe.elements.quadrature import QUAD_CORNERS, bilinear, btdb, gauss_2x2
 
 __all__ = [
     "shell_frames",

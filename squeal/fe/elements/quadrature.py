@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["GAUSS2", "QUAD_CORNERS", "HEX_CORNERS", "bilinear", "trilinear", "gauss_2x2",
+__all__ = ["GAUSS2", "QUAD_CORNERS", "HEX_CORNERS", "bilinear", "trilinear", "btdb", "gauss_2x2",
            "gauss_2x2x2"]
 
 #: Two-point Gauss abscissae (weights 1).
