@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import InitVar, dataclass
 from functools import lru_cache
+from types import MappingProxyType
 
 import pandas as pd
 
@@ -30,8 +31,14 @@ __all__ = [
 
 @lru_cache(maxsize=1)
 def deck_parameters():
-    """The STABILITY deck parameters (read on first use, not at import)."""
-    return deck.stability_parameters()
+    """The STABILITY deck parameters by name (read on first use, not at import; a read-only mapping).
+
+    Examples
+    --------
+    >>> float(deck_parameters()["KC"])
+    350000000.0
+    """
+    return MappingProxyType(dict(deck.stability_parameters()))
 
 
 def ftot_n() -> float:
