@@ -36,8 +36,9 @@ from squeal.chapters.explore.widget import PHASES  # noqa: E402
 def _stats(name, rows):
     w = np.array([r["wall_s"] for r in rows])
     c = np.array([r["cpu_s"] for r in rows])
-    out = dict(change=name, n=len(rows), wall_median_s=np.median(w), wall_min_s=w.min(),
-               cpu_median_s=np.median(c))
+    first = np.array([r.get("first_s", r["wall_s"]) for r in rows])
+    out = dict(change=name, n=len(rows), first_figure_median_s=np.median(first),
+               wall_median_s=np.median(w), wall_min_s=w.min(), cpu_median_s=np.median(c))
     out.update({p: np.median([r.get(f"{p}_s", np.nan) for r in rows]) for p in PHASES})
     return out
 

@@ -115,6 +115,33 @@ def test_blitted_figures_equal_a_fresh_drawing(ex):
     assert not np.array_equal(_pixels(ex.figure.value), _pixels(fresh.figure.value))
 
 
+def test_a_new_locus_follows_the_point_shown_first(ex):
+    """Moving mu under a K_c locus: the new point is drawn at once, the recomputed locus after."""
+    ex.controls["kc"].value = 300.0
+    seen = []
+
+    def record(change):
+        seen.append((ex.plotted_eigenvalues(), ex.status.value, ex.sweep))
+
+    ex.figure.observe(record, names="value")
+    try:
+        ex.controls["mu"].value = 0.37                  # a mu no locus was computed at
+    finally:
+        ex.figure.unobserve(record, names="value")
+    assert len(seen) == 2
+    (pts0, status0, sweep0), (pts1, _, sweep1) = seen
+    assert "recomputing the root locus" in status0
+    assert sweep1 is ex.sweep and sweep0 is not sweep1        # the old locus, then the new
+    np.testing.assert_array_equal(pts0, pts1)                # the point was already current
+    np.testing.assert_allclose(pts1, _reference(300e6, 0.37, "projected"), rtol=1e-9, atol=1e-6)
+    t = ex.timings[-1]
+    assert t["first_s"] < t["wall_s"] and "recomputing" not in ex.status.value
+    n = len(seen)
+    ex.controls["kc"].value = 320.0                     # moving along the locus: one drawing
+    assert len(ex.timings) and ex.timings[-1]["first_s"] == ex.timings[-1]["wall_s"]
+    assert len(seen) == n
+
+
 def test_mode_selection_redraws_and_reports_shares(ex):
     before = ex.mode_figure.value
     opts = ex.controls["mode"].options

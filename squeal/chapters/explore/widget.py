@@ -129,8 +129,10 @@ class Explorer(W.VBox):
     letters : dict
         ``{episode of the locus: thesis letter}`` (empty where the rule gives none).
     timings : list of dict
-        Wall and CPU time of every update (``what``, ``wall_s``, ``cpu_s``) and the wall
-        time of each of its :data:`PHASES` (``solve_s``, ``s-plane_s``, ...).
+        Wall and CPU time of every update (``what``, ``wall_s``, ``cpu_s``), the wall time
+        until its first figure was shown (``first_s``: the new point over the previous
+        locus when the locus must be recomputed, else ``wall_s``) and the wall time of each
+        of its :data:`PHASES` (``solve_s``, ``s-plane_s``, ...).
     """
 
     def __init__(self, **values):
@@ -231,10 +233,34 @@ class Explorer(W.VBox):
         self._lives.move_to_end(key)
         return self._lives[key]
 
-    def _locus(self, live):
+    def _locus_key(self, live):
         param = self.controls["locus"].value
         other = round(self.mu, 6) if param == "kc" else round(self.kc, 0)
-        key = (live.structure, param, other)
+        return (live.structure, param, other)
+
+    def _point_first(self, live, t0) -> float:
+        """Show the new point at once, over the previous locus, before the locus is recomputed.
+
+        Moving the parameter the locus is *not* drawn over (mu for a K_c locus, K_c for a
+        mu locus) needs a new locus (12-15 eigen-solves with vectors, about 1 s); the
+        point itself is one projected solve.  The s-plane is drawn first with the new
+        point, the status line says the locus is being recomputed, and the complete
+        figure follows.  Returns the seconds until the first figure was shown.
+        """
+        with self._phase("solve"):
+            self._refresh_modes()
+        with self._phase("s-plane"):
+            png = self._draw(live)
+        over = "K_c" if self.sweep.param == "kc" else "μ"
+        other = f"μ = {self.mu:.2f}" if self.sweep.param == "kc" else f"K_c = {self.kc / 1e6:.0f} MN/m"
+        self.status.value = (f"<b>⏳ the point is current; recomputing the root locus over {over} "
+                             f"at {other} ...</b>")
+        self._show(self.figure, png)
+        return time.perf_counter() - t0
+
+    def _locus(self, live):
+        key = self._locus_key(live)
+        param = key[1]
         if key not in self._loci:
             sw = live.locus(param, self.kc, self.mu)
             self._loci[key] = (sw, self._letters(live, sw))
@@ -293,11 +319,17 @@ class Explorer(W.VBox):
         t0, c0 = time.perf_counter(), time.process_time()
         self._phases = {}
         try:
+            before = getattr(self, "live", None)
             with self._phase("model"):
                 live = self.live = self._live()
+            first = None
             if what != "mode":
                 with self._phase("solve"):
                     self.s = live.eigenvalues(self.kc, self.mu)
+                if (before is live and self._locus_key(live) not in self._loci
+                        and getattr(self, "sweep", None) is not None
+                        and self.sweep.param == self.controls["locus"].value):
+                    first = self._point_first(live, t0)
                 with self._phase("locus"):
                     self.sweep, self.letters = self._locus(live)
                 with self._phase("solve"):
@@ -314,6 +346,7 @@ class Explorer(W.VBox):
             raise
         wall, cpu = time.perf_counter() - t0, time.process_time() - c0
         self.timings.append(dict(what=what, wall_s=wall, cpu_s=cpu,
+                                 first_s=wall if first is None else first,
                                  **{f"{k}_s": self._phases.get(k, 0.0) for k in PHASES}))
         n_un = int(np.sum(self._unstable(self.shown)))
         over = "K_c" if self.sweep.param == "kc" else "μ"
