@@ -78,6 +78,39 @@ for _name, _path in MODULES.items():
     IN_FUNCTION[_name] = _inf
 
 
+#: The one module that imports modules by name at run time: the command line's lazy
+#: subcommand table (``squeal.cli.app.COMMANDS``: name -> (module, help)); its modules are
+#: counted as imports of ``squeal.cli.app``, so layers and cycles are checked for them too.
+LAZY_IMPORTER = "squeal.cli.app"
+
+
+def _lazy_modules(path):
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    for node in tree.body:
+        if (isinstance(node, ast.Assign) and any(getattr(t, "id", None) == "COMMANDS" for t in node.targets)
+                and isinstance(node.value, ast.Dict)):
+            return [v.elts[0].value for v in node.value.values]
+    return []
+
+
+LAZY = _lazy_modules(MODULES[LAZY_IMPORTER])
+GRAPH[LAZY_IMPORTER] = sorted(set(GRAPH[LAZY_IMPORTER]) | set(LAZY))
+
+
+def test_the_lazy_command_table_names_modules_of_the_cli():
+    assert LAZY and all(m in MODULES and _layer(m) == "cli" for m in LAZY)
+
+
+@pytest.mark.parametrize("name", sorted(MODULES))
+def test_modules_are_imported_by_name_only_in_the_lazy_command_table(name):
+    """``importlib.import_module`` / ``__import__`` (an import the graph cannot see) only there."""
+    tree = ast.parse(MODULES[name].read_text(encoding="utf-8"))
+    calls = [n.lineno for n in ast.walk(tree) if isinstance(n, ast.Call)
+             and ((isinstance(n.func, ast.Attribute) and n.func.attr == "import_module")
+                  or (isinstance(n.func, ast.Name) and n.func.id in ("__import__", "import_module")))]
+    assert calls == [] or name == LAZY_IMPORTER, f"{name} imports by name at lines {calls}"
+
+
 def _layer(name):
     parts = name.split(".")
     return parts[1] if len(parts) > 1 else None

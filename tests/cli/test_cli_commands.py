@@ -54,6 +54,34 @@ def test_help_states_units(run, cmd, units):
         assert u in out, (cmd, u)
 
 
+def test_lazy_command_table_is_the_commands_own_help():
+    """``squeal --help`` lists the commands from ``COMMANDS``: each sentence is its command's own."""
+    import importlib
+
+    import click
+
+    from squeal.cli.app import COMMANDS
+
+    assert sorted(COMMANDS) == ["cea", "contact", "export", "modal", "stiffness", "sweep"]
+    for name, (module, sentence) in COMMANDS.items():
+        cmd = getattr(importlib.import_module(module), name)
+        assert cmd.name == name and isinstance(cmd, click.Command)
+        assert " ".join(cmd.help.split("\n\n")[0].split()) == sentence, name
+
+
+def test_help_imports_no_command_module():
+    """``squeal --help`` (its own process) imports no subcommand, no matplotlib and no dask."""
+    import subprocess
+    import sys
+
+    code = ("import sys\nfrom squeal.cli.app import main\ntry:\n    main(['--help'])\n"
+            "except SystemExit:\n    pass\n"
+            "print(sorted(m for m in sys.modules if m.startswith(('squeal.cli.', 'matplotlib', "
+            "'distributed'))))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip().splitlines()[-1] == "['squeal.cli.app', 'squeal.cli.common']"
+
+
 # ----------------------------------------------------------------------------- cea
 def _modes(model, method="direct"):
     s, _ = model.complex_modes(2000.0, 11000.0, method)
