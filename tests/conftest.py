@@ -102,3 +102,44 @@ def dask_cluster(tmp_path_factory):
             return stack.enter_context(_cluster(d, list(node_args), dict(client_kwargs or {}),
                                                 n_workers))
         yield make
+
+
+@contextlib.contextmanager
+def _chromium(width, height, page_load_timeout):
+    import shutil
+    import tempfile
+
+    from selenium import webdriver
+    from selenium.webdriver.chrome.service import Service
+
+    profile = tempfile.mkdtemp(prefix="squeal-chromium-")
+    opts = webdriver.ChromeOptions()
+    opts.binary_location = shutil.which("chromium") or "/usr/bin/chromium"
+    for arg in ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+                "--disable-background-networking", "--disable-component-update",
+                "--disable-sync", "--no-first-run", "--disable-dev-shm-usage",
+                f"--user-data-dir={profile}", f"--window-size={width},{height}"):
+        opts.add_argument(arg)
+    opts.set_capability("goog:loggingPrefs", {"browser": "ALL", "performance": "ALL"})
+    driver = webdriver.Chrome(service=Service(shutil.which("chromedriver") or "/usr/bin/chromedriver"),
+                              options=opts)
+    try:
+        driver.set_page_load_timeout(page_load_timeout)
+        yield driver
+    finally:
+        driver.quit()
+        shutil.rmtree(profile, ignore_errors=True)
+
+
+@pytest.fixture(scope="module")
+def headless_chromium():
+    """A factory: ``headless_chromium(width, height, page_load_timeout)`` -> a selenium driver.
+
+    Headless Chromium on a fresh temporary profile, with nothing of its own on the network
+    (no QUIC, sync, component updates or background requests) and the browser and
+    performance logs on (the browser tests read both). Quit at the end of the module.
+    """
+    pytest.importorskip("selenium")
+    with contextlib.ExitStack() as stack:
+        yield lambda width, height, page_load_timeout=120: stack.enter_context(
+            _chromium(width, height, page_load_timeout))

@@ -68,20 +68,8 @@ pytestmark = pytest.mark.skipif(_skip_reason() is not None, reason=_skip_reason(
 
 
 @pytest.fixture(scope="module")
-def browser():
-    from selenium.webdriver.chrome.service import Service
-
-    profile = tempfile.mkdtemp(prefix="squeal-chromium-")
-    opts = webdriver.ChromeOptions()
-    opts.binary_location = CHROMIUM
-    for arg in ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
-                "--disable-background-networking", "--disable-component-update",
-                "--disable-sync", "--no-first-run", "--disable-dev-shm-usage",
-                f"--user-data-dir={profile}", f"--window-size={WIDTH},{HEIGHT}"):
-        opts.add_argument(arg)
-    opts.set_capability("goog:loggingPrefs", {"browser": "ALL", "performance": "ALL"})
-    driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=opts)
-    driver.set_page_load_timeout(120)
+def browser(headless_chromium):
+    driver = headless_chromium(WIDTH, HEIGHT, 120)
     SHOTS.mkdir(parents=True, exist_ok=True)
     # Warm-up: a fresh profile first shows Chrome's new-tab page (chrome:// requests) and the
     # theme logs once that it has no stored light/dark mode; neither is the book's doing.
@@ -89,9 +77,7 @@ def browser():
     driver.get("about:blank")
     driver.get_log("browser")
     driver.get_log("performance")
-    yield driver
-    driver.quit()
-    shutil.rmtree(profile, ignore_errors=True)
+    return driver
 
 
 _IDS = {}
