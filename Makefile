@@ -51,10 +51,11 @@ book: $(STAMP) ccx
 # The stale notebooks executed into the cache as for make book (none after make book), then the
 # test files in parallel on TEST_JOBS processes (pytest-xdist, whole files per process);
 # tests/book/test_notebook_outputs.py compares the stored checked cells with that execution
-# (run on its own without a current cache, it executes the notebooks itself).
+# (run on its own without a current cache, it executes the notebooks itself); the 30 slowest
+# tests are listed at the end (where the time goes).
 test: $(STAMP)
 	$(BIN)/python tools/book_notebooks.py --jobs $(BOOK_JOBS)
-	$(BIN)/python -m pytest -n $(TEST_JOBS) --dist loadfile --doctest-modules squeal tests
+	$(BIN)/python -m pytest -n $(TEST_JOBS) --dist loadfile --durations=30 --doctest-modules squeal tests
 
 # BENCH_ARGS="--large" adds the 250 000-DOF hat-disc brake, "--million" the 10^6-DOF feasibility
 # check (both long: not run by CI).
