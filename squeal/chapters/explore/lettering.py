@@ -20,20 +20,25 @@ names an episode the chapter's tables do not:
 from __future__ import annotations
 
 from dataclasses import replace
-from functools import lru_cache
 
 import numpy as np
 
+from squeal.chapters.caching import cached_copy
 from squeal.chapters.ch7 import tables as ch7_tables
 from squeal.chapters.ch8 import studies as ch8_studies
 from squeal.chapters.ch8 import tables as ch8_tables
 from squeal.thesis import coupled_analysis as ca
 from squeal.thesis import letters
 
-__all__ = ["MU_CASE", "mu_case", "mu_case_result", "mu_matches", "mu_letters_on", "kc_letters_on"]
+__all__ = ["clear_caches", "MU_CASE", "mu_case", "mu_case_result", "mu_matches", "mu_letters_on", "kc_letters_on"]
 
 #: Name of the Ch 8 case whose episodes carry the §8.3 letters.
 MU_CASE = "mu_kc300"
+
+
+def clear_caches() -> None:
+    """Forget the Ch 8 case computed for the mu locus's letters (computed again on next use)."""
+    mu_case_result.cache_clear()
 
 
 def mu_case() -> ch8_studies.Case:
@@ -41,7 +46,7 @@ def mu_case() -> ch8_studies.Case:
     return next(c for c in ch8_studies.study_cases(["mu"]) if c.name == MU_CASE)
 
 
-@lru_cache(maxsize=1)
+@cached_copy(maxsize=1)
 def mu_case_result() -> ch8_studies.CaseResult:
     """:func:`squeal.chapters.ch8.studies.run_case` of :func:`mu_case` (once per process; do not modify)."""
     return ch8_studies.run_case(mu_case())
