@@ -202,8 +202,13 @@ print(f"back to the printed form: {re_hz:.4g} + {f_hz:.6g}j;  e-folding time 1/s
 # $$
 #
 # and with $\lambda = -s^2$ the characteristic equation gives
-# $\lambda = \big[T \pm \sqrt{D(\mu)}\big]/2m$ with $T = k_{11} + k_{22} + k_3$ and
-# $D(\mu) = (k_{11} - k_{22} - k_3)^2 + 4k_{12}(k_{12} + \mu k_3)$. For $k_{12} < 0$, $D$
+#
+# $$
+# \lambda = \frac{T \pm \sqrt{D(\mu)}}{2m},\qquad T = k_{11} + k_{22} + k_3,\qquad
+# D(\mu) = (k_{11} - k_{22} - k_3)^2 + 4k_{12}(k_{12} + \mu k_3).
+# $$
+#
+# For $k_{12} < 0$, $D$
 # falls as $\mu$ grows: the two frequencies approach, coincide where $D = 0$ (at
 # $\mu_{crit}$), and beyond it $\lambda$ is a complex pair, i.e. $s = \pm\sigma + j\omega$.
 # The figure sweeps $\mu$ with the general complex eigen-solver and the closed form.

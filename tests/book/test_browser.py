@@ -17,8 +17,12 @@ the table of contents (``book/_toc.yml``), at a 1400 x 2400 px window:
   performance log has scheme file, data, blob or about (the book must work offline);
 * every in-book link to a section (``page.html#id``) names an id that exists on that page.
 
+* nothing in the article reaches beyond the screen's right edge unless inside a horizontally
+  scrolling container, and the page is no wider than the screen -- at 1400 px and again at a
+  phone's 390 px (emulated viewport).
+
 A full-page screenshot of each page (window height = page height, at most 12000 px) is
-saved as ``book/_build/screenshots/<page>.png``. Before the first page the browser opens the
+saved as ``book/_build/screenshots/<page>.png``, and at 390 px as ``<page>-390px.png``. Before the first page the browser opens the
 book's index once and discards its logs (a fresh profile's new-tab page and the theme's
 first-visit notice are not the book's).
 """
@@ -93,6 +97,32 @@ def _ids(page):
     return _IDS[page]
 
 
+#: Elements of the article that reach beyond the viewport's right edge without a horizontally
+#: scrolling container (no wider than the viewport) around them: [tag.class, right edge px].
+OVERFLOW_JS = """
+const vw = document.documentElement.clientWidth;
+const art = document.querySelector('article.bd-article') || document.querySelector('article');
+function scrolls(el) {
+  for (let p = el.parentElement; p && p !== document.body; p = p.parentElement) {
+    const s = getComputedStyle(p);
+    if ((s.overflowX === 'auto' || s.overflowX === 'scroll') && p.getBoundingClientRect().right <= vw + 1)
+      return true;
+  }
+  return false;
+}
+const out = [];
+for (const el of (art ? art.querySelectorAll('*') : [])) {
+  const r = el.getBoundingClientRect();
+  if (r.width > 0 && r.right > vw + 1 && !scrolls(el))
+    out.push([el.tagName.toLowerCase() + '.' + String(el.className).slice(0, 40), Math.round(r.right)]);
+}
+return {viewport: vw, page: document.documentElement.scrollWidth, overflow: out.slice(0, 10)};
+"""
+#: A phone's viewport (CSS px), emulated through the DevTools protocol (a headless window
+#: cannot be made narrower than about 500 px).
+PHONE = dict(width=390, height=844, deviceScaleFactor=1, mobile=True)
+
+
 @pytest.fixture(scope="module")
 def visited(browser):
     """Open every page once; collect what the assertions need."""
@@ -120,6 +150,7 @@ def visited(browser):
               links: [...document.querySelectorAll('a[href*="#"]')].map(a => a.getAttribute('href')),
               height: Math.max(document.body.scrollHeight, document.documentElement.scrollHeight),
             };""")
+        res["overflow"] = browser.execute_script(OVERFLOW_JS)
         res["console"] = [e["message"] for e in browser.get_log("browser")
                           if e["level"] == "SEVERE" and not _THEME_NOTICE.search(e["message"])]
         urls = []
@@ -132,6 +163,39 @@ def visited(browser):
         browser.save_screenshot(str(SHOTS / f"{page}.png"))
         out[page] = res
     return out
+
+
+@pytest.fixture(scope="module")
+def on_phone(browser, visited):
+    """Every page again at a phone's width (390 px): overflow and a full-page screenshot."""
+    out = {}
+    browser.execute_cdp_cmd("Emulation.setDeviceMetricsOverride", PHONE)
+    try:
+        for page in PAGES:
+            browser.get((HTML / f"{page}.html").as_uri())
+            browser.execute_script("return document.readyState")
+            out[page] = browser.execute_script(OVERFLOW_JS)
+            height = browser.execute_script("return document.documentElement.scrollHeight")
+            browser.execute_cdp_cmd("Emulation.setDeviceMetricsOverride",
+                                    dict(PHONE, height=min(int(height), MAX_HEIGHT)))
+            browser.save_screenshot(str(SHOTS / f"{page}-390px.png"))
+            browser.execute_cdp_cmd("Emulation.setDeviceMetricsOverride", PHONE)
+    finally:
+        browser.execute_cdp_cmd("Emulation.clearDeviceMetricsOverride", {})
+    return out
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_nothing_wider_than_the_screen_at_1400px(visited, page):
+    r = visited[page]["overflow"]
+    assert r["overflow"] == [] and r["page"] <= r["viewport"], r
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_nothing_wider_than_the_screen_on_a_phone(on_phone, page):
+    r = on_phone[page]
+    assert r["viewport"] == PHONE["width"]
+    assert r["overflow"] == [] and r["page"] <= r["viewport"], r
 
 
 @pytest.mark.parametrize("page", PAGES)
