@@ -45,7 +45,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from squeal.fe.elements.quadrature import btdb, gauss_2x2x2, trilinear
+from squeal.fe.elements.quadrature import btdb, gauss_2x2x2, strain_operator, trilinear
 
 __all__ = ["isotropic_3d", "hex8_jacobian", "hex8_strain_operator", "hex8_matrices",
            "repeated_nodes"]
@@ -88,28 +88,10 @@ def hex8_jacobian(X, pts):
     return J, np.abs(det), inv, np.einsum("npab,pbk->npak", inv, dN)
 
 
-def _voigt(d):
-    """Strain operator (..., 6, 3m) from gradients d (..., 3, m) of m scalar functions."""
-    sh = d.shape[:-2]
-    m = d.shape[-1]
-    B = np.zeros(sh + (6, m, 3))
-    dx, dy, dz = d[..., 0, :], d[..., 1, :], d[..., 2, :]
-    B[..., 0, :, 0] = dx
-    B[..., 1, :, 1] = dy
-    B[..., 2, :, 2] = dz
-    B[..., 3, :, 0] = dy
-    B[..., 3, :, 1] = dx
-    B[..., 4, :, 1] = dz
-    B[..., 4, :, 2] = dy
-    B[..., 5, :, 0] = dz
-    B[..., 5, :, 2] = dx
-    return B.reshape(sh + (6, 3 * m))
-
-
 def hex8_strain_operator(X, pts):
     """B (n, p, 6, 24) of the compatible trilinear field and det J (n, p)."""
     _, det, _, d = hex8_jacobian(X, pts)
-    return _voigt(d), det
+    return strain_operator(d), det
 
 
 def repeated_nodes(X, rtol=1e-9):
@@ -155,7 +137,7 @@ def hex8_matrices(X, E, nu, rho, *, extra_shapes="taylor", degenerate=None):
     pts, w = gauss_2x2x2()
     N, _ = trilinear(pts)
     _, det, inv, d = hex8_jacobian(X, pts)
-    B = _voigt(d)
+    B = strain_operator(d)
     C = isotropic_3d(E, nu)
     wd = det * w
     K = btdb(wd, B, C, B)
@@ -172,7 +154,7 @@ def hex8_matrices(X, E, nu, rho, *, extra_shapes="taylor", degenerate=None):
                     * (det0[:, :1] / det[full])[..., None, None]
             else:
                 g = np.einsum("npab,pbm->npam", inv[full], dP)
-            G = _voigt(g)                                 # (nf, p, 6, 9)
+            G = strain_operator(g)                                 # (nf, p, 6, 9)
             Bf, Cf, wf = B[full], C[full], wd[full]
             Kua = btdb(wf, Bf, Cf, G)
             Kaa = btdb(wf, G, Cf, G)

@@ -30,7 +30,7 @@ from __future__ import annotations
 import numpy as np
 
 from squeal.fe.elements.brick import isotropic_3d
-from squeal.fe.elements.quadrature import HEX_CORNERS, btdb
+from squeal.fe.elements.quadrature import HEX_CORNERS, btdb, strain_operator
 
 __all__ = ["HEX20_NODES", "HEX20_EDGES", "gauss_3x3x3", "hex20_shape", "hex20_jacobian",
            "hex20_matrices", "quad8_shape"]
@@ -128,23 +128,6 @@ def hex20_jacobian(X, pts):
     return J, det, np.einsum("npab,pbk->npak", inv, dN)
 
 
-def _voigt20(d):
-    """Strain operator (n, p, 6, 60) from gradients d (n, p, 3, 20)."""
-    sh = d.shape[:-2]
-    B = np.zeros(sh + (6, 20, 3))
-    dx, dy, dz = d[..., 0, :], d[..., 1, :], d[..., 2, :]
-    B[..., 0, :, 0] = dx
-    B[..., 1, :, 1] = dy
-    B[..., 2, :, 2] = dz
-    B[..., 3, :, 0] = dy
-    B[..., 3, :, 1] = dx
-    B[..., 4, :, 1] = dz
-    B[..., 4, :, 2] = dy
-    B[..., 5, :, 0] = dz
-    B[..., 5, :, 2] = dx
-    return B.reshape(sh + (6, 60))
-
-
 def hex20_matrices(X, E, nu, rho):
     """Stiffness and consistent mass of 20-node bricks (C3D20), 3x3x3 Gauss.
 
@@ -177,7 +160,7 @@ def hex20_matrices(X, E, nu, rho):
     N, _ = hex20_shape(pts)
     _, det, d = hex20_jacobian(X, pts)
     wd = det * w
-    K = btdb(wd, _voigt20(d), isotropic_3d(E, nu))
+    K = btdb(wd, strain_operator(d), isotropic_3d(E, nu))
     NN = np.einsum("np,pa,pb->nab", wd, N, N)
     M = np.einsum("nab,ij->naibj", rho[:, None, None] * NN, np.eye(3)).reshape(n, 60, 60)
     return 0.5 * (K + np.swapaxes(K, 1, 2)), M

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["GAUSS2", "QUAD_CORNERS", "HEX_CORNERS", "bilinear", "trilinear", "btdb", "gauss_2x2",
+__all__ = ["GAUSS2", "QUAD_CORNERS", "HEX_CORNERS", "bilinear", "trilinear", "btdb", "strain_operator", "gauss_2x2",
            "gauss_2x2x2"]
 
 #: Two-point Gauss abscissae (weights 1).
@@ -61,3 +61,30 @@ def btdb(wd, B, C, G=None):
     CG = np.matmul(C[:, None], G)                          # (n, p, a, j)
     Bw = (B * wd[:, :, None, None]).transpose(0, 3, 1, 2).reshape(n, i, p * a)
     return np.matmul(Bw, CG.reshape(n, p * a, -1))
+
+
+def strain_operator(d):
+    """Strain-displacement operator B (..., 6, 3m) from gradients d (..., 3, m) of m shape functions.
+
+    Voigt order (xx, yy, zz, xy, yz, zx) with engineering shear strains; the columns are the
+    nodes' (u_x, u_y, u_z) in node order. Shared by the 8- and 20-node bricks.
+
+    Examples
+    --------
+    >>> strain_operator(np.eye(3)[:, :1]).shape
+    (6, 3)
+    """
+    sh = d.shape[:-2]
+    m = d.shape[-1]
+    B = np.zeros(sh + (6, m, 3))
+    dx, dy, dz = d[..., 0, :], d[..., 1, :], d[..., 2, :]
+    B[..., 0, :, 0] = dx
+    B[..., 1, :, 1] = dy
+    B[..., 2, :, 2] = dz
+    B[..., 3, :, 0] = dy
+    B[..., 3, :, 1] = dx
+    B[..., 4, :, 1] = dz
+    B[..., 4, :, 2] = dy
+    B[..., 5, :, 0] = dz
+    B[..., 5, :, 2] = dx
+    return B.reshape(sh + (6, 3 * m))
