@@ -41,7 +41,6 @@ the scorecard, the "status counts" line).
 
 from __future__ import annotations
 
-import html
 import math
 import re
 from dataclasses import KW_ONLY, dataclass, field
@@ -50,6 +49,7 @@ from typing import Iterable, Mapping
 import pandas as pd
 
 from squeal.io.data import load_table, modified_banner
+from squeal.validation.table_html import table_html
 from squeal.validation.tolerances import STATUSES, Tolerance, is_missing, round_sig, status_of, tolerance
 
 __all__ = [
@@ -309,32 +309,16 @@ class ComparisonTable:
         p.text(self.to_text())
 
     def _repr_html_(self) -> str:
-        """The table as HTML for the book (classes styled by ``book/_static/squeal.css``).
+        """The table as HTML for the book (:func:`squeal.validation.table_html.table_html`).
 
-        Quantity with its unit, thesis and our values at the row's significant figures,
-        deviation and tolerance, the status as a labelled badge (class ``sq-status-<word>``)
-        and the thesis source as a short reference (full source in the tooltip); the
-        reason wraps in its own column.  The same cells as :meth:`to_text`.
+        The rows of :meth:`to_text` in the same order: quantity with its unit (grouped per
+        mode / study under a group header), thesis and our values at the row's significant
+        figures (claims as ✓ / ✗), deviation and tolerance to the digits the tolerance
+        justifies, the status as a labelled badge (class ``sq-status-<word>``), the thesis
+        source as a short reference (full source in the tooltip) and the reason, said once
+        for consecutive rows that share it.
         """
-        head, body = self._cells()
-        e = html.escape
-        out = ['<div class="sq-table-wrap"><table class="sq-comparison">',
-               f"<caption>{e(self.title + modified_banner())}</caption>",
-               "<thead><tr><th>quantity</th><th>thesis</th><th>ours</th><th>deviation</th>"
-               "<th>tolerance</th><th>status</th><th>source</th><th>reason</th></tr></thead><tbody>"]
-        for r, (q, unit, th, ours, dev, tol, kind, status, source) in zip(self.rows, body):
-            qcell = e(q) + (f' <span class="sq-unit">({e(unit)})</span>' if unit else "")
-            word = status.replace(" ", "-")
-            out.append(
-                f'<tr class="sq-row-{word}"><td class="sq-quantity">{qcell}</td>'
-                f'<td class="sq-num">{e(th)}</td><td class="sq-num">{e(ours)}</td>'
-                f'<td class="sq-num">{e(dev)}</td>'
-                f'<td class="sq-num" title="kind: {e(kind)}">{e(tol)}</td>'
-                f'<td><span class="sq-status sq-status-{word}">{e(status)}</span></td>'
-                f'<td class="sq-source" title="{e(source)}">{e(short_source(source))}</td>'
-                f'<td class="sq-reason">{e(r.reason_text)}</td></tr>')
-        out.append(f'</tbody></table><p class="sq-counts">{e(self.counts_line())}</p></div>')
-        return "".join(out)
+        return table_html(self.title + modified_banner(), self.rows, self.counts_line(), _fmt, short_source)
 
 
 _REF = re.compile(

@@ -8,9 +8,19 @@ text/html (``_repr_html_``: what the book renders).  Both carry the same rows.
 import html
 import re
 
+import pytest
 from IPython.core.formatters import PlainTextFormatter
 
 from squeal.validation.table import Row, compare, short_source
+from squeal.validation.table_html import (
+    CHECK,
+    CROSS,
+    DASH,
+    deviation_digits,
+    format_deviation,
+    format_tolerance,
+    group_of,
+)
 
 
 def _table():
@@ -41,13 +51,109 @@ def test_html_has_a_row_per_row_status_labels_and_short_sources():
     assert t.counts_line() in h and "NaN" not in h
 
 
-def test_html_cells_are_the_text_cells():
+def test_html_values_are_the_text_values():
     t = _table()
     h = t._repr_html_()
     head, body = t._cells()
     for cells in body:
-        for c in (cells[2], cells[3], cells[4], cells[5]):          # thesis, ours, deviation, tolerance
-            assert f'>{html.escape(c)}</td>' in h
+        for c in (cells[2], cells[3]):                              # thesis, ours (a dash when missing)
+            assert f'>{html.escape(c if c != "-" else DASH)}</td>' in h
+
+
+def _cells_of(h):
+    return re.findall(r'<td class="(sq-[a-z -]+)"[^>]*>(.*?)</td>', h)
+
+
+def test_numbers_sit_in_nowrap_cells_and_no_nan():
+    t = compare("T", [
+        Row("a", 100.0, float("nan"), kind="freq_coupled", unit="Hz"),
+        Row("b", 1.0, None, kind="count"),
+        Row("c", 3.0, 4.0, kind="count"),
+    ])
+    h = t._repr_html_()
+    assert "NaN" not in h and "nan" not in h
+    for cls, text in _cells_of(h):
+        if re.fullmatch(r"[+\-–]?[0-9.]+( %)?", text):
+            assert "sq-num" in cls, (cls, text)
+    assert re.search(r"<td class=\"sq-num\">–</td>", h)    # the missing value: a dash
+    css = open("book/_static/squeal.css").read()
+    assert re.search(r"td\.sq-num[^{]*\{[^}]*white-space: nowrap", css)
+    assert re.search(r"thead th \{[^}]*white-space: nowrap", css)
+
+
+def test_headers_are_short_with_a_tooltip():
+    h = _table()._repr_html_()
+    heads = re.findall(r"<th[^>]*title=\"([^\"]+)\"[^>]*>([^<]+)</th>", h)
+    assert [w for _, w in heads] == ["quantity", "thesis", "ours", "dev.", "tol.", "status", "source", "reason"]
+    assert all(len(tip) > len(w) for tip, w in heads)
+
+
+def test_deviation_digits_follow_the_tolerance():
+    assert format_deviation(0.00009009, 0.0001) == "+0.00009"
+    assert format_deviation(-0.00009009, 0.0001) == "-0.00009"
+    assert format_deviation(0.0312, 0.05) == "+0.031"
+    assert format_deviation(-108.1, 319.2) == "-108"
+    assert format_deviation(2.0, 0.5) == "+2"
+    assert format_tolerance(0.0001000) == "0.0001"
+    with pytest.raises(ValueError, match="tol must be a positive"):
+        deviation_digits(0.0)
+
+
+def test_deviation_cell_of_a_relative_row_uses_the_tolerance_digits():
+    h = compare("T", [Row("f", 1000.0, 1013.4567, kind="freq_coupled", unit="Hz")])._repr_html_()
+    assert ">+1.3 %</td>" in h and ">3 %</td>" in h      # 3 % tolerance: one decimal
+    h = compare("T", [Row("K", 100.0, 123.4, kind="kc_grid", unit="MN/m")])._repr_html_()
+    assert ">+23</td>" in h and ">50</td>" in h                     # 50 MN/m grid: no decimals
+
+
+def test_claim_rows_render_as_checks_without_a_deviation():
+    t = compare("T", [Row("friction lowers the peak", 1.0, 1.0, kind="claim", unit="yes=1", reason="holds"),
+                      Row("mode D: has an unstable counterpart (1 = yes)", 1.0, 0.0, kind="claim", unit="-",
+                          reason="none within 8 %"),
+                      Row("mode D: frequency at onset", 6166.0, 6142.0, kind="freq_coupled", unit="Hz")])
+    h = t._repr_html_()
+    assert h.count(CHECK) == 3 and h.count(CROSS) == 1              # thesis yes, yes; ours yes, no
+    claim_rows = [r for r in re.findall(r'<tr class="sq-row-[^"]+">(.*?)</tr>', h) if "sq-claim" in r]
+    assert len(claim_rows) == 2
+    for r in claim_rows:                                           # no numeric deviation (today's "-1")
+        dev = re.findall(r'<td class="sq-num">(.*?)</td>', r)[0]
+        assert dev == ""
+    assert "(1 = yes)" not in h and "yes=1" not in h
+    assert "has an unstable counterpart" in h
+
+
+def test_a_shared_reason_is_said_once():
+    same = "the same reason for all of these rows"
+    t = compare("T", [Row(f"{n}D", 100.0 * n, 100.0 * n + 1, kind="freq_component", unit="Hz", reason=same)
+                      for n in (2, 3, 4)]
+                + [Row("5D", 500.0, 501.0, kind="freq_component", unit="Hz", reason="another"),
+                   Row("6D", 600.0, 601.0, kind="freq_component", unit="Hz", reason=same)])
+    h = t._repr_html_()
+    assert h.count(same) == 1
+    assert 'rowspan="3"' in h
+    assert "as for “2D” above" in h
+    assert len(re.findall(r"<tr class=\"sq-row-", h)) == 5
+
+
+def test_rows_are_grouped_per_mode():
+    t = compare("T", [Row("mode A: frequency", 100.0, 101.0, kind="freq_coupled", unit="Hz"),
+                      Row("mode A: real part", 10.0, 10.0, kind="real_part", unit="1/s"),
+                      Row("mode D: frequency", 200.0, None, kind="freq_coupled", unit="Hz"),
+                      Row("nearest mode to D: frequency", 200.0, 201.0, kind="freq_coupled", unit="Hz",
+                          stand_in=True),
+                      Row("lowest K_c", 100.0, 100.0, kind="kc_grid", unit="MN/m")])
+    h = t._repr_html_()
+    groups = re.findall(r'<tr class="sq-group"><th colspan="8" scope="rowgroup">([^<]+)</th></tr>', h)
+    assert groups == ["mode A", "mode D"]
+    assert ">nearest mode: frequency <" in h and ">lowest K_c <" in h
+    assert group_of("Ks = 2.4: mode A: first unstable K_c") == ("Ks = 2.4: mode A", "first unstable K_c")
+
+
+def test_html_changes_nothing_in_the_text_form():
+    t = _table()
+    before = t.to_text()
+    t._repr_html_()
+    assert t.to_text() == before
 
 
 def test_short_source():
