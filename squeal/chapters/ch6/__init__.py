@@ -7,10 +7,10 @@ Greenwood-Williamson formulas, :mod:`squeal.physics.gw`), ``interface_stiffness`
 matplotlib style, :mod:`squeal.chapters.style`).
 """
 
-from squeal.chapters.page import ParametersNote
+from squeal.chapters.page import ParametersNote, frame
 from squeal.chapters.style import use_book_style
 from squeal.physics import gw
 from squeal.thesis import gw_appendix as appendix
 from squeal.thesis import interface_stiffness
 
-__all__ = ["ParametersNote", "gw", "interface_stiffness", "appendix", "use_book_style"]
+__all__ = ["ParametersNote", "frame", "gw", "interface_stiffness", "appendix", "use_book_style"]

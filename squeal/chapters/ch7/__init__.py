@@ -5,7 +5,7 @@ and ``analysis`` (K_c / mu sweeps, unstable episodes, mode shapes, phase and
 participation of the coupled model, :mod:`squeal.thesis.coupled_analysis`).
 """
 
-from squeal.chapters.page import ParametersNote
+from squeal.chapters.page import ParametersNote, frame
 from squeal.thesis import coupled_analysis as analysis
 
-__all__ = ["ParametersNote", "analysis"]
+__all__ = ["ParametersNote", "frame", "analysis"]
