@@ -19,16 +19,46 @@
 # place, with the reason and (where measured) its effect. The table is read from
 # `data/declared_deviations.csv`; chapter pages refer to its ids.
 
-# %% tags=["remove-input"]
-import pandas as pd
+# %% tags=["remove-cell"]
 from IPython.display import HTML
 from squeal import declared_deviations
+from squeal.chapters import deviations as dv
 
-pd.set_option("display.max_colwidth", None)
 dev = declared_deviations()
-HTML(dev.to_html(index=False, na_rep="\u2014"))
 
 # %% [markdown]
+# ## Chapter 4: modal analysis of disc and pad
+
+# %% tags=["remove-input"]
+HTML(dv.chapter_html(4, dev))
+
+# %% [markdown]
+# ## Chapter 5: contact pressure analysis of the pad
+
+# %% tags=["remove-input"]
+HTML(dv.chapter_html(5, dev))
+
+# %% [markdown]
+# ## Chapter 6: contact stiffness
+
+# %% tags=["remove-input"]
+HTML(dv.chapter_html(6, dev))
+
+# %% [markdown]
+# ## Chapter 7: coupled stability analysis
+
+# %% tags=["remove-input"]
+HTML(dv.chapter_html(7, dev))
+
+# %% [markdown]
+# ## Chapter 8: parametric studies
+
+# %% tags=["remove-input"]
+HTML(dv.chapter_html(8, dev))
+
+# %% [markdown]
+# ## The ids by chapter
+#
 # The ids by chapter (checked by the test suite, so a deviation cannot disappear unnoticed):
 
 # %% tags=["nbval-check-output"]
