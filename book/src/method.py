@@ -39,6 +39,7 @@ import pandas as pd
 from IPython.display import HTML
 
 from squeal.chapters import method as mt
+from squeal.chapters.page import frame
 
 pd.set_option("display.precision", 3)
 TWO_PI = 2 * np.pi
@@ -124,12 +125,16 @@ print("\nstiffness contribution K^e = -K_r = normal part + friction part:")
 print((parts["normal"] + parts["friction"]).to_string())
 
 # %% tags=["nbval-check-output", "remove-input"]
+sides, lines = [], []
 for side in ("outboard", "inboard"):
     p = mt.element_matrices(k=1.0, mu=0.4, side=side)
     asym = p["stiffness"] - p["stiffness"].T
-    print(f"{side}: K_r rows = {p['force'].to_numpy().round(3).tolist()}; "
-          f"K^e - K^eT equals the friction part's: "
-          f"{np.allclose(asym, p['friction'] - p['friction'].T)}")
+    rows = p["force"].to_numpy().round(3).tolist()
+    same = np.allclose(asym, p["friction"] - p["friction"].T)
+    lines.append(f"{side}: K_r rows = {rows}; K^e - K^eT equals the friction part's: {same}")
+    sides.append({"pad": side, "K_r rows (k_c = 1, μ = 0.4)": "; ".join(str(r) for r in rows),
+                  "K^e − K^eT is the friction part's": same})
+frame(pd.DataFrame(sides), text="\n".join(lines))
 
 # %% [markdown]
 # Each pair's $k_c$ is its share of the total contact stiffness $K_c$ in proportion to its
@@ -295,16 +300,19 @@ plt.show()
 
 # %%
 err = mt.projection_error()
-err.rename(columns={"cutoff_khz": "cut-off (kHz)", "interface_vectors": "interface vectors",
-                    "basis_size": "basis", "max_dsigma": "max |Δσ| (1/s)",
-                    "max_df_hz": "max |Δf| (Hz)", "max_rel_ds": "max |Δs|/|s|"})
 
 # %% tags=["nbval-check-output", "remove-input"]
+lines = []
 for _, r in err.iterrows():
     kind = "modes only" if r["interface_vectors"] == 0 else "modes + interface vectors"
-    print(f"cut-off {r['cutoff_khz']:.1f} kHz, {kind:>25}: basis {int(r['basis_size']):3d}, "
-          f"{int(r['eigenvalues'])} eigenvalues, max |d sigma| = {r['max_dsigma']:.2g} 1/s, "
-          f"max |d f| = {r['max_df_hz']:.2g} Hz")
+    lines.append(f"cut-off {r['cutoff_khz']:.1f} kHz, {kind:>25}: basis {int(r['basis_size']):3d}, "
+                 f"{int(r['eigenvalues'])} eigenvalues, max |d sigma| = {r['max_dsigma']:.2g} 1/s, "
+                 f"max |d f| = {r['max_df_hz']:.2g} Hz")
+frame(err, headers={"cutoff_khz": "cut-off (kHz)", "interface_vectors": "interface vectors",
+                    "basis_size": "basis", "max_dsigma": "max |Δσ| (1/s)",
+                    "max_df_hz": "max |Δf| (Hz)", "max_rel_ds": "max |Δs|/|s|"},
+      digits={"cutoff_khz": 1, "max_dsigma": "{:.2g}", "max_df_hz": "{:.2g}", "max_rel_ds": "{:.1e}"},
+      text="\n".join(lines))
 
 # %% [markdown]
 # With the component modes alone (first row) real parts are off by hundreds of 1/s — as

@@ -39,6 +39,7 @@ import pandas as pd
 from IPython.display import HTML
 
 from squeal.chapters.causes import cause_counts, cause_evidence, explain
+from squeal.chapters.page import frame
 from squeal.chapters.scorecard import chapter_tables, scorecard
 
 ex = ProcessPoolExecutor(max_workers=2)
@@ -53,7 +54,7 @@ explained = explain(tables, evidence)
 counts = cause_counts(explained)
 
 # %% tags=["remove-input"]
-HTML(card.to_html(index=False, na_rep="\u2014", classes="sq-frame", border=0))
+frame(card)
 
 # %% tags=["remove-cell", "nbval-check-output"]
 print(card.to_string(index=False))
@@ -77,7 +78,7 @@ print(card.to_string(index=False))
 # Differing rows per chapter and cause:
 
 # %% tags=["remove-input"]
-HTML(counts.reset_index().to_html(index=False, classes="sq-frame", border=0))
+frame(counts)
 
 # %% tags=["remove-cell", "nbval-check-output"]
 print(counts.to_string())
@@ -92,8 +93,8 @@ pd.set_option("display.max_colwidth", None)
 show = explained.assign(thesis=explained["thesis"].map(lambda v: f"{v:.4g}"),
                         ours=explained["ours"].map(lambda v: "none" if v is None or v != v else f"{v:.4g}"))
 HTML('<details><summary>The differing rows (click to open)</summary>'
-     + show[["chapter", "table", "quantity", "unit", "thesis", "ours", "cause", "evidence", "causes"]]
-     .to_html(index=False, classes="sq-frame", border=0) + "</details>")
+     + frame(show[["chapter", "table", "quantity", "unit", "thesis", "ours", "cause", "evidence", "causes"]]).html()
+     + "</details>")
 
 # %% [markdown]
 # Where the departures from the thesis are deliberate (a reading of an ambiguous deck line,
@@ -108,9 +109,9 @@ HTML('<details><summary>The differing rows (click to open)</summary>'
 # values by these rules.
 
 # %% tags=["remove-input"]
-import pandas as pd
-from IPython.display import HTML
 from squeal import load_table
+from squeal.chapters.page import frame
 
-pd.set_option("display.max_colwidth", None)
-HTML(load_table("tolerances").fillna("").to_html(index=False, na_rep="\u2014"))
+frame(load_table("tolerances"), headers={"tol_kind": "relative / absolute", "tol": "tolerance",
+                                         "close_factor": "close factor", "scale_by": "scaled by",
+                                         "scale_op": "scaled how", "why": "why this tolerance"})

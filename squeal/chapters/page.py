@@ -163,6 +163,10 @@ class Frame:
         p.text(self.text)
 
     def _repr_html_(self) -> str:
+        return self.html()
+
+    def html(self) -> str:
+        """The HTML the book renders (for a page that puts the table inside other HTML)."""
         e = html.escape
         out = ['<div class="sq-table-wrap"><table class="sq-frame">']
         if self.caption:
