@@ -63,10 +63,10 @@ from concurrent.futures import ProcessPoolExecutor
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
-from IPython.display import HTML
+from IPython.display import display
 
 from squeal import declared_deviations, published
-from squeal.chapters.ch8 import ParametersNote
+from squeal.chapters.ch8 import ParametersNote, frame
 from squeal.chapters.ch8 import plots as pp
 from squeal.chapters.ch8 import studies as pm
 from squeal.chapters.ch8 import tables as pt
@@ -94,6 +94,27 @@ def episodes(name, cols=("p_first", "p_last", "f_first_hz", "f_last_hz", "max_si
                              "p_at_max": "at max", "f_first_hz": "f from (Hz)",
                              "f_last_hz": "f to (Hz)", "max_sigma_ansys": "max sigma/2pi",
                              "disc_mode_order": "disc mode order", "e_disc": "disc energy"}).round(3)
+
+
+CASE_WORDS = {"abutment_low": "abutments 0.0024 MN/m per end", "abutment_high": "abutments 2400 MN/m per end",
+              "uniform": "uniform contact", "trailing": "trailing-edge bias", "ch5": "Chapter 5 contact forces",
+              "rigid_pads": "rigid pads", "almmc": "Al-MMC disc", "e8000": "disc modulus 8000 GPa",
+              "rigid_disc": "rigid disc", "mu_kc300": "friction study, Kc = 300 MN/m"}
+EPISODE_HEADERS = {"from": "from (MN/m)", "to": "to (MN/m)", "max sigma/2pi": "max σ/2π (1/s)"}
+
+
+def episode_tables(names, text_of=lambda e: e.to_string(), cols=None, headers=None, tail="\n"):
+    """Each case's significant episodes as a table (episode number first).
+
+    Text form: the case name (when there are several) and ``text_of(e)``, ``tail`` after the last.
+    """
+    out = []
+    for i, n in enumerate(names):
+        e = episodes(n) if cols is None else episodes(n, cols)
+        text = (n + "\n" if len(names) > 1 else "") + text_of(e) + (tail if i == len(names) - 1 else "")
+        out.append(frame(e.rename_axis("episode"), index=True, headers=headers or EPISODE_HEADERS,
+                         caption=f"{CASE_WORDS.get(n, n)}: significant unstable episodes", text=text))
+    return out
 
 
 # %% [markdown]
@@ -167,7 +188,7 @@ tables["setup"]
 # than of the brake, and the verdict lines below say so where a claim rests on one.
 
 # %% tags=["nbval-check-output"]
-print(mesh.to_string(index=False))
+frame(mesh, headers={"rests_on": "rests on", "finest": "on the finest mesh"}, text=mesh.to_string(index=False))
 
 # %% [markdown]
 # Every input of the baseline matches the thesis; its outcome does not. On the 50 MN/m grid
@@ -208,9 +229,12 @@ plt.show()
 
 # %% tags=["nbval-check-output"]
 with pd.option_context("display.precision", 3):
-    print(episodes("mu_kc300", ("p_first", "p_onset", "f_onset_hz", "max_sigma_ansys", "p_at_max",
-                                "disc_mode_order")).round(3).to_string())
-print()
+    (mu_episodes,) = episode_tables(["mu_kc300"], lambda e: e.round(3).to_string(),
+                                    cols=("p_first", "p_onset", "f_onset_hz", "max_sigma_ansys", "p_at_max",
+                                          "disc_mode_order"),
+                                    headers={"from": "from (μ)", "onset": "onset (μ)", "at max": "at max (μ)",
+                                             "max sigma/2pi": "max σ/2π (1/s)"})
+display(mu_episodes)
 display(tables["mu"])
 
 # %% [markdown]
@@ -260,10 +284,7 @@ fig = pp.plot_loci([res["abutment_low"], res["baseline"], res["abutment_high"]],
 plt.show()
 
 # %% tags=["nbval-check-output"]
-for n in ("abutment_low", "abutment_high"):
-    print(n)
-    print(episodes(n).to_string())
-print()
+display(*episode_tables(["abutment_low", "abutment_high"]))
 display(tables["abutment"])
 
 # %% [markdown]
@@ -324,10 +345,7 @@ fig = pp.plot_max_real_parts({k: res[k].significant()["max_sigma_ansys"].max() f
 plt.show()
 
 # %% tags=["nbval-check-output"]
-for n in ("uniform", "trailing", "ch5"):
-    print(n)
-    print(episodes(n).to_string())
-print()
+display(*episode_tables(["uniform", "trailing", "ch5"]))
 display(tables["distribution"])
 
 # %% [markdown]
@@ -376,8 +394,7 @@ fig = pp.plot_loci([res["rigid_pads"]], titles=["rigid pads"],
 plt.show()
 
 # %% tags=["nbval-check-output"]
-print(episodes("rigid_pads").to_string())
-print()
+display(*episode_tables(["rigid_pads"]))
 display(tables["rigid_pads"])
 
 # %% [markdown]
@@ -422,10 +439,7 @@ fig = pp.plot_loci([res["almmc"], res["e8000"], res["rigid_disc"]],
 plt.show()
 
 # %% tags=["nbval-check-output"]
-for n in ("almmc", "e8000", "rigid_disc"):
-    print(n)
-    print(episodes(n).to_string())
-print()
+display(*episode_tables(["almmc", "e8000", "rigid_disc"]))
 display(tables["material"])
 
 # %% [markdown]
@@ -550,8 +564,11 @@ fig = pp.plot_rotation(rs, thesis_peaks={"M": [0, 30, 60], "N": [18, 48]})
 plt.show()
 
 # %% tags=["nbval-check-output"]
-print(rs[["angle_deg", "M", "M_kc", "N", "N_kc", "O", "O_at", "P", "P_at"]].round(1).to_string(index=False))
-print()
+rot = rs[["angle_deg", "M", "M_kc", "N", "N_kc", "O", "O_at", "P", "P_at"]].round(1)
+display(frame(rot, headers={"angle_deg": "angle (deg)", "M": "M max σ/2π", "M_kc": "M at K_c (MN/m)",
+                            "N": "N max σ/2π", "N_kc": "N at K_c (MN/m)", "O": "O max σ/2π",
+                            "O_at": "O σ/2π at 550 MN/m", "P": "P max σ/2π", "P_at": "P σ/2π at 550 MN/m"},
+              digits=1, text=rot.to_string(index=False) + "\n"))
 display(tables["rotation"])
 
 # %% [markdown]
@@ -616,7 +633,7 @@ tables_full["mu"]
 # %% tags=["nbval-check-output"]
 both = pd.concat({"reduced (primary)": pd.DataFrame({k: t.counts() for k, t in tables.items()}).T,
                   "full": pd.DataFrame({k: t.counts() for k, t in tables_full.items()}).T}, axis=1)
-print(both.to_string())
+frame(both.rename_axis("table"), index=True, text=both.to_string())
 
 # %% [markdown]
 # The friction study is where the two forms part most (13 / 2 / 7 reproduced / close / differ
@@ -646,7 +663,7 @@ thesis_parameters_note()
 # %% tags=["nbval-check-output"]
 summary = pd.DataFrame({k: t.counts() for k, t in tables.items()}).T
 summary.loc["total"] = summary.sum()
-print(summary.to_string())
+frame(summary.rename_axis("table"), index=True, text=summary.to_string())
 
 # %% [markdown]
 # Of the 244 comparisons, 121 are reproduced, 71 close and 52 differ; 50 of the close ones
@@ -675,4 +692,4 @@ for section in pv.CH8_CLAIMS:
 
 # %% tags=["hide-input"]
 dev = declared_deviations("8")
-HTML(dev[["id", "item", "replication", "effect"]].to_html(index=False, na_rep="\u2014"))
+frame(dev[["id", "item", "replication", "effect"]])
