@@ -34,11 +34,13 @@ import time
 
 import numpy as np
 import pandas as pd
+from IPython.display import display
 
 from squeal import coupled_model
 from squeal.chapters.beyond import damping_study as ds
 from squeal.chapters.beyond import probability as pr
 from squeal.chapters.beyond import sensitivity_study as ss
+from squeal.chapters.page import frame
 
 pd.set_option("display.width", 160)
 T0 = time.perf_counter()
@@ -64,9 +66,11 @@ T0 = time.perf_counter()
 
 # %% tags=["nbval-check-output"]
 chk = ss.hoffmann_check()
-print(chk.assign(s=chk["s"].round(6), ds_dmu=chk["ds_dmu"].round(6),
-                 fd_agrees_1e4=chk["rel_err"] <= 1e-4)[["mu", "s", "ds_dmu", "fd_agrees_1e4"]]
-      .to_string(index=False))
+chk_show = chk.assign(s=chk["s"].round(6), ds_dmu=chk["ds_dmu"].round(6),
+                      fd_agrees_1e4=chk["rel_err"] <= 1e-4)[["mu", "s", "ds_dmu", "fd_agrees_1e4"]]
+display(frame(chk_show, headers={"s": "s (closed form)", "ds_dmu": "ds/dμ (adjoint)",
+                                 "fd_agrees_1e4": "central difference agrees to 1e-4"},
+              text=chk_show.to_string(index=False)))
 co = ss.hoffmann_coalescence()
 print(f"\nmu_c = {co.attrs['mu_c']:.6f}; limit of dsigma/dmu * sqrt(mu - mu_c) = {co.attrs['limit']:.6f}")
 for _, r in co.iterrows():
@@ -93,8 +97,9 @@ par = study["params"]
 show = par.assign(f_khz=(par["f_hz"] / 1e3).round(3), sigma=par["sigma"].round(1),
                   dsigma_dp=par["dsigma_dp"].map(lambda v: f"{v:.4g}"),
                   p_dsigma_dp=par["p_dsigma_dp"].round(0))
-print(show[["family", "kc_mn", "f_khz", "sigma", "parameter", "dsigma_dp", "p_dsigma_dp"]]
-      .to_string(index=False))
+show = show[["family", "kc_mn", "f_khz", "sigma", "parameter", "dsigma_dp", "p_dsigma_dp"]]
+frame(show, headers={"sigma": "σ (1/s)", "dsigma_dp": "dσ/dp", "p_dsigma_dp": "p dσ/dp (1/s)"},
+      text=show.to_string(index=False))
 
 # %% [markdown]
 # **Check against central differences** (direct solves of the 794-DOF model; $K_s$ rebuilds the
@@ -134,7 +139,9 @@ ss.plot_node_maps(study["nodes"]);
 # %% tags=["nbval-check-output"]
 bias = pd.concat({k: v for k, v in study["bias"].items()}, names=["family"]).reset_index(level=0)
 bias["sum_per_MN"] = bias["sum_per_MN"].round(1)
-print(bias[["family", "side", "region", "sum_per_MN", "n_feeding", "n_nodes"]].to_string(index=False))
+bias = bias[["family", "side", "region", "sum_per_MN", "n_feeding", "n_nodes"]]
+frame(bias, headers={"sum_per_MN": "sum of dσ/dk_i (1/s per MN/m)", "n_feeding": "nodes feeding",
+                     "n_nodes": "nodes"}, text=bias.to_string(index=False))
 
 # %% [markdown]
 # The thesis's §8.5 finds the trailing-edge-biased distribution the least unstable and the
@@ -168,11 +175,13 @@ print(bias[["family", "side", "region", "sum_per_MN", "n_feeding", "n_nodes"]].t
 
 # %% tags=["nbval-check-output"]
 hc = ds.hoffmann_damped_check()
-print(hc.assign(mu_crit_solver=hc["mu_crit_solver"].round(6),
-                mu_crit_hurwitz=hc["mu_crit_hurwitz"].round(6)).to_string(index=False))
+hc_show = hc.assign(mu_crit_solver=hc["mu_crit_solver"].round(6), mu_crit_hurwitz=hc["mu_crit_hurwitz"].round(6))
+display(frame(hc_show, headers={"mu_crit_solver": "critical μ, solver", "mu_crit_hurwitz": "critical μ, Routh-Hurwitz"},
+              text=hc_show.to_string(index=False)))
 print(f"undamped mu_c = {co.attrs['mu_c']:.6f}")
 par2 = ds.hoffmann_paradox()
-print(par2.pivot(index="c", columns="case", values="mu_crit").round(4).sort_index(ascending=False).to_string())
+paradox = par2.pivot(index="c", columns="case", values="mu_crit").round(4).sort_index(ascending=False)
+display(frame(paradox, caption="Critical μ of the 2-DOF model against the damping scale c", text=paradox.to_string()))
 
 # %% [markdown]
 # The solver's onset sits slightly above the Hurwitz value (by a few $10^{-5}$) because it
@@ -188,8 +197,9 @@ print(par2.pivot(index="c", columns="case", values="mu_crit").round(4).sort_inde
 # %% tags=["nbval-check-output"]
 damp = ds.damping_study(zetas=(0.0, 0.002, 0.01, 0.02), n_scan=9, tol=2e-3)
 damp["window_khz"] = damp.apply(lambda r: f"{r.f_lo_hz / 1e3:.2f}-{r.f_hi_hz / 1e3:.2f}", axis=1)
-print(damp.pivot_table(index=["window_khz", "case"], columns="zeta", values="mu_crit", sort=False)
-      .round(2).to_string())
+crit = damp.pivot_table(index=["window_khz", "case"], columns="zeta", values="mu_crit", sort=False).round(2)
+frame(crit.set_axis([f"critical μ, ζ = {z:g}" for z in crit.columns], axis=1), headers={"window_khz": "window (kHz)"},
+      caption="Critical μ of the main unstable modes at Kc = 300 MN/m (–: stable up to μ = 0.8)", text=crit.to_string())
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Critical friction coefficient against damping: 2-DOF model (closed form, left) and the main unstable modes of the thesis model at Kc = 300 MN/m (NaN: stable up to mu = 0.8).", "name": "fig-beyond-damping"}}
 ds.plot_damping(damp, par2);
@@ -232,8 +242,10 @@ N_PAGE = 256
 smp, tab = pr.run_samples(N_PAGE, seed=0, pm=pm)
 prob = pr.band_probabilities(smp, tab)
 print(f"{N_PAGE} Sobol samples")
-print(prob.assign(p=prob["p"].round(3), ci_lo=prob["ci_lo"].round(3), ci_hi=prob["ci_hi"].round(3),
-                  spearman=prob["spearman"].round(2)).to_string(index=False))
+prob_show = prob.assign(p=prob["p"].round(3), ci_lo=prob["ci_lo"].round(3), ci_hi=prob["ci_hi"].round(3),
+                        spearman=prob["spearman"].round(2))
+display(frame(prob_show, headers={"ci_lo": "95 % CI, low", "ci_hi": "95 % CI, high"},
+              text=prob_show.to_string(index=False)))
 print(f"P(any unstable mode in 2-11 kHz) = {np.mean(tab.groupby('point')['unstable'].any().reindex(range(N_PAGE), fill_value=False)):.3f}")
 
 # %% [markdown]
