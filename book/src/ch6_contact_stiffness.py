@@ -49,10 +49,9 @@ pressure_bar = 10.0   # line pressure, bar (§6.4.5: 10)
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
-from IPython.display import HTML
 
 from squeal import declared_deviations, load_table, published
-from squeal.chapters.ch6 import ParametersNote
+from squeal.chapters.ch6 import ParametersNote, frame
 from squeal.chapters.ch6 import appendix as ap
 from squeal.chapters.ch6 import gw, interface_stiffness, use_book_style
 from squeal.chapters.ch6 import tables as gt
@@ -158,7 +157,10 @@ thesis_parameters_note()
 
 # %%
 s = load_table("ch6_surfaces")
-s[["surface", "rms_um", "rms_program_um", "variance_program_um2", "decay_per_mm", "modulus_mpa", "poisson", "yield_mpa"]]
+frame(s[["surface", "rms_um", "rms_program_um", "variance_program_um2", "decay_per_mm", "modulus_mpa", "poisson", "yield_mpa"]],
+      headers={"rms_um": "rms roughness (µm)", "rms_program_um": "rms, program (µm)",
+               "variance_program_um2": "variance, program (µm²)", "decay_per_mm": "decay a (1/mm)",
+               "modulus_mpa": "modulus E (MPa)", "poisson": "Poisson's ratio", "yield_mpa": "yield stress (MPa)"})
 
 # %% tags=["nbval-check-output"]
 gt.inputs_table()
@@ -196,12 +198,17 @@ thesis_parameters_note()
 
 # %% tags=["hide-input"]
 om = gt.omega_paths()
-om[["rule", "surface", "omega", "beta_mm", "eta_per_mm2", "c_disc_n", "k_10bar_exact_mn_per_m", "k_10bar_program_mn_per_m"]].round(
-    {"omega": 3, "beta_mm": 4, "eta_per_mm2": 5, "c_disc_n": 0, "k_10bar_exact_mn_per_m": 1, "k_10bar_program_mn_per_m": 1}
-)
+OM_DIGITS = {"omega": 3, "beta_mm": 4, "eta_per_mm2": 5, "c_disc_n": 0, "k_10bar_exact_mn_per_m": 1,
+             "k_10bar_program_mn_per_m": 1}
+frame(om[["rule", "surface", *OM_DIGITS]].round(OM_DIGITS), digits=OM_DIGITS,
+      headers={"omega": "Ω", "beta_mm": "β (mm)", "eta_per_mm2": "η (1/mm²)", "c_disc_n": "c, disc (N)",
+               "k_10bar_exact_mn_per_m": "K at 10 bar, exact (MN/m)",
+               "k_10bar_program_mn_per_m": "K at 10 bar, program (MN/m)"})
 
 # %% tags=["hide-input"]
-gt.omega_yield_needed().round(2)
+frame(gt.omega_yield_needed().round(2), digits=2,
+      headers={"omega_thesis": "Ω, thesis", "yield_needed_eq630_mpa": "yield stress needed, eq 6.30 (MPa)",
+               "yield_needed_unsquared_own_e_mpa": "yield stress needed, unsquared with own E (MPa)"})
 
 # %% mystnb={"figure": {"caption": "Fig 6.B (ours). Bandwidth Omega from the yield strength for both rules (eq 6.30 as printed with E' = 8 GPa; unsquared ratio with the surface's own modulus). Horizontal: the thesis's printed Omega; vertical: the stated yield strengths. Only the unsquared rule meets the printed Omega at the stated yield strengths.", "name": "fig-ch6-omega"}} tags=["hide-input"]
 fig, ax = plt.subplots(1, 2, figsize=(8.4, 3.4))
@@ -255,7 +262,14 @@ show = run.assign(
     reading_uncertainty_pct=100 * run.reading_uncertainty,
 )[["pressure_bar", "load_n", "load_ratio", "h_graph", "h_exact", "ratio_graph", "ratio_exact", "k_graph_mn_per_m", "k_exact_mn_per_m",
    "exact_minus_graph_pct", "reading_uncertainty_pct"]]
-show.style.format({"load_ratio": "{:.3e}", "load_n": "{:.1f}", "pressure_bar": "{:.0f}"}, precision=3).hide(axis="index")
+frame(show, digits={"load_ratio": "{:.3e}", "load_n": 1, "pressure_bar": 0, "h_graph": 3, "h_exact": 3,
+                    "ratio_graph": 3, "ratio_exact": 3, "k_graph_mn_per_m": 3, "k_exact_mn_per_m": 3,
+                    "exact_minus_graph_pct": 3, "reading_uncertainty_pct": 3},
+      headers={"pressure_bar": "line pressure (bar)", "load_n": "load (N)", "load_ratio": "load ratio P/c",
+               "h_graph": "separation h, graph", "h_exact": "h, exact", "ratio_graph": "ratio, graph",
+               "ratio_exact": "ratio, exact", "k_graph_mn_per_m": "K, program (MN/m)",
+               "k_exact_mn_per_m": "K, exact (MN/m)", "exact_minus_graph_pct": "exact − program (%)",
+               "reading_uncertainty_pct": "reading uncertainty (%)"})
 
 # %% [markdown]
 # Straight lines through these points, which is what eq 6.49 is:
@@ -265,7 +279,9 @@ fits = pd.concat(
     [gt.linear_fits(run.pressure_bar, run.k_graph_n_per_m).assign(path="program"),
      gt.linear_fits(run.pressure_bar, run.k_exact_n_per_m).assign(path="exact")]
 )
-fits.round(2).set_index(["path", "fit"])
+frame(fits.round(2).set_index(["path", "fit"]), digits=2,
+      headers={"slope_mn_per_m_per_bar": "slope (MN/m per bar)", "intercept_mn_per_m": "intercept (MN/m)",
+               "k_10bar_mn_per_m": "K at 10 bar (MN/m)", "k_5p7bar_mn_per_m": "K at 5.7 bar (MN/m)"})
 
 # %% mystnb={"figure": {"caption": "Fig 6.12 recomputed. Left: K against line pressure (program path: points; exact functions: line), with eq 6.49, the least-squares line through the origin, and the three single values the thesis quotes. Right: K/P, which falls by 17 % from 1 to 11 bar: K is not proportional to P.", "name": "fig-ch6-fig612"}} tags=["hide-input"]
 pub = published(6)
@@ -370,7 +386,10 @@ plt.show()
 
 # %% tags=["hide-input"]
 at10 = cur[cur.pressure_bar == 10][["study", "label", "beta_pad_mm", "beta_disc_mm", "eta_disc_per_mm2", "k_exact_mn_per_m", "k_program_mn_per_m"]]
-at10.round(4).set_index(["study", "label"])
+frame(at10.round(4).set_index(["study", "label"]), digits=4,
+      headers={"label": "case", "beta_pad_mm": "β, pad (mm)", "beta_disc_mm": "β, disc (mm)",
+               "eta_disc_per_mm2": "η, disc (1/mm²)", "k_exact_mn_per_m": "K, exact (MN/m)",
+               "k_program_mn_per_m": "K, program (MN/m)"})
 
 # %% tags=["nbval-check-output"]
 gt.sensitivity_table()
@@ -410,7 +429,9 @@ gt.sensitivity_table("eq6.30")
 thesis_parameters_note()
 
 # %% tags=["hide-input"]
-gt.piston_force().round(2)
+frame(gt.piston_force().round(2), digits=2,
+      headers={"piston_diameter_mm": "piston diameter (mm)", "force_10bar_n": "force at 10 bar (N)",
+               "k_10bar_exact_mn_per_m": "K at 10 bar, exact (MN/m)"})
 
 # %% tags=["nbval-check-output"]
 gt.nodal_example()
@@ -426,8 +447,7 @@ gt.nodal_example()
 # ## Declared deviations (Chapter 6)
 
 # %% tags=["remove-input"]
-pd.set_option("display.max_colwidth", None)
-HTML(declared_deviations("6").drop(columns=["chapter"]).to_html(index=False))
+frame(declared_deviations("6").drop(columns=["chapter"]))
 
 # %% [markdown]
 # ## Summary
@@ -436,4 +456,4 @@ HTML(declared_deviations("6").drop(columns=["chapter"]).to_html(index=False))
 tables = gt.all_tables()
 summary = pd.DataFrame({name: t.counts() for name, t in tables.items()}).T
 summary.loc["total"] = summary.sum()
-print(summary.to_string())
+frame(summary.rename_axis("table"), index=True, text=summary.to_string())
