@@ -53,10 +53,10 @@ pad_side = "inboard"         # pad deck: "inboard" (SUBPAD1) or "outboard" (SUBP
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
-from IPython.display import HTML, Markdown
+from IPython.display import Markdown, display
 
 from squeal import ccx_available, declared_deviations
-from squeal.chapters.ch4 import ParametersNote
+from squeal.chapters.ch4 import ParametersNote, frame
 from squeal.chapters.ch4 import plots as pm
 from squeal.chapters.ch4 import tables as mt
 
@@ -93,7 +93,7 @@ thesis_parameters_note = ParametersNote(THESIS, PAGE, "60 disc segments, 1-14 kH
 
 # %% tags=["hide-input"]
 dev = declared_deviations("4")
-HTML(dev[["id", "item", "thesis", "replication", "effect"]].to_html(index=False, na_rep="\u2014"))
+frame(dev[["id", "item", "thesis", "replication", "effect"]])
 
 # %% [markdown]
 # ### 1b The models at the page's parameters
@@ -110,9 +110,10 @@ print(f"disc, {n_segments} segments: {disc_page.n_dof} DOFs; {pad_side} pad: {pa
       f"band {band_hz[0]:g}-{band_hz[1]:g} Hz")
 f_page = mt.diametral_frequencies(disc_page, band_hz=tuple(band_hz))
 pad_feat = pad_page.mode_features(*band_hz)
-display(pd.DataFrame({"order": [f"{n}D" for n in f_page.index], "disc frequency (Hz)": f_page.round(1).to_numpy()}
-                     ).set_index("order").T)
-pad_feat[["label", "freq_hz"]].round(1).set_index("label").T
+display(frame(pd.DataFrame({"order": [f"{n}D" for n in f_page.index],
+                            "disc frequency (Hz)": f_page.round(1).to_numpy()}).set_index("order").T, digits=1))
+frame(pad_feat[["label", "freq_hz"]].round(1).set_index("label").rename(columns={"freq_hz": "pad frequency (Hz)"}).T,
+      digits=1)
 
 # %% [markdown]
 # ## 2 The disc on the thesis mesh (§4.3.2, Fig 4.7)
@@ -170,7 +171,7 @@ pm.convergence_plot(mt.convergence_study(), ax=a2)
 plt.show()
 
 # %% tags=["hide-input"]
-mt.angular_study().round(0)
+frame(mt.angular_study().round(0), digits=0)
 
 # %% tags=["nbval-check-output"]
 mt.angular_table()
@@ -185,7 +186,7 @@ mt.angular_table()
 # and 2.4 % in 6D — most of the thesis's 8D error against the experiment is discretisation:
 
 # %% tags=["hide-input"]
-mt.convergence_study().round(1).astype(object).fillna("\u2014")
+frame(mt.convergence_study().round(1), digits=1)
 
 # %% [markdown]
 # **Kirchhoff reference.** The analytical annular plate (`squeal.physics.analytic`, simply supported at
@@ -196,7 +197,7 @@ mt.convergence_study().round(1).astype(object).fillna("\u2014")
 # the mesh's over-stiffness.
 
 # %% tags=["hide-input"]
-mt.kirchhoff_reference().round(2)
+frame(mt.kirchhoff_reference().round(2), digits=2)
 
 # %% tags=["nbval-check-output"]
 mt.convergence_table()
@@ -239,7 +240,7 @@ mt.disc_experiment_table()
 # 2D by more than 2 %:
 
 # %% tags=["hide-input"]
-var.round(1)
+frame(var.round(1), digits=1)
 
 # %% [markdown]
 # Against the thesis's FE, ν = 0.25 (the value of Ch 5 and Table 6.2) fits slightly better
@@ -275,7 +276,7 @@ var.round(1)
 thesis_parameters_note()
 
 # %% tags=["hide-input"]
-mt.pad_modes("full").round(2)
+frame(mt.pad_modes("full").round(2), digits=2)
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.10 (ours; cf. thesis Fig 4.10). Equal-displacement contours of the transverse displacement of our pad modes in 1-14 kHz (full model), over the back face unrolled along the pad (the ears at both upper corners), scaled to 1 on the central part of the pad so that the ears saturate; heavy lines: nodal lines. Labels by the rule above.", "name": "fig-ch4-pad-modes"}}
 fig, axes = plt.subplots(4, 3, figsize=(8.4, 7.5), constrained_layout=True)
@@ -301,7 +302,7 @@ plt.show()
 thesis_parameters_note()
 
 # %% tags=["hide-input"]
-mt.pad_pairing().round(1).astype(object).fillna("\u2014")
+frame(mt.pad_pairing().round(1), digits=1)
 
 # %% tags=["nbval-check-output"]
 mt.pad_fe_table("guyan")
@@ -343,7 +344,7 @@ mt.pad_reduction_table()
 # slaves, K_ss is singular and there is no reduced model at all:
 
 # %% tags=["hide-input"]
-mt.pad_master_variants()
+frame(mt.pad_master_variants())
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.13 (ours). Pad frequencies against the experiment of Table 4.3, as in Fig 4.13: the thesis FE (reduced) and ours (Guyan-reduced and full), each paired with the measured mode through the thesis's labels. BE (7615 Hz) has no FE partner in the thesis or in ours.", "name": "fig-ch4-pad-exp"}}
 pp = mt.pad_pairing()
@@ -372,7 +373,7 @@ mt.pad_experiment_table()
 # deck.
 
 # %% tags=["hide-input"]
-mt.pad_variants().round(0)
+frame(mt.pad_variants().round(0), digits=0)
 
 # %% [markdown]
 # ## 7 Problem sizes and timings (Table 4.1)
@@ -385,7 +386,7 @@ mt.pad_variants().round(0)
 thesis_parameters_note()
 
 # %% tags=["hide-input"]
-mt.problem_sizes()
+frame(mt.problem_sizes())
 
 # %% tags=["nbval-check-output"]
 mt.sizes_table()
@@ -395,7 +396,7 @@ mt.sizes_table()
 # on the machine). `benchmarks/bench_modal.py` measures the same solves.
 
 # %% tags=["hide-input"]
-mt.solve_timings(repeats=3).round(3).astype(object).fillna("\u2014")  # no thesis value: a dash
+frame(mt.solve_timings(repeats=3).round(3), digits=3)  # no thesis value: a dash
 
 # %% [markdown]
 # ## CalculiX cross-check
@@ -409,8 +410,8 @@ mt.solve_timings(repeats=3).round(3).astype(object).fillna("\u2014")  # no thesi
 # %% tags=["hide-input"]
 if ccx_available():
     cc = mt.calculix_crosscheck()
-    display(cc["disc"].round(1))
-    display(cc["pad"].round(3))
+    display(frame(cc["disc"].round(1), digits=1))
+    display(frame(cc["pad"].round(3), digits=3))
     dd, dp = cc["disc"]["diff_pct"].dropna(), cc["pad"]["diff_pct"]
     display(Markdown(
         f"CalculiX's diametral frequencies differ from ours by {dd.min():+.1f} to {dd.max():+.1f} % "

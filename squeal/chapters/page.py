@@ -238,7 +238,10 @@ def frame(df: pd.DataFrame, headers: Mapping | None = None, digits=None, text: s
     if index is None:
         index = not (isinstance(df.index, pd.RangeIndex) and df.index.start == 0 and df.index.step == 1
                      and df.index.name is None)
+    unnamed = {}
     if index:
+        if not isinstance(df.index, pd.MultiIndex) and df.index.name is None:
+            unnamed = {"index" if "index" not in df.columns else "level_0": ""}    # an unnamed index: no header
         shown = df.reset_index()
     if isinstance(shown.columns, pd.MultiIndex):
         shown = shown.set_axis([" ".join(str(c) for c in col if str(c)) for col in shown.columns], axis=1)
@@ -246,8 +249,8 @@ def frame(df: pd.DataFrame, headers: Mapping | None = None, digits=None, text: s
     unknown = sorted(set(map(str, headers)) - set(map(str, shown.columns)))
     if unknown:
         raise ValueError(f"headers: no such column(s) {unknown}; columns are {list(map(str, shown.columns))}")
-    names = tuple(headers.get(c, headers.get(str(c), header_words(c))) for c in shown.columns)
-    formats = tuple(_format_of(c, shown[c], digits) for c in shown.columns)
+    names = tuple(headers.get(c, headers.get(str(c), unnamed.get(c, header_words(c)))) for c in shown.columns)
+    formats = tuple(_format_of(c, shown.iloc[:, j], digits) for j, c in enumerate(shown.columns))
     return Frame(shown, names, formats, plain, caption)
 
 

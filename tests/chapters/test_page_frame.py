@@ -68,3 +68,15 @@ def test_header_words():
     assert header_words("eta_disc_per_mm2") == "eta disc (1/mm²)"
     assert header_words("mu_crit") == "μ crit"
     assert header_words("quantity") == "quantity"
+
+
+def test_an_unnamed_index_has_an_empty_header():
+    df = pd.DataFrame({"2D": [1145.04], "3D": [1961.0]}, index=["disc frequency (Hz)"])
+    h = frame(df, digits=1)._repr_html_()
+    assert re.findall(r"<th[^>]*>([^<]*)</th>", h) == ["", "2D", "3D"]
+    assert ">disc frequency (Hz)<" in h and ">1145.0<" in h
+
+
+def test_duplicate_column_names_are_shown():
+    df = pd.DataFrame([[1.04, 2.0]], columns=["B2", "B2"])
+    assert frame(df, digits=1)._repr_html_().count(">B2<") == 2
