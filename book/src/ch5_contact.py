@@ -55,10 +55,9 @@ abutment = "both"     # "both", "leading" or "trailing" abutment held (§5.4.3)
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
-from IPython.display import HTML
 
 from squeal import declared_deviations, piston_area, published
-from squeal.chapters.ch5 import ParametersNote
+from squeal.chapters.ch5 import ParametersNote, frame
 from squeal.chapters.ch5 import plots as pc
 from squeal.chapters.ch5 import tables as ct5
 
@@ -173,7 +172,7 @@ plt.show()
 sf = ct5.summary_frame()
 sf["centre_r_mm"] = 1e3 * sf.pop("centre_r_m")
 sf["trailing_lift_um"] = 1e6 * sf.pop("trailing_lift_m")
-sf.round(3).astype(object).fillna("\u2014")
+frame(sf.round(3), digits=3)
 
 # %% [markdown]
 # **Which standard deviation?** The thesis does not say. Its Appendix II forces are the
@@ -183,7 +182,7 @@ sf.round(3).astype(object).fillna("\u2014")
 # 0.04 N, so the deck's forces are close to, but not exactly, that run.
 
 # %%
-ct5.std_definitions().round(3)
+frame(ct5.std_definitions().round(3), digits=3)
 
 # %% [markdown]
 # **The leading-edge shift is fixed by statics.** The piston or paw load and the abutment
@@ -209,7 +208,7 @@ for side in ("inboard", "outboard"):
                      "our load centre r (mm)": 1e3 * m["load_centre_r_m"],
                      "implied load centre r (mm)": 1e3 * m["inferred_load_centre_r_m"],
                      "implied load centre theta (deg)": m["inferred_load_centre_theta_deg"]})
-pd.DataFrame(rows).round(3)
+frame(pd.DataFrame(rows).round(3), digits=3)
 
 # %% tags=["nbval-check-output"]
 ct5.friction_table()
@@ -234,8 +233,9 @@ plt.show()
 # %%
 nw = ct5.nodewise("inboard")
 nw["r_mm"] = (1e3 * nw.pop("r_m")).round(1)
-print("row means of the piston-pad forces (N), mu = 0.4, by radius:")
-print(nw.groupby("r_mm")[["thesis_n", "ours_n"]].mean().round(1).T.to_string())
+row_means = nw.groupby("r_mm")[["thesis_n", "ours_n"]].mean().round(1)
+frame(row_means.rename(columns={"thesis_n": "thesis (N)", "ours_n": "ours (N)"}).T, digits=1,
+      caption="Row means of the piston-pad forces, μ = 0.4, by radius (mm)")
 
 # %% tags=["nbval-check-output"]
 ct5.nodewise_table()
@@ -394,7 +394,7 @@ thesis_parameters_note()
 
 # %%
 vf = ct5.variants_frame()
-vf.round(3).astype(object).fillna("\u2014")
+frame(vf.round(3), digits=3)
 
 # %% [markdown]
 # No variant brings the node-by-node pattern close to the thesis's (the correlation stays at
@@ -408,7 +408,7 @@ vf.round(3).astype(object).fillna("\u2014")
 # $1/k$:
 
 # %%
-ct5.penalty_convergence()
+frame(ct5.penalty_convergence())
 
 # %% [markdown]
 # ## 8 What differs, and why
@@ -449,4 +449,4 @@ print(f"sums: inboard {f7.inboard.sum():.2f} N, outboard {f7.outboard.sum():.2f}
 # ### Declared deviations of this chapter
 
 # %% tags=["remove-input"]
-HTML(declared_deviations("5").drop(columns=["chapter"]).to_html(index=False))
+frame(declared_deviations("5").drop(columns=["chapter"]))
