@@ -61,7 +61,7 @@ import pandas as pd
 from IPython.display import HTML, Markdown, display
 
 from squeal import complex_modes, coupled_model, declared_deviations, match_modes
-from squeal.chapters.ch7 import ParametersNote
+from squeal.chapters.ch7 import ParametersNote, frame
 from squeal.chapters.ch7 import analysis as ca
 from squeal.chapters.ch7 import plots as ps
 from squeal.chapters.ch7 import tables as st
@@ -118,7 +118,7 @@ print("max |K - K^T - (K_f - K_f^T)| / max |K| =",
 
 # %% tags=["hide-input"]
 dev = declared_deviations("7")
-HTML(dev[["id", "item", "replication", "effect"]].to_html(index=False, na_rep="\u2014"))
+frame(dev[["id", "item", "replication", "effect"]])
 
 # %% [markdown]
 # ## 2 Solving it: direct and projected
@@ -148,7 +148,8 @@ for cf in (1.5, 2.0, 3.0):
     b = model.basis(cutoff_factor=cf)
     rows.append(dict(cutoff_kHz=11 * cf, modes=b.n_modes, interface_vectors=b.n_static,
                      basis=b.size, max_dsigma_per_s=round(err_s, 3), max_df_hz=round(err_f, 3)))
-pd.DataFrame(rows)
+frame(pd.DataFrame(rows), headers={"cutoff_kHz": "cut-off (kHz)", "max_dsigma_per_s": "max |Δσ| (1/s)",
+                                   "max_df_hz": "max |Δf| (Hz)"}, digits={"cutoff_kHz": 1})
 
 # %% [markdown]
 # The default basis (33 kHz) keeps the real parts within about 0.1 1/s of the direct
@@ -172,8 +173,8 @@ unst = s_page[s_page.real > 1e-6 * np.abs(s_page)]
 print(f"eigenvalues at mu = {mu:g}, Kc = {kc_mn:g} MN/m, Ks = {ks_mn:g} MN/m ({form} form),\n"
       f"  {band_hz[0] / 1e3:g}-{band_hz[1] / 1e3:g} kHz: {len(s_page)} modes, {len(unst)} unstable")
 top = s_page[np.argsort(-s_page.real)][:max(6, len(unst))]  # the unstable modes and the least damped
-pd.DataFrame({"f (Hz)": np.round(top.imag / TWO_PI, 1), "sigma/2pi (1/s)": np.round(top.real / TWO_PI, 2),
-              "unstable": top.real > 1e-6 * np.abs(top)}).set_index("f (Hz)")
+frame(pd.DataFrame({"f (Hz)": np.round(top.imag / TWO_PI, 1), "σ/2π (1/s)": np.round(top.real / TWO_PI, 2),
+                    "unstable": top.real > 1e-6 * np.abs(top)}), digits={"f (Hz)": 1, "σ/2π (1/s)": 2})
 
 # %% mystnb={"figure": {"caption": "Fig 7.A (ours, at the page's parameters). Left: eigenvalues in the band at the parameters cell's Kc, mu and Ks (unstable: vermillion diamonds). Right: frequency of the unstable branches over the thesis's Kc grid at the same mu and Ks (thick where unstable).", "name": "fig-ch7-page-parameters"}} tags=["hide-input"]
 sw_page = ca.sweep_kc(ca.THESIS_KC_N_PER_M, model=model)
@@ -274,8 +275,11 @@ plt.show()
 show = fine_ep[24.0].assign(kc_first=lambda d: mn(d.p_first), kc_last=lambda d: mn(d.p_last),
                             kc_at_max=lambda d: mn(d.p_at_max),
                             letter=lambda d: d.episode.map(named(24.0)).fillna("-"))
-show[["episode", "letter", "kc_first", "kc_last", "f_first_hz", "f_last_hz", "max_sigma_ansys",
-      "max_sigma", "kc_at_max"]].round(1)
+frame(show[["episode", "letter", "kc_first", "kc_last", "f_first_hz", "f_last_hz", "max_sigma_ansys",
+            "max_sigma", "kc_at_max"]].round(1), digits=1,
+      headers={"kc_first": "first K_c (MN/m)", "kc_last": "last K_c (MN/m)", "f_first_hz": "f at first (Hz)",
+               "f_last_hz": "f at last (Hz)", "max_sigma_ansys": "max σ/2π (1/s)", "max_sigma": "max σ (1/s)",
+               "kc_at_max": "K_c at max (MN/m)"})
 
 # %% tags=["nbval-check-output"]
 st.table_7_1()
@@ -286,7 +290,7 @@ st.table_7_1()
 # the full model and up the refinement ladder. Its verdict for each thesis letter:
 
 # %% tags=["nbval-check-output"]
-st.mesh_verdict_table(24.0)
+frame(st.mesh_verdict_table(24.0))
 
 # %% [markdown]
 # What holds: four of the thesis's six modes are found, each a coalescence of two branches,
@@ -336,7 +340,7 @@ plt.show()
 st.support_table()
 
 # %% tags=["nbval-check-output"]
-st.support_by_model()
+frame(st.support_by_model())
 
 # %% tags=["nbval-check-output", "remove-input"]
 display(Markdown("**§9.1 (v), stated once for the book.** " + st.support_sentence()))
@@ -413,11 +417,12 @@ shares = pd.DataFrame({m: p.drop_duplicates("component").set_index("component")[
                        for m, p in part.items()}).T
 top = pd.concat({m: p[p["rank"] == 1].set_index("component")[["mode_label", "mode_freq_hz", "mode_share"]]
                  for m, p in part.items()})
-display_cols = shares.round(2)
-display_cols
+frame(shares.round(2).rename_axis("mode"), digits=2, caption="Kinetic-energy share of each component")
 
 # %% tags=["hide-input"]
-top.round(2)
+frame(top.round(2).rename_axis(["mode", "component"]), digits=2,
+      headers={"mode_label": "largest component mode", "mode_freq_hz": "its frequency (Hz)",
+               "mode_share": "its share"})
 
 # %% mystnb={"figure": {"caption": "Fig 7.D (ours). Kinetic-energy share of disc, inboard pad and outboard pad in each of our matched unstable modes.", "name": "fig-ch7-participation"}} tags=["hide-input"]
 ps.plot_participation(shares, title="energy shares of the unstable modes")
@@ -545,7 +550,7 @@ def families(ks):
     return pd.DataFrame(rows).pivot(index="letter", columns="model").swaplevel(axis=1).sort_index(axis=1)
 
 
-families(24.0).astype(object).fillna("\u2014")
+frame(families(24.0), digits=1)
 
 # %% tags=["nbval-check-output"]
 FULL = st.all_tables("full")
