@@ -35,6 +35,7 @@ import pandas as pd
 from IPython.display import HTML, Markdown, display
 
 from squeal.chapters import readings as rd
+from squeal.chapters.page import frame
 
 pd.set_option("display.max_colwidth", None)
 
@@ -45,7 +46,7 @@ pd.set_option("display.max_colwidth", None)
 tab = pd.DataFrame([{"reading": r.key, "what": r.label, "primary": r.primary_text,
                      "variant": r.variant_text, "evidence": r.evidence, "decided": r.decided}
                     for r in rd.READINGS])
-HTML(tab.to_html(index=False, na_rep="\u2014"))
+frame(tab)
 
 # %% [markdown]
 # ### Node 838: a copying slip
@@ -95,12 +96,10 @@ second = ["reading", "role", "Ks 2.4: families", "Ks 240: families", "min critic
 third = ["reading", "role", "max σ/2π, Ks 2.4", "max σ/2π, Ks 24", "max σ/2π, Ks 240", "stiffer support"]
 view = view.rename(columns={"re_max_ks2.4": "max σ/2π, Ks 2.4", "re_max_ks24": "max σ/2π, Ks 24",
                             "re_max_ks240": "max σ/2π, Ks 240", "support_trend": "stiffer support"})
-HTML("<p><b>Table 7.1 families at Ks = 24 MN/m (Kc in MN/m)</b></p>" + view[first].to_html(index=False, na_rep="\u2014")
-     + "<p><b>Sec 7.3.2 families, Sec 8.3 critical mu, Table 8.4 6D splits (Hz)</b></p>"
-     + view[second].to_html(index=False, na_rep="\u2014")
-     + "<p><b>Sec 9.1 (v): the largest growth rate (1/s) at each support stiffness, and the trend from "
-       "24 to 240 MN/m judged against the 25 % real-part tolerance</b></p>"
-     + view[third].to_html(index=False, na_rep="\u2014"))
+HTML(frame(view[first], index=False, caption="Table 7.1 families at Ks = 24 MN/m (Kc in MN/m)").html()
+     + frame(view[second], index=False, caption="Sec 7.3.2 families, Sec 8.3 critical μ, Table 8.4 6D splits (Hz)").html()
+     + frame(view[third], index=False, caption="Sec 9.1 (v): the largest growth rate (1/s) at each support stiffness, and the "
+             "trend from 24 to 240 MN/m judged against the 25 % real-part tolerance").html())
 
 # %% tags=["remove-cell", "nbval-check-output"]
 cols = ["reading", "role", "families_ks24", "n_significant_ks24", "A_kc_mn", "B_kc_mn", "C_kc_mn",

@@ -54,7 +54,7 @@ explained = explain(tables, evidence)
 counts = cause_counts(explained)
 
 # %% tags=["remove-input"]
-frame(card)
+frame(card, index=False)
 
 # %% tags=["remove-cell", "nbval-check-output"]
 print(card.to_string(index=False))
@@ -93,7 +93,7 @@ pd.set_option("display.max_colwidth", None)
 show = explained.assign(thesis=explained["thesis"].map(lambda v: f"{v:.4g}"),
                         ours=explained["ours"].map(lambda v: "none" if v is None or v != v else f"{v:.4g}"))
 HTML('<details><summary>The differing rows (click to open)</summary>'
-     + frame(show[["chapter", "table", "quantity", "unit", "thesis", "ours", "cause", "evidence", "causes"]]).html()
+     + frame(show[["chapter", "table", "quantity", "unit", "thesis", "ours", "cause", "evidence", "causes"]], index=False).html()
      + "</details>")
 
 # %% [markdown]
