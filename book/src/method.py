@@ -36,7 +36,7 @@
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
-from IPython.display import HTML
+from IPython.display import HTML, display
 
 from squeal.chapters import method as mt
 from squeal.chapters.page import frame
@@ -119,10 +119,9 @@ TWO_PI = 2 * np.pi
 
 # %%
 parts = mt.element_matrices(k=1.0, mu=0.4, side="outboard")
-print("force matrix K_r, eq 3.17 (f = K_r u):")
-print(parts["force"].to_string())
-print("\nstiffness contribution K^e = -K_r = normal part + friction part:")
-print((parts["normal"] + parts["friction"]).to_string())
+display(frame(parts["force"], caption="Force matrix K_r, eq 3.17 (f = K_r u)"),
+        frame(parts["normal"] + parts["friction"],
+              caption="Stiffness contribution K^e = −K_r = normal part + friction part"))
 
 # %% tags=["nbval-check-output", "remove-input"]
 sides, lines = [], []
