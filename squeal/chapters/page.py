@@ -19,6 +19,8 @@ from typing import Mapping
 import numpy as np
 import pandas as pd
 
+from squeal.validation.table_html import breakable_html
+
 __all__ = ["ParametersNote", "Frame", "frame", "header_words", "HEADER_WORDS", "UNIT_SUFFIXES", "MISSING"]
 
 
@@ -185,7 +187,7 @@ class Frame:
             for j, h in enumerate(self.headers)) + "</tr></thead><tbody>")
         for cells in body:
             out.append("<tr>" + "".join(
-                f'<td class="sq-num">{e(c)}</td>' if numeric[j] or c == MISSING else f"<td>{e(c)}</td>"
+                f'<td class="sq-num">{e(c)}</td>' if numeric[j] or c == MISSING else f"<td>{breakable_html(c)}</td>"
                 for j, c in enumerate(cells)) + "</tr>")
         out.append("</tbody></table></div>")
         return "".join(out)

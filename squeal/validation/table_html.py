@@ -25,7 +25,8 @@ import re
 
 from squeal.validation.tolerances import is_missing
 
-__all__ = ["DASH", "CHECK", "CROSS", "deviation_digits", "format_deviation", "format_tolerance", "group_of", "table_html"]
+__all__ = ["DASH", "CHECK", "CROSS", "deviation_digits", "format_deviation", "format_tolerance", "group_of",
+           "breakable_html", "table_html"]
 
 #: What a missing value prints as.
 DASH = "\u2013"
@@ -43,8 +44,30 @@ _HEADERS = (
     ("source", "", "Where the thesis states the number (hover for the full source)"),
     ("reason", "", "Why the status is what it is"),
 )
+_LONG_TOKEN = re.compile(r"\S{17,}")
+_TOKEN_BREAK = re.compile(r"(?<=[_./=,;:)\]])(?=\S)")
 _NEAREST = re.compile(r"^nearest mode to (?P<rest>.+)$")
 _YES_NOTE = re.compile(r"\s*\(1 = (?:yes|holds)\)")
+
+
+def breakable_html(text: str) -> str:
+    """``text`` HTML-escaped, with a line-break opportunity (``<wbr>``) after ``_ . / = , ; : ) ]`` in long tokens.
+
+    A long identifier or path (``squeal.chapters.readings.readings_study``) would otherwise set
+    the width of its table column; words are never broken inside (no ``overflow-wrap: anywhere``).
+
+    Examples
+    --------
+    >>> breakable_html("see squeal.solve.modal_order & more")
+    'see squeal.<wbr>solve.<wbr>modal_<wbr>order &amp; more'
+    """
+    out, last = [], 0
+    for m in _LONG_TOKEN.finditer(text):
+        out.append(html.escape(text[last:m.start()]))
+        out.append("<wbr>".join(html.escape(p) for p in _TOKEN_BREAK.split(m.group())))
+        last = m.end()
+    out.append(html.escape(text[last:]))
+    return "".join(out)
 
 
 def deviation_digits(tol: float) -> int:
@@ -197,7 +220,7 @@ def _quantity_cell(r, shown: str) -> str:
     if _is_claim(r):
         shown = _YES_NOTE.sub("", shown)
     unit = "" if _is_claim(r) or r.unit in ("-", "yes=1") else r.unit
-    return e(shown) + (f' <span class="sq-unit">({e(unit)})</span>' if unit else "")
+    return breakable_html(shown) + (f' <span class="sq-unit">({e(unit)})</span>' if unit else "")
 
 
 def table_html(title: str, rows: list, counts_line: str, fmt, short_source) -> str:
@@ -250,7 +273,7 @@ def table_html(title: str, rows: list, counts_line: str, fmt, short_source) -> s
                 if text and text in first_with:
                     cell = f'<span class="sq-see">as for “{e(first_with[text])}” above</span>'
                 else:
-                    cell = e(text)
+                    cell = breakable_html(text)
                     if text:
                         first_with[text] = r.quantity
                 rs = f' rowspan="{span}"' if span > 1 else ""

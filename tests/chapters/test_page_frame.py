@@ -80,3 +80,9 @@ def test_an_unnamed_index_has_an_empty_header():
 def test_duplicate_column_names_are_shown():
     df = pd.DataFrame([[1.04, 2.0]], columns=["B2", "B2"])
     assert frame(df, digits=1)._repr_html_().count(">B2<") == 2
+
+
+def test_long_identifiers_get_break_opportunities_words_do_not():
+    h = frame(pd.DataFrame({"why": ["see squeal.chapters.readings.readings_study for it"]})).html()
+    assert "squeal.<wbr>chapters.<wbr>readings.<wbr>readings_<wbr>study" in h
+    assert "<wbr>" not in h.replace("squeal.<wbr>chapters.<wbr>readings.<wbr>readings_<wbr>study", "")
