@@ -182,7 +182,7 @@ frame(sf.round(3), digits=3)
 # 0.04 N, so the deck's forces are close to, but not exactly, that run.
 
 # %%
-frame(ct5.std_definitions().round(3), digits=3)
+frame(ct5.std_definitions().round(3), digits=3, headers={"vs_table_5_1_pct": "against Table 5.1 (%)"})
 
 # %% [markdown]
 # **The leading-edge shift is fixed by statics.** The piston or paw load and the abutment

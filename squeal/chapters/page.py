@@ -94,8 +94,8 @@ def header_words(name) -> str:
     """A column name in words: ``"kc_first_mn"`` -> ``"K_c first (MN/m)"`` (no snake_case).
 
     The unit suffix (:data:`UNIT_SUFFIXES`) goes into brackets, the remaining words are
-    spelled by :data:`HEADER_WORDS` or printed as they are; a name without an underscore
-    is returned unchanged.  A page passes its own ``headers`` to :func:`frame` for
+    spelled by :data:`HEADER_WORDS` or printed as they are; a name without an underscore,
+    or with a space (already in words), is returned unchanged.  A page passes its own ``headers`` to :func:`frame` for
     anything better said in full.
 
     Examples
@@ -106,7 +106,7 @@ def header_words(name) -> str:
     ('max σ', 'status')
     """
     name = str(name)
-    if "_" not in name:
+    if "_" not in name or " " in name:      # already words (a page's own "shift along F_t (mm)")
         return name
     unit = ""
     for suffix, u in UNIT_SUFFIXES:

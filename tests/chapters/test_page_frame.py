@@ -68,6 +68,7 @@ def test_header_words():
     assert header_words("eta_disc_per_mm2") == "eta disc (1/mm²)"
     assert header_words("mu_crit") == "μ crit"
     assert header_words("quantity") == "quantity"
+    assert header_words("shift along F_t (mm)") == "shift along F_t (mm)"
 
 
 def test_an_unnamed_index_has_an_empty_header():
