@@ -103,15 +103,15 @@ CASE_WORDS = {"abutment_low": "abutments 0.0024 MN/m per end", "abutment_high": 
 EPISODE_HEADERS = {"from": "from (MN/m)", "to": "to (MN/m)", "max sigma/2pi": "max σ/2π (1/s)"}
 
 
-def episode_tables(names, text_of=lambda e: e.to_string(), cols=None, headers=None, tail="\n"):
+def episode_tables(names, text_of=lambda e: e.to_string(), cols=None, headers=None):
     """Each case's significant episodes as a table (episode number first).
 
-    Text form: the case name (when there are several) and ``text_of(e)``, ``tail`` after the last.
+    Text form: the case name (when there are several) and ``text_of(e)``, as printed before.
     """
     out = []
-    for i, n in enumerate(names):
+    for n in names:
         e = episodes(n) if cols is None else episodes(n, cols)
-        text = (n + "\n" if len(names) > 1 else "") + text_of(e) + (tail if i == len(names) - 1 else "")
+        text = (n + "\n" if len(names) > 1 else "") + text_of(e)
         out.append(frame(e.rename_axis("episode"), index=True, headers=headers or EPISODE_HEADERS,
                          caption=f"{CASE_WORDS.get(n, n)}: significant unstable episodes", text=text))
     return out
@@ -235,6 +235,7 @@ with pd.option_context("display.precision", 3):
                                     headers={"from": "from (μ)", "onset": "onset (μ)", "at max": "at max (μ)",
                                              "max sigma/2pi": "max σ/2π (1/s)"})
 display(mu_episodes)
+print()
 display(tables["mu"])
 
 # %% [markdown]
@@ -285,6 +286,7 @@ plt.show()
 
 # %% tags=["nbval-check-output"]
 display(*episode_tables(["abutment_low", "abutment_high"]))
+print()
 display(tables["abutment"])
 
 # %% [markdown]
@@ -346,6 +348,7 @@ plt.show()
 
 # %% tags=["nbval-check-output"]
 display(*episode_tables(["uniform", "trailing", "ch5"]))
+print()
 display(tables["distribution"])
 
 # %% [markdown]
@@ -395,6 +398,7 @@ plt.show()
 
 # %% tags=["nbval-check-output"]
 display(*episode_tables(["rigid_pads"]))
+print()
 display(tables["rigid_pads"])
 
 # %% [markdown]
@@ -440,6 +444,7 @@ plt.show()
 
 # %% tags=["nbval-check-output"]
 display(*episode_tables(["almmc", "e8000", "rigid_disc"]))
+print()
 display(tables["material"])
 
 # %% [markdown]
@@ -568,7 +573,8 @@ rot = rs[["angle_deg", "M", "M_kc", "N", "N_kc", "O", "O_at", "P", "P_at"]].roun
 display(frame(rot, headers={"angle_deg": "angle (deg)", "M": "M max σ/2π", "M_kc": "M at K_c (MN/m)",
                             "N": "N max σ/2π", "N_kc": "N at K_c (MN/m)", "O": "O max σ/2π",
                             "O_at": "O σ/2π at 550 MN/m", "P": "P max σ/2π", "P_at": "P σ/2π at 550 MN/m"},
-              digits=1, text=rot.to_string(index=False) + "\n"))
+              digits=1, text=rot.to_string(index=False)))
+print()
 display(tables["rotation"])
 
 # %% [markdown]
