@@ -135,6 +135,7 @@ def format_tolerance(tol: float) -> str:
 def group_of(quantity: str) -> tuple[str, str]:
     """Split a quantity into (group, the rest): the text before its last ``": "``.
 
+    Only a ``": "`` outside brackets counts (``"critical mu (thesis: 0.4-0.5)"`` has none).
     A stand-in's ``"nearest mode to X: ..."`` belongs to the group ``"mode X"``, its
     rest reading ``"nearest mode: ..."``; a quantity without ``": "`` has no group (``""``).
 
@@ -144,18 +145,34 @@ def group_of(quantity: str) -> tuple[str, str]:
     ('Ks = 2.4: mode A', 'first unstable K_c')
     >>> group_of("nearest mode to D: frequency at onset")
     ('mode D', 'nearest mode: frequency at onset')
+    >>> group_of("mode A: critical mu (thesis: between 0.4 and 0.5)")
+    ('mode A', 'critical mu (thesis: between 0.4 and 0.5)')
     >>> group_of("lowest K_c with an unstable mode")
     ('', 'lowest K_c with an unstable mode')
     """
-    head, sep, rest = quantity.rpartition(": ")
-    if not sep:
+    cuts = _top_level_colons(quantity)
+    if not cuts:
         return "", quantity
-    parts = head.split(": ")
+    head, rest = quantity[:cuts[-1]], quantity[cuts[-1] + 2:]
+    parts = [head[a:b] for a, b in zip([0] + [c + 2 for c in cuts[:-1]], cuts)]
     m = _NEAREST.match(parts[-1])
     if m is not None:
         parts[-1] = "mode " + m["rest"]
         rest = "nearest mode: " + rest
     return ": ".join(parts), rest
+
+
+def _top_level_colons(text: str) -> list[int]:
+    """Positions of the ``": "`` of ``text`` outside brackets."""
+    depth, out = 0, []
+    for i, ch in enumerate(text):
+        if ch in "([":
+            depth += 1
+        elif ch in ")]":
+            depth = max(0, depth - 1)
+        elif ch == ":" and depth == 0 and text[i + 1:i + 2] == " ":
+            out.append(i)
+    return out
 
 
 def _groups(quantities: list[str]) -> list[tuple[str, list[int]]]:
@@ -275,7 +292,7 @@ def table_html(title: str, rows: list, counts_line: str, fmt, short_source) -> s
                 else:
                     cell = breakable_html(text)
                     if text:
-                        first_with[text] = r.quantity
+                        first_with[text] = _YES_NOTE.sub("", r.quantity) if _is_claim(r) else r.quantity
                 rs = f' rowspan="{span}"' if span > 1 else ""
                 cells.append(f'<td class="sq-reason"{rs}>{cell}</td>')
             out.append(f'<tr class="sq-row-{word}">' + "".join(cells) + "</tr>")

@@ -164,3 +164,11 @@ def test_short_source():
     assert short_source("Appendix II STABILITY") == "App II+"
     assert short_source("") == ""
     assert len(short_source("a source with no reference at all")) <= 16
+
+
+def test_a_colon_inside_brackets_does_not_split_a_group():
+    t = compare("T", [Row("mode A: has an unstable counterpart (1 = yes)", 1.0, 1.0, kind="claim", unit="-"),
+                      Row("mode A: critical mu (thesis: between 0.4 and 0.5)", 0.45, 0.38, kind="critical_mu")])
+    h = t._repr_html_()
+    assert re.findall(r'scope="rowgroup">([^<]+)<', h) == ["mode A"]
+    assert ">critical mu (thesis: between 0.4 and 0.5)<" in h
