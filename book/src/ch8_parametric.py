@@ -101,9 +101,10 @@ CASE_WORDS = {"abutment_low": "abutments 0.0024 MN/m per end", "abutment_high": 
               "rigid_pads": "rigid pads", "almmc": "Al-MMC disc", "e8000": "disc modulus 8000 GPa",
               "rigid_disc": "rigid disc", "mu_kc300": "friction study, Kc = 300 MN/m"}
 EPISODE_HEADERS = {"from": "from (MN/m)", "to": "to (MN/m)", "max sigma/2pi": "max σ/2π (1/s)"}
+EPISODE_DIGITS = {"from": 0, "to": 0, "f from (Hz)": 1, "f to (Hz)": 1, "max sigma/2pi": 1, "disc energy": "{:.2g}"}
 
 
-def episode_tables(names, text_of=lambda e: e.to_string(), cols=None, headers=None):
+def episode_tables(names, text_of=lambda e: e.to_string(), cols=None, headers=None, digits=None):
     """Each case's significant episodes as a table (episode number first).
 
     Text form: the case name (when there are several) and ``text_of(e)``, as printed before.
@@ -112,7 +113,7 @@ def episode_tables(names, text_of=lambda e: e.to_string(), cols=None, headers=No
     for n in names:
         e = episodes(n) if cols is None else episodes(n, cols)
         text = (n + "\n" if len(names) > 1 else "") + text_of(e)
-        out.append(frame(e.rename_axis("episode"), index=True, headers=headers or EPISODE_HEADERS,
+        out.append(frame(e.rename_axis("episode"), index=True, headers=headers or EPISODE_HEADERS, digits=digits or EPISODE_DIGITS,
                          caption=f"{CASE_WORDS.get(n, n)}: significant unstable episodes", text=text))
     return out
 
@@ -233,7 +234,8 @@ with pd.option_context("display.precision", 3):
                                     cols=("p_first", "p_onset", "f_onset_hz", "max_sigma_ansys", "p_at_max",
                                           "disc_mode_order"),
                                     headers={"from": "from (μ)", "onset": "onset (μ)", "at max": "at max (μ)",
-                                             "max sigma/2pi": "max σ/2π (1/s)"})
+                                             "max sigma/2pi": "max σ/2π (1/s)"},
+                                    digits={"from": 3, "onset": 3, "f onset (Hz)": 1, "max sigma/2pi": 1, "at max": 2})
 display(mu_episodes)
 print()
 display(tables["mu"])

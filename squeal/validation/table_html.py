@@ -268,9 +268,13 @@ def table_html(title: str, rows: list, counts_line: str, fmt, short_source) -> s
     out = ['<div class="sq-table-wrap"><table class="sq-comparison">', f"<caption>{e(title)}</caption>",
            f"<thead><tr>{head}</tr></thead><tbody>"]
     first_with: dict[str, str] = {}
+    after_group = False
     for group, idx in _groups([r.quantity for r in rows]):
         if group:
             out.append(f'<tr class="sq-group"><th colspan="{cols}" scope="rowgroup">{e(group)}</th></tr>')
+        elif after_group:       # rows of no group after a group: a rule, so they do not read as its rows
+            out.append(f'<tr class="sq-group sq-group-end"><th colspan="{cols}"></th></tr>')
+        after_group = bool(group)
         spans = _reason_spans([rows[i].reason_text for i in idx])
         for i, span in zip(idx, spans):
             r = rows[i]

@@ -172,3 +172,11 @@ def test_a_colon_inside_brackets_does_not_split_a_group():
     h = t._repr_html_()
     assert re.findall(r'scope="rowgroup">([^<]+)<', h) == ["mode A"]
     assert ">critical mu (thesis: between 0.4 and 0.5)<" in h
+
+
+def test_rows_of_no_group_after_a_group_are_set_off():
+    t = compare("T", [Row("mode A: f", 100.0, 101.0, kind="freq_coupled", unit="Hz"),
+                      Row("mode A: g", 100.0, 101.0, kind="freq_coupled", unit="Hz"),
+                      Row("lowest K_c", 100.0, 100.0, kind="kc_grid", unit="MN/m")])
+    h = t._repr_html_()
+    assert h.index("sq-group-end") > h.index(">g <") and h.index("sq-group-end") < h.index(">lowest K_c <")
