@@ -140,7 +140,7 @@ ss.plot_node_maps(study["nodes"]);
 bias = pd.concat({k: v for k, v in study["bias"].items()}, names=["family"]).reset_index(level=0)
 bias["sum_per_MN"] = bias["sum_per_MN"].round(1)
 bias = bias[["family", "side", "region", "sum_per_MN", "n_feeding", "n_nodes"]]
-frame(bias, headers={"sum_per_MN": "sum of dσ/dk_i (1/s per MN/m)", "n_feeding": "nodes feeding",
+frame(bias, index=False, headers={"sum_per_MN": "sum of dσ/dk_i (1/s per MN/m)", "n_feeding": "nodes feeding",
                      "n_nodes": "nodes"}, text=bias.to_string(index=False))
 
 # %% [markdown]
