@@ -19,7 +19,46 @@
 # rests — a simplified shell model of the disc's rubbing surface and a brick model of the
 # pad — and validates their free vibration against the holographic measurements of Fieldhouse
 # and Newcomb. It also introduces the Guyan reduction that the thesis needs to fit its models
-# into a 400-wavefront educational ANSYS licence. This page recomputes the chapter:
+# into a 400-wavefront educational ANSYS licence.
+
+# %% tags=["parameters", "hide-input"]
+# The page's parameters (papermill's "parameters" cell). Section 1b (the models at these
+# parameters) follows them; Sections 2-8 compare with the thesis and always use its mesh,
+# band and pad (they say so when these differ).
+n_segments = 60              # disc segments around the circumference (§4.3.1: 60 of 6 deg)
+band_hz = [1000.0, 14000.0]  # modal band, Hz (§4.3.2, §4.4.2: 1-14 kHz)
+pad_side = "inboard"         # pad deck: "inboard" (SUBPAD1) or "outboard" (SUBPAD2)
+
+# %% tags=["remove-cell"]
+# %matplotlib inline
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+from IPython.display import HTML, Markdown
+
+from squeal import ccx_available, declared_deviations
+from squeal.chapters.ch4 import ParametersNote
+from squeal.chapters.ch4 import overview as ov
+from squeal.chapters.ch4 import plots as pm
+from squeal.chapters.ch4 import tables as mt
+
+pd.set_option("display.precision", 1)
+pd.set_option("display.max_colwidth", None)
+pm.use_book_style()  # the book style: 100 dpi, >= 9 pt, Okabe-Ito colours, constrained layout
+disc = mt.thesis_disc()
+pad = mt.thesis_pad()
+exp = mt.experimental_frequencies()
+
+
+THESIS = dict(n_segments=60, band_hz=[1000.0, 14000.0], pad_side="inboard")
+PAGE = dict(n_segments=n_segments, band_hz=[float(b) for b in band_hz], pad_side=pad_side)
+thesis_parameters_note = ParametersNote(THESIS, PAGE, "60 disc segments, 1-14 kHz, inboard pad")
+
+# %% tags=["nbval-check-output", "remove-input"]
+ov.verdict_box()
+
+# %% [markdown]
+# This page recomputes the chapter:
 #
 # 1. the models and the declared deviations;
 # 2. the disc's diametral modes on the thesis's own mesh (§4.3.2, Fig 4.7), with contour plots;
@@ -39,38 +78,6 @@
 # disc on the thesis mesh, 5 % for the pad modes the thesis lists, 3 (disc) or 5 (pad)
 # percentage points on a relative difference from the experiment, exact for counts and
 # yes/no claims.
-
-# %% tags=["parameters"]
-# The page's parameters (papermill's "parameters" cell). Section 1b (the models at these
-# parameters) follows them; Sections 2-8 compare with the thesis and always use its mesh,
-# band and pad (they say so when these differ).
-n_segments = 60              # disc segments around the circumference (§4.3.1: 60 of 6 deg)
-band_hz = [1000.0, 14000.0]  # modal band, Hz (§4.3.2, §4.4.2: 1-14 kHz)
-pad_side = "inboard"         # pad deck: "inboard" (SUBPAD1) or "outboard" (SUBPAD2)
-
-# %% tags=["remove-cell"]
-# %matplotlib inline
-import matplotlib.pyplot as plt
-import numpy as np
-import pandas as pd
-from IPython.display import HTML, Markdown
-
-from squeal import ccx_available, declared_deviations
-from squeal.chapters.ch4 import ParametersNote
-from squeal.chapters.ch4 import plots as pm
-from squeal.chapters.ch4 import tables as mt
-
-pd.set_option("display.precision", 1)
-pd.set_option("display.max_colwidth", None)
-pm.use_book_style()  # the book style: 100 dpi, >= 9 pt, Okabe-Ito colours, constrained layout
-disc = mt.thesis_disc()
-pad = mt.thesis_pad()
-exp = mt.experimental_frequencies()
-
-
-THESIS = dict(n_segments=60, band_hz=[1000.0, 14000.0], pad_side="inboard")
-PAGE = dict(n_segments=n_segments, band_hz=[float(b) for b in band_hz], pad_side=pad_side)
-thesis_parameters_note = ParametersNote(THESIS, PAGE, "60 disc segments, 1-14 kHz, inboard pad")
 
 # %% [markdown]
 # ## 1 The models

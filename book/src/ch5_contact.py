@@ -20,7 +20,44 @@
 # input of everything that follows: Chapter 7 gives each pad–disc coupling spring a stiffness
 # proportional to its node's force ($k_i = F_i K / F$, eq 3.3), and the printed forces of the
 # Chapter 7 input deck (Appendix II, F(201..253) and F(301..353)) are the thesis's own Chapter 5
-# result for $\mu = 0.4$ at 10 bar. This page recomputes the chapter:
+# result for $\mu = 0.4$ at 10 bar.
+
+# %% tags=["parameters", "hide-input"]
+# The page's parameters (papermill's "parameters" cell). Section 1b (the contact solution at
+# these parameters) follows them; Sections 2-8 compare with the thesis and always use its
+# load cases (they say so when these differ).
+mu = 0.4              # friction coefficient (§5.2.3: 0 and 0.4)
+pressure_bar = 10.0   # line pressure, bar (§5.4.1: 10)
+side = "inboard"      # "inboard" (piston-loaded) or "outboard" (paw-loaded) pad
+abutment = "both"     # "both", "leading" or "trailing" abutment held (§5.4.3)
+
+# %% tags=["remove-cell"]
+# %matplotlib inline
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+from IPython.display import HTML
+
+from squeal import declared_deviations, piston_area, published
+from squeal.chapters.ch5 import ParametersNote
+from squeal.chapters.ch5 import overview as ov
+from squeal.chapters.ch5 import plots as pc
+from squeal.chapters.ch5 import tables as ct5
+
+pd.set_option("display.precision", 3)
+pd.set_option("display.max_colwidth", None)
+pc.use_book_style()  # the book style: 100 dpi, >= 9 pt, Okabe-Ito colours, constrained layout
+
+
+THESIS = dict(mu=0.4, pressure_bar=10.0, side="inboard", abutment="both")
+PAGE = dict(mu=mu, pressure_bar=pressure_bar, side=side, abutment=abutment)
+thesis_parameters_note = ParametersNote(THESIS, PAGE, "mu = 0.4, 10 bar, inboard pad, both abutments")
+
+# %% tags=["nbval-check-output", "remove-input"]
+ov.verdict_box()
+
+# %% [markdown]
+# This page recomputes the chapter:
 #
 # 1. the model and what had to be reconstructed;
 # 2. the effect of friction on the piston- and paw-loaded pads (§5.4.1, Figs 5.5–5.6), and a
@@ -40,36 +77,6 @@
 # contact counts exact, 5 % for forces, standard deviations and the friction shift, 5 % of
 # the peak for the node-by-node symmetry of the frictionless case, 1 percentage point for
 # differences between abutment cases, exact for the yes/no claims.
-
-# %% tags=["parameters"]
-# The page's parameters (papermill's "parameters" cell). Section 1b (the contact solution at
-# these parameters) follows them; Sections 2-8 compare with the thesis and always use its
-# load cases (they say so when these differ).
-mu = 0.4              # friction coefficient (§5.2.3: 0 and 0.4)
-pressure_bar = 10.0   # line pressure, bar (§5.4.1: 10)
-side = "inboard"      # "inboard" (piston-loaded) or "outboard" (paw-loaded) pad
-abutment = "both"     # "both", "leading" or "trailing" abutment held (§5.4.3)
-
-# %% tags=["remove-cell"]
-# %matplotlib inline
-import matplotlib.pyplot as plt
-import numpy as np
-import pandas as pd
-from IPython.display import HTML
-
-from squeal import declared_deviations, piston_area, published
-from squeal.chapters.ch5 import ParametersNote
-from squeal.chapters.ch5 import plots as pc
-from squeal.chapters.ch5 import tables as ct5
-
-pd.set_option("display.precision", 3)
-pd.set_option("display.max_colwidth", None)
-pc.use_book_style()  # the book style: 100 dpi, >= 9 pt, Okabe-Ito colours, constrained layout
-
-
-THESIS = dict(mu=0.4, pressure_bar=10.0, side="inboard", abutment="both")
-PAGE = dict(mu=mu, pressure_bar=pressure_bar, side=side, abutment=abutment)
-thesis_parameters_note = ParametersNote(THESIS, PAGE, "mu = 0.4, 10 bar, inboard pad, both abutments")
 
 # %% [markdown]
 # ## 1 The model

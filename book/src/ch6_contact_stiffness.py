@@ -18,7 +18,41 @@
 # Chapter 6 of the thesis turns the roughness of the pad and the disc into a single number,
 # the normal stiffness $K$ of the pad–disc interface, and makes it a function of the brake
 # line pressure. Chapter 7 then spreads $K$ over the interface nodes in proportion to the
-# nodal contact forces (eq 3.3). This page recomputes every number of the chapter:
+# nodal contact forces (eq 3.3).
+
+# %% tags=["parameters", "hide-input"]
+# The page's parameters (papermill's "parameters" cell). Section 1b (the interface at this
+# line pressure) follows them; Sections 2-7 compare with the thesis and always use its
+# inputs (they say so when these differ).
+pressure_bar = 10.0   # line pressure, bar (§6.4.5: 10)
+
+# %% tags=["remove-cell"]
+# %matplotlib inline
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+from IPython.display import HTML
+
+from squeal import declared_deviations, load_table, published
+from squeal.chapters.ch6 import overview as ov
+from squeal.chapters.ch6 import ParametersNote
+from squeal.chapters.ch6 import appendix as ap
+from squeal.chapters.ch6 import gw, interface_stiffness, use_book_style
+from squeal.chapters.ch6 import tables as gt
+
+pd.set_option("display.precision", 4)
+use_book_style()  # the book style: 100 dpi, >= 9 pt, Okabe-Ito colours, constrained layout
+
+
+THESIS = dict(pressure_bar=10.0)
+PAGE = dict(pressure_bar=pressure_bar)
+thesis_parameters_note = ParametersNote(THESIS, PAGE, "10 bar")
+
+# %% tags=["nbval-check-output", "remove-input"]
+ov.verdict_box()
+
+# %% [markdown]
+# This page recomputes every number of the chapter:
 #
 # 1. the Greenwood–Williamson (GW) integrals $F_n(h)$, exactly, beside the two graphs the
 #    thesis's program read them from;
@@ -37,33 +71,6 @@
 # tolerance is explained; in short: one unit of the last printed digit for numbers the thesis
 # computed, the ~1 % graph-reading uncertainty of the program when exact values are compared
 # with the program's, and 1 % for values the thesis read off its own figures.
-
-# %% tags=["parameters"]
-# The page's parameters (papermill's "parameters" cell). Section 1b (the interface at this
-# line pressure) follows them; Sections 2-7 compare with the thesis and always use its
-# inputs (they say so when these differ).
-pressure_bar = 10.0   # line pressure, bar (§6.4.5: 10)
-
-# %% tags=["remove-cell"]
-# %matplotlib inline
-import matplotlib.pyplot as plt
-import numpy as np
-import pandas as pd
-from IPython.display import HTML
-
-from squeal import declared_deviations, load_table, published
-from squeal.chapters.ch6 import ParametersNote
-from squeal.chapters.ch6 import appendix as ap
-from squeal.chapters.ch6 import gw, interface_stiffness, use_book_style
-from squeal.chapters.ch6 import tables as gt
-
-pd.set_option("display.precision", 4)
-use_book_style()  # the book style: 100 dpi, >= 9 pt, Okabe-Ito colours, constrained layout
-
-
-THESIS = dict(pressure_bar=10.0)
-PAGE = dict(pressure_bar=pressure_bar)
-thesis_parameters_note = ParametersNote(THESIS, PAGE, "10 bar")
 
 # %% [markdown]
 # ## 1 The Greenwood–Williamson integrals

@@ -25,23 +25,8 @@
 # three support stiffnesses $K_s$ and reports six unstable modes (A–F), their
 # frequencies, $K_c$ ranges and growth rates (Table 7.1), their mode shapes and, for one of
 # them, the phase relations between disc and pads (Table 7.2).
-#
-# This page rebuilds that analysis from the Appendix II decks (see the transcription note),
-# solves it directly and by modal projection, and compares every published number. The
-# primary model is the one the thesis ran: the disc and the two pads are Guyan-reduced onto
-# the decks' master DOFs (§7.2: the *substructured* models are coupled), with the readings
-# settled on the page {doc}`readings` (pad node 838 at 57°, the support stiffness $K_s$ per
-# pad). The same studies on the full finite-element model (every DOF of disc and pads) are
-# shown beside it (Section 9) as a check of which conclusions survive the reduction. What to
-# expect: the *structure* (how many modes, in which bands, of which diametral order, how they
-# change with $K_s$) can be compared; digits cannot, because several parts of the deck were
-# elided and had to be reconstructed and our elements are not ANSYS's.
-#
-# Conventions. $s$ is in 1/s and rad/s inside the package; the thesis prints ANSYS output
-# "real + j f" with f in Hz, whose real part is most likely $\sigma/2\pi$. Real parts are
-# shown as $\sigma/2\pi$ (and compared both ways in Table 7.1). $K_c$, $K_s$ in MN/m.
 
-# %% tags=["parameters"]
+# %% tags=["parameters", "hide-input"]
 # The page's parameters (papermill's "parameters" cell). Sections 1, 2 and 2b (the model,
 # its solution and its eigenvalues) follow them; Sections 3-10 compare with the thesis and
 # always run at the thesis's parameters (they say so when these differ).
@@ -63,6 +48,7 @@ from IPython.display import HTML, Markdown, display
 from squeal import complex_modes, coupled_model, declared_deviations, match_modes
 from squeal.chapters.ch7 import ParametersNote
 from squeal.chapters.ch7 import analysis as ca
+from squeal.chapters.ch7 import overview as ov
 from squeal.chapters.ch7 import plots as ps
 from squeal.chapters.ch7 import tables as st
 
@@ -80,6 +66,24 @@ THESIS = dict(mu=0.4, kc_mn=350.0, ks_mn=24.0, band_hz=[2000.0, 11000.0], form="
 PAGE = dict(mu=mu, kc_mn=kc_mn, ks_mn=ks_mn, band_hz=[float(b) for b in band_hz], form=form)
 thesis_parameters_note = ParametersNote(THESIS, PAGE, "mu = 0.4, Kc = 350 MN/m, Ks = 24 MN/m, 2-11 kHz, reduced form")
 
+# %% tags=["nbval-check-output", "remove-input"]
+ov.verdict_box()
+
+# %% [markdown]
+# This page rebuilds that analysis from the Appendix II decks (see the transcription note),
+# solves it directly and by modal projection, and compares every published number. The
+# primary model is the one the thesis ran: the disc and the two pads are Guyan-reduced onto
+# the decks' master DOFs (§7.2: the *substructured* models are coupled), with the readings
+# settled on the page {doc}`readings` (pad node 838 at 57°, the support stiffness $K_s$ per
+# pad). The same studies on the full finite-element model (every DOF of disc and pads) are
+# shown beside it (Section 9) as a check of which conclusions survive the reduction. What to
+# expect: the *structure* (how many modes, in which bands, of which diametral order, how they
+# change with $K_s$) can be compared; digits cannot, because several parts of the deck were
+# elided and had to be reconstructed and our elements are not ANSYS's.
+#
+# Conventions. $s$ is in 1/s and rad/s inside the package; the thesis prints ANSYS output
+# "real + j f" with f in Hz, whose real part is most likely $\sigma/2\pi$. Real parts are
+# shown as $\sigma/2\pi$ (and compared both ways in Table 7.1). $K_c$, $K_s$ in MN/m.
 
 # %% [markdown]
 # ## 1 The coupled model

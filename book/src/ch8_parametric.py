@@ -23,30 +23,8 @@
 # the disc material (§8.7) and the symmetry of the disc, by cutting equispaced slots and then
 # rotating the slotted disc against the pads (§8.8). From these it draws conclusions (ix)–(xv)
 # of Chapter 9 about which component "owns" which instability.
-#
-# This page reruns every study on the primary coupled model of the Chapter 7 page: the as-run
-# model, in which disc and pads are Guyan-reduced onto the decks' master DOFs as in the
-# thesis's own runs, with the readings settled on the page {doc}`readings` (pad node 838 at
-# 57°, the support stiffness $K_s$ applied per pad). It compares each published number and
-# says for each study whether the thesis's *conclusion* survives in the replication. Each
-# section opens with the claim, shows root loci in the Chapter 7 style (frequency and real
-# part of each unstable branch and its coalescing partner against the swept parameter),
-# prints the comparison table and ends with a verdict. Section 10 repeats all the studies on
-# the full finite-element model, to show which verdicts depend on the reduction.
-#
-# Conventions. $s = \sigma + j\omega$ with σ in 1/s inside the package; the thesis prints ANSYS
-# output whose real part is most likely $\sigma/2\pi$, so real parts are plotted as
-# $\sigma/2\pi$ and every maximum real part is compared both as $\sigma/2\pi$ and as σ.
-# $K_c$ in MN/m. "Unstable modes" are *significant* unstable episodes (max $\sigma/2\pi \ge$
-# 10 1/s, as on the Chapter 7 page). Tolerances come from the book's one declared table
-# (`data/tolerances.csv`, fixed before comparing): one 50 MN/m grid step for $K_c$, 0.05 for
-# μ, 3 % for frequencies, 25 % (at least 5 1/s) for real parts and frequency splits, 6° for
-# angles; counts and stated trends must agree exactly. A thesis mode for which none of our
-# significant unstable modes lies within 8 % of its frequency has no counterpart, and every
-# row about it is counted as "differs"; rows that only show our nearest stable branch
-# ("stand-in") are for reading and are not counted.
 
-# %% tags=["parameters"]
+# %% tags=["parameters", "hide-input"]
 # The page's parameters (papermill's "parameters" cell). Section 1b (a friction sweep at
 # these parameters) follows them; Sections 2-11 compare with the thesis and always run its
 # studies at its baseline (they say so when these differ).
@@ -95,6 +73,42 @@ def episodes(name, cols=("p_first", "p_last", "f_first_hz", "f_last_hz", "max_si
                              "f_last_hz": "f to (Hz)", "max_sigma_ansys": "max sigma/2pi",
                              "disc_mode_order": "disc mode order", "e_disc": "disc energy"}).round(3)
 
+# %% tags=["hide-input"]
+# The 23 studies of Sections 2-10 and the Convergence page's mesh verdicts, run first so that
+# the page opens with its verdicts (Section 1 says how).
+cases = pm.study_cases()
+t0 = time.perf_counter()
+with ProcessPoolExecutor(max_workers=2) as ex:
+    mesh_future = pv.submit_mesh_verdicts(ex)  # the Convergence page's mesh verdicts, beside the cases
+    res = pm.run_cases(cases, executor=ex)
+    mesh = mesh_future.result()
+wall = time.perf_counter() - t0
+
+# %% tags=["nbval-check-output", "remove-input"]
+pv.verdict_box(res, mesh)
+
+# %% [markdown]
+# This page reruns every study on the primary coupled model of the Chapter 7 page: the as-run
+# model, in which disc and pads are Guyan-reduced onto the decks' master DOFs as in the
+# thesis's own runs, with the readings settled on the page {doc}`readings` (pad node 838 at
+# 57°, the support stiffness $K_s$ applied per pad). It compares each published number and
+# says for each study whether the thesis's *conclusion* survives in the replication. Each
+# section opens with the claim, shows root loci in the Chapter 7 style (frequency and real
+# part of each unstable branch and its coalescing partner against the swept parameter),
+# prints the comparison table and ends with a verdict. Section 10 repeats all the studies on
+# the full finite-element model, to show which verdicts depend on the reduction.
+#
+# Conventions. $s = \sigma + j\omega$ with σ in 1/s inside the package; the thesis prints ANSYS
+# output whose real part is most likely $\sigma/2\pi$, so real parts are plotted as
+# $\sigma/2\pi$ and every maximum real part is compared both as $\sigma/2\pi$ and as σ.
+# $K_c$ in MN/m. "Unstable modes" are *significant* unstable episodes (max $\sigma/2\pi \ge$
+# 10 1/s, as on the Chapter 7 page). Tolerances come from the book's one declared table
+# (`data/tolerances.csv`, fixed before comparing): one 50 MN/m grid step for $K_c$, 0.05 for
+# μ, 3 % for frequencies, 25 % (at least 5 1/s) for real parts and frequency splits, 6° for
+# angles; counts and stated trends must agree exactly. A thesis mode for which none of our
+# significant unstable modes lies within 8 % of its frequency has no counterpart, and every
+# row about it is counted as "differs"; rows that only show our nearest stable branch
+# ("stand-in") are for reading and are not counted.
 
 # %% [markdown]
 # ## 1 Running the studies
@@ -111,14 +125,9 @@ def episodes(name, cols=("p_first", "p_last", "f_first_hz", "f_last_hz", "max_si
 # client's executor works the same way) and returns them in order, identical to a serial run.
 
 # %%
-cases = pm.study_cases()
+# the cases were run at the top of the page (its first hidden code cell), as
+# res = pm.run_cases(pm.study_cases(), executor=ProcessPoolExecutor(max_workers=2))
 print(len(cases), "cases:", ", ".join(c.name for c in cases))
-t0 = time.perf_counter()
-with ProcessPoolExecutor(max_workers=2) as ex:
-    mesh_future = pv.submit_mesh_verdicts(ex)  # the Convergence page's mesh verdicts, beside the cases
-    res = pm.run_cases(cases, executor=ex)
-    mesh = mesh_future.result()
-wall = time.perf_counter() - t0
 print(f"wall time {wall:.0f} s on 2 processes; CPU time of the cases {sum(r.seconds for r in res.values()):.0f} s")
 
 # %% [markdown]

@@ -12,10 +12,11 @@ from __future__ import annotations
 import pandas as pd
 
 from squeal.chapters import conclusions as cc
+from squeal.chapters import verdicts as vb
 from squeal.chapters.beyond import convergence as cv
 from squeal.chapters.causes import MESH_LEVELS, MESH_WITH_PADS, family_verdicts
 
-__all__ = ["CH8_CLAIMS", "verdict_lines", "family_mesh_verdicts", "submit_mesh_verdicts", "mesh_of"]
+__all__ = ["CH8_CLAIMS", "verdict_lines", "verdict_box", "family_mesh_verdicts", "submit_mesh_verdicts", "mesh_of"]
 
 #: The claims the Chapter 8 page tests, by section (refs of :data:`squeal.chapters.conclusions.CONCLUSIONS`).
 CH8_CLAIMS = {"mu": ("§9.1 (ix)",), "abutment": ("§9.1 (xi)",), "distribution": ("§9.1 (x)",),
@@ -60,3 +61,12 @@ def verdict_lines(tables: dict, section: str, mesh: pd.DataFrame | None = None) 
         raise ValueError(f"section must be one of {sorted(CH8_CLAIMS)}, got {section!r}")
     m = {} if mesh is None else family_verdicts(mesh)
     return "\n".join(cc.verdict_line(cc.claim(ref), {8: tables}, m) for ref in CH8_CLAIMS[section])
+
+
+def verdict_box(res: dict, mesh: pd.DataFrame) -> vb.VerdictBox:
+    """The verdict box that opens the Chapter 8 page (:func:`squeal.chapters.verdicts.verdict_box`).
+
+    ``res``: the case results (:func:`squeal.chapters.ch8.studies.run_cases`); only the
+    tables the box reads are built from them. ``mesh``: :func:`family_mesh_verdicts`.
+    """
+    return vb.verdict_box(8, vb.box_tables(8, res), family_verdicts(mesh))
