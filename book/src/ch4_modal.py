@@ -22,7 +22,7 @@
 # into a 400-wavefront educational ANSYS licence.
 
 # %% tags=["parameters", "hide-input"]
-# The page's parameters (papermill's "parameters" cell). Section 1b (the models at these
+# The page's parameters (papermill's "parameters" cell). The exploration near the end (the models at these
 # parameters) follows them; Sections 2-8 compare with the thesis and always use its mesh,
 # band and pad (they say so when these differ).
 n_segments = 60              # disc segments around the circumference (§4.3.1: 60 of 6 deg)
@@ -98,28 +98,9 @@ ov.verdict_box()
 # incompatible-mode membrane, our brick the Taylor-modified incompatible-mode hexahedron
 # (ANSYS's own STIF45 option). The deviations of this chapter:
 
-# %% tags=["hide-input"]
+# %% tags=["hide-input", "hide-output"]
 dev = declared_deviations("4")
 HTML(dev[["id", "item", "thesis", "replication", "effect"]].to_html(index=False, na_rep="\u2014"))
-
-# %% [markdown]
-# ### 1b The models at the page's parameters
-#
-# The disc with the parameters cell's number of segments (the thesis mesh's radii) and the
-# chosen pad, solved in the chosen band (by default the thesis's: 60 segments, 1–14 kHz,
-# the inboard pad). Exploration, not comparison: the sections after this one use the
-# thesis's mesh, band and pad.
-
-# %%
-disc_page = mt.thesis_disc(n_segments=n_segments)
-pad_page = mt.thesis_pad(side=pad_side)
-print(f"disc, {n_segments} segments: {disc_page.n_dof} DOFs; {pad_side} pad: {pad_page.n_dof} DOFs; "
-      f"band {band_hz[0]:g}-{band_hz[1]:g} Hz")
-f_page = mt.diametral_frequencies(disc_page, band_hz=tuple(band_hz))
-pad_feat = pad_page.mode_features(*band_hz)
-display(pd.DataFrame({"order": [f"{n}D" for n in f_page.index], "disc frequency (Hz)": f_page.round(1).to_numpy()}
-                     ).set_index("order").T)
-pad_feat[["label", "freq_hz"]].round(1).set_index("label").T
 
 # %% [markdown]
 # ## 2 The disc on the thesis mesh (§4.3.2, Fig 4.7)
@@ -431,6 +412,25 @@ else:
                      "cross-check was not run here and no CalculiX numbers are quoted."))
 
 # %% [markdown]
+# ## Exploration: the models at the page's parameters
+#
+# The disc with the parameters cell's number of segments (the thesis mesh's radii) and the
+# chosen pad, solved in the chosen band (by default the thesis's: 60 segments, 1–14 kHz,
+# the inboard pad). Exploration, not comparison: the other sections use the
+# thesis's mesh, band and pad.
+
+# %%
+disc_page = mt.thesis_disc(n_segments=n_segments)
+pad_page = mt.thesis_pad(side=pad_side)
+print(f"disc, {n_segments} segments: {disc_page.n_dof} DOFs; {pad_side} pad: {pad_page.n_dof} DOFs; "
+      f"band {band_hz[0]:g}-{band_hz[1]:g} Hz")
+f_page = mt.diametral_frequencies(disc_page, band_hz=tuple(band_hz))
+pad_feat = pad_page.mode_features(*band_hz)
+display(pd.DataFrame({"order": [f"{n}D" for n in f_page.index], "disc frequency (Hz)": f_page.round(1).to_numpy()}
+                     ).set_index("order").T)
+pad_feat[["label", "freq_hz"]].round(1).set_index("label").T
+
+# %% [markdown]
 # ## 8 What differs and why
 #
 # * **Disc, same mesh.** 2D–8D within 1.4 % of the thesis's FE (target 3 %), reduced or not;
@@ -454,6 +454,6 @@ else:
 #   8950 Hz instead of Table 4.3's 8770 Hz, and Table 4.3 and §4.5.2 disagree on T2b
 #   (9667 / 10 595 Hz).
 # * **Not rebuilt.** The full brick disc (Fig 4.1's top-hat geometry is lost with the figure).
+
 # %% tags=["remove-input"]
 thesis_parameters_note()
-

@@ -23,7 +23,7 @@
 # result for $\mu = 0.4$ at 10 bar.
 
 # %% tags=["parameters", "hide-input"]
-# The page's parameters (papermill's "parameters" cell). Section 1b (the contact solution at
+# The page's parameters (papermill's "parameters" cell). The exploration near the end (the contact solution at
 # these parameters) follows them; Sections 2-8 compare with the thesis and always use its
 # load cases (they say so when these differ).
 mu = 0.4              # friction coefficient (§5.2.3: 0 and 0.4)
@@ -67,7 +67,7 @@ ov.verdict_box()
 # 5. the abutment arrangement (§5.4.3, Table 5.1, Fig 5.9);
 # 6. the friction-material modulus (§5.4.4, Figs 5.10–5.11);
 # 7. labelled variants (Poisson's ratio, brick formulation, gap elements, ear constraint);
-# 8. what differs and why, and the force distribution handed to Chapter 7.
+# 8. the force distribution handed to Chapter 7, and what differs and why.
 #
 # The thesis used ABAQUS gap elements; we solve the same unilateral frictional contact problem
 # exactly (`squeal.solve.lcp.solve_contact`: Schur complement on the face nodes and a linear
@@ -119,21 +119,6 @@ print(f"piston area A = {1e6 * piston_area():.1f} mm^2 (diameter {2e3 * np.sqrt(
 r = ct5.solve("inboard", 0.4)
 print(f"baseline solve: {r.result.method}, {r.result.iterations} iterations, {r.result.n_rigid_modes} rigid modes "
       f"held by contact alone, complementarity residual {r.result.complementarity_residual:.0e}")
-
-# %% [markdown]
-# ### 1b The contact solution at the page's parameters
-#
-# The pad, friction coefficient, line pressure and abutment case of the parameters cell (by
-# default the thesis's baseline: inboard pad, μ = 0.4, 10 bar, both abutments). Exploration,
-# not comparison: the sections after this one use the thesis's load cases.
-
-# %% mystnb={"figure": {"caption": "Fig 5.C (ours, at the page's parameters). Nodal contact forces over the friction face for the parameters cell's pad, mu, line pressure and abutment case.", "name": "fig-ch5-page-parameters"}} tags=["hide-input"]
-r_page = ct5.solve(side, mu, pressure_bar, abutment)
-sm = ct5.summary(r_page)
-print(f"{side} pad, mu = {mu:g}, {pressure_bar:g} bar, abutment {abutment}: {sm['n_contact']} nodes in contact, "
-      f"largest force {sm['max_n']:.1f} N, total {sm['sum_n']:.1f} N")
-pc.force_bars(r_page, title=f"{side}, mu = {mu:g}, {pressure_bar:g} bar, {abutment}")
-plt.show()
 
 # %% [markdown]
 # ## 2 Friction, piston and paw (§5.4.1)
@@ -418,6 +403,40 @@ vf.round(3).astype(object).fillna("\u2014")
 ct5.penalty_convergence()
 
 # %% [markdown]
+# ## Exploration: the contact solution at the page's parameters
+#
+# The pad, friction coefficient, line pressure and abutment case of the parameters cell (by
+# default the thesis's baseline: inboard pad, μ = 0.4, 10 bar, both abutments). Exploration,
+# not comparison: the other sections use the thesis's load cases.
+
+# %% mystnb={"figure": {"caption": "Fig 5.C (ours, at the page's parameters). Nodal contact forces over the friction face for the parameters cell's pad, mu, line pressure and abutment case.", "name": "fig-ch5-page-parameters"}} tags=["hide-input"]
+r_page = ct5.solve(side, mu, pressure_bar, abutment)
+sm = ct5.summary(r_page)
+print(f"{side} pad, mu = {mu:g}, {pressure_bar:g} bar, abutment {abutment}: {sm['n_contact']} nodes in contact, "
+      f"largest force {sm['max_n']:.1f} N, total {sm['sum_n']:.1f} N")
+pc.force_bars(r_page, title=f"{side}, mu = {mu:g}, {pressure_bar:g} bar, {abutment}")
+plt.show()
+
+# %% [markdown]
+# ## The force distribution handed to Chapter 7
+#
+# `contact_tables.ch5_force_distribution(side, mu=0.4, pressure_bar=10.0)`
+# returns our nodal forces indexed like the Appendix II forces (`deck.nodal_forces`), so
+# Chapter 7 can run with the thesis's forces (faithful) or with ours (recomputed):
+
+# %%
+f7 = pd.DataFrame({side: ct5.ch5_force_distribution(side).to_numpy() for side in ("inboard", "outboard")},
+                  index=pd.RangeIndex(1, 54, name="pair"))
+print(f"sums: inboard {f7.inboard.sum():.2f} N, outboard {f7.outboard.sum():.2f} N; "
+      f"nodes in contact {int((f7.inboard > 0).sum())} / {int((f7.outboard > 0).sum())}")
+
+# %% [markdown]
+# ## Declared deviations of this chapter
+
+# %% tags=["remove-input", "hide-output"]
+HTML(declared_deviations("5").drop(columns=["chapter"]).to_html(index=False))
+
+# %% [markdown]
 # ## 8 What differs, and why
 #
 # * **Reproduced.** Peak force with friction (piston, −4.8 %), symmetry without friction,
@@ -442,18 +461,3 @@ ct5.penalty_convergence()
 #   at 57° (the primary pad reading, see {doc}`readings`) node 4838 has a mirror partner, so
 #   the frictionless cases can be checked for symmetry node by node.
 #
-# **For Chapter 7.** `contact_tables.ch5_force_distribution(side, mu=0.4, pressure_bar=10.0)`
-# returns our nodal forces indexed like the Appendix II forces (`deck.nodal_forces`), so
-# Chapter 7 can run with the thesis's forces (faithful) or with ours (recomputed):
-
-# %%
-f7 = pd.DataFrame({side: ct5.ch5_force_distribution(side).to_numpy() for side in ("inboard", "outboard")},
-                  index=pd.RangeIndex(1, 54, name="pair"))
-print(f"sums: inboard {f7.inboard.sum():.2f} N, outboard {f7.outboard.sum():.2f} N; "
-      f"nodes in contact {int((f7.inboard > 0).sum())} / {int((f7.outboard > 0).sum())}")
-
-# %% [markdown]
-# ### Declared deviations of this chapter
-
-# %% tags=["remove-input"]
-HTML(declared_deviations("5").drop(columns=["chapter"]).to_html(index=False))

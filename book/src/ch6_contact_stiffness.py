@@ -21,7 +21,7 @@
 # nodal contact forces (eq 3.3).
 
 # %% tags=["parameters", "hide-input"]
-# The page's parameters (papermill's "parameters" cell). Section 1b (the interface at this
+# The page's parameters (papermill's "parameters" cell). The exploration near the end (the interface at this
 # line pressure) follows them; Sections 2-7 compare with the thesis and always use its
 # inputs (they say so when these differ).
 pressure_bar = 10.0   # line pressure, bar (§6.4.5: 10)
@@ -49,7 +49,8 @@ PAGE = dict(pressure_bar=pressure_bar)
 thesis_parameters_note = ParametersNote(THESIS, PAGE, "10 bar")
 
 # %% tags=["nbval-check-output", "remove-input"]
-ov.verdict_box()
+box = ov.verdict_box()
+box
 
 # %% [markdown]
 # This page recomputes every number of the chapter:
@@ -134,19 +135,6 @@ print(f"at P/c = 1e-5: h_graph - h_exact                 = {ap.appendix_separati
 # per unit of $h$, 35.6 mm per unit of the ratio) propagates to about 1 % in $K$ — the
 # tolerance used below when exact values meet the program's. Outside the shaded band the
 # graphs drift further, which does not matter for any thesis number.
-
-# %% [markdown]
-# ### 1b The interface at the page's line pressure
-#
-# The thesis's baseline interface (Table 6.1 roughness, §6.4.4 bandwidths, Table 6.2
-# materials) at the parameters cell's line pressure (by default the thesis's 10 bar), by the
-# exact functions. Exploration, not comparison: the sections after this one use the
-# thesis's inputs and pressures.
-
-# %%
-print(f"line pressure {pressure_bar:g} bar: pad load {interface_stiffness.line_force(pressure_bar):.1f} N, "
-      f"total contact stiffness K = {interface_stiffness.thesis_contact_stiffness(pressure_bar) / 1e6:.1f} MN/m "
-      "(exact functions)")
 
 # %% [markdown]
 # ## 2 Inputs (Tables 6.1–6.3)
@@ -430,9 +418,22 @@ gt.nodal_example()
 # the nodal values sum to $K$ exactly.
 
 # %% [markdown]
+# ## Exploration: the interface at the page's line pressure
+#
+# The thesis's baseline interface (Table 6.1 roughness, §6.4.4 bandwidths, Table 6.2
+# materials) at the parameters cell's line pressure (by default the thesis's 10 bar), by the
+# exact functions. Exploration, not comparison: the other sections use the
+# thesis's inputs and pressures.
+
+# %%
+print(f"line pressure {pressure_bar:g} bar: pad load {interface_stiffness.line_force(pressure_bar):.1f} N, "
+      f"total contact stiffness K = {interface_stiffness.thesis_contact_stiffness(pressure_bar) / 1e6:.1f} MN/m "
+      "(exact functions)")
+
+# %% [markdown]
 # ## Declared deviations (Chapter 6)
 
-# %% tags=["remove-input"]
+# %% tags=["remove-input", "hide-output"]
 pd.set_option("display.max_colwidth", None)
 HTML(declared_deviations("6").drop(columns=["chapter"]).to_html(index=False))
 
@@ -444,3 +445,6 @@ tables = gt.all_tables()
 summary = pd.DataFrame({name: t.counts() for name, t in tables.items()}).T
 summary.loc["total"] = summary.sum()
 print(summary.to_string())
+
+# %% tags=["remove-input"]
+HTML(box.summary_html())

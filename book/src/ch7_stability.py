@@ -27,8 +27,8 @@
 # them, the phase relations between disc and pads (Table 7.2).
 
 # %% tags=["parameters", "hide-input"]
-# The page's parameters (papermill's "parameters" cell). Sections 1, 2 and 2b (the model,
-# its solution and its eigenvalues) follow them; Sections 3-10 compare with the thesis and
+# The page's parameters (papermill's "parameters" cell). Sections 1 and 2 (the model and
+# its solution) and the exploration near the end (its eigenvalues) follow them; Sections 3-10 compare with the thesis and
 # always run at the thesis's parameters (they say so when these differ).
 mu = 0.4               # friction coefficient (thesis §7.2: 0.4)
 kc_mn = 350.0          # total contact stiffness K_c for the single-point studies, MN/m (deck: 350)
@@ -120,7 +120,7 @@ print("max |K - K^T - (K_f - K_f^T)| / max |K| =",
 # The readings and departures that matter here are declared (the book's deviations page
 # lists all of them):
 
-# %% tags=["hide-input"]
+# %% tags=["hide-input", "hide-output"]
 dev = declared_deviations("7")
 HTML(dev[["id", "item", "replication", "effect"]].to_html(index=False, na_rep="\u2014"))
 
@@ -160,42 +160,6 @@ pd.DataFrame(rows)
 # the thesis discusses. With μ = 0 the stiffness is symmetric and no eigenvalue has a real
 # part above round-off (the tests check $|\sigma|/|s| < 10^{-9}$; the package's instability
 # threshold is $10^{-6}|s|$).
-
-# %% [markdown]
-# ### 2b The eigenvalues at the page's parameters
-#
-# The model of Section 1 at the parameters cell's $K_c$, μ, $K_s$ and band (at the thesis's
-# values by default: μ = 0.4, $K_c$ = 350 MN/m, $K_s$ = 24 MN/m, 2–11 kHz), solved directly:
-# every mode in the band on the s-plane, the unstable and least damped ones listed, and the
-# unstable branches over the thesis's $K_c$ grid at the same μ and $K_s$. This part is
-# exploration, not comparison: the thesis prints no eigenvalue list at $K_c$ = 350 MN/m.
-
-# %%
-s_page, _ = model.complex_modes(fmin_hz=band_hz[0], fmax_hz=band_hz[1], vectors=False)
-unst = s_page[s_page.real > 1e-6 * np.abs(s_page)]
-print(f"eigenvalues at mu = {mu:g}, Kc = {kc_mn:g} MN/m, Ks = {ks_mn:g} MN/m ({form} form),\n"
-      f"  {band_hz[0] / 1e3:g}-{band_hz[1] / 1e3:g} kHz: {len(s_page)} modes, {len(unst)} unstable")
-top = s_page[np.argsort(-s_page.real)][:max(6, len(unst))]  # the unstable modes and the least damped
-pd.DataFrame({"f (Hz)": np.round(top.imag / TWO_PI, 1), "sigma/2pi (1/s)": np.round(top.real / TWO_PI, 2),
-              "unstable": top.real > 1e-6 * np.abs(top)}).set_index("f (Hz)")
-
-# %% mystnb={"figure": {"caption": "Fig 7.A (ours, at the page's parameters). Left: eigenvalues in the band at the parameters cell's Kc, mu and Ks (unstable: vermillion diamonds). Right: frequency of the unstable branches over the thesis's Kc grid at the same mu and Ks (thick where unstable).", "name": "fig-ch7-page-parameters"}} tags=["hide-input"]
-sw_page = ca.sweep_kc(ca.THESIS_KC_N_PER_M, model=model)
-ep_page = ca.unstable_episodes(sw_page, band_hz=tuple(band_hz))
-fig, (a0, a1) = plt.subplots(1, 2, figsize=(8.4, 3.4))
-ps.plot_splane(s_page, ax=a0, title=f"Kc = {kc_mn:g} MN/m, mu = {mu:g}", band_hz=tuple(band_hz))
-for i, (_, e) in enumerate(ep_page.iterrows()):
-    g = sw_page.branch(int(e["branch"]))
-    kc_g = g["param"].to_numpy() / 1e6
-    a1.plot(kc_g, g["f_hz"], color="0.7", lw=0.8)
-    a1.plot(np.where(g["unstable"], kc_g, np.nan), np.where(g["unstable"], g["f_hz"], np.nan), lw=3,
-            label=f"{0.5 * (e.f_first_hz + e.f_last_hz):.0f} Hz")
-a1.set_xlabel(r"contact stiffness $K_c$ (MN/m)")
-a1.set_ylabel("frequency (Hz)")
-a1.set_title(f"unstable branches, mu = {mu:g}, Ks = {ks_mn:g} MN/m")
-if len(ep_page):
-    a1.legend(fontsize=9, loc="upper left", bbox_to_anchor=(1.01, 1.0))
-plt.show()
 
 # %% [markdown]
 # ## 3 The s-plane at 100, 150 and 200 MN/m (§7.3.1, Figs 7.5–7.6)
@@ -607,6 +571,42 @@ t_point = time.perf_counter() - t0
 print(f"direct solve ({model.n_dof} DOFs, 2-11 kHz):   {t_direct:.2f} s")
 print(f"projected point (basis {model.basis().size}):        {t_point * 1e3:.0f} ms")
 print(f"three fine sweeps (3 x 56 points):    {t_fine:.1f} s")
+
+# %% [markdown]
+# ## Exploration: the eigenvalues at the page's parameters
+#
+# The model of Section 1 at the parameters cell's $K_c$, μ, $K_s$ and band (at the thesis's
+# values by default: μ = 0.4, $K_c$ = 350 MN/m, $K_s$ = 24 MN/m, 2–11 kHz), solved directly:
+# every mode in the band on the s-plane, the unstable and least damped ones listed, and the
+# unstable branches over the thesis's $K_c$ grid at the same μ and $K_s$. This part is
+# exploration, not comparison: the thesis prints no eigenvalue list at $K_c$ = 350 MN/m.
+
+# %%
+s_page, _ = model.complex_modes(fmin_hz=band_hz[0], fmax_hz=band_hz[1], vectors=False)
+unst = s_page[s_page.real > 1e-6 * np.abs(s_page)]
+print(f"eigenvalues at mu = {mu:g}, Kc = {kc_mn:g} MN/m, Ks = {ks_mn:g} MN/m ({form} form),\n"
+      f"  {band_hz[0] / 1e3:g}-{band_hz[1] / 1e3:g} kHz: {len(s_page)} modes, {len(unst)} unstable")
+top = s_page[np.argsort(-s_page.real)][:max(6, len(unst))]  # the unstable modes and the least damped
+pd.DataFrame({"f (Hz)": np.round(top.imag / TWO_PI, 1), "sigma/2pi (1/s)": np.round(top.real / TWO_PI, 2),
+              "unstable": top.real > 1e-6 * np.abs(top)}).set_index("f (Hz)")
+
+# %% mystnb={"figure": {"caption": "Fig 7.A (ours, at the page's parameters). Left: eigenvalues in the band at the parameters cell's Kc, mu and Ks (unstable: vermillion diamonds). Right: frequency of the unstable branches over the thesis's Kc grid at the same mu and Ks (thick where unstable).", "name": "fig-ch7-page-parameters"}} tags=["hide-input"]
+sw_page = ca.sweep_kc(ca.THESIS_KC_N_PER_M, model=model)
+ep_page = ca.unstable_episodes(sw_page, band_hz=tuple(band_hz))
+fig, (a0, a1) = plt.subplots(1, 2, figsize=(8.4, 3.4))
+ps.plot_splane(s_page, ax=a0, title=f"Kc = {kc_mn:g} MN/m, mu = {mu:g}", band_hz=tuple(band_hz))
+for i, (_, e) in enumerate(ep_page.iterrows()):
+    g = sw_page.branch(int(e["branch"]))
+    kc_g = g["param"].to_numpy() / 1e6
+    a1.plot(kc_g, g["f_hz"], color="0.7", lw=0.8)
+    a1.plot(np.where(g["unstable"], kc_g, np.nan), np.where(g["unstable"], g["f_hz"], np.nan), lw=3,
+            label=f"{0.5 * (e.f_first_hz + e.f_last_hz):.0f} Hz")
+a1.set_xlabel(r"contact stiffness $K_c$ (MN/m)")
+a1.set_ylabel("frequency (Hz)")
+a1.set_title(f"unstable branches, mu = {mu:g}, Ks = {ks_mn:g} MN/m")
+if len(ep_page):
+    a1.legend(fontsize=9, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+plt.show()
 
 # %% [markdown]
 # ## Summary

@@ -25,7 +25,7 @@
 # of Chapter 9 about which component "owns" which instability.
 
 # %% tags=["parameters", "hide-input"]
-# The page's parameters (papermill's "parameters" cell). Section 1b (a friction sweep at
+# The page's parameters (papermill's "parameters" cell). The exploration near the end (a friction sweep at
 # these parameters) follows them; Sections 2-11 compare with the thesis and always run its
 # studies at its baseline (they say so when these differ).
 kc_mn = 300.0     # contact stiffness of the friction sweep, MN/m (§8.3: 300)
@@ -136,24 +136,6 @@ print(f"wall time {wall:.0f} s on 2 processes; CPU time of the cases {sum(r.seco
 
 # %%
 tables = pt.all_tables(res)
-
-# %% [markdown]
-# ### 1b A friction sweep at the page's parameters
-#
-# One more case, outside the thesis's studies: μ from 0 to the parameters cell's `mu_max` at
-# its $K_c$ and $K_s$ (by default the thesis's §8.3 sweep: 300 MN/m, 24 MN/m, 0–0.7, on a
-# 0.05 grid with exact onsets). Exploration, not comparison: Sections 2–11 run the thesis's
-# cases.
-
-# %% mystnb={"figure": {"caption": "Fig 8.D (ours, at the page's parameters). Real part sigma/2pi of the significant unstable branches against mu at the parameters cell's Kc and Ks, with our exact onsets (solid vertical lines).", "name": "fig-ch8-page-parameters"}} tags=["hide-input"]
-mus = tuple(np.round(np.arange(0.0, mu_max + 1e-9, mu_step), 6))
-page = pm.run_cases([pm.Case.make("page", param="mu", values=mus, kc=kc_mn * 1e6, onsets=True,
-                                  ks=ks_mn * 1e6)])["page"]
-sig = page.significant()
-print(f"mu 0-{mu_max:g} at Kc = {kc_mn:g} MN/m, Ks = {ks_mn:g} MN/m: {len(sig)} significant unstable modes"
-      + ("; onsets " + ", ".join(f"{o:.3f}" for o in sig["p_onset"]) if len(sig) else ""))
-pp.plot_onsets(page)
-plt.show()
 
 # %% [markdown]
 # ## 2 The baseline (§8.2)
@@ -645,6 +627,33 @@ print(both.to_string())
 # below are those of the primary, reduced model.
 
 # %% [markdown]
+# ## Exploration: a friction sweep at the page's parameters
+#
+# One more case, outside the thesis's studies: μ from 0 to the parameters cell's `mu_max` at
+# its $K_c$ and $K_s$ (by default the thesis's §8.3 sweep: 300 MN/m, 24 MN/m, 0–0.7, on a
+# 0.05 grid with exact onsets). Exploration, not comparison: Sections 2–11 run the thesis's
+# cases.
+
+# %% mystnb={"figure": {"caption": "Fig 8.D (ours, at the page's parameters). Real part sigma/2pi of the significant unstable branches against mu at the parameters cell's Kc and Ks, with our exact onsets (solid vertical lines).", "name": "fig-ch8-page-parameters"}} tags=["hide-input"]
+mus = tuple(np.round(np.arange(0.0, mu_max + 1e-9, mu_step), 6))
+page = pm.run_cases([pm.Case.make("page", param="mu", values=mus, kc=kc_mn * 1e6, onsets=True,
+                                  ks=ks_mn * 1e6)])["page"]
+sig = page.significant()
+print(f"mu 0-{mu_max:g} at Kc = {kc_mn:g} MN/m, Ks = {ks_mn:g} MN/m: {len(sig)} significant unstable modes"
+      + ("; onsets " + ", ".join(f"{o:.3f}" for o in sig["p_onset"]) if len(sig) else ""))
+pp.plot_onsets(page)
+plt.show()
+
+# %% [markdown]
+# ## Declared deviations of this chapter
+#
+# The departures from the thesis that this chapter adds or relies on:
+
+# %% tags=["hide-input", "hide-output"]
+dev = declared_deviations("8")
+HTML(dev[["id", "item", "replication", "effect"]].to_html(index=False, na_rep="\u2014"))
+
+# %% [markdown]
 # ## 11 Summary
 #
 # Status counts of every Chapter 8 comparison on this page (the as-run model):
@@ -679,9 +688,3 @@ for section in pv.CH8_CLAIMS:
 # | (xiii) disc modulus changes the number of unstable modes; a rigid disc is still unstable; 7–9 kHz instability for every disc | holds (2 / 6 / 3 / 5 modes for Al-MMC / baseline / 8000 GPa / rigid disc; rigid-disc modes with ≤ 0.15 % disc energy); the Al-MMC single mode from 100 MN/m and the 8000 GPa 5.5–6.5 kHz mode do not |
 # | (xiv) six slots affect only the 6D instability, which becomes cyclic with rotation | cyclic 6D instability holds (lower member peaks at the thesis's angle); "only 6D" does not (7D and 8D are modulated too), and the two 6D members peak together, not alternately |
 # | (xv) doublet-mode instabilities respond to disc symmetry, others to pad changes | in part: pad-dominated instabilities survive a rigid disc and respond strongly to the pads (rigid pads, contact distribution); but the slots modulate the 7D and 8D instabilities as well as the 6D one, so the division by component is not clean |
-#
-# The departures from the thesis that this chapter adds or relies on are declared:
-
-# %% tags=["hide-input"]
-dev = declared_deviations("8")
-HTML(dev[["id", "item", "replication", "effect"]].to_html(index=False, na_rep="\u2014"))

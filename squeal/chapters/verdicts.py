@@ -217,9 +217,9 @@ def _table_line(chapter, name, table) -> BoxLine:
     counts = {s: statuses.count(s) for s in ("reproduced", "close", "differs", "not reproducible")}
     v = cc.verdict(statuses)
     text = (f"{table.title}: {v} -- {counts['reproduced']} reproduced, {counts['close']} close, "
-            f"{counts['differs']} differ of {len(statuses)}")
+            f"{counts['differs']} differ of {len(statuses) - counts['not reproducible']}")
     if counts["not reproducible"]:
-        text += f" ({counts['not reproducible']} not reproducible)"
+        text += f"; {counts['not reproducible']} not reproducible"
     heading = TABLE_SECTIONS[chapter][name]
     fig, label = FIGURES.get(heading, ("", ""))
     return BoxLine("table", table.title, "every published number of the table", v, text, heading,
@@ -271,24 +271,51 @@ class VerdictBox:
                 ", ".join(f"{n} {v}" for v, n in sorted(counts.items(), key=lambda kv: cc.VERDICTS.index(kv[0]))))
         return "\n".join([head, *(ln.text for ln in self.lines)])
 
+    def _summary_parts(self, link: bool) -> list:
+        parts = []
+        for ln in self.lines:
+            where = (f"Section {ln.heading.split(' ', 1)[0]}" if ln.heading[:1].isdigit() else ln.heading)
+            if link:
+                where = f'<a href="#{ln.anchor}">{html.escape(where)}</a>'
+                verdict = f"<em>{html.escape(ln.verdict)}</em>"
+                label = html.escape(ln.label)
+            else:
+                verdict, label = ln.verdict, ln.label
+            parts.append(f"{'claim' if ln.kind == 'claim' else 'the table'} {label} {verdict} ({where})")
+        return parts
+
+    def summary(self) -> str:
+        """The box as one sentence of prose, for the end of a page (each line's verdict and section)."""
+        return (f"In short, the verdicts of Chapter {self.chapter} (the box at the top of the page, the lines "
+                "of the Conclusions page): " + "; ".join(self._summary_parts(False)) + ".")
+
+    def summary_html(self) -> str:
+        """:meth:`summary` as an HTML paragraph whose sections are links."""
+        return ("<p>In short, the verdicts of this chapter (the box at the top of the page, the lines of the "
+                '<a href="conclusions.html">Conclusions</a> page): ' + "; ".join(self._summary_parts(True)) + ".</p>")
+
     def __repr__(self) -> str:
         return self.text()
 
     def _repr_html_(self) -> str:
         items = []
         for ln in self.lines:
-            badge = (f'<span class="squeal-verdict-badge" style="background:{BADGE_COLOURS[ln.verdict]}">'
+            badge = (f'<span class="squeal-verdict-badge" style="color:#fff;background:{BADGE_COLOURS[ln.verdict]};'
+                     'padding:0.1em 0.45em;border-radius:0.3em;white-space:nowrap">'
                      f"{html.escape(ln.verdict)}</span>")
             what = (f"<strong>{html.escape(ln.label)}</strong> {html.escape(ln.statement)}" if ln.kind == "claim"
                     else f"<strong>{html.escape(ln.label)}</strong>")
             detail = ln.text.split(" -- ", 1)[1] if " -- " in ln.text else ""
+            detail, _, differing = detail.partition("; differs: ")
             mesh = ln.text.split(" -- ", 1)[0].partition(" [")[2].rstrip("]")
             links = f'<a href="#{ln.anchor}">§&nbsp;{html.escape(ln.heading.split(" ", 1)[0])}</a>'
             if ln.figure:
                 links += f', <a href="#{ln.figure}">{html.escape(ln.figure_label)}</a>'
             items.append(f"<li>{badge} {what} <span class=\"squeal-verdict-links\">({links})</span>"
                          + (f"<br><small>{html.escape(mesh)}</small>" if mesh else "")
-                         + f'<br><small class="squeal-verdict-detail">{html.escape(detail)}</small></li>')
+                         + f'<br><small class="squeal-verdict-detail">{html.escape(detail)}</small>'
+                         + (f"<details><summary><small>differing core rows</small></summary><small>"
+                            f"{html.escape(differing)}</small></details>" if differing else "") + "</li>")
         return ('<div class="admonition squeal-verdicts" data-chapter="' + str(self.chapter) + '">'
                 f'<p class="admonition-title">Verdicts of Chapter {self.chapter}, computed</p>'
                 f"<ul>{''.join(items)}</ul>"

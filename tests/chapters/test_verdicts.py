@@ -118,3 +118,12 @@ def test_a_missing_table_is_named(ch5):
 def test_bad_chapter(bad, err):
     with pytest.raises(err, match="chapter must be"):
         vb.chapter_claims(bad)
+
+
+def test_the_closing_summary_names_every_verdict(ch5):
+    box = vb.verdict_box(5, ch5, {})
+    text, html = box.summary(), box.summary_html()
+    assert text.count(";") == len(box.lines) - 1
+    for ln in box.lines:
+        assert f"{ln.label} {ln.verdict} (Section {ln.heading.split(' ', 1)[0]})" in text
+        assert f'href="#{ln.anchor}"' in html
