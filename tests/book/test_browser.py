@@ -21,6 +21,19 @@ the table of contents (``book/_toc.yml``), at a 1400 x 2400 px window:
   scrolling container, and the page is no wider than the screen -- at 1400 px and again at a
   phone's 390 px (emulated viewport).
 
+And, at both widths (issue 19):
+
+* every chapter page (``ch4_*`` ... ``ch8_*``) opens with its verdict box
+  (``.squeal-verdicts``, :mod:`squeal.chapters.verdicts`) above its first comparison table
+  (``table.sq-comparison``), and has both;
+* every figure has a numbered caption: each ``figure`` (and each image outside one, and each
+  animation's ``.sq-animation`` box) has a ``figcaption`` / ``.caption`` starting with
+  "Fig", "Figs" or "Figure" and a number;
+* no ``NaN``, no ``Warning``, no ``Traceback`` in the article's visible text or in any cell
+  output (collapsed outputs included);
+* no table cell whose text wraps inside a number (a number whose rendered text spans two
+  lines), and no header cell that wraps inside a word.
+
 A full-page screenshot of each page (window height = page height, at most 12000 px) is
 saved as ``book/_build/screenshots/<page>.png``, and at 390 px as ``<page>-390px.png``. Before the first page the browser opens the
 book's index once and discards its logs (a fresh profile's new-tab page and the theme's
@@ -118,6 +131,59 @@ for (const el of (art ? art.querySelectorAll('*') : [])) {
 }
 return {viewport: vw, page: document.documentElement.scrollWidth, overflow: out.slice(0, 10)};
 """
+#: What the reader sees on a page, at the current width (issue 19): the verdict box and the first
+#: comparison table (document y), figures without a numbered caption, NaN / Warning / Traceback
+#: text, numbers and header words that wrap inside themselves.
+CONTENT_JS = r"""
+const art = document.querySelector('article.bd-article') || document.querySelector('article');
+if (!art) return null;
+const y = el => el ? Math.round(el.getBoundingClientRect().top + window.scrollY) : null;
+const NUMBERED = /^\s*(Figs?\.?|Figures?)\s*\d+/;
+const caption = el => { const c = el && el.querySelector('figcaption, .caption'); return c ? c.innerText.trim() : ''; };
+const unnumbered = [];
+for (const f of art.querySelectorAll('figure, div.figure'))
+  if (!NUMBERED.test(caption(f))) unnumbered.push('figure: ' + (caption(f) || f.id || '(no caption)').slice(0, 60));
+for (const i of art.querySelectorAll('img'))
+  if (!i.closest('figure, div.figure, .sq-animation')) unnumbered.push('image without a figure: ' + i.src.slice(-50));
+for (const a of art.querySelectorAll('div.animation')) {
+  const box = a.closest('.sq-animation');
+  if (!NUMBERED.test(caption(box))) unnumbered.push('animation: ' + (caption(box) || '(no caption)').slice(0, 60));
+}
+const texts = [art.innerText, ...[...art.querySelectorAll('.cell_output')].map(o => o.textContent)];
+const bad = [];
+for (const re of [/\bNaN\b/g, /\w*Warning\b/g, /Traceback/g])
+  for (const t of texts)
+    for (const m of t.matchAll(re)) {
+      bad.push(t.slice(Math.max(0, m.index - 30), m.index + m[0].length + 30).replace(/\s+/g, ' '));
+      if (bad.length > 12) break;
+    }
+function wrapped(cells, re) {
+  const out = [];
+  for (const cell of cells) {
+    if (!cell.offsetParent) continue;
+    const walk = document.createTreeWalker(cell, NodeFilter.SHOW_TEXT);
+    let n, hit = null;
+    while (!hit && (n = walk.nextNode()))
+      for (const m of n.data.matchAll(re)) {
+        const r = document.createRange();
+        r.setStart(n, m.index);
+        r.setEnd(n, m.index + m[0].length);
+        const tops = new Set([...r.getClientRects()].filter(b => b.width > 0).map(b => Math.round(b.top)));
+        if (tops.size > 1) { hit = m[0]; break; }
+      }
+    if (hit) out.push(hit + ' in "' + (cell.innerText || '').trim().slice(0, 40) + '"');
+    if (out.length >= 10) break;
+  }
+  return out;
+}
+const box = art.querySelector('.squeal-verdicts');
+return {
+  box: y(box), table: y(art.querySelector('table.sq-comparison')),
+  unnumbered: unnumbered.slice(0, 12), bad: [...new Set(bad)].slice(0, 12),
+  number_wraps: wrapped(art.querySelectorAll('td, th'), /[-+\u2212]?\d[\d,.]*(?:[eE][-+]?\d+)?%?/g),
+  header_wraps: wrapped(art.querySelectorAll('th'), /\S{2,}/g),
+};
+"""
 #: A phone's viewport (CSS px), emulated through the DevTools protocol (a headless window
 #: cannot be made narrower than about 500 px).
 PHONE = dict(width=390, height=844, deviceScaleFactor=1, mobile=True)
@@ -151,6 +217,7 @@ def visited(browser):
               height: Math.max(document.body.scrollHeight, document.documentElement.scrollHeight),
             };""")
         res["overflow"] = browser.execute_script(OVERFLOW_JS)
+        res["content"] = browser.execute_script(CONTENT_JS)
         res["console"] = [e["message"] for e in browser.get_log("browser")
                           if e["level"] == "SEVERE" and not _THEME_NOTICE.search(e["message"])]
         urls = []
@@ -174,7 +241,8 @@ def on_phone(browser, visited):
         for page in PAGES:
             browser.get((HTML / f"{page}.html").as_uri())
             browser.execute_script("return document.readyState")
-            out[page] = browser.execute_script(OVERFLOW_JS)
+            out[page] = {"overflow": browser.execute_script(OVERFLOW_JS),
+                         "content": browser.execute_script(CONTENT_JS)}
             height = browser.execute_script("return document.documentElement.scrollHeight")
             browser.execute_cdp_cmd("Emulation.setDeviceMetricsOverride",
                                     dict(PHONE, height=min(int(height), MAX_HEIGHT)))
@@ -193,7 +261,7 @@ def test_nothing_wider_than_the_screen_at_1400px(visited, page):
 
 @pytest.mark.parametrize("page", PAGES)
 def test_nothing_wider_than_the_screen_on_a_phone(on_phone, page):
-    r = on_phone[page]
+    r = on_phone[page]["overflow"]
     assert r["viewport"] == PHONE["width"]
     assert r["overflow"] == [] and r["page"] <= r["viewport"], r
 
@@ -244,3 +312,52 @@ def test_section_links_resolve(visited, page):
         if (HTML / name).exists() and frag not in _ids(name):
             broken.append(href)
     assert broken == []
+
+
+WIDTHS = ("1400px", "390px")
+CHAPTER_PAGES = [p for p in PAGES if re.match(r"ch\d_", p)]
+
+
+@pytest.fixture(scope="module")
+def content(visited, on_phone):
+    """``{(page, width): what CONTENT_JS found}`` at 1400 px and at 390 px."""
+    out = {(p, "1400px"): visited[p]["content"] for p in PAGES}
+    out.update({(p, "390px"): on_phone[p]["content"] for p in PAGES})
+    return out
+
+
+def test_the_chapter_pages_are_in_the_table_of_contents():
+    assert [p[:3] for p in CHAPTER_PAGES] == ["ch4", "ch5", "ch6", "ch7", "ch8"]
+
+
+@pytest.mark.parametrize("width", WIDTHS)
+@pytest.mark.parametrize("page", CHAPTER_PAGES)
+def test_each_chapter_opens_with_its_verdict_box(content, page, width):
+    c = content[page, width]
+    assert c["box"] is not None, "no verdict box (.squeal-verdicts)"
+    assert c["table"] is not None, "no comparison table (table.sq-comparison)"
+    assert c["box"] < c["table"], f"verdict box at y = {c['box']} px, first comparison table at {c['table']} px"
+
+
+@pytest.mark.parametrize("width", WIDTHS)
+@pytest.mark.parametrize("page", PAGES)
+def test_every_figure_has_a_numbered_caption(content, page, width):
+    assert content[page, width]["unnumbered"] == []
+
+
+@pytest.mark.parametrize("width", WIDTHS)
+@pytest.mark.parametrize("page", PAGES)
+def test_no_nan_warning_or_traceback_text(content, page, width):
+    assert content[page, width]["bad"] == []
+
+
+@pytest.mark.parametrize("width", WIDTHS)
+@pytest.mark.parametrize("page", PAGES)
+def test_no_number_wraps_inside_a_table_cell(content, page, width):
+    assert content[page, width]["number_wraps"] == []
+
+
+@pytest.mark.parametrize("width", WIDTHS)
+@pytest.mark.parametrize("page", PAGES)
+def test_no_header_word_wraps(content, page, width):
+    assert content[page, width]["header_wraps"] == []
