@@ -35,8 +35,9 @@ And, at both widths (issue 19):
   lines), and no header cell that wraps inside a word.
 
 A full-page screenshot of each page (window height = page height, at most 12000 px) is
-saved as ``book/_build/screenshots/<page>.png``, and at 390 px as ``<page>-390px.png``. Before the first page the browser opens the
-book's index once and discards its logs (a fresh profile's new-tab page and the theme's
+saved as ``book/_build/screenshots/<page>.png``, and at 390 px as ``<page>-390px.png``; what the
+issue-19 checks found, page by page and width by width, as ``content.json`` beside them. Before
+the first page the browser opens the book's index once and discards its logs (a fresh profile's new-tab page and the theme's
 first-visit notice are not the book's).
 """
 
@@ -160,7 +161,8 @@ for (const re of [/\bNaN\b/g, /\w*Warning\b/g, /Traceback/g])
 function wrapped(cells, re) {
   const out = [];
   for (const cell of cells) {
-    if (!cell.offsetParent) continue;
+    if (!cell.offsetParent || (cell.checkVisibility && !cell.checkVisibility({visibilityProperty: true})))
+      continue;  // not shown (a collapsed output is laid out but hidden)
     const walk = document.createTreeWalker(cell, NodeFilter.SHOW_TEXT);
     let n, hit = null;
     while (!hit && (n = walk.nextNode()))
@@ -180,7 +182,7 @@ const box = art.querySelector('.squeal-verdicts');
 return {
   box: y(box), table: y(art.querySelector('table.sq-comparison')),
   unnumbered: unnumbered.slice(0, 12), bad: [...new Set(bad)].slice(0, 12),
-  number_wraps: wrapped(art.querySelectorAll('td, th'), /[-+\u2212]?\d[\d,.]*(?:[eE][-+]?\d+)?%?/g),
+  number_wraps: wrapped(art.querySelectorAll('td, th'), /(?<![\w.,])[-+\u2212]?\d[\d,.]*(?:[eE][-+]?\d+)?%?/g),
   header_wraps: wrapped(art.querySelectorAll('th'), /\S{2,}/g),
 };
 """
@@ -323,6 +325,8 @@ def content(visited, on_phone):
     """``{(page, width): what CONTENT_JS found}`` at 1400 px and at 390 px."""
     out = {(p, "1400px"): visited[p]["content"] for p in PAGES}
     out.update({(p, "390px"): on_phone[p]["content"] for p in PAGES})
+    (SHOTS / "content.json").write_text(json.dumps({f"{p} {w}": c for (p, w), c in out.items()}, indent=1,
+                                                   ensure_ascii=False))
     return out
 
 
@@ -342,22 +346,26 @@ def test_each_chapter_opens_with_its_verdict_box(content, page, width):
 @pytest.mark.parametrize("width", WIDTHS)
 @pytest.mark.parametrize("page", PAGES)
 def test_every_figure_has_a_numbered_caption(content, page, width):
-    assert content[page, width]["unnumbered"] == []
+    found = content[page, width]["unnumbered"]
+    assert found == [], found
 
 
 @pytest.mark.parametrize("width", WIDTHS)
 @pytest.mark.parametrize("page", PAGES)
 def test_no_nan_warning_or_traceback_text(content, page, width):
-    assert content[page, width]["bad"] == []
+    found = content[page, width]["bad"]
+    assert found == [], found
 
 
 @pytest.mark.parametrize("width", WIDTHS)
 @pytest.mark.parametrize("page", PAGES)
 def test_no_number_wraps_inside_a_table_cell(content, page, width):
-    assert content[page, width]["number_wraps"] == []
+    found = content[page, width]["number_wraps"]
+    assert found == [], found
 
 
 @pytest.mark.parametrize("width", WIDTHS)
 @pytest.mark.parametrize("page", PAGES)
 def test_no_header_word_wraps(content, page, width):
-    assert content[page, width]["header_wraps"] == []
+    found = content[page, width]["header_wraps"]
+    assert found == [], found
