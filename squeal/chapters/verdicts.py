@@ -318,7 +318,7 @@ class VerdictBox:
                             f"{html.escape(differing)}</small></details>" if differing else "") + "</li>")
         return ('<div class="admonition squeal-verdicts" data-chapter="' + str(self.chapter) + '">'
                 f'<p class="admonition-title">Verdicts of Chapter {self.chapter}, computed</p>'
-                f"<ul>{''.join(items)}</ul>"
+                f'<ul style="padding-left:1.1em">{"".join(items)}</ul>'
                 '<p><small>The same lines, from the same rows, as on the '
                 '<a href="conclusions.html">Conclusions</a> page; each links to the section that shows it.'
                 "</small></p></div>")
@@ -343,8 +343,10 @@ def verdict_box(chapter: int, tables: dict | None = None, mesh: dict | None = No
     Examples
     --------
     >>> box = verdict_box(6)
-    >>> print(box.text().splitlines()[1][:40])
-    §9.1 (iii) a; abstract: holds approxima
+    >>> [(ln.kind, ln.label) for ln in box.lines][:2]
+    [('claim', '§9.1 (iii) a; abstract'), ('claim', '§9.1 (iii) b')]
+    >>> len(box.lines) >= MIN_LINES and all(ln.verdict in cc.VERDICTS for ln in box.lines)
+    True
     """
     tables = box_tables(chapter, res) if tables is None else tables
     if mesh is None:
