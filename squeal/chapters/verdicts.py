@@ -281,7 +281,8 @@ class VerdictBox:
                 label = html.escape(ln.label)
             else:
                 verdict, label = ln.verdict, ln.label
-            parts.append(f"{'claim' if ln.kind == 'claim' else 'the table'} {label} {verdict} ({where})")
+            kind = "claim" if ln.kind == "claim" else "" if ln.label.startswith("Table") else "table"
+            parts.append(f"{kind} {label} {verdict} ({where})".lstrip())
         return parts
 
     def summary(self) -> str:
