@@ -19,7 +19,46 @@
 # rests — a simplified shell model of the disc's rubbing surface and a brick model of the
 # pad — and validates their free vibration against the holographic measurements of Fieldhouse
 # and Newcomb. It also introduces the Guyan reduction that the thesis needs to fit its models
-# into a 400-wavefront educational ANSYS licence. This page recomputes the chapter:
+# into a 400-wavefront educational ANSYS licence.
+
+# %% tags=["parameters", "hide-input"]
+# The page's parameters (papermill's "parameters" cell). The exploration near the end (the models at these
+# parameters) follows them; Sections 2-8 compare with the thesis and always use its mesh,
+# band and pad (they say so when these differ).
+n_segments = 60              # disc segments around the circumference (§4.3.1: 60 of 6 deg)
+band_hz = [1000.0, 14000.0]  # modal band, Hz (§4.3.2, §4.4.2: 1-14 kHz)
+pad_side = "inboard"         # pad deck: "inboard" (SUBPAD1) or "outboard" (SUBPAD2)
+
+# %% tags=["remove-cell"]
+# %matplotlib inline
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+from IPython.display import Markdown, display
+
+from squeal import ccx_available, declared_deviations
+from squeal.chapters.ch4 import ParametersNote, frame
+from squeal.chapters.ch4 import overview as ov
+from squeal.chapters.ch4 import plots as pm
+from squeal.chapters.ch4 import tables as mt
+
+pd.set_option("display.precision", 1)
+pd.set_option("display.max_colwidth", None)
+pm.use_book_style()  # the book style: 100 dpi, >= 9 pt, Okabe-Ito colours, constrained layout
+disc = mt.thesis_disc()
+pad = mt.thesis_pad()
+exp = mt.experimental_frequencies()
+
+
+THESIS = dict(n_segments=60, band_hz=[1000.0, 14000.0], pad_side="inboard")
+PAGE = dict(n_segments=n_segments, band_hz=[float(b) for b in band_hz], pad_side=pad_side)
+thesis_parameters_note = ParametersNote(THESIS, PAGE, "60 disc segments, 1-14 kHz, inboard pad")
+
+# %% tags=["nbval-check-output", "remove-input"]
+ov.verdict_box()
+
+# %% [markdown]
+# This page recomputes the chapter:
 #
 # 1. the models and the declared deviations;
 # 2. the disc's diametral modes on the thesis's own mesh (§4.3.2, Fig 4.7), with contour plots;
@@ -40,38 +79,6 @@
 # percentage points on a relative difference from the experiment, exact for counts and
 # yes/no claims.
 
-# %% tags=["parameters"]
-# The page's parameters (papermill's "parameters" cell). Section 1b (the models at these
-# parameters) follows them; Sections 2-8 compare with the thesis and always use its mesh,
-# band and pad (they say so when these differ).
-n_segments = 60              # disc segments around the circumference (§4.3.1: 60 of 6 deg)
-band_hz = [1000.0, 14000.0]  # modal band, Hz (§4.3.2, §4.4.2: 1-14 kHz)
-pad_side = "inboard"         # pad deck: "inboard" (SUBPAD1) or "outboard" (SUBPAD2)
-
-# %% tags=["remove-cell"]
-# %matplotlib inline
-import matplotlib.pyplot as plt
-import numpy as np
-import pandas as pd
-from IPython.display import Markdown, display
-
-from squeal import ccx_available, declared_deviations
-from squeal.chapters.ch4 import ParametersNote, frame
-from squeal.chapters.ch4 import plots as pm
-from squeal.chapters.ch4 import tables as mt
-
-pd.set_option("display.precision", 1)
-pd.set_option("display.max_colwidth", None)
-pm.use_book_style()  # the book style: 100 dpi, >= 9 pt, Okabe-Ito colours, constrained layout
-disc = mt.thesis_disc()
-pad = mt.thesis_pad()
-exp = mt.experimental_frequencies()
-
-
-THESIS = dict(n_segments=60, band_hz=[1000.0, 14000.0], pad_side="inboard")
-PAGE = dict(n_segments=n_segments, band_hz=[float(b) for b in band_hz], pad_side=pad_side)
-thesis_parameters_note = ParametersNote(THESIS, PAGE, "60 disc segments, 1-14 kHz, inboard pad")
-
 # %% [markdown]
 # ## 1 The models
 #
@@ -91,29 +98,9 @@ thesis_parameters_note = ParametersNote(THESIS, PAGE, "60 disc segments, 1-14 kH
 # incompatible-mode membrane, our brick the Taylor-modified incompatible-mode hexahedron
 # (ANSYS's own STIF45 option). The deviations of this chapter:
 
-# %% tags=["hide-input"]
+# %% tags=["hide-input", "hide-output"]
 dev = declared_deviations("4")
 frame(dev[["id", "item", "thesis", "replication", "effect"]])
-
-# %% [markdown]
-# ### 1b The models at the page's parameters
-#
-# The disc with the parameters cell's number of segments (the thesis mesh's radii) and the
-# chosen pad, solved in the chosen band (by default the thesis's: 60 segments, 1–14 kHz,
-# the inboard pad). Exploration, not comparison: the sections after this one use the
-# thesis's mesh, band and pad.
-
-# %%
-disc_page = mt.thesis_disc(n_segments=n_segments)
-pad_page = mt.thesis_pad(side=pad_side)
-print(f"disc, {n_segments} segments: {disc_page.n_dof} DOFs; {pad_side} pad: {pad_page.n_dof} DOFs; "
-      f"band {band_hz[0]:g}-{band_hz[1]:g} Hz")
-f_page = mt.diametral_frequencies(disc_page, band_hz=tuple(band_hz))
-pad_feat = pad_page.mode_features(*band_hz)
-display(frame(pd.DataFrame({"order": [f"{n}D" for n in f_page.index],
-                            "disc frequency (Hz)": f_page.round(1).to_numpy()}).set_index("order").T, digits=1))
-frame(pad_feat[["label", "freq_hz"]].round(1).set_index("label").rename(columns={"freq_hz": "pad frequency (Hz)"}).T,
-      digits=1)
 
 # %% [markdown]
 # ## 2 The disc on the thesis mesh (§4.3.2, Fig 4.7)
@@ -425,6 +412,26 @@ else:
                      "cross-check was not run here and no CalculiX numbers are quoted."))
 
 # %% [markdown]
+# ## Exploration: the models at the page's parameters
+#
+# The disc with the parameters cell's number of segments (the thesis mesh's radii) and the
+# chosen pad, solved in the chosen band (by default the thesis's: 60 segments, 1–14 kHz,
+# the inboard pad). Exploration, not comparison: the other sections use the
+# thesis's mesh, band and pad.
+
+# %%
+disc_page = mt.thesis_disc(n_segments=n_segments)
+pad_page = mt.thesis_pad(side=pad_side)
+print(f"disc, {n_segments} segments: {disc_page.n_dof} DOFs; {pad_side} pad: {pad_page.n_dof} DOFs; "
+      f"band {band_hz[0]:g}-{band_hz[1]:g} Hz")
+f_page = mt.diametral_frequencies(disc_page, band_hz=tuple(band_hz))
+pad_feat = pad_page.mode_features(*band_hz)
+display(frame(pd.DataFrame({"order": [f"{n}D" for n in f_page.index],
+                            "disc frequency (Hz)": f_page.round(1).to_numpy()}).set_index("order").T, digits=1))
+frame(pad_feat[["label", "freq_hz"]].round(1).set_index("label").rename(columns={"freq_hz": "pad frequency (Hz)"}).T,
+      digits=1)
+
+# %% [markdown]
 # ## 8 What differs and why
 #
 # * **Disc, same mesh.** 2D–8D within 1.4 % of the thesis's FE (target 3 %), reduced or not;
@@ -448,6 +455,6 @@ else:
 #   8950 Hz instead of Table 4.3's 8770 Hz, and Table 4.3 and §4.5.2 disagree on T2b
 #   (9667 / 10 595 Hz).
 # * **Not rebuilt.** The full brick disc (Fig 4.1's top-hat geometry is lost with the figure).
+
 # %% tags=["remove-input"]
 thesis_parameters_note()
-

@@ -18,7 +18,42 @@
 # Chapter 6 of the thesis turns the roughness of the pad and the disc into a single number,
 # the normal stiffness $K$ of the pad–disc interface, and makes it a function of the brake
 # line pressure. Chapter 7 then spreads $K$ over the interface nodes in proportion to the
-# nodal contact forces (eq 3.3). This page recomputes every number of the chapter:
+# nodal contact forces (eq 3.3).
+
+# %% tags=["parameters", "hide-input"]
+# The page's parameters (papermill's "parameters" cell). The exploration near the end (the interface at this
+# line pressure) follows them; Sections 2-7 compare with the thesis and always use its
+# inputs (they say so when these differ).
+pressure_bar = 10.0   # line pressure, bar (§6.4.5: 10)
+
+# %% tags=["remove-cell"]
+# %matplotlib inline
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+from IPython.display import HTML
+
+from squeal import declared_deviations, load_table, published
+from squeal.chapters.ch6 import ParametersNote, frame
+from squeal.chapters.ch6 import overview as ov
+from squeal.chapters.ch6 import appendix as ap
+from squeal.chapters.ch6 import gw, interface_stiffness, use_book_style
+from squeal.chapters.ch6 import tables as gt
+
+pd.set_option("display.precision", 4)
+use_book_style()  # the book style: 100 dpi, >= 9 pt, Okabe-Ito colours, constrained layout
+
+
+THESIS = dict(pressure_bar=10.0)
+PAGE = dict(pressure_bar=pressure_bar)
+thesis_parameters_note = ParametersNote(THESIS, PAGE, "10 bar")
+
+# %% tags=["nbval-check-output", "remove-input"]
+box = ov.verdict_box()
+box
+
+# %% [markdown]
+# This page recomputes every number of the chapter:
 #
 # 1. the Greenwood–Williamson (GW) integrals $F_n(h)$, exactly, beside the two graphs the
 #    thesis's program read them from;
@@ -37,32 +72,6 @@
 # tolerance is explained; in short: one unit of the last printed digit for numbers the thesis
 # computed, the ~1 % graph-reading uncertainty of the program when exact values are compared
 # with the program's, and 1 % for values the thesis read off its own figures.
-
-# %% tags=["parameters"]
-# The page's parameters (papermill's "parameters" cell). Section 1b (the interface at this
-# line pressure) follows them; Sections 2-7 compare with the thesis and always use its
-# inputs (they say so when these differ).
-pressure_bar = 10.0   # line pressure, bar (§6.4.5: 10)
-
-# %% tags=["remove-cell"]
-# %matplotlib inline
-import matplotlib.pyplot as plt
-import numpy as np
-import pandas as pd
-
-from squeal import declared_deviations, load_table, published
-from squeal.chapters.ch6 import ParametersNote, frame
-from squeal.chapters.ch6 import appendix as ap
-from squeal.chapters.ch6 import gw, interface_stiffness, use_book_style
-from squeal.chapters.ch6 import tables as gt
-
-pd.set_option("display.precision", 4)
-use_book_style()  # the book style: 100 dpi, >= 9 pt, Okabe-Ito colours, constrained layout
-
-
-THESIS = dict(pressure_bar=10.0)
-PAGE = dict(pressure_bar=pressure_bar)
-thesis_parameters_note = ParametersNote(THESIS, PAGE, "10 bar")
 
 # %% [markdown]
 # ## 1 The Greenwood–Williamson integrals
@@ -126,19 +135,6 @@ print(f"at P/c = 1e-5: h_graph - h_exact                 = {ap.appendix_separati
 # per unit of $h$, 35.6 mm per unit of the ratio) propagates to about 1 % in $K$ — the
 # tolerance used below when exact values meet the program's. Outside the shaded band the
 # graphs drift further, which does not matter for any thesis number.
-
-# %% [markdown]
-# ### 1b The interface at the page's line pressure
-#
-# The thesis's baseline interface (Table 6.1 roughness, §6.4.4 bandwidths, Table 6.2
-# materials) at the parameters cell's line pressure (by default the thesis's 10 bar), by the
-# exact functions. Exploration, not comparison: the sections after this one use the
-# thesis's inputs and pressures.
-
-# %%
-print(f"line pressure {pressure_bar:g} bar: pad load {interface_stiffness.line_force(pressure_bar):.1f} N, "
-      f"total contact stiffness K = {interface_stiffness.thesis_contact_stiffness(pressure_bar) / 1e6:.1f} MN/m "
-      "(exact functions)")
 
 # %% [markdown]
 # ## 2 Inputs (Tables 6.1–6.3)
@@ -444,9 +440,22 @@ gt.nodal_example()
 # the nodal values sum to $K$ exactly.
 
 # %% [markdown]
+# ## Exploration: the interface at the page's line pressure
+#
+# The thesis's baseline interface (Table 6.1 roughness, §6.4.4 bandwidths, Table 6.2
+# materials) at the parameters cell's line pressure (by default the thesis's 10 bar), by the
+# exact functions. Exploration, not comparison: the other sections use the
+# thesis's inputs and pressures.
+
+# %%
+print(f"line pressure {pressure_bar:g} bar: pad load {interface_stiffness.line_force(pressure_bar):.1f} N, "
+      f"total contact stiffness K = {interface_stiffness.thesis_contact_stiffness(pressure_bar) / 1e6:.1f} MN/m "
+      "(exact functions)")
+
+# %% [markdown]
 # ## Declared deviations (Chapter 6)
 
-# %% tags=["remove-input"]
+# %% tags=["remove-input", "hide-output"]
 frame(declared_deviations("6").drop(columns=["chapter"]))
 
 # %% [markdown]
@@ -457,3 +466,6 @@ tables = gt.all_tables()
 summary = pd.DataFrame({name: t.counts() for name, t in tables.items()}).T
 summary.loc["total"] = summary.sum()
 frame(summary.rename_axis("table"), index=True, text=summary.to_string())
+
+# %% tags=["remove-input"]
+HTML(box.summary_html())

@@ -23,31 +23,9 @@
 # the disc material (§8.7) and the symmetry of the disc, by cutting equispaced slots and then
 # rotating the slotted disc against the pads (§8.8). From these it draws conclusions (ix)–(xv)
 # of Chapter 9 about which component "owns" which instability.
-#
-# This page reruns every study on the primary coupled model of the Chapter 7 page: the as-run
-# model, in which disc and pads are Guyan-reduced onto the decks' master DOFs as in the
-# thesis's own runs, with the readings settled on the page {doc}`readings` (pad node 838 at
-# 57°, the support stiffness $K_s$ applied per pad). It compares each published number and
-# says for each study whether the thesis's *conclusion* survives in the replication. Each
-# section opens with the claim, shows root loci in the Chapter 7 style (frequency and real
-# part of each unstable branch and its coalescing partner against the swept parameter),
-# prints the comparison table and ends with a verdict. Section 10 repeats all the studies on
-# the full finite-element model, to show which verdicts depend on the reduction.
-#
-# Conventions. $s = \sigma + j\omega$ with σ in 1/s inside the package; the thesis prints ANSYS
-# output whose real part is most likely $\sigma/2\pi$, so real parts are plotted as
-# $\sigma/2\pi$ and every maximum real part is compared both as $\sigma/2\pi$ and as σ.
-# $K_c$ in MN/m. "Unstable modes" are *significant* unstable episodes (max $\sigma/2\pi \ge$
-# 10 1/s, as on the Chapter 7 page). Tolerances come from the book's one declared table
-# (`data/tolerances.csv`, fixed before comparing): one 50 MN/m grid step for $K_c$, 0.05 for
-# μ, 3 % for frequencies, 25 % (at least 5 1/s) for real parts and frequency splits, 6° for
-# angles; counts and stated trends must agree exactly. A thesis mode for which none of our
-# significant unstable modes lies within 8 % of its frequency has no counterpart, and every
-# row about it is counted as "differs"; rows that only show our nearest stable branch
-# ("stand-in") are for reading and are not counted.
 
-# %% tags=["parameters"]
-# The page's parameters (papermill's "parameters" cell). Section 1b (a friction sweep at
+# %% tags=["parameters", "hide-input"]
+# The page's parameters (papermill's "parameters" cell). The exploration near the end (a friction sweep at
 # these parameters) follows them; Sections 2-11 compare with the thesis and always run its
 # studies at its baseline (they say so when these differ).
 kc_mn = 300.0     # contact stiffness of the friction sweep, MN/m (§8.3: 300)
@@ -95,6 +73,42 @@ def episodes(name, cols=("p_first", "p_last", "f_first_hz", "f_last_hz", "max_si
                              "f_last_hz": "f to (Hz)", "max_sigma_ansys": "max sigma/2pi",
                              "disc_mode_order": "disc mode order", "e_disc": "disc energy"}).round(3)
 
+# %% tags=["hide-input"]
+# The 23 studies of Sections 2-10 and the Convergence page's mesh verdicts, run first so that
+# the page opens with its verdicts (Section 1 says how).
+cases = pm.study_cases()
+t0 = time.perf_counter()
+with ProcessPoolExecutor(max_workers=2) as ex:
+    mesh_future = pv.submit_mesh_verdicts(ex)  # the Convergence page's mesh verdicts, beside the cases
+    res = pm.run_cases(cases, executor=ex)
+    mesh = mesh_future.result()
+wall = time.perf_counter() - t0
+
+# %% tags=["nbval-check-output", "remove-input"]
+pv.verdict_box(res, mesh)
+
+# %% [markdown]
+# This page reruns every study on the primary coupled model of the Chapter 7 page: the as-run
+# model, in which disc and pads are Guyan-reduced onto the decks' master DOFs as in the
+# thesis's own runs, with the readings settled on the page {doc}`readings` (pad node 838 at
+# 57°, the support stiffness $K_s$ applied per pad). It compares each published number and
+# says for each study whether the thesis's *conclusion* survives in the replication. Each
+# section opens with the claim, shows root loci in the Chapter 7 style (frequency and real
+# part of each unstable branch and its coalescing partner against the swept parameter),
+# prints the comparison table and ends with a verdict. Section 10 repeats all the studies on
+# the full finite-element model, to show which verdicts depend on the reduction.
+#
+# Conventions. $s = \sigma + j\omega$ with σ in 1/s inside the package; the thesis prints ANSYS
+# output whose real part is most likely $\sigma/2\pi$, so real parts are plotted as
+# $\sigma/2\pi$ and every maximum real part is compared both as $\sigma/2\pi$ and as σ.
+# $K_c$ in MN/m. "Unstable modes" are *significant* unstable episodes (max $\sigma/2\pi \ge$
+# 10 1/s, as on the Chapter 7 page). Tolerances come from the book's one declared table
+# (`data/tolerances.csv`, fixed before comparing): one 50 MN/m grid step for $K_c$, 0.05 for
+# μ, 3 % for frequencies, 25 % (at least 5 1/s) for real parts and frequency splits, 6° for
+# angles; counts and stated trends must agree exactly. A thesis mode for which none of our
+# significant unstable modes lies within 8 % of its frequency has no counterpart, and every
+# row about it is counted as "differs"; rows that only show our nearest stable branch
+# ("stand-in") are for reading and are not counted.
 
 CASE_WORDS = {"abutment_low": "abutments 0.0024 MN/m per end", "abutment_high": "abutments 2400 MN/m per end",
               "uniform": "uniform contact", "trailing": "trailing-edge bias", "ch5": "Chapter 5 contact forces",
@@ -133,14 +147,9 @@ def episode_tables(names, text_of=lambda e: e.to_string(), cols=None, headers=No
 # client's executor works the same way) and returns them in order, identical to a serial run.
 
 # %%
-cases = pm.study_cases()
+# the cases were run at the top of the page (its first hidden code cell), as
+# res = pm.run_cases(pm.study_cases(), executor=ProcessPoolExecutor(max_workers=2))
 print(len(cases), "cases:", ", ".join(c.name for c in cases))
-t0 = time.perf_counter()
-with ProcessPoolExecutor(max_workers=2) as ex:
-    mesh_future = pv.submit_mesh_verdicts(ex)  # the Convergence page's mesh verdicts, beside the cases
-    res = pm.run_cases(cases, executor=ex)
-    mesh = mesh_future.result()
-wall = time.perf_counter() - t0
 print(f"wall time {wall:.0f} s on 2 processes; CPU time of the cases {sum(r.seconds for r in res.values()):.0f} s")
 
 # %% [markdown]
@@ -149,24 +158,6 @@ print(f"wall time {wall:.0f} s on 2 processes; CPU time of the cases {sum(r.seco
 
 # %%
 tables = pt.all_tables(res)
-
-# %% [markdown]
-# ### 1b A friction sweep at the page's parameters
-#
-# One more case, outside the thesis's studies: μ from 0 to the parameters cell's `mu_max` at
-# its $K_c$ and $K_s$ (by default the thesis's §8.3 sweep: 300 MN/m, 24 MN/m, 0–0.7, on a
-# 0.05 grid with exact onsets). Exploration, not comparison: Sections 2–11 run the thesis's
-# cases.
-
-# %% mystnb={"figure": {"caption": "Fig 8.D (ours, at the page's parameters). Real part sigma/2pi of the significant unstable branches against mu at the parameters cell's Kc and Ks, with our exact onsets (solid vertical lines).", "name": "fig-ch8-page-parameters"}} tags=["hide-input"]
-mus = tuple(np.round(np.arange(0.0, mu_max + 1e-9, mu_step), 6))
-page = pm.run_cases([pm.Case.make("page", param="mu", values=mus, kc=kc_mn * 1e6, onsets=True,
-                                  ks=ks_mn * 1e6)])["page"]
-sig = page.significant()
-print(f"mu 0-{mu_max:g} at Kc = {kc_mn:g} MN/m, Ks = {ks_mn:g} MN/m: {len(sig)} significant unstable modes"
-      + ("; onsets " + ", ".join(f"{o:.3f}" for o in sig["p_onset"]) if len(sig) else ""))
-pp.plot_onsets(page)
-plt.show()
 
 # %% [markdown]
 # ## 2 The baseline (§8.2)
@@ -661,6 +652,33 @@ frame(both.rename_axis("table"), index=True, text=both.to_string())
 # below are those of the primary, reduced model.
 
 # %% [markdown]
+# ## Exploration: a friction sweep at the page's parameters
+#
+# One more case, outside the thesis's studies: μ from 0 to the parameters cell's `mu_max` at
+# its $K_c$ and $K_s$ (by default the thesis's §8.3 sweep: 300 MN/m, 24 MN/m, 0–0.7, on a
+# 0.05 grid with exact onsets). Exploration, not comparison: Sections 2–11 run the thesis's
+# cases.
+
+# %% mystnb={"figure": {"caption": "Fig 8.D (ours, at the page's parameters). Real part sigma/2pi of the significant unstable branches against mu at the parameters cell's Kc and Ks, with our exact onsets (solid vertical lines).", "name": "fig-ch8-page-parameters"}} tags=["hide-input"]
+mus = tuple(np.round(np.arange(0.0, mu_max + 1e-9, mu_step), 6))
+page = pm.run_cases([pm.Case.make("page", param="mu", values=mus, kc=kc_mn * 1e6, onsets=True,
+                                  ks=ks_mn * 1e6)])["page"]
+sig = page.significant()
+print(f"mu 0-{mu_max:g} at Kc = {kc_mn:g} MN/m, Ks = {ks_mn:g} MN/m: {len(sig)} significant unstable modes"
+      + ("; onsets " + ", ".join(f"{o:.3f}" for o in sig["p_onset"]) if len(sig) else ""))
+pp.plot_onsets(page)
+plt.show()
+
+# %% [markdown]
+# ## Declared deviations of this chapter
+#
+# The departures from the thesis that this chapter adds or relies on:
+
+# %% tags=["hide-input", "hide-output"]
+dev = declared_deviations("8")
+frame(dev[["id", "item", "replication", "effect"]])
+
+# %% [markdown]
 # ## 11 Summary
 #
 # Status counts of every Chapter 8 comparison on this page (the as-run model):
@@ -695,9 +713,3 @@ for section in pv.CH8_CLAIMS:
 # | (xiii) disc modulus changes the number of unstable modes; a rigid disc is still unstable; 7–9 kHz instability for every disc | holds (2 / 6 / 3 / 5 modes for Al-MMC / baseline / 8000 GPa / rigid disc; rigid-disc modes with ≤ 0.15 % disc energy); the Al-MMC single mode from 100 MN/m and the 8000 GPa 5.5–6.5 kHz mode do not |
 # | (xiv) six slots affect only the 6D instability, which becomes cyclic with rotation | cyclic 6D instability holds (lower member peaks at the thesis's angle); "only 6D" does not (7D and 8D are modulated too), and the two 6D members peak together, not alternately |
 # | (xv) doublet-mode instabilities respond to disc symmetry, others to pad changes | in part: pad-dominated instabilities survive a rigid disc and respond strongly to the pads (rigid pads, contact distribution); but the slots modulate the 7D and 8D instabilities as well as the 6D one, so the division by component is not clean |
-#
-# The departures from the thesis that this chapter adds or relies on are declared:
-
-# %% tags=["hide-input"]
-dev = declared_deviations("8")
-frame(dev[["id", "item", "replication", "effect"]])
