@@ -46,7 +46,7 @@ import pandas as pd
 
 from squeal.chapters import readings as rd
 from squeal.chapters.beyond import convergence as cv
-from squeal.chapters.caching import cached_copy
+from squeal.chapters.caching import cached_copy, disk_cached
 from squeal.chapters.ch7 import tables as ch7_tables
 from squeal.chapters.ch8 import studies as pm
 from squeal.chapters.ch8 import tables as ch8_tables
@@ -194,6 +194,7 @@ def _reading_text(key, role) -> str:
     return f"{r.label}: {r.variant_text}" if role == "variant" else f"{r.label}: context {r.context}"
 
 
+@disk_cached(ignore=("executor",))
 def _compute(executor=None) -> CauseEvidence:
     jobs = rd.variant_jobs()
     items = [tuple(sorted(o.items())) for _, _, o in jobs]

@@ -32,6 +32,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
+from squeal.chapters.caching import disk_cached
 from squeal.chapters.ch8 import studies as pm
 from squeal.io.data import load_table
 from squeal.io.deck import unpaired_back_face_nodes
@@ -198,6 +199,7 @@ def _min_critical_mu(opts: dict, kc: float = 300e6) -> float:
     return float(np.min(p))
 
 
+@disk_cached()
 def reading_families(options) -> dict:
     """The K_c-sweep part of :func:`reading_metrics` alone (no friction sweep; a picklable job).
 

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import pandas as pd
 
+from squeal.chapters.caching import disk_cached
 from squeal.chapters.ch4 import tables as ch4_tables
 from squeal.chapters.ch5 import tables as ch5_tables
 from squeal.chapters.ch6 import tables as ch6_tables
@@ -37,6 +38,7 @@ CHAPTERS = {
 STAND_IN_COLUMN = "stand-in (not counted)"
 
 
+@disk_cached(ignore=("executor",))
 def chapter_tables(chapter: int, executor=None) -> dict:
     """``{name: ComparisonTable}`` of one chapter (4 to 8), each with ``.frame()``.
 

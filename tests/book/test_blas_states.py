@@ -4,7 +4,8 @@
 convergence tables; it is run in subprocesses with OpenBLAS's kernel chosen by
 ``OPENBLAS_CORETYPE`` (the machine's default, Haswell, Sandybridge) and
 with 1 or 2 BLAS threads.  The environment variables are changed in those
-subprocesses alone.  Before issue 17 the Sandybridge and Haswell kernels gave
+subprocesses alone, and every subprocess computes afresh (the disk cache of tables,
+``SQUEAL_TABLE_CACHE``, is removed from its environment).  Before issue 17 the Sandybridge and Haswell kernels gave
 different convergence families at level L1.
 """
 
@@ -15,6 +16,8 @@ from pathlib import Path
 
 import pytest
 
+from squeal.io.diskcache import ENV_TABLE_CACHE
+
 SCRIPT = Path(__file__).with_name("decision_text.py")
 STATES = {"default, 1 thread": {"OPENBLAS_NUM_THREADS": "1"},
           "Haswell, 1 thread": {"OPENBLAS_CORETYPE": "Haswell", "OPENBLAS_NUM_THREADS": "1"},
@@ -23,7 +26,7 @@ STATES = {"default, 1 thread": {"OPENBLAS_NUM_THREADS": "1"},
 
 
 def _run(extra):
-    env = {k: v for k, v in os.environ.items() if not k.startswith("OPENBLAS_")}
+    env = {k: v for k, v in os.environ.items() if not k.startswith("OPENBLAS_") and k != ENV_TABLE_CACHE}
     env.update(extra, OMP_NUM_THREADS=extra.get("OPENBLAS_NUM_THREADS", "1"))
     out = subprocess.run([sys.executable, str(SCRIPT)], env=env, capture_output=True, text=True,
                          timeout=900)

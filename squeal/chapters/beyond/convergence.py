@@ -55,7 +55,7 @@ import time
 import numpy as np
 import pandas as pd
 
-from squeal.chapters.caching import cached_copy
+from squeal.chapters.caching import cached_copy, disk_cached
 from squeal.solve.tracking import gated_assignment
 from squeal.thesis import coupled_analysis as ca
 from squeal.thesis import letters
@@ -157,7 +157,7 @@ def level_families(level, ks_mn=24.0, **options) -> pd.DataFrame:
                          tuple(sorted(options.items()))).copy()
 
 
-@cached_copy(maxsize=32)
+@cached_copy(maxsize=32, disk=True)
 def _level_cached(level, ks_mn, options):
     return _level_families(level, ks_mn, **dict(options))
 
@@ -461,6 +461,7 @@ def mesh_dependence(table: pd.DataFrame, support: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+@disk_cached()
 def mesh_verdicts(ks_mn=24.0, levels=DISC_LADDER, with_pads=PAGE_WITH_PADS) -> pd.DataFrame:
     """Each thesis letter's mesh verdict, for the chapter pages and the conclusions.
 

@@ -45,6 +45,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from squeal.chapters.caching import disk_cached
 from squeal.chapters.ch7.phases import PHASE_GRID_MN, PHASE_KC_MN, phase_table, thesis_phase_folds
 from squeal.chapters.ch7.ranges import largest_growth, support_table, support_trend, table_7_1, thesis_boxes
 from squeal.chapters.ch7.rows import MATCH_FREQ_GATE, SIGNIFICANT_SIGMA_ANSYS, published7, published_row, six_figures
@@ -120,6 +121,7 @@ def setup_table() -> ComparisonTable:
     return compare("Sec 7.2-7.3.1: set-up numbers", rows)
 
 
+@disk_cached()
 def all_tables(form: str = None, *, components: str = None) -> dict[str, ComparisonTable]:
     """Every Chapter 7 comparison table, by name, on the ``form`` of the coupled model.
 

@@ -10,6 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
+from squeal.chapters.caching import disk_cached
 from squeal.chapters.ch8.cases import Case
 from squeal.chapters.ch8.episodes import EPISODE_DESCRIPTION, describe_episodes, free_disc_modes, track_episodes
 from squeal.chapters.ch8.onsets import episode_onset
@@ -81,6 +82,7 @@ class CaseResult:
         return float(self.points["sigma_ansys"].max()) if len(self.points) else 0.0
 
 
+@disk_cached()
 def run_case(case: Case) -> CaseResult:
     """Build, sweep and describe one case (see :class:`CaseResult`).
 
