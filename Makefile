@@ -43,6 +43,15 @@ ccx:
 BOOK_JOBS ?= 2
 TEST_JOBS ?= 2
 
+# The disk cache of chapter tables (squeal.io.diskcache), shared by the notebooks and the tests of
+# make book and make test: a table computed by one process (a chapter notebook) is loaded by the
+# next (the Scorecard and Conclusions pages, the scorecard and conclusions tests) instead of
+# computed again. Every entry is keyed by the function, its arguments and a SHA-256 stamp of the
+# package, the data, the numpy/scipy/pandas and Python versions, the BLAS variables and ccx, so
+# it is never reused for other code or data. Git-ignored (book/_build); make clean removes it.
+TABLE_CACHE ?= $(CURDIR)/book/_build/.squeal_tables
+book test: export SQUEAL_TABLE_CACHE := $(TABLE_CACHE)
+
 book: $(STAMP) ccx
 	$(BIN)/python tools/book_notebooks.py --jobs $(BOOK_JOBS)
 	$(BIN)/jupyter-book build book --warningiserror --keep-going
@@ -69,4 +78,4 @@ lab: $(STAMP)
 	$(BIN)/jupyter lab --notebook-dir=book $(LAB_ARGS)
 
 clean:
-	rm -rf book/_build .pytest_cache
+	rm -rf book/_build .pytest_cache $(TABLE_CACHE)

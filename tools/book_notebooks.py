@@ -26,7 +26,13 @@ stored checked outputs with what the code computes now.
 Execution is jupyter-cache's (the function myst-nb itself calls): the kernel runs in
 ``book/`` with the book's timeout and no errors allowed, one BLAS thread per kernel
 (``OPENBLAS_NUM_THREADS=1`` etc., set here if unset), ``--jobs`` notebooks at a time
-(default 2), the longest first (by the last recorded run time, else the file size).
+(default 2), the longest first (by the last recorded run time, else the file size), except
+that a page of :data:`REUSES` starts only when the notebooks it reuses have finished: with the
+disk cache of tables (``SQUEAL_TABLE_CACHE``, set by the Makefile; :mod:`squeal.io.diskcache`)
+the Scorecard and Conclusions pages then load the chapter tables, Chapter 8 cases, mesh ladder
+and readings sweeps those notebooks have just computed instead of computing them again. Their
+entries are keyed by the same kind of stamp (package, data, versions, BLAS variables, ``ccx``),
+so a reused table is the one the code computes now.
 """
 
 import argparse
@@ -35,7 +41,7 @@ import os
 import shutil
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from pathlib import Path
 
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
@@ -52,6 +58,11 @@ BOOK = ROOT / "book"
 CACHE = BOOK / "_build" / ".jupyter_cache"  # myst-nb's default: <outdir>/../.jupyter_cache
 STAMP_KEY = "squeal_stamp"
 _SKIP_PARTS = {"_build", "__pycache__", ".ipynb_checkpoints", ".pytest_cache"}
+#: The notebooks whose tables (through the disk cache of tables) the Scorecard and Conclusions reuse.
+PRODUCERS = ("ch4_modal.ipynb", "ch5_contact.ipynb", "ch6_contact_stiffness.ipynb", "ch7_stability.ipynb",
+             "ch8_parametric.ipynb", "readings.ipynb", "convergence.ipynb")
+#: page -> the notebooks that must have finished before it starts (when they are executed too).
+REUSES = {"scorecard.ipynb": PRODUCERS, "conclusions.ipynb": PRODUCERS}
 
 
 def _config():
@@ -125,6 +136,16 @@ def _expected_seconds(cache, path):
         return path.stat().st_size / 1e5
 
 
+def ready(pending, running) -> list:
+    """The notebooks of ``pending`` (in order) none of whose :data:`REUSES` is pending or running.
+
+    If every pending notebook waits (it cannot, :data:`REUSES` has no cycle), the first is ready.
+    """
+    busy = {p.name for p in pending} | {p.name for p in running}
+    out = [p for p in pending if not busy & set(REUSES.get(p.name, ()))]
+    return out or ([pending[0]] if pending and not list(running) else [])
+
+
 def run(paths=None, jobs: int = 2, force: bool = False, out=sys.stdout) -> int:
     """Execute every stale notebook of ``paths`` into the cache; returns the number that failed."""
     CACHE.parent.mkdir(parents=True, exist_ok=True)
@@ -134,21 +155,28 @@ def run(paths=None, jobs: int = 2, force: bool = False, out=sys.stdout) -> int:
     todo = [p for p in paths if force or current_execution(p, cache, tree) is None]
     print(f"notebooks: {len(paths) - len(todo)} of {len(paths)} current in the cache, "
           f"executing {len(todo)} on {jobs} processes", file=out, flush=True)
-    todo.sort(key=lambda p: -_expected_seconds(cache, p))
-    failed, t0 = 0, time.perf_counter()
+    pending = sorted(todo, key=lambda p: -_expected_seconds(cache, p))
+    failed, t0, running = 0, time.perf_counter(), {}
     with ProcessPoolExecutor(max_workers=max(1, jobs)) as pool:
-        futures = {pool.submit(execute, p): p for p in todo}
-        for fut in as_completed(futures):
-            p = futures[fut]
-            nb, seconds, err = fut.result()
-            if err is not None:
-                failed += 1
-                print(f"{p.name}: FAILED after {seconds:.1f} s\n{err}", file=out, flush=True)
-                continue
-            cache.cache_notebook_bundle(
-                CacheBundleIn(nb, str(p), data={"execution_seconds": seconds, STAMP_KEY: tree}),
-                check_validity=False, overwrite=True)
-            print(f"{p.name}: executed in {seconds:.1f} s", file=out, flush=True)
+        while pending or running:
+            for p in ready(pending, running.values()):
+                if len(running) >= max(1, jobs):
+                    break
+                pending.remove(p)
+                running[pool.submit(execute, p)] = p
+            done, _ = wait(running, return_when=FIRST_COMPLETED)
+            for fut in done:
+                p = running.pop(fut)
+                nb, seconds, err = fut.result()
+                if err is not None:
+                    failed += 1
+                    print(f"{p.name}: FAILED after {seconds:.1f} s\n{err}", file=out, flush=True)
+                    continue
+                cache.cache_notebook_bundle(
+                    CacheBundleIn(nb, str(p), data={"execution_seconds": seconds, STAMP_KEY: tree}),
+                    check_validity=False, overwrite=True)
+                print(f"{p.name}: executed in {seconds:.1f} s "
+                      f"({time.perf_counter() - t0:.0f} s since the start)", file=out, flush=True)
     if todo:
         print(f"notebooks executed in {time.perf_counter() - t0:.1f} s wall", file=out, flush=True)
     return failed
