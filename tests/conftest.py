@@ -6,6 +6,11 @@ dashboard, no nanny so that a worker can be killed outright), used by
 ``tests/solve/test_sweeps_cluster.py`` (plain TCP) and
 ``tests/cli/test_cluster_tls.py`` (mutual TLS).  Every process it starts is
 stopped by its own process id when the requesting module ends.
+
+``no_table_cache``: the test computes every table afresh, whatever ``SQUEAL_TABLE_CACHE``
+says (the disk cache of tables that ``make test`` shares with ``make book``,
+:mod:`squeal.io.diskcache`): for the tests that recompute on purpose (round-off and
+perturbation tests, cache behaviour).
 """
 
 import contextlib
@@ -19,10 +24,18 @@ from pathlib import Path
 
 import pytest
 
+from squeal.io.diskcache import no_disk_cache
+
 DASK = Path(sys.executable).with_name("dask")
 #: One BLAS thread per process and no inherited dask settings.
 DASK_ENV = {k: v for k, v in dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1",
                                   MKL_NUM_THREADS="1").items() if not k.startswith("DASK_")}
+
+
+@pytest.fixture
+def no_table_cache():
+    with no_disk_cache():
+        yield
 
 
 def _wait_for(path, proc, timeout):

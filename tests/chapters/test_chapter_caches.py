@@ -9,6 +9,7 @@ import pytest
 from squeal.chapters.ch4 import tables as mt
 from squeal.chapters.ch7 import tables as st
 
+pytestmark = pytest.mark.usefixtures("no_table_cache")   # in-process caches alone
 CHAPTERS = Path(__file__).resolve().parents[2] / "squeal" / "chapters"
 
 

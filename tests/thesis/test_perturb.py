@@ -18,6 +18,7 @@ from squeal.thesis.perturb import perturbed_sweep
 
 VARIANTS = [dict(rel=1e-10, seed=1, permute=False), dict(rel=1e-10, seed=2, permute=True),
             dict(rel=0.0, seed=3, permute=True)]
+pytestmark = pytest.mark.usefixtures("no_table_cache")   # every table recomputed here
 PRINTED = ["p_first", "p_last", "n_points", "f_at_max_hz", "max_sigma_ansys", "ambiguous_start",
            "ambiguous_end"]
 
