@@ -26,8 +26,9 @@ stored checked outputs with what the code computes now.
 Execution is jupyter-cache's (the function myst-nb itself calls): the kernel runs in
 ``book/`` with the book's timeout and no errors allowed, one BLAS thread per kernel
 (``OPENBLAS_NUM_THREADS=1`` etc., set here if unset), ``--jobs`` notebooks at a time
-(default 2), the longest first (by the last recorded run time, else the file size), except
-that a page of :data:`REUSES` starts only when the notebooks it reuses have finished: with the
+(default 2), the notebooks of :data:`PRODUCERS` first, each group the longest first (by the
+last recorded run time, else the file size), and a page of :data:`REUSES` starts only when the
+notebooks it reuses have finished: with the
 disk cache of tables (``SQUEAL_TABLE_CACHE``, set by the Makefile; :mod:`squeal.io.diskcache`)
 the Scorecard and Conclusions pages then load the chapter tables, Chapter 8 cases, mesh ladder
 and readings sweeps those notebooks have just computed instead of computing them again. Their
@@ -155,7 +156,7 @@ def run(paths=None, jobs: int = 2, force: bool = False, out=sys.stdout) -> int:
     todo = [p for p in paths if force or current_execution(p, cache, tree) is None]
     print(f"notebooks: {len(paths) - len(todo)} of {len(paths)} current in the cache, "
           f"executing {len(todo)} on {jobs} processes", file=out, flush=True)
-    pending = sorted(todo, key=lambda p: -_expected_seconds(cache, p))
+    pending = sorted(todo, key=lambda p: (p.name not in PRODUCERS, -_expected_seconds(cache, p)))
     failed, t0, running = 0, time.perf_counter(), {}
     with ProcessPoolExecutor(max_workers=max(1, jobs)) as pool:
         while pending or running:
