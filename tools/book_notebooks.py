@@ -62,8 +62,9 @@ _SKIP_PARTS = {"_build", "__pycache__", ".ipynb_checkpoints", ".pytest_cache"}
 #: The notebooks whose tables (through the disk cache of tables) the Scorecard and Conclusions reuse.
 PRODUCERS = ("ch4_modal.ipynb", "ch5_contact.ipynb", "ch6_contact_stiffness.ipynb", "ch7_stability.ipynb",
              "ch8_parametric.ipynb", "readings.ipynb", "convergence.ipynb")
-#: page -> the notebooks that must have finished before it starts (when they are executed too).
-REUSES = {"scorecard.ipynb": PRODUCERS, "conclusions.ipynb": PRODUCERS}
+#: page -> the notebooks that must have finished before it starts (when they are executed too):
+#: the Conclusions page also loads the chapter tables the Scorecard page stores.
+REUSES = {"scorecard.ipynb": PRODUCERS, "conclusions.ipynb": (*PRODUCERS, "scorecard.ipynb")}
 
 
 def _config():

@@ -17,8 +17,10 @@ def test_every_name_is_a_notebook_and_every_chapter_produces():
     names = {p.name for p in book_notebooks.notebooks()}
     assert set(book_notebooks.PRODUCERS) <= names and set(book_notebooks.REUSES) <= names
     assert {n for n in names if n.startswith("ch")} <= set(book_notebooks.PRODUCERS)
-    for page, needs in book_notebooks.REUSES.items():
-        assert page not in needs and not set(needs) & set(book_notebooks.REUSES)   # no cycle
+    reuses = book_notebooks.REUSES
+    for page, needs in reuses.items():
+        assert page not in needs and not any(page in reuses.get(n, ()) for n in needs)   # no cycle
+    assert "scorecard.ipynb" in reuses["conclusions.ipynb"]      # loads the chapter tables the Scorecard stores
 
 
 def test_a_reusing_page_waits_for_pending_and_running_producers():
@@ -26,6 +28,7 @@ def test_a_reusing_page_waits_for_pending_and_running_producers():
     ready = book_notebooks.ready
     assert [p.name for p in ready(pending, _paths("ch8_parametric.ipynb"))] == ["beyond.ipynb"]
     assert [p.name for p in ready(pending + _paths("readings.ipynb"), [])] == ["beyond.ipynb", "readings.ipynb"]
-    assert [p.name for p in ready(pending, _paths("explore.ipynb"))] == [p.name for p in pending]
+    assert [p.name for p in ready(pending, _paths("explore.ipynb"))] == ["scorecard.ipynb", "beyond.ipynb"]
+    assert [p.name for p in ready(pending[1:], [])] == ["beyond.ipynb", "conclusions.ipynb"]
     only = _paths("scorecard.ipynb")          # its producers current in the cache: it runs at once
     assert ready(only, []) == only

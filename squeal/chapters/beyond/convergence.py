@@ -171,7 +171,9 @@ def _level_families(level, ks_mn=24.0, **options) -> pd.DataFrame:
     maximum, :func:`squeal.thesis.coupled_analysis.disc_harmonics`; -1 where
     two orders tie within :data:`ORDER_MARGIN`), ``cut`` (the episode was cut
     at an ambiguous link, :func:`squeal.thesis.coupled_analysis.unstable_episodes`),
-    ``seconds`` (build + sweep).
+    ``seconds`` (build + sweep; a level loaded from the disk cache of tables,
+    :func:`squeal.chapters.caching.cached_copy` with ``disk=True``, keeps the time of the
+    run that computed it).
     """
     t0 = time.perf_counter()
     m = level_model(level, ks_mn, **options)

@@ -115,7 +115,7 @@ def angular_table() -> ComparisonTable:
     return compare("Angular definition (Fig 4.3, §4.3.1): the thesis's statements", rows)
 
 
-@cached_copy(maxsize=1)
+@cached_copy(maxsize=1, disk=True)
 def convergence_study() -> pd.DataFrame:
     """2D-8D on meshes refined q times in both directions (q x 60 segments, q x 5 rings).
 

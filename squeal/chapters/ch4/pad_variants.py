@@ -48,7 +48,7 @@ _PAD_VARIANTS = {
 PEG = "peg elements 315-318 as friction material"
 
 
-@cached_copy(maxsize=1)
+@cached_copy(maxsize=1, disk=True)
 def pad_variants() -> pd.DataFrame:
     """Full-model pad frequencies of labelled variants, paired with the thesis FE by label (Hz)."""
     th = thesis_pad_list("pad_fe").reset_index(drop=True)

@@ -50,7 +50,9 @@ class CaseResult:
     disc_modes : DataFrame
         The free disc modes used (``freq_hz``, ``order``) up to 13 kHz.
     seconds : float
-        Wall time of the case (model, basis, sweep, descriptors).
+        Wall time of the case (model, basis, sweep, descriptors) in the run that computed
+        it: a result loaded from the disk cache of tables (:func:`run_case` is
+        :func:`~squeal.chapters.caching.disk_cached`) keeps that time.
     """
 
     case: Case
@@ -87,7 +89,9 @@ def run_case(case: Case) -> CaseResult:
     """Build, sweep and describe one case (see :class:`CaseResult`).
 
     A module-level function of a picklable argument, so it runs in any
-    executor's worker.  The sweep is the projected, tracked sweep of
+    executor's worker.  The result depends on the case alone (and the package, its data
+    and the environment), so it is shared between processes through the disk cache of
+    tables when that is enabled (:func:`squeal.chapters.caching.disk_cached`).  The sweep is the projected, tracked sweep of
     :mod:`squeal.thesis.coupled_analysis` over the 1.5-12 kHz tracking band.
     """
     t0 = time.perf_counter()

@@ -26,7 +26,7 @@ __all__ = ["slotted_doublets", "slots_table", "slots_variant_table", "rotation_t
 
 
 # ----------------------------------------------------------------------------- 8.8 slots
-@cached_copy(maxsize=16)
+@cached_copy(maxsize=16, disk=True)
 def slotted_doublets(slots: int, r_min=None):
     """The two lowest frequencies of each diametral order of the free disc with ``slots`` slots (Table 8.4).
 
