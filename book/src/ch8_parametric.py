@@ -199,7 +199,8 @@ print(mesh.to_string(index=False))
 thesis_parameters_note()
 
 # %% mystnb={"figure": {"caption": "Figs 8.1-8.4 (ours). Friction coefficient study at Kc = 300 MN/m (left) and 250 MN/m (right): frequency (top, thick where unstable) and real part sigma/2pi (bottom) of each significant unstable branch and its coalescing partner against mu (cf. thesis Figs 8.1-8.4). Triangles: exact onsets.", "name": "fig-ch8-mu"}} tags=["hide-input"]
-fig = pp.plot_loci([res["mu_kc300"], res["mu_kc250"]], titles=["Kc = 300 MN/m", "Kc = 250 MN/m"])
+fig = pp.plot_loci([res["mu_kc300"], res["mu_kc250"]], titles=[r"$K_c$ = 300 MN/m", r"$K_c$ = 250 MN/m"],
+                   names=[pt.episode_names(res, n) for n in ("mu_kc300", "mu_kc250")])
 plt.show()
 
 # %% mystnb={"figure": {"caption": "Fig 8.A (ours). Real part sigma/2pi of the significant unstable branches against mu at Kc = 300 MN/m, with our exact onsets (solid lines) and the thesis's critical mu of its modes A (0.4-0.5, drawn at 0.45), B (0.5) and C (0.35) (dashed).", "name": "fig-ch8-mu-onsets"}} tags=["hide-input"]
@@ -256,7 +257,8 @@ thesis_parameters_note()
 abut_boxes = pt.abutment_boxes()   # §8.4 (data/ch8_published.csv)
 fig = pp.plot_loci([res["abutment_low"], res["baseline"], res["abutment_high"]],
                    titles=["0.0024 MN/m per end", "2.4 MN/m (baseline)", "2400 MN/m per end"],
-                   boxes=[abut_boxes[n] for n in ("abutment_low", "baseline", "abutment_high")])
+                   boxes=[abut_boxes[n] for n in ("abutment_low", "baseline", "abutment_high")],
+                   names=[pt.episode_names(res, n) for n in ("abutment_low", "baseline", "abutment_high")])
 plt.show()
 
 # %% tags=["nbval-check-output"]
@@ -313,7 +315,8 @@ fig = pp.plot_loci([res["baseline"], res["uniform"], res["trailing"], res["ch5"]
                            "our Ch 5 forces"],
                    boxes=[None, {"C": (250, 400, *p7["C"]), "F": (300, 450, *p7["F"])},
                           {"D": (350, 450, *p7["D"]), "E": (500, 600, *p7["E"]), "C": (550, 600, *p7["C"])},
-                          None])
+                          None],
+                   names=[pt.episode_names(res, n) for n in ("baseline", "uniform", "trailing", "ch5")])
 plt.show()
 
 # %% mystnb={"figure": {"caption": "Fig 8.C (ours). Largest real part sigma/2pi of each case (ours) and the thesis's largest printed real part where it gives one.", "name": "fig-ch8-maxreal"}} tags=["hide-input"]
@@ -371,8 +374,8 @@ print("mesh verdicts of the families discussed (Convergence page):", pv.mesh_of(
 thesis_parameters_note()
 
 # %% mystnb={"figure": {"caption": "Fig 8.9 (ours). Root loci with rigid pads (cf. thesis Fig 8.9; the flexible-pad baseline is the first panel of the distribution figure). Grey: the thesis's two unstable frequencies (Kc not stated).", "name": "fig-ch8-rigid-pads"}} tags=["hide-input"]
-fig = pp.plot_loci([res["rigid_pads"]], titles=["rigid pads"],
-                   boxes=[{"4227 Hz": (50, 600, 4200, 4250), "6253-6387 Hz": (50, 600, 6253, 6387)}])
+fig = pp.plot_loci([res["rigid_pads"]], titles=["rigid pads"], names=[pt.episode_names(res, "rigid_pads")],
+                   boxes=[{"R1": (50, 600, 4200, 4250), "R2": (50, 600, 6253, 6387)}])
 plt.show()
 
 # %% tags=["nbval-check-output"]
@@ -417,8 +420,9 @@ tables["free_disc"]
 # %% mystnb={"figure": {"caption": "Figs 8.10-8.12 (ours). Root loci for the Al-MMC disc, the 8000 GPa disc and the rigid disc (cf. thesis Figs 8.10-8.12). Grey: the thesis's rigid-disc bands.", "name": "fig-ch8-material"}} tags=["hide-input"]
 fig = pp.plot_loci([res["almmc"], res["e8000"], res["rigid_disc"]],
                    titles=["Al-MMC (E 120 GPa, rho 2250)", "E = 8000 GPa", "rigid disc (E = 120e3 GPa)"],
-                   boxes=[{"thesis": (100, 600, 6950, 7050)}, None,
-                          {"1": (50, 600, 5680, 6609), "2": (50, 600, 6975, 7370), "3": (50, 600, 8676, 9419)}])
+                   boxes=[{"X": (100, 600, 6950, 7050)}, None,
+                          {"RD1": (50, 600, 5680, 6609), "RD2": (50, 600, 6975, 7370), "RD3": (50, 600, 8676, 9419)}],
+                   names=[pt.episode_names(res, n) for n in ("almmc", "e8000", "rigid_disc")])
 plt.show()
 
 # %% tags=["nbval-check-output"]

@@ -7,6 +7,7 @@ import numpy as np
 
 from squeal.chapters.caching import cached_copy
 from squeal.chapters.ch8 import studies as pm
+from squeal.chapters.ch8.references import study_references
 from squeal.chapters.ch8.rows import (
     WHY_COUNT,
     WHY_FREQ,
@@ -83,7 +84,7 @@ def material_table(res=None) -> ComparisonTable:
     """§8.7, Figs 8.10-8.12, §8.9, §9.1 (xiii): stability with the three disc materials."""
     res = results(res)
     rows = [count_row("Al-MMC: number of unstable modes", "mmc_n_unstable", n_significant(res, "almmc"), WHY_COUNT)]
-    mm = matches(res, "almmc", {"X": dict(f=published8("mmc_f_lo")[0], p=published8("mmc_kc_lo")[0] * 1e6, at="first")})
+    mm = matches(res, "almmc", study_references("almmc")[0])
     e = mm["X"]
     rows.append(kc_row("Al-MMC: first unstable K_c", "mmc_kc_lo", kc_of(e, "p_first"), WHY_KC))
     rows.append(freq_row("Al-MMC: frequency at onset", "mmc_f_lo", None if e is None else e["f_first_hz"], WHY_FREQ))
@@ -103,8 +104,7 @@ def material_table(res=None) -> ComparisonTable:
         rows.append(holds_row(f"E = 8000 GPa: an unstable mode in {lo / 1e3:g}-{hi / 1e3:g} kHz (1 = holds)",
                                f"e8000_band{b}_lo", hit, "one of our significant modes overlaps the band",
                                "none of our significant modes overlaps the band"))
-    refs = {f"RD{i}": dict(f=0.5 * (published8(f"rd{i}_f_lo")[0] + published8(f"rd{i}_f_hi")[0]), p=None) for i in (1, 2, 3)}
-    mr = matches(res, "rigid_disc", refs)
+    mr = matches(res, "rigid_disc", study_references("rigid_disc")[0])
     for i in (1, 2, 3):
         e = mr[f"RD{i}"]
         rows.append(exists_row(f"rigid disc band {i}: has a counterpart (1 = yes)", f"rd{i}_f_lo", e))

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from squeal.chapters.ch8 import studies as pm
-from squeal.chapters.ch8.references import mu_references
+from squeal.chapters.ch8.references import study_references
 from squeal.chapters.ch8.rows import (
     NO_MODE,
     WHY_COUNT,
@@ -101,7 +101,8 @@ def mu_table(res=None) -> ComparisonTable:
     """
     res = results(res)
     name = "mu_kc300"
-    mm = matches(res, name, mu_references(), kc_span=0.6, use_onset=True)
+    refs, kw = study_references(name)
+    mm = matches(res, name, refs, **kw)
     rows = [count_row("Kc = 300: number of unstable modes over mu = 0-0.7", "mu_n_unstable",
                        n_significant(res, name), WHY_COUNT)]
     for m in "ABC":

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from squeal.chapters.ch8.references import ch7_mid_frequency
+from squeal.chapters.ch8.references import study_references
 from squeal.chapters.ch8.rows import (
     TWO_PI,
     WHY_COUNT,
@@ -21,7 +21,6 @@ from squeal.chapters.ch8.rows import (
     matches,
     max_sigma,
     n_significant,
-    published8,
     real_rows,
     results,
     sigma_of,
@@ -33,10 +32,6 @@ __all__ = ["abutment_table", "distribution_table", "rigid_pads_table"]
 
 
 # ----------------------------------------------------------------------------- 8.4 abutments
-def _f_refs(letter, kc_mid=None):
-    return {letter: dict(f=ch7_mid_frequency(letter), p=None if kc_mid is None else kc_mid * 1e6)}
-
-
 def abutment_table(res=None) -> ComparisonTable:
     """§8.4, Figs 8.5-8.6, §9.1 (xi): abutment stiffness 0.0024 and 2400 MN/m per pad end.
 
@@ -44,8 +39,7 @@ def abutment_table(res=None) -> ComparisonTable:
     (8 % gate, no K_c term).
     """
     res = results(res)
-    f_ref = {"F": dict(f=0.5 * (published8("ka_F_f_lo")[0] + published8("ka_F_f_hi")[0]), p=None)}
-    F = {n: matches(res, n, f_ref)["F"] for n in ("abutment_low", "baseline", "abutment_high")}
+    F = {n: matches(res, n, study_references(n)[0])["F"] for n in ("abutment_low", "baseline", "abutment_high")}
     sig_low = res["abutment_low"].significant()
     rows = [count_row("0.0024 MN/m: number of unstable modes", "ka_low_n_unstable",
                        n_significant(res, "abutment_low"), WHY_COUNT),
@@ -81,14 +75,6 @@ def abutment_table(res=None) -> ComparisonTable:
 
 
 # ----------------------------------------------------------------------------- 8.5 distribution
-def _dist_refs(name):
-    if name == "uniform":
-        return {"C": dict(f=ch7_mid_frequency("C"), p=325e6), "F": dict(f=ch7_mid_frequency("F"), p=375e6),
-                "D": dict(f=ch7_mid_frequency("D"), p=None)}
-    return {"D": dict(f=ch7_mid_frequency("D"), p=400e6), "E": dict(f=ch7_mid_frequency("E"), p=550e6),
-            "C": dict(f=ch7_mid_frequency("C"), p=575e6), "F": dict(f=ch7_mid_frequency("F"), p=None)}
-
-
 def distribution_table(res=None) -> ComparisonTable:
     """§8.5, Figs 8.7-8.8, §9.1 (x): uniform and trailing-edge biased contact stiffness.
 
@@ -97,7 +83,7 @@ def distribution_table(res=None) -> ComparisonTable:
     """
     res = results(res)
     rows = []
-    mu_ = matches(res, "uniform", _dist_refs("uniform"))
+    mu_ = matches(res, "uniform", study_references("uniform")[0])
     rows.append(count_row("uniform: number of unstable modes", "uni_n_unstable", n_significant(res, "uniform"), WHY_COUNT))
     rows.append(exists_row("uniform: mode D (very narrow) has a counterpart (1 = yes)", "uni_n_unstable", mu_["D"]))
     for m in "CF":
@@ -107,7 +93,7 @@ def distribution_table(res=None) -> ComparisonTable:
     rows += real_rows("uniform: mode C max real part", "uni_re_max", sigma_of(mu_["C"]), WHY_REAL)
     rows += real_rows("uniform: largest real part (discussion)", "disc_re_uni", max_sigma(res, "uniform"),
                        {"*": "largest among our significant modes"})
-    mt = matches(res, "trailing", _dist_refs("trailing"))
+    mt = matches(res, "trailing", study_references("trailing")[0])
     rows.append(count_row("trailing: number of unstable modes", "trl_n_unstable", n_significant(res, "trailing"), WHY_COUNT))
     for m in "DEC":
         rows.append(exists_row(f"trailing: mode {m} has a counterpart (1 = yes)", f"trl_{m}_kc_lo", mt[m]))
@@ -136,9 +122,7 @@ def distribution_table(res=None) -> ComparisonTable:
 def rigid_pads_table(res=None) -> ComparisonTable:
     """§8.6, Fig 8.9, §9.1 (xii): inflexible pads (both pad moduli x 1e3 here, x 1e9 in the thesis)."""
     res = results(res)
-    refs = {"R1": dict(f=published8("rp_R1_f")[0], p=None),
-            "R2": dict(f=0.5 * (published8("rp_R2_f_lo")[0] + published8("rp_R2_f_hi")[0]), p=None)}
-    mm = matches(res, "rigid_pads", refs)
+    mm = matches(res, "rigid_pads", study_references("rigid_pads")[0])
     rows = [count_row("rigid pads: number of unstable modes", "rp_n_unstable", n_significant(res, "rigid_pads"), WHY_COUNT)]
     rows.append(exists_row("mode at 4227 Hz has a counterpart (1 = yes)", "rp_R1_f", mm["R1"]))
     rows.append(freq_row("mode at 4227 Hz: frequency", "rp_R1_f", None if mm["R1"] is None else

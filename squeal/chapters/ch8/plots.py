@@ -12,7 +12,15 @@ import matplotlib.pyplot as plt
 import matplotlib.tri as mtri
 import numpy as np
 
-from squeal.chapters.style import OKABE_ITO, book_style, letter_style, use_book_style  # noqa: F401 (pages call it)
+from squeal.chapters.style import (  # noqa: F401 (pages call use_book_style)
+    LETTER_STYLE,
+    OKABE_ITO,
+    UNLABELLED_CYCLE,
+    UNLETTERED_MARKERS,
+    book_style,
+    letter_style,
+    use_book_style,
+)  # noqa: F401 (pages call it)
 from squeal.thesis.components import disc_thickness_m
 
 __all__ = [
@@ -43,10 +51,13 @@ def _draw_locus(res, ax, ax2, boxes=None, names=None, min_sigma_ansys=10.0, onse
     for _, e in ep.iterrows():
         fmid = 0.5 * (e["f_first_hz"] + e["f_last_hz"]) / 1e3
         letter = (names or {}).get(int(e["episode"]))
-        c, mk = (letter_style(letter, n_plain) if names else
-                 (OKABE_ITO[n_plain % len(OKABE_ITO)], "o"))          # one colour and marker per thesis letter
-        n_plain += letter is None
-        lab = letter if letter else f"{fmid:.1f} kHz" + (" (no letter)" if names else "")
+        # one colour and marker per thesis letter; every other episode (also one the tables label
+        # R1, RD2, ...) a colour no letter has
+        lettered = str(letter or "").split("/")[0] in LETTER_STYLE
+        c, mk = (letter_style(letter) if lettered else
+                 (UNLABELLED_CYCLE[n_plain % len(UNLABELLED_CYCLE)], UNLETTERED_MARKERS[n_plain % 3]))
+        n_plain += not lettered
+        lab = f"{letter} ({fmid:.1f} kHz)" if letter else f"{fmid:.1f} kHz"
         for b, lw in ((int(e["branch"]), 1.0), (int(e["partner"]), 0.6)):
             if b < 0:
                 continue
@@ -57,18 +68,22 @@ def _draw_locus(res, ax, ax2, boxes=None, names=None, min_sigma_ansys=10.0, onse
         q = res.points[res.points["track"] == e["track"]].sort_values("point")
         ax.plot(q["param"].to_numpy(float) * sc, q["f_hz"], color=c, lw=3.0, marker=mk, ms=4, label=lab)
         ax2.plot(q["param"].to_numpy(float) * sc, q["sigma_ansys"], color=c, lw=2.0, marker=mk, ms=4)
-        if letter:
+        if letter:                                   # the label on both panels, at the largest growth
             k = int(np.argmax(q["sigma_ansys"].to_numpy()))
-            ax2.annotate(letter, (float(q["param"].iloc[k]) * sc, float(q["sigma_ansys"].iloc[k])),
-                         xytext=(3, 3), textcoords="offset points", fontsize=9, color=c)
+            x_k = float(q["param"].iloc[k]) * sc
+            for a_, y_k in ((ax, q["f_hz"].iloc[k]), (ax2, q["sigma_ansys"].iloc[k])):
+                a_.annotate(letter, (x_k, float(y_k)), xytext=(3, 3), textcoords="offset points", fontsize=9,
+                            color=c, fontweight="bold")
         if onsets and "p_onset" in e and np.isfinite(e["p_onset"]):
             ax2.plot([e["p_onset"] * sc], [0.0], "v", color=c, ms=6)
     ax.set_ylabel("frequency (Hz)")
     ax2.set_ylabel(r"$\sigma/2\pi$ (1/s)")
     ax2.axhline(0, color="0.6", lw=0.6)
     ax2.set_xlabel(xlabel)
-    if len(ep):
-        ax.legend(fontsize=9, loc="best", ncol=2, handlelength=1.2, framealpha=0.8)
+    if len(ep):   # below the real-part panel, off the data
+        h, lab = ax.get_legend_handles_labels()
+        ax2.legend(h, lab, fontsize=9, loc="upper center", bbox_to_anchor=(0.5, -0.32), ncol=2,
+                   handlelength=1.5, frameon=False)
 
 
 @book_style()
@@ -79,10 +94,16 @@ def plot_loci(results, titles=None, boxes=None, names=None, min_sigma_ansys=10.0
     points) and, thin, the tracked branch it lies on and that branch's
     coalescing partner; bottom row: their sigma/2pi.  ``boxes``: per case ``{name: (x0, x1, f0, f1)}`` grey
     rectangles for the thesis's unstable ranges (x in MN/m or mu); ``names``:
-    per case ``{episode: label}``; exact onsets (mu sweeps) as triangles.
+    per case ``{episode: label}`` (e.g. :func:`squeal.chapters.ch8.tables.episode_names`):
+    a thesis letter gets its colour and marker of :data:`squeal.chapters.style.LETTER_STYLE`,
+    every other episode a colour of :data:`~squeal.chapters.style.UNLABELLED_CYCLE` (no letter's),
+    and each label is written on the real-part panel too.
+    Exact onsets (mu sweeps) as triangles; the legend of each case sits below its real-part
+    panel, off the data.
     """
     results = list(results)
     n = len(results)
+    names = [dict(x or {}) for x in names] if names is not None else [{}] * n
     # at most two cases per row, so that a figure fits the book's 8.4 in column at full size
     ncol = min(n, 2)
     nrow = -(-n // ncol)
@@ -96,7 +117,7 @@ def plot_loci(results, titles=None, boxes=None, names=None, min_sigma_ansys=10.0
             continue
         res = results[j]
         a2.sharex(a)
-        _draw_locus(res, a, a2, (boxes or [None] * n)[j], (names or [None] * n)[j], min_sigma_ansys)
+        _draw_locus(res, a, a2, (boxes or [None] * n)[j], names[j], min_sigma_ansys)
         a.tick_params(labelbottom=False)
         a.set_title((titles or [res.name] * n)[j], fontsize=9)
         a.set_ylim(*ylim)

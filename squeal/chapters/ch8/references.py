@@ -3,10 +3,11 @@
 
 from __future__ import annotations
 
-from squeal.chapters.ch8.rows import published8
+from squeal.chapters.ch8.rows import matches, published8
 from squeal.validation.published import published_values, unstable_range
 
-__all__ = ["ch7_mid_frequency", "abutment_boxes", "thesis_max_real_parts", "mu_references"]
+__all__ = ["ch7_mid_frequency", "abutment_boxes", "thesis_max_real_parts", "mu_references", "study_references",
+           "LABELLED_CASES", "episode_names"]
 
 
 def ch7_mid_frequency(letter: str) -> float:
@@ -93,3 +94,77 @@ def mu_references() -> dict:
     onset = {"A": 0.5 * (published8("muA_onset_lo")[0] + published8("muA_onset_hi")[0]),
              "B": published8("muB_onset")[0], "C": published8("muC_onset")[0]}
     return {m: dict(f=published8(f"mu{m}_f_coal")[0], p=onset[m], at="first") for m in "ABC"}
+
+
+# ----------------------------------------------------------------------------- one matching per case
+#: The cases whose episodes the Chapter 8 tables match to thesis labels (:func:`study_references`).
+LABELLED_CASES = ("mu_kc300", "abutment_low", "baseline", "abutment_high", "uniform", "trailing", "rigid_pads",
+                  "almmc", "rigid_disc")
+
+
+def study_references(name: str) -> tuple:
+    """The thesis references one Chapter 8 case's episodes are matched to, as its table matches them.
+
+    One definition for the tables (:mod:`squeal.chapters.ch8.pads`, :mod:`~squeal.chapters.ch8.discs`,
+    :mod:`~squeal.chapters.ch8.friction`) and the figures (:func:`episode_names`):
+    §8.3 ``mu_kc300``: A-C (:func:`mu_references`, onsets); §8.4 abutment cases and the
+    baseline: F, the mid-point of the stated 10.1-10.6 kHz; §8.5 ``uniform`` C, F, D and
+    ``trailing`` D, E, C, F (Table 7.1 mid-frequencies, the K_c ranges §8.5 states);
+    §8.6 ``rigid_pads``: the modes at 4227 Hz (R1) and 6253-6387 Hz (R2); §8.7
+    ``almmc``: its onset (X), ``rigid_disc``: its three bands (RD1-RD3).
+
+    Parameters
+    ----------
+    name : str
+        One of :data:`LABELLED_CASES`.
+
+    Returns
+    -------
+    tuple
+        ``(refs, kwargs)``: ``{label: dict(f=Hz, p=K_c or mu or None[, at='first'])}`` and the
+        keyword arguments of :func:`squeal.chapters.ch8.rows.matches`.
+
+    Examples
+    --------
+    >>> refs, kw = study_references("trailing")
+    >>> sorted(refs), kw
+    (['C', 'D', 'E', 'F'], {})
+    """
+    if name == "mu_kc300":
+        return mu_references(), dict(kc_span=0.6, use_onset=True)
+    if name in ("abutment_low", "baseline", "abutment_high"):
+        return {"F": dict(f=0.5 * (published8("ka_F_f_lo")[0] + published8("ka_F_f_hi")[0]), p=None)}, {}
+    if name == "uniform":
+        return {"C": dict(f=ch7_mid_frequency("C"), p=325e6), "F": dict(f=ch7_mid_frequency("F"), p=375e6),
+                "D": dict(f=ch7_mid_frequency("D"), p=None)}, {}
+    if name == "trailing":
+        return {"D": dict(f=ch7_mid_frequency("D"), p=400e6), "E": dict(f=ch7_mid_frequency("E"), p=550e6),
+                "C": dict(f=ch7_mid_frequency("C"), p=575e6), "F": dict(f=ch7_mid_frequency("F"), p=None)}, {}
+    if name == "rigid_pads":
+        return {"R1": dict(f=published8("rp_R1_f")[0], p=None),
+                "R2": dict(f=0.5 * (published8("rp_R2_f_lo")[0] + published8("rp_R2_f_hi")[0]), p=None)}, {}
+    if name == "almmc":
+        return {"X": dict(f=published8("mmc_f_lo")[0], p=published8("mmc_kc_lo")[0] * 1e6, at="first")}, {}
+    if name == "rigid_disc":
+        return {f"RD{i}": dict(f=0.5 * (published8(f"rd{i}_f_lo")[0] + published8(f"rd{i}_f_hi")[0]), p=None)
+                for i in (1, 2, 3)}, {}
+    raise ValueError(f"study_references: name must be one of {', '.join(LABELLED_CASES)}; got {name!r}")
+
+
+def episode_names(res: dict, name: str) -> dict:
+    """``{episode: label}`` of one case: the tables' matching (:func:`study_references`), for the figures.
+
+    A case the tables do not match (not in :data:`LABELLED_CASES`, e.g. the rotation
+    loci or ``mu_kc250``) has no labels: ``{}``.
+
+    Parameters
+    ----------
+    res : dict
+        :func:`squeal.chapters.ch8.studies.run_cases` results.
+    name : str
+        The case.
+    """
+    if name not in LABELLED_CASES:
+        return {}
+    refs, kw = study_references(name)
+    return {int(e["episode"]): label for label, e in matches(res, name, refs, **kw).items() if e is not None}

@@ -55,7 +55,14 @@ from squeal.chapters.ch8.discs import clear_caches as _clear_discs
 from squeal.chapters.ch8.discs import free_disc_table, material_table
 from squeal.chapters.ch8.friction import mu_table, setup_table
 from squeal.chapters.ch8.pads import abutment_table, distribution_table, rigid_pads_table
-from squeal.chapters.ch8.references import abutment_boxes, ch7_mid_frequency, mu_references, thesis_max_real_parts
+from squeal.chapters.ch8.references import (
+    abutment_boxes,
+    ch7_mid_frequency,
+    episode_names,
+    mu_references,
+    study_references,
+    thesis_max_real_parts,
+)
 from squeal.chapters.ch8.rows import RUBBING_R_MIN_M, SLOT_COUNTS, THESIS_ANGLE_OFFSET_DEG, matches, results
 from squeal.chapters.ch8.rows import clear_caches as _clear_rows
 from squeal.chapters.ch8.slots import clear_caches as _clear_slots
@@ -75,6 +82,8 @@ __all__ = [
     "thesis_max_real_parts",
     "slotted_doublets",
     "mu_references",
+    "study_references",
+    "episode_names",
     "setup_table",
     "mu_table",
     "abutment_table",
