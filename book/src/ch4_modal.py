@@ -162,7 +162,7 @@ mt.disc_reduced_table()
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.3 (ours). Left: difference of each diametral frequency from the experiment (Table 4.2) against the angular definition, four elements across the rubbing surface (the study of Fig 4.3); crosses: the thesis's 6 degree values. Right: difference from the extrapolated frequency against the number of DOFs when both directions are refined (q = 1, 2, 4); the dashed line is the O(h^2) rate.", "name": "fig-ch4-angular"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.3 (ours). Left: difference of each diametral frequency from the experiment (Table 4.2) against the angular definition, four elements across the rubbing surface (the study of Fig 4.3); crosses: the thesis's 6 degree values. Right: difference from the extrapolated frequency against the number of DOFs when both directions are refined (q = 1, 2, 4); the dashed line is the $O(h^2)$ rate.", "name": "fig-ch4-angular"}}
 fig, (a1, a2) = plt.subplots(1, 2, figsize=(8.4, 3.2))
 thesis_fe = mt.disc_frequency_frame()["thesis_fe_hz"]
 pm.angular_study_plot(mt.angular_study()[exp.index], exp, thesis_fe, ax=a1)
@@ -277,7 +277,7 @@ thesis_parameters_note()
 # %% tags=["hide-input"]
 mt.pad_modes("full").round(2)
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.10 (ours; cf. thesis Fig 4.10). Equal-displacement contours of the transverse displacement of our pad modes in 1-14 kHz (full model), over the back face unrolled along the pad (the ears at both upper corners), scaled to 1 on the central part of the pad so that the ears saturate; heavy lines: nodal lines. Labels by the rule above.", "name": "fig-ch4-pad-modes"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.10 (ours; cf. thesis Fig 4.10). Equal-displacement contours of the transverse displacement of our pad modes in 1–14 kHz (full model), over the back face unrolled along the pad (the ears at both upper corners), scaled to 1 on the central part of the pad so that the ears saturate; heavy lines: nodal lines. Labels by the rule above.", "name": "fig-ch4-pad-modes"}}
 fig, axes = plt.subplots(4, 3, figsize=(8.4, 7.5), constrained_layout=True)
 pm.pad_mode_shapes(pad, axes=axes)
 plt.show()

@@ -175,11 +175,11 @@ top = s_page[np.argsort(-s_page.real)][:max(6, len(unst))]  # the unstable modes
 pd.DataFrame({"f (Hz)": np.round(top.imag / TWO_PI, 1), "sigma/2pi (1/s)": np.round(top.real / TWO_PI, 2),
               "unstable": top.real > 1e-6 * np.abs(top)}).set_index("f (Hz)")
 
-# %% mystnb={"figure": {"caption": "Fig 7.A (ours, at the page's parameters). Left: eigenvalues in the band at the parameters cell's Kc, mu and Ks (unstable: vermillion diamonds). Right: frequency of the unstable branches over the thesis's Kc grid at the same mu and Ks (thick where unstable).", "name": "fig-ch7-page-parameters"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 7.A (ours, at the page's parameters). Left: eigenvalues in the band at the parameters cell's $K_c$, μ and $K_s$ (unstable: vermillion diamonds). Right: frequency of the unstable branches over the thesis's $K_c$ grid at the same μ and $K_s$ (thick where unstable).", "name": "fig-ch7-page-parameters"}} tags=["hide-input"]
 sw_page = ca.sweep_kc(ca.THESIS_KC_N_PER_M, model=model)
 ep_page = ca.unstable_episodes(sw_page, band_hz=tuple(band_hz))
 fig, (a0, a1) = plt.subplots(1, 2, figsize=(8.4, 3.4))
-ps.plot_splane(s_page, ax=a0, title=f"Kc = {kc_mn:g} MN/m, mu = {mu:g}", band_hz=tuple(band_hz))
+ps.plot_splane(s_page, ax=a0, title=f"$K_c$ = {kc_mn:g} MN/m, $\\mu$ = {mu:g}", band_hz=tuple(band_hz))
 for i, (_, e) in enumerate(ep_page.iterrows()):
     g = sw_page.branch(int(e["branch"]))
     kc_g = g["param"].to_numpy() / 1e6
@@ -188,7 +188,7 @@ for i, (_, e) in enumerate(ep_page.iterrows()):
             label=f"{0.5 * (e.f_first_hz + e.f_last_hz):.0f} Hz")
 a1.set_xlabel(r"contact stiffness $K_c$ (MN/m)")
 a1.set_ylabel("frequency (Hz)")
-a1.set_title(f"unstable branches, mu = {mu:g}, Ks = {ks_mn:g} MN/m")
+a1.set_title(f"unstable branches, $\\mu$ = {mu:g}, $K_s$ = {ks_mn:g} MN/m")
 if len(ep_page):
     a1.legend(fontsize=9, loc="upper left", bbox_to_anchor=(1.01, 1.0))
 plt.show()
@@ -210,14 +210,14 @@ matches = st.mode_matches(24.0)
 print("our episodes matched to the thesis letters (K_c range, MN/m):",
       {m: f"{e.kc_first:g}-{e.kc_last:g}" for m, e in matches.items() if e is not None})
 
-# %% mystnb={"figure": {"caption": "Figs 7.5-7.6 (ours; cf. thesis Figs 7.5-7.6). Our eigenvalues in 2-11 kHz at Kc = 100, 150 and 200 MN/m (Ks = 24 MN/m). Unstable modes are red diamonds; the letters mark the branches matched to the thesis's modes.", "name": "fig-ch7-splane"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Figs 7.5–7.6 (ours; cf. thesis Figs 7.5–7.6). Our eigenvalues in 2–11 kHz at $K_c$ = 100, 150 and 200 MN/m ($K_s$ = 24 MN/m). Unstable modes are red diamonds; the letters mark the branches matched to the thesis's modes.", "name": "fig-ch7-splane"}} tags=["hide-input"]
 fig, axs = plt.subplots(1, 3, figsize=(8.4, 3.8), sharey=True)
 for ax, kc in zip(axs, (100e6, 150e6, 200e6)):
     pt = int(np.argmin(np.abs(sw24.values - kc)))
     s = sw24.result.modes[pt][0]
     lab = {m: ca.episode_eig(sw24, e, kc)[0] for m, e in matches.items()
            if e is not None and e.kc_first <= kc / 1e6 <= e.kc_last}
-    ps.plot_splane(s, ax=ax, title=f"Kc = {kc / 1e6:.0f} MN/m", labels=lab)
+    ps.plot_splane(s, ax=ax, title=f"$K_c$ = {kc / 1e6:.0f} MN/m", labels=lab)
 plt.show()
 
 # %% tags=["nbval-check-output"]
@@ -265,9 +265,9 @@ def named(ks):
 
 BOXES = {ks: st.thesis_boxes(ks) for ks in (24.0, 2.4, 240.0)}   # Table 7.1, §7.3.2 (data/ch7_published.csv)
 
-# %% mystnb={"figure": {"caption": "Fig 7.7 (ours). Ks = 24 MN/m: frequency (top) and real part sigma/2pi (bottom) of our unstable branches and their coalescing partners against Kc (cf. thesis Fig 7.7). Letters: our episodes matched to the thesis modes; grey boxes: the thesis's unstable Kc and frequency ranges.", "name": "fig-ch7-locus-24"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 7.7 (ours). $K_s$ = 24 MN/m: frequency (top) and real part σ/2π (bottom) of our unstable branches and their coalescing partners against $K_c$ (cf. thesis Fig 7.7). Letters: our episodes matched to the thesis modes; grey boxes: the thesis's unstable $K_c$ and frequency ranges.", "name": "fig-ch7-locus-24"}} tags=["hide-input"]
 ps.plot_root_locus(fine[24.0], fine_ep[24.0], names=named(24.0), thesis_boxes=BOXES[24.0],
-                   min_sigma_ansys=st.SIGNIFICANT_SIGMA_ANSYS, title="Ks = 24 MN/m")
+                   min_sigma_ansys=st.SIGNIFICANT_SIGMA_ANSYS, title=r"$K_s$ = 24 MN/m")
 plt.show()
 
 # %% tags=["hide-input"]
@@ -322,14 +322,14 @@ st.mesh_verdict_table(24.0)
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% mystnb={"figure": {"caption": "Fig 7.8 (ours). Root loci for Ks = 2.4 MN/m, as in the previous figure (cf. thesis Fig 7.8).", "name": "fig-ch7-locus-ks2"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 7.8 (ours). Root loci for $K_s$ = 2.4 MN/m, as in the previous figure (cf. thesis Fig 7.8).", "name": "fig-ch7-locus-ks2"}} tags=["hide-input"]
 ps.plot_root_locus(fine[2.4], fine_ep[2.4], names=named(2.4), thesis_boxes=BOXES[2.4],
-                   min_sigma_ansys=st.SIGNIFICANT_SIGMA_ANSYS, title="Ks = 2.4 MN/m")
+                   min_sigma_ansys=st.SIGNIFICANT_SIGMA_ANSYS, title=r"$K_s$ = 2.4 MN/m")
 plt.show()
 
-# %% mystnb={"figure": {"caption": "Fig 7.9 (ours). Root loci for Ks = 240 MN/m, as in the previous figures (cf. thesis Fig 7.9).", "name": "fig-ch7-locus-ks240"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 7.9 (ours). Root loci for $K_s$ = 240 MN/m, as in the previous figures (cf. thesis Fig 7.9).", "name": "fig-ch7-locus-ks240"}} tags=["hide-input"]
 ps.plot_root_locus(fine[240.0], fine_ep[240.0], names=named(240.0), thesis_boxes=BOXES[240.0],
-                   min_sigma_ansys=st.SIGNIFICANT_SIGMA_ANSYS, title="Ks = 240 MN/m")
+                   min_sigma_ansys=st.SIGNIFICANT_SIGMA_ANSYS, title=r"$K_s$ = 240 MN/m")
 plt.show()
 
 # %% tags=["nbval-check-output"]
@@ -382,13 +382,21 @@ def shape_of(letter, kc_ref):
 SHAPES = {m: shape_of(m, kc) for m, kc in (("A", 150), ("C", 150), ("D", 350), ("E", 500), ("F", 500))
           if matches.get(m) is not None}
 
-# %% mystnb={"figure": {"caption": "Fig 7.B (ours). Real shapes of our unstable modes matched to A, C, D, E and F, developed around the disc: transverse displacement of the disc's outer edge and mid-radius and of the pads' friction-face rows against angle (grey: caliper arc). Cf. thesis Figs 7.10-7.15.", "name": "fig-ch7-shapes"}} tags=["hide-input"]
-fig, axs = plt.subplots(len(SHAPES), 1, figsize=(7.5, 2.5 * len(SHAPES)), sharex=True)
-for ax, (m, (mdl, s, v, kc)) in zip(np.atleast_1d(axs), SHAPES.items()):
+# %% mystnb={"figure": {"caption": "Fig 7.B (ours). One panel for each of the thesis's modes A, C, D, E and F (its Figs 7.10–7.15): the real shape of our unstable mode matched to it, developed around the disc — transverse displacement of the disc's outer edge and mid-radius and of the pads' friction-face rows against angle (grey: caliper arc). A mode without an unstable counterpart of ours says so on its panel.", "name": "fig-ch7-shapes"}} tags=["hide-input"]
+SHAPE_LETTERS = ("A", "C", "D", "E", "F")
+fig, axs = plt.subplots(len(SHAPE_LETTERS), 1, figsize=(7.5, 2.5 * len(SHAPE_LETTERS)), sharex=True)
+for ax, m in zip(axs, SHAPE_LETTERS):
+    if m not in SHAPES:
+        ax.text(0.5, 0.5, f"mode {m}: no unstable counterpart of ours (Table 7.1 matching, Section 4)", ha="center",
+                va="center", transform=ax.transAxes, color=ps.letter_style(m)[0], fontsize=10)
+        ax.set_yticks([])
+        continue
+    mdl, s, v, kc = SHAPES[m]
     h = ca.disc_harmonics(mdl, v)
-    ps.plot_mode_shape(mdl, v, ax=ax, title=f"mode {m}: Kc = {kc:g} MN/m, {s.imag / TWO_PI:.0f} Hz, "
-                       f"sigma/2pi = {s.real / TWO_PI:.1f} 1/s; disc {np.argmax(h)}D share {h.max():.2f}")
-    if ax is not np.atleast_1d(axs)[-1]:
+    ps.plot_mode_shape(mdl, v, ax=ax, title=f"mode {m}: $K_c$ = {kc:g} MN/m, {s.imag / TWO_PI:.0f} Hz, "
+                       f"$\\sigma/2\\pi$ = {s.real / TWO_PI:.1f} 1/s; disc {np.argmax(h)}D share {h.max():.2f}")
+    ax.title.set_color(ps.letter_style(m)[0])
+    if m != [x for x in SHAPE_LETTERS if x in SHAPES][-1]:
         ax.set_xlabel("")
         ax.get_legend().remove()
 plt.show()
@@ -454,7 +462,7 @@ st.shapes_table()
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% mystnb={"figure": {"caption": "Fig 7.16 (ours). Phase folds of the normal displacements at nodes 4430 / 20520 / 14430 in our mode C against Kc (circles) and the thesis's Table 7.2 recomputed with atan2 (crosses), with our real part (dotted). Cf. thesis Fig 7.16.", "name": "fig-ch7-phase"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 7.16 (ours). Phase folds of the normal displacements at nodes 4430 / 20520 / 14430 in our mode C against $K_c$ (circles) and the thesis's Table 7.2 recomputed with atan2 (crosses), with our real part (dotted). Cf. thesis Fig 7.16.", "name": "fig-ch7-phase"}} tags=["hide-input"]
 kcs = np.array([100, 150, 200, 250, 300, 350, 425.0])
 sw_ph = st.thesis_sweep(24.0, st.PHASE_GRID_MN)
 eC = st.mode_matches(24.0, st.PHASE_GRID_MN)["C"]
@@ -490,7 +498,7 @@ st.phase_table()
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% mystnb={"figure": {"caption": "Fig 7.17 (ours). Line pressure against frequency of our modes C and F (Ks = 24 MN/m; thick: unstable), converted with the exact Chapter 6 relation (solid) and with eq 6.49 (dashed, thin); dashed vertical line: the experimental low-pressure squeal frequency (cf. thesis Fig 7.17).", "name": "fig-ch7-pressure"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 7.17 (ours). Line pressure against frequency of our modes C and F ($K_s$ = 24 MN/m; thick: unstable), converted with the exact Chapter 6 relation (solid) and with eq 6.49 (dashed, thin); dashed vertical line: the experimental low-pressure squeal frequency (cf. thesis Fig 7.17).", "name": "fig-ch7-pressure"}} tags=["hide-input"]
 lab24 = named(24.0)
 inv = {v: k for k, v in lab24.items()}
 curves = {}
@@ -498,7 +506,8 @@ for m in ("C", "F"):
     if m in inv:
         b = int(fine_ep[24.0].set_index("episode").loc[inv[m], "branch"])
         curves[f"mode {m} (GW)"] = ca.pressure_frequency(fine[24.0], b, "gw")
-fig = ps.plot_pressure_frequency(curves, experiment={"low-pressure squeal 7850 Hz": 7850.0})
+fig = ps.plot_pressure_frequency(curves, experiment={"low-pressure squeal 7850 Hz": 7850.0},
+                                 letters={f"mode {m} (GW)": m for m in ("C", "F")})
 for m in ("C", "F"):
     if m in inv:
         b = int(fine_ep[24.0].set_index("episode").loc[inv[m], "branch"])
@@ -577,11 +586,11 @@ thesis_parameters_note()
 for m in ("C", "F"):
     if m in SHAPES:
         mdl, s, v, kc = SHAPES[m]
-        anim = ps.animate_mode(mdl, s, v, frames=20, title=f"mode {m}, Kc = {kc:g} MN/m, "
+        anim = ps.animate_mode(mdl, s, v, frames=20, title=f"mode {m}, $K_c$ = {kc:g} MN/m, "
                                f"{s.imag / TWO_PI:.0f} Hz")
         display(HTML('<figure class="sq-animation">' + ps.animation_html(anim) + "<figcaption>"
                      f"Animation 7.{'E' if m == 'C' else 'F'} (ours): one cycle of our complex mode {m} at "
-                     f"Kc = {kc:g} MN/m ({s.imag / TWO_PI:.0f} Hz, growth removed; thesis parameters). Left: "
+                     f"<i>K</i><sub>c</sub> = {kc:g} MN/m ({s.imag / TWO_PI:.0f} Hz, growth removed; thesis parameters). Left: "
                      "disc transverse displacement on the disc's own colour scale; right: the disc's outer "
                      "edge (left axis) and the pads' outer friction-face rows (right axis, the pads' own "
                      "scale) against angle; grey: caliper arc.</figcaption></figure>"))

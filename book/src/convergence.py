@@ -67,7 +67,7 @@ import pandas as pd
 from IPython.display import HTML, Markdown, display
 
 from squeal.chapters.beyond import convergence as cv
-from squeal.chapters.style import use_book_style
+from squeal.chapters.style import letter_style, use_book_style
 
 use_book_style()
 T0 = time.perf_counter()
@@ -118,20 +118,25 @@ fam["rate (f)"] = table["rate_f"].round(2)
 fam["verdict"] = table["verdict"]
 html(fam)
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig B.1 (ours, no thesis counterpart). Frequency (left) and largest growth rate (right) of each unstable family against the refinement level; open markers: the family has no unstable episode at that level.", "name": "fig-convergence-families"}}
-fig, (a1, a2) = plt.subplots(1, 2, figsize=(9.5, 3.8), constrained_layout=True)
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig B.3 (ours, no thesis counterpart). Frequency (left) and largest growth rate (right) of each unstable family against the refinement level; a missing point: the family has no unstable episode at that level. Colours and markers: the book's one style per thesis letter.", "name": "fig-convergence-families"}}
+fig, (a1, a2) = plt.subplots(1, 2, figsize=(8.4, 3.6), constrained_layout=True)
 x = np.arange(len(levels))
 for i, r in table.iterrows():
     f = np.array([r[f"f_L{k}_hz"] for k in x], float) / 1e3
     re = np.array([r[f"re_L{k}"] for k in x], float)
-    line, = a1.plot(x, f, "o-", label=f"{r['family']} ({r['verdict']})")
-    a2.plot(x, re, "o-", color=line.get_color())
+    colour, marker = letter_style(r["family"], i)   # the book's colour and marker of each thesis letter
+    a1.plot(x, f, "-", marker=marker, color=colour, label=f"{r['family']} ({r['verdict']})")
+    a2.plot(x, re, "-", marker=marker, color=colour)
+    last = np.flatnonzero(np.isfinite(re))
+    if last.size:                                     # the letter on the growth-rate panel too
+        a2.annotate(r["family"], (x[last[-1]], re[last[-1]]), xytext=(4, 0), textcoords="offset points",
+                    color=colour, fontsize=9, fontweight="bold", va="center")
 a1.set_ylabel("frequency at max σ (kHz)")
 a2.set_ylabel("max σ/2π (1/s)")
 for a in (a1, a2):
     a.set_xticks(x, [f"disc ×{q}\npads ×{p}" for q, p in levels])
     a.set_xlabel("refinement level")
-a1.legend(fontsize=8, ncol=2, loc="upper left", bbox_to_anchor=(0.0, -0.3))
+a1.legend(fontsize=9, ncol=2, loc="upper left", bbox_to_anchor=(0.0, -0.3))
 plt.show()
 
 # %% [markdown]

@@ -227,8 +227,8 @@ print(f"solver vs closed form over {len(mus)} values of mu: max |difference| = {
 print(f"first mu of the sweep with sigma > 0: {unstable['mu'].min():.3f} "
       f"(closed form {model2.mu_crit:.4f})")
 
-# %% mystnb={"figure": {"caption": "Mode coupling in the two-degree-of-freedom friction model. Left: the two frequencies approach as the friction coefficient grows and merge at the critical value (dashed line); right: up to it both real parts are zero, beyond it they split into a growing (sigma > 0, unstable) and a decaying mode of equal frequency. Lines: the complex eigen-solver; dots: the closed form (every tenth point).", "name": "fig-method-coupling"}} tags=["hide-input"]
-fig, ax = plt.subplots(1, 2, figsize=(10, 3.8), sharex=True)
+# %% mystnb={"figure": {"caption": "Fig M.1 (ours). Mode coupling in the two-degree-of-freedom friction model. Left: the two frequencies approach as the friction coefficient grows and merge at the critical value (dashed line); right: up to it both real parts are zero, beyond it they split into a growing (σ > 0, unstable) and a decaying mode of equal frequency. Lines: the complex eigen-solver; dots: the closed form (every tenth point).", "name": "fig-method-coupling"}} tags=["hide-input"]
+fig, ax = plt.subplots(1, 2, figsize=(8.4, 3.4), sharex=True)
 for b, colour in ((0, "#0072B2"), (1, "#D55E00")):
     d = locus[locus["branch"] == b]
     ax[0].plot(d["mu"], d["omega"], color=colour, label=f"mode {b + 1}")
@@ -237,10 +237,10 @@ for b, colour in ((0, "#0072B2"), (1, "#D55E00")):
     ax[1].plot(d["mu"][::10], d["sigma_closed"][::10], "o", color=colour, ms=3)
 for a in ax:
     a.axvline(model2.mu_crit, color="0.4", ls="--", lw=1)
-    a.set_xlabel("friction coefficient mu")
+    a.set_xlabel(r"friction coefficient $\mu$")
     a.grid(alpha=0.3)
-ax[0].set_ylabel("omega (rad/s)")
-ax[1].set_ylabel("sigma (1/s)")
+ax[0].set_ylabel(r"frequency $\omega$ (rad/s)")
+ax[1].set_ylabel(r"real part $\sigma$ (1/s)")
 ax[0].legend(loc="lower right")
 ax[1].annotate("onset", (model2.mu_crit, 0.0), xytext=(model2.mu_crit + 0.04, 0.08),
                arrowprops=dict(arrowstyle="->", color="0.3"))

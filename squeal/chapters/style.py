@@ -14,7 +14,8 @@ from importlib.resources import files
 import matplotlib.pyplot as plt
 
 __all__ = ["STYLE", "use_book_style", "book_style", "UNSTABLE", "STABLE", "OKABE_ITO", "LETTER_STYLE",
-           "UNLETTERED", "UNLETTERED_MARKERS", "UNLABELLED_CYCLE", "letter_style"]
+           "UNLETTERED", "UNLETTERED_MARKERS", "UNLABELLED_CYCLE", "COMPONENT_COLOURS",
+           "letter_style"]
 
 #: The style file (a package resource; read only when a style is applied).
 STYLE = files("squeal.chapters") / "book.mplstyle"
@@ -23,14 +24,17 @@ OKABE_ITO = ("#0072B2", "#E69F00", "#009E73", "#D55E00", "#CC79A7", "#56B4E9", "
 #: Colours of unstable (vermillion) and stable (blue) eigenvalues / branches.
 UNSTABLE, STABLE = "#D55E00", "#0072B2"
 #: One colour and one marker per thesis mode letter, on every figure of the book: A-G (Table 7.1,
-#: §7.3; §8.3 reuses A-C) in the Okabe-Ito colours, M-P (the slotted-disc modes of §8.8) in
-#: four of Paul Tol's colour-blind-safe "muted" colours, so that no two letters share a colour.
+#: §7.3; §8.3 reuses A-C) in the Okabe-Ito colours, M-P (the slotted-disc modes of §8.8, never on
+#: a figure with A-G) in four of Paul Tol's colour-blind-safe "muted" colours; no two letters share one.
 LETTER_STYLE = {"A": ("#0072B2", "o"), "B": ("#E69F00", "s"), "C": ("#009E73", "^"),
                 "D": ("#D55E00", "v"), "E": ("#CC79A7", "D"), "F": ("#000000", "P"),
                 "G": ("#56B4E9", "X"),
                 "M": ("#117733", "o"), "N": ("#CC6677", "s"), "O": ("#88CCEE", "^"), "P": ("#AA4499", "D")}
 #: Colours of episodes without a thesis letter (greys), in order; never a letter's colour.
 UNLETTERED = ("#737373", "#999999", "#4d4d4d", "#b3b3b3")
+#: One colour per brake component on the mode-shape, animation and participation figures:
+#: disc dark grey, inboard pad sky blue, outboard pad orange (distinct also in grey-scale).
+COMPONENT_COLOURS = {"disc": "#4d4d4d", "inboard": "#56B4E9", "outboard": "#E69F00"}
 #: Colours of unlettered episodes on figures with many of them (the Ch 8 loci), where greys would
 #: not tell them apart: none is a letter's colour, and none reads as black, blue, green or
 #: vermillion (A, C, D, F).  Sand, wine, olive, indigo, brown, grey, teal.

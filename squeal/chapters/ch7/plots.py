@@ -2,8 +2,10 @@
 
 All functions take results of :mod:`squeal.thesis.coupled_analysis` and return the
 matplotlib figure (or animation); they never save files.  Axes use the
-thesis's presentation: frequency in Hz, real part as ``sigma/2pi`` (1/s, the
-ANSYS form) unless stated, K_c in MN/m.
+thesis's presentation: frequency in Hz, real part as σ/2π (1/s, the
+ANSYS form) unless stated, K_c in MN/m.  Thesis letters take their colour and marker from
+:data:`squeal.chapters.style.LETTER_STYLE`, components from
+:data:`~squeal.chapters.style.COMPONENT_COLOURS`; labels use mathtext (σ/2π, K_c).
 """
 
 from __future__ import annotations
@@ -15,7 +17,16 @@ import matplotlib.tri as mtri
 import numpy as np
 from matplotlib import animation
 
-from squeal.chapters.style import OKABE_ITO, STABLE, UNSTABLE, book_style, letter_style, use_book_style  # noqa: F401
+from squeal.chapters.style import (  # noqa: F401 (pages call use_book_style and letter_style)
+    COMPONENT_COLOURS,
+    LETTER_STYLE,
+    OKABE_ITO,
+    STABLE,
+    UNSTABLE,
+    book_style,
+    letter_style,
+    use_book_style,
+)
 from squeal.io import deck
 from squeal.thesis import coupled_analysis as ca
 
@@ -203,9 +214,10 @@ def plot_mode_shape(model, v, title="", ax=None):
     for rad, ls in ((0.120, "-"), (0.0985, "--")):
         ring = dp[np.isclose(r[dp], rad)]
         o = ring[np.argsort(deg[ring])]
-        ax.plot(np.r_[deg[o], 360.0], np.r_[w[o], w[o[0]]] / amp, color=_STABLE, ls=ls, lw=1.2,
+        ax.plot(np.r_[deg[o], 360.0], np.r_[w[o], w[o[0]]] / amp, color=COMPONENT_COLOURS["disc"], ls=ls, lw=1.2,
                 label=f"disc, r = {rad * 1e3:g} mm")
-    for side, col in (("inboard", "#2980b9"), ("outboard", "#e67e22")):
+    for side in ("inboard", "outboard"):
+        col = COMPONENT_COLOURS[side]
         p = model.mesh.index_of(deck.friction_face_nodes(side))
         for rad, mk in ((0.1165, "o"), (0.0985, "s")):
             row = p[np.isclose(r[p], rad, atol=1e-4)]
@@ -256,22 +268,23 @@ def animate_mode(model, s, v, frames=24, title="", dpi=80):
     a0.set_aspect("equal")
     a0.set_axis_off()
     sm = plt.cm.ScalarMappable(norm=plt.Normalize(-1.0, 1.0), cmap="RdBu_r")
-    fig.colorbar(sm, ax=a0, shrink=0.8, label="disc w / max |w| (disc)")
+    fig.colorbar(sm, ax=a0, shrink=0.8, label="disc: w / max |w|")
     a1b = a1.twinx()
-    line, = a1.plot(ang, np.real(F[o]) / lim, color=_STABLE, lw=1.4, label="disc, r = 120 mm (left)")
-    pl = {sd: a1b.plot(np.degrees(th[p]) % 360, np.real(F[p]) / lim_pad, "o", ms=3.5, color=c,
+    line, = a1.plot(ang, np.real(F[o]) / lim, color=COMPONENT_COLOURS["disc"], lw=1.4,
+                    label="disc, r = 120 mm (left)")
+    pl = {sd: a1b.plot(np.degrees(th[p]) % 360, np.real(F[p]) / lim_pad, mk, ms=4, color=COMPONENT_COLOURS[sd],
                        label=f"{sd} pad (right)")[0]
-          for (sd, p), c in zip(pads.items(), (OKABE_ITO[1], OKABE_ITO[3]))}
+          for (sd, p), mk in zip(pads.items(), ("o", "s"))}
     a1.set_ylim(-1.05, 1.05)
     a1b.set_ylim(-1.05, 1.05)
     a1.set_xlim(0, 360)
     a1.set_xlabel("angle (deg)")
-    a1.set_ylabel("disc w / max |w| (disc)")
-    a1b.set_ylabel("pad w / max |w| (pads)")
+    a1.set_ylabel("disc edge (disc scale)")
+    a1b.set_ylabel("pads (pad scale)")
     hs = [line, *pl.values()]
     a1.legend(hs, [h.get_label() for h in hs], fontsize=9, loc="lower right")
     a1.axvspan(30 - ca.CALIPER_ARC_DEG / 2, 30 + ca.CALIPER_ARC_DEG / 2, color="0.9", zorder=0)
-    fig.suptitle(title or f"{s.imag / _TWO_PI:.0f} Hz, sigma/2pi = {s.real / _TWO_PI:.1f} 1/s")
+    fig.suptitle(title or f"{s.imag / _TWO_PI:.0f} Hz, $\\sigma/2\\pi$ = {s.real / _TWO_PI:.1f} 1/s")
     holder = {}
 
     def draw(k):
@@ -340,17 +353,22 @@ def plot_phase(ph, thesis=None, ax=None, title=""):
 
 
 @book_style()
-def plot_pressure_frequency(curves, experiment=None, ax=None, title=""):
+def plot_pressure_frequency(curves, experiment=None, ax=None, title="", letters=None):
     """Line pressure against frequency of unstable modes (Fig 7.17).
 
     ``curves``: ``{name: DataFrame with columns p_bar, f_hz, unstable}``;
-    ``experiment``: ``{label: f_hz}`` horizontal reference lines.
+    ``experiment``: ``{label: f_hz}`` vertical reference lines; ``letters``: ``{name: thesis
+    letter}``, whose colour and marker a curve takes (others: the unlettered greys).
     """
     fig, ax = (ax.figure, ax) if ax is not None else plt.subplots(figsize=(6.0, 3.8))
-    for i, (name, df) in enumerate(curves.items()):
+    n_plain = 0
+    for name, df in curves.items():
+        letter = (letters or {}).get(name)
+        c, mk = letter_style(letter, n_plain)
+        n_plain += letter is None
         u = df[df["unstable"]]
-        ax.plot(df["f_hz"], df["p_bar"], color=f"C{i}", lw=0.8, alpha=0.5)
-        ax.plot(u["f_hz"], u["p_bar"], "o-", color=f"C{i}", ms=3, lw=2, label=f"{name} (unstable)")
+        ax.plot(df["f_hz"], df["p_bar"], color=c, lw=0.8, alpha=0.5)
+        ax.plot(u["f_hz"], u["p_bar"], "-", marker=mk, color=c, ms=4, lw=2, label=f"{name} (unstable)")
     for j, (lab, f) in enumerate((experiment or {}).items()):
         ax.axvline(f, color="k", ls="--", lw=1)
         ax.text(f, ax.get_ylim()[1] * 0.95, " " + lab, fontsize=9, va="top")
@@ -369,9 +387,11 @@ def plot_participation(shares, ax=None, title=""):
     """
     fig, ax = (ax.figure, ax) if ax is not None else plt.subplots(figsize=(5.5, 3.2))
     bottom = np.zeros(len(shares))
-    for c, col in zip(("disc", "inboard", "outboard"), ("0.55", OKABE_ITO[0], OKABE_ITO[1])):
-        ax.bar(shares.index.astype(str), shares[c], bottom=bottom, color=col, label=c)
+    for c in ("disc", "inboard", "outboard"):
+        ax.bar(shares.index.astype(str), shares[c], bottom=bottom, color=COMPONENT_COLOURS[c], label=c)
         bottom += shares[c].to_numpy()
+    for t in ax.get_xticklabels():                 # each thesis letter in its colour
+        t.set_color(letter_style(t.get_text())[0] if t.get_text().split("/")[0] in LETTER_STYLE else "black")
     ax.set_ylabel("kinetic-energy share")
     ax.set_ylim(0, 1)
     ax.legend(fontsize=9, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # beside the axes, clear of the title
