@@ -191,7 +191,7 @@ damp["window_khz"] = damp.apply(lambda r: f"{r.f_lo_hz / 1e3:.2f}-{r.f_hi_hz / 1
 print(damp.pivot_table(index=["window_khz", "case"], columns="zeta", values="mu_crit", sort=False)
       .round(2).to_string())
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig B.2 (ours, no thesis counterpart). Critical friction coefficient against damping: 2-DOF model (closed form, left) and the main unstable modes of the thesis model at $K_c$ = 300 MN/m (NaN: stable up to μ = 0.8).", "name": "fig-beyond-damping"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig B.2 (ours, no thesis counterpart). Critical friction coefficient against damping: 2-DOF model (closed form, left) and the main unstable modes of the thesis model at $K_c$ = 300 MN/m (open triangles: stable up to μ = 0.8). Two panels per row, so that the text is shown at its 9–10 pt..", "name": "fig-beyond-damping"}}
 ds.plot_damping(damp, par2);
 
 # %% [markdown]

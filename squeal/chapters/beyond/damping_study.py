@@ -36,6 +36,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
+from squeal.chapters.style import OKABE_ITO, book_style
 from squeal.physics.lumped import HoffmannModel
 from squeal.solve.cea import complex_modes
 from squeal.solve.damping import component_damping, critical_mu, shift_invert_margin
@@ -159,34 +160,55 @@ def damping_study(kc=KC_STUDY, zetas=ZETAS, cases=CASES, modes=None, n_scan=17,
     return pd.DataFrame(rows)
 
 
-def plot_damping(table: pd.DataFrame, paradox: pd.DataFrame | None = None):
-    """Critical mu against damping ratio per mode and case (and the 2-DOF curves)."""
+@book_style()
+def plot_damping(table: pd.DataFrame, paradox: pd.DataFrame | None = None, ncol: int = 2):
+    """Critical mu against damping ratio per mode and case (and the 2-DOF curves).
+
+    ``ncol`` panels per row (at most 8.4 in wide, the book's column at 100 dpi, so that
+    the 9-10 pt text of the book style is shown at that size); the thesis-model panels
+    share one legend below them, off the data.  A mode stable up to the top of the scan
+    (``mu_crit`` NaN) is marked by an open triangle at mu = 0.8.
+    """
+    if not 1 <= int(ncol) <= 3:
+        raise ValueError(f"plot_damping: ncol must be 1, 2 or 3; got {ncol!r}")
     modes = list(dict.fromkeys(table["mode"]))
     n = len(modes) + (paradox is not None)
-    fig, axs = plt.subplots(1, n, figsize=(3.6 * n, 3.2), squeeze=False)
-    axs = axs[0]
+    ncol = min(int(ncol), n)
+    nrow = -(-n // ncol)
+    fig, axs = plt.subplots(nrow, ncol, figsize=(8.4 if ncol > 1 else 4.6, 2.9 * nrow), squeeze=False)
+    axs = axs.ravel()
+    for ax in axs[n:]:
+        ax.set_visible(False)
     k = 0
     if paradox is not None:
         ax = axs[0]
         for case, g in paradox.groupby("case"):
-            ax.semilogx(g["c"], g["mu_crit"], "o-", label=case)
+            ax.semilogx(g["c"], g["mu_crit"], "o-", ms=4, label=case)
         ax.axhline(paradox.attrs["mu_crit_undamped"], color="k", ls="--", lw=0.8, label="undamped")
         ax.set_xlabel("damper c (N s/m)")
-        ax.set_ylabel("critical mu")
-        ax.set_title("2-DOF model", fontsize=9)
-        ax.legend(fontsize=7)
+        ax.set_ylabel(r"critical $\mu$")
+        ax.set_title("2-DOF model", fontsize=10)
+        ax.legend(fontsize=9, loc="upper left", framealpha=0.9)   # the curves run below 0.3 on the left
         k = 1
+    cases = list(dict.fromkeys(table["case"]))
+    colours = {c: OKABE_ITO[i % len(OKABE_ITO)] for i, c in enumerate(cases)}
     for i, mode in enumerate(modes):
         ax = axs[k + i]
         t = table[table["mode"] == mode]
         for case, g in t.groupby("case", sort=False):
-            ax.plot(100 * g["zeta"], g["mu_crit"], "o-", label=case)
+            ax.plot(100 * g["zeta"], g["mu_crit"], "o-", ms=4, color=colours[case], label=case)
+            stable = g[g["mu_crit"].isna()]
+            ax.plot(100 * stable["zeta"], np.full(len(stable), 0.8), "^", mfc="none", ms=7, color=colours[case])
         ax.set_xlabel("damping ratio (%)")
-        ax.set_ylabel("critical mu")
-        ax.set_title(f"{t['f_lo_hz'].iloc[0] / 1e3:.2f}-{t['f_hi_hz'].iloc[0] / 1e3:.2f} kHz",
-                     fontsize=9)
-        ax.legend(fontsize=7)
-    fig.tight_layout()
+        ax.set_ylabel(r"critical $\mu$")
+        ax.set_ylim(0.0, 0.85)
+        ax.set_title(f"{t['f_lo_hz'].iloc[0] / 1e3:.2f}–{t['f_hi_hz'].iloc[0] / 1e3:.2f} kHz", fontsize=10)
+    if modes:
+        h, lab = axs[k].get_legend_handles_labels()
+        h.append(plt.Line2D([], [], ls="none", marker="^", mfc="none", color="0.3", ms=7))
+        lab.append(r"stable up to $\mu$ = 0.8")
+        fig.legend(h, lab, loc="outside lower center", ncol=len(lab), fontsize=9, frameon=False,
+                   title="thesis model, damped:", title_fontsize=9)
     return fig
 
 

@@ -32,6 +32,7 @@ import pandas as pd
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
+from squeal.chapters.style import book_style, letter_style
 from squeal.fe.elements.brick import hex8_matrices
 from squeal.fe.elements.interface import assemble_interface
 from squeal.io import deck
@@ -391,11 +392,15 @@ def sensitivity_study(fd_check=True, fd_pairs=3, ks_mn: float = 24.0) -> dict:
     return {"params": pd.DataFrame(rows), "nodes": nodes, "bias": bias}
 
 
+@book_style()
 def plot_node_maps(nodes: dict, axs=None):
-    """Maps of d sigma/dk_i over both pad friction faces (theta, r), one row per family."""
+    """Maps of ∂σ/∂k_i over both pad friction faces (θ, r), one row per family (titled in its letter colour).
+
+    8.4 in wide (the book's column at 100 dpi), 9 pt text or larger.
+    """
     fams = list(nodes)
     if axs is None:
-        _, axs = plt.subplots(len(fams), 2, figsize=(9, 2.6 * len(fams)), squeeze=False)
+        _, axs = plt.subplots(len(fams), 2, figsize=(8.4, 2.5 * len(fams)), squeeze=False)
     for r, fam in enumerate(fams):
         t = nodes[fam]
         v = 1e6 * t["dsigma_dk"].to_numpy()
@@ -410,11 +415,10 @@ def plot_node_maps(nodes: dict, axs=None):
             miss = sel & ~np.isfinite(v)
             ax.scatter(t["theta_deg"][miss], t["r_mm"][miss], marker="x", c="grey")
             ax.axvline(30.0, color="grey", lw=0.6, ls="--")
-            ax.set_title(f"{fam}: {side} pad", fontsize=9)
-            ax.set_xlabel("theta (deg)  <- leading | trailing ->", fontsize=8)
-            ax.set_ylabel("r (mm)", fontsize=8)
-            plt.colorbar(sc, ax=ax, label="dsigma/dk_i (1/s per MN/m)")
-    plt.tight_layout()
+            ax.set_title(f"{fam}: {side} pad", fontsize=10, color=letter_style(fam)[0], fontweight="bold")
+            ax.set_xlabel(r"$\theta$ (deg)   $\leftarrow$ leading | trailing $\rightarrow$", fontsize=9)
+            ax.set_ylabel("r (mm)", fontsize=9)
+            plt.colorbar(sc, ax=ax, label=r"$\partial\sigma/\partial k_i$ (1/s per MN/m)")
     return axs
 
 
