@@ -120,12 +120,14 @@ print(f"baseline solve: {r.result.method}, {r.result.iterations} iterations, {r.
 # default the thesis's baseline: inboard pad, μ = 0.4, 10 bar, both abutments). Exploration,
 # not comparison: the sections after this one use the thesis's load cases.
 
-# %% mystnb={"figure": {"caption": "Fig 5.C (ours, at the page's parameters). Nodal contact forces over the friction face for the parameters cell's pad, μ, line pressure and abutment case.", "name": "fig-ch5-page-parameters"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 5.C (ours, at the page's parameters). Nodal contact forces over the friction face (tile colour; crosses: out of contact) for the parameters cell's pad, μ, line pressure and abutment case.", "name": "fig-ch5-page-parameters"}} tags=["hide-input"]
 r_page = ct5.solve(side, mu, pressure_bar, abutment)
 sm = ct5.summary(r_page)
 print(f"{side} pad, mu = {mu:g}, {pressure_bar:g} bar, abutment {abutment}: {sm['n_contact']} nodes in contact, "
       f"largest force {sm['max_n']:.1f} N, total {sm['sum_n']:.1f} N")
-pc.force_bars(r_page, title=f"{side}, $\\mu$ = {mu:g}, {pressure_bar:g} bar, {abutment}")
+fig, ax = plt.subplots(figsize=(5.2, 3.4))
+pc.force_tiles(r_page, title=f"{side}, $\\mu$ = {mu:g}, {pressure_bar:g} bar, {abutment}", ax=ax)
+fig.colorbar(ax.collections[0], ax=ax, label="nodal force (N)")
 plt.show()
 
 # %% [markdown]
@@ -143,16 +145,15 @@ plt.show()
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% mystnb={"figure": {"caption": "Figs 5.5–5.6 (ours). Nodal contact forces at 10 bar over the friction face (thesis Figs 5.5 and 5.6). Left and middle: ours without and with friction; right: the thesis's forces from the Appendix II deck (μ = 0.4; its μ = 0 figures are lost). Crosses: nodes out of contact. Top row: inboard pad, piston load; bottom row: outboard pad, paw load. The disc moves towards larger θ.", "name": "fig-ch5-bars"}} tags=["hide-input"]
-fig = plt.figure(figsize=(8.4, 6.2))
-k = 1
-for side, load in (("inboard", "piston"), ("outboard", "paw")):
-    panels = [(ct5.solve(side, 0.0), f"ours, mu = 0"), (ct5.solve(side, 0.4), f"ours, mu = 0.4"),
-              (ct5.thesis_forces(side), "thesis (App. II), mu = 0.4")]
-    for f, title in panels:
-        ax = fig.add_subplot(2, 3, k, projection="3d")
-        pc.force_bars(f, zmax=125, title=f"{load}: {title}", ax=ax)
-        k += 1
+# %% mystnb={"figure": {"caption": "Figs 5.5–5.6 (ours). Nodal contact forces at 10 bar over the friction face (thesis Figs 5.5 and 5.6, drawn there as 3-D bars; here one tile per node, coloured by its force on one scale). Left and middle: ours without and with friction; right: the thesis's forces from the Appendix II deck (μ = 0.4; its μ = 0 figures are lost). Crosses: nodes out of contact. Top row: inboard pad, piston load; bottom row: outboard pad, paw load. The disc moves towards larger θ.", "name": "fig-ch5-bars"}} tags=["hide-input"]
+fig, axs = plt.subplots(2, 3, figsize=(8.4, 5.6), sharex=True, sharey=True)
+for row, (side, load) in zip(axs, (("inboard", "piston"), ("outboard", "paw"))):
+    panels = [(ct5.solve(side, 0.0), r"ours, $\mu$ = 0"), (ct5.solve(side, 0.4), r"ours, $\mu$ = 0.4"),
+              (ct5.thesis_forces(side), r"thesis (App. II), $\mu$ = 0.4")]
+    for ax, (f, title) in zip(row, panels):
+        pc.force_tiles(f, vmax=125, title=f"{load}: {title}", ax=ax)
+        ax.label_outer()
+fig.colorbar(axs[0, 0].collections[0], ax=axs, shrink=0.8, label="nodal force (N)")
 plt.show()
 
 # %% mystnb={"figure": {"caption": "Fig 5.A (ours). The same forces as a map of the face (N, size and colour), ours at μ = 0.4 beside the thesis's. Under the piston, ours loads the inner and outer edge rows (r = 80.5 and 116.5 mm) much more than the thesis, and the 98.5 and 107.5 mm rows less; under the paw, ours peaks at the trailing finger where the thesis peaks at the leading one.", "name": "fig-ch5-maps"}} tags=["hide-input"]
@@ -322,11 +323,12 @@ ct5.pressure_table()
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% mystnb={"figure": {"caption": "Fig 5.9 (ours). Nodal forces for the three abutment arrangements, piston load, μ = 0.4, 10 bar (thesis Fig 5.9).", "name": "fig-ch5-abutments"}} tags=["hide-input"]
-fig = plt.figure(figsize=(8.4, 3.5))
-for i, ab in enumerate(("leading", "trailing", "both")):
-    ax = fig.add_subplot(1, 3, i + 1, projection="3d")
-    pc.force_bars(ct5.solve("inboard", 0.4, 10.0, ab), zmax=125, title=f"{ab} abutment", ax=ax)
+# %% mystnb={"figure": {"caption": "Fig 5.9 (ours). Nodal forces (tile colour, one scale; crosses: out of contact) for the three abutment arrangements, piston load, μ = 0.4, 10 bar (thesis Fig 5.9).", "name": "fig-ch5-abutments"}} tags=["hide-input"]
+fig, axs = plt.subplots(1, 3, figsize=(8.4, 3.2), sharey=True)
+for ax, ab in zip(axs, ("leading", "trailing", "both")):
+    pc.force_tiles(ct5.solve("inboard", 0.4, 10.0, ab), vmax=125, title=f"{ab} abutment", ax=ax)
+    ax.label_outer()
+fig.colorbar(axs[0].collections[0], ax=axs, shrink=0.9, label="nodal force (N)")
 plt.show()
 
 # %% tags=["nbval-check-output"]
@@ -353,11 +355,12 @@ ct5.abutment_table()
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% mystnb={"figure": {"caption": "Fig 5.10 (ours). Nodal forces for the four friction-material moduli, piston load, μ = 0.4, 10 bar, both abutments (thesis Fig 5.10).", "name": "fig-ch5-modulus-bars"}} tags=["hide-input"]
-fig = plt.figure(figsize=(8.4, 3.2))
-for i, E in enumerate(ct5.MODULI_PA):
-    ax = fig.add_subplot(1, 4, i + 1, projection="3d")
-    pc.force_bars(ct5.solve("inboard", 0.4, 10.0, "both", E), zmax=125, title=f"E = {E / 1e6:.0f} MPa", ax=ax)
+# %% mystnb={"figure": {"caption": "Fig 5.10 (ours). Nodal forces (tile colour, one scale; crosses: out of contact) for the four friction-material moduli, piston load, μ = 0.4, 10 bar, both abutments (thesis Fig 5.10).", "name": "fig-ch5-modulus-bars"}} tags=["hide-input"]
+fig, axs = plt.subplots(2, 2, figsize=(8.4, 5.6), sharex=True, sharey=True)
+for ax, E in zip(axs.flat, ct5.MODULI_PA):
+    pc.force_tiles(ct5.solve("inboard", 0.4, 10.0, "both", E), vmax=125, title=f"E = {E / 1e6:.0f} MPa", ax=ax)
+    ax.label_outer()
+fig.colorbar(axs[0, 0].collections[0], ax=axs, shrink=0.8, label="nodal force (N)")
 plt.show()
 
 # %% mystnb={"figure": {"caption": "Fig 5.11 (ours). Standard deviation of the nodal forces (population, 53 nodes) and nodes in contact against the friction-material modulus (thesis Fig 5.11; the thesis's two printed counts as open squares). The thesis's std at 8000 MPa (Table 5.1, both abutments) is the open circle.", "name": "fig-ch5-fig511"}} tags=["hide-input"]

@@ -21,6 +21,7 @@ from squeal.thesis.pad_contact import ThesisPadContact
 __all__ = [
     "model_plan",
     "force_bars",
+    "force_tiles",
     "force_map",
     "scatter_vs_thesis",
     "displaced_shape",
@@ -101,6 +102,49 @@ def force_bars(forces, *, zmax: float | None = None, title: str | None = None, c
         axis.pane.set_edgecolor("0.8")
     if title:
         ax.set_title(title, fontsize=9)
+    return ax
+
+
+@book_style()
+def force_tiles(forces, *, vmax: float | None = None, cmap: str = "viridis", title: str | None = None,
+                size: float = 95.0, ax=None):
+    """2-D heat map of nodal forces over the friction face (θ, r): one square tile per node.
+
+    The flat counterpart of the thesis's 3-D bar charts (Figs 5.5, 5.6, 5.9, 5.10): each
+    friction-face node is a tile coloured by its force on a scale from 0 to ``vmax`` (N;
+    share it between panels), nodes out of contact are crosses.  The disc moves towards
+    larger θ (the leading edge is at small θ).
+
+    Parameters
+    ----------
+    forces : ThesisPadContact or pandas.Series
+        Nodal normal forces (N, by ANSYS face node).
+    vmax : float, optional
+        Top of the colour scale (N); default the largest force.
+    size : float
+        Tile size (marker area, points²), > 0.
+    ax : matplotlib.axes.Axes, optional
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes; the colour bar's mappable is ``ax.collections[0]``.
+    """
+    if not size > 0:
+        raise ValueError(f"force_tiles: size must be > 0 (points²); got {size!r}")
+    ax = _axes(ax)
+    f = _series(forces)
+    c = face_coordinates(_side(f)).loc[f.index]
+    th, r, F = c["theta_deg"].to_numpy(), 1e3 * c["r_m"].to_numpy(), f.to_numpy(float)
+    vmax = vmax or float(F.max())
+    on = F > 0
+    ax.scatter(th[on], r[on], c=F[on], marker="s", s=size, cmap=cmap, vmin=0, vmax=vmax, edgecolors="0.3",
+               linewidths=0.3)
+    ax.scatter(th[~on], r[~on], marker="x", color="0.35", s=22)
+    ax.axvline(30, color="0.7", lw=0.6, ls=":")
+    ax.set(xlabel=r"$\theta$ (deg)", ylabel="r (mm)", xlim=(-2, 62), ylim=(76, 121))
+    if title:
+        ax.set_title(title, fontsize=10)
     return ax
 
 
