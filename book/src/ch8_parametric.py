@@ -204,7 +204,8 @@ fig = pp.plot_loci([res["mu_kc300"], res["mu_kc250"]], titles=[r"$K_c$ = 300 MN/
 plt.show()
 
 # %% mystnb={"figure": {"caption": "Fig 8.A (ours). Real part σ/2π of the significant unstable branches against μ at $K_c$ = 300 MN/m, with our exact onsets (solid lines) and the thesis's critical μ of its modes A (0.4–0.5, drawn at 0.45), B (0.5) and C (0.35) (dashed).", "name": "fig-ch8-mu-onsets"}} tags=["hide-input"]
-fig = pp.plot_onsets(res["mu_kc300"], thesis={"A": 0.45, "B": 0.5, "C": 0.35})
+fig = pp.plot_onsets(res["mu_kc300"], thesis={"A": 0.45, "B": 0.5, "C": 0.35},
+                     names=pt.episode_names(res, "mu_kc300"))
 plt.show()
 
 # %% tags=["nbval-check-output"]

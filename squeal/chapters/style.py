@@ -37,8 +37,8 @@ UNLETTERED = ("#737373", "#999999", "#4d4d4d", "#b3b3b3")
 COMPONENT_COLOURS = {"disc": "#4d4d4d", "inboard": "#56B4E9", "outboard": "#E69F00"}
 #: Colours of unlettered episodes on figures with many of them (the Ch 8 loci), where greys would
 #: not tell them apart: none is a letter's colour, and none reads as black, blue, green or
-#: vermillion (A, C, D, F).  Sand, wine, olive, indigo, brown, grey, teal.
-UNLABELLED_CYCLE = ("#DDCC77", "#882255", "#999933", "#332288", "#8C564B", "#AAAAAA", "#44AA99")
+#: vermillion or orange (A, B, C, D, F).  Wine, indigo, olive, brown, teal, grey, sand.
+UNLABELLED_CYCLE = ("#882255", "#332288", "#999933", "#8C564B", "#44AA99", "#AAAAAA", "#DDCC77")
 #: Markers of episodes without a thesis letter, in order (with the greys: told apart by shape).
 UNLETTERED_MARKERS = (".", "x", "+", "1", "2", "3")
 

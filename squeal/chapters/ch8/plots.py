@@ -2,7 +2,7 @@
 
 Functions take :class:`squeal.chapters.ch8.studies.CaseResult` objects (or tables made
 from them) and return matplotlib figures; they never save files.  Real parts
-are plotted as ``sigma/2pi`` (1/s, the thesis's printed form), frequencies in
+are plotted as σ/2π (1/s, the thesis's printed form), frequencies in
 Hz, K_c in MN/m.
 """
 
@@ -125,30 +125,41 @@ def plot_loci(results, titles=None, boxes=None, names=None, min_sigma_ansys=10.0
 
 
 @book_style()
-def plot_onsets(res, thesis=None, ax=None):
-    """sigma/2pi of the significant episodes against mu near their onsets (Figs 8.1-8.3).
+def plot_onsets(res, thesis=None, ax=None, names=None):
+    """σ/2π of the significant episodes against mu near their onsets (Figs 8.1-8.3).
 
-    ``thesis``: ``{label: mu}`` onsets drawn as dashed vertical lines.
+    ``thesis``: ``{label: mu}`` onsets drawn as dashed vertical lines (a thesis letter in
+    its colour); ``names``: ``{episode: label}`` (:func:`squeal.chapters.ch8.tables.episode_names`),
+    a lettered episode in its letter's colour and marker, the others in
+    :data:`~squeal.chapters.style.UNLABELLED_CYCLE`.  The legend sits beside the axes.
     """
-    fig, ax = (ax.figure, ax) if ax is not None else plt.subplots(figsize=(5.6, 2.8))
+    fig, ax = (ax.figure, ax) if ax is not None else plt.subplots(figsize=(7.4, 2.9))
     ep = res.significant()
-    for i, (_, e) in enumerate(ep.iterrows()):
-        c = OKABE_ITO[i % len(OKABE_ITO)]
+    n_plain = 0
+    for _, e in ep.iterrows():
+        letter = (names or {}).get(int(e["episode"]))
+        if str(letter or "").split("/")[0] in LETTER_STYLE:
+            c, mk = letter_style(letter)
+        else:
+            c, mk = UNLABELLED_CYCLE[n_plain % len(UNLABELLED_CYCLE)], "o"
+            n_plain += 1
         g = res.branch(int(e["branch"]))
-        ax.plot(g["param"], g["sigma_ansys"], "o-", color=c, ms=3, lw=1,
-                label=f"{0.5 * (e['f_first_hz'] + e['f_last_hz']):.0f} Hz, onset {e['p_onset']:.3f}")
+        head = f"{letter}: " if letter else ""
+        ax.plot(g["param"], g["sigma_ansys"], "-", marker=mk, color=c, ms=3.5, lw=1,
+                label=f"{head}{0.5 * (e['f_first_hz'] + e['f_last_hz']):.0f} Hz, onset {e['p_onset']:.3f}")
         if np.isfinite(e["p_onset"]):
             ax.axvline(e["p_onset"], color=c, lw=0.8)
     y0, y1 = ax.get_ylim()
     for k, (lab, mu) in enumerate(sorted((thesis or {}).items(), key=lambda x: x[1])):
-        ax.axvline(mu, color="0.4", ls="--", lw=0.8)
+        tc = letter_style(lab)[0] if lab in LETTER_STYLE else "0.3"
+        ax.axvline(mu, color=tc, ls="--", lw=0.8)
         # staggered heights: onsets a few hundredths apart must not print on top of each other
-        ax.text(mu, y1 - (0.06 + 0.11 * (k % 3)) * (y1 - y0), f" thesis {lab}", fontsize=9, color="0.3",
+        ax.text(mu, y1 - (0.06 + 0.11 * (k % 3)) * (y1 - y0), f" thesis {lab}", fontsize=9, color=tc,
                 va="top", bbox=dict(facecolor="white", edgecolor="none", alpha=0.8, pad=0.5))
     ax.axhline(0, color="0.6", lw=0.6)
     ax.set_xlabel(r"friction coefficient $\mu$")
     ax.set_ylabel(r"$\sigma/2\pi$ (1/s)")
-    ax.legend(fontsize=9, loc="upper left")
+    ax.legend(fontsize=9, loc="upper left", bbox_to_anchor=(1.01, 1.0))   # beside, off the data
     return fig
 
 
@@ -171,10 +182,10 @@ def plot_slot_splits(ours: dict, thesis: dict, orders=range(2, 9), variant: dict
             yv = [float(variant[n].set_index("order").loc[k, "split_hz"]) for n in ns]
             ax.plot(ns, yv, ":", color=c, lw=1.0)
     ax.set_xlabel("number of slots")
-    ax.set_ylabel("f2 - f1 (Hz)")
+    ax.set_ylabel(r"$f_2 - f_1$ (Hz)")
     ax.set_xticks(ns)
     ax.legend(fontsize=9, ncol=1, title="lines: ours\ncircles: thesis" + ("\ndotted: variant" if variant else ""),
-              title_fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+              title_fontsize=9, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     return fig
 
 
@@ -215,21 +226,23 @@ def plot_rotation(rs, thesis_peaks=None, offset_deg=3.0):
     panel gives the thesis's angle (ours + ``offset_deg``);
     ``thesis_peaks``: ``{label: [angles]}`` (thesis convention) as ticks.
     """
-    fig, (a, b) = plt.subplots(1, 2, figsize=(8.4, 3.1))
+    fig, (a, b) = plt.subplots(1, 2, figsize=(8.4, 3.6))
     x = rs["angle_deg"].to_numpy()
-    for lab, c in (("M", "#c0392b"), ("N", "#2c3e50")):
-        a.plot(x, rs[lab], "o-", color=c, ms=4, label=f"{lab} (max over $K_c$)")
+    for lab in ("M", "N"):
+        c, mk = letter_style(lab)
+        a.plot(x, rs[lab], "-", marker=mk, color=c, ms=4, label=f"{lab} (max over $K_c$)")
         for pk in (thesis_peaks or {}).get(lab, []):
             a.axvline(pk - offset_deg, color=c, ls=":", lw=1)
-    for lab, c in (("O", "#27ae60"), ("P", "#8e44ad")):
-        b.plot(x, rs[lab], "o-", color=c, ms=4, label=f"{lab} (max over $K_c$)")
-        b.plot(x, rs[f"{lab}_at"], "s--", color=c, ms=3, lw=0.8, label=f"{lab} at 550 MN/m")
+    for lab in ("O", "P"):
+        c, mk = letter_style(lab)
+        b.plot(x, rs[lab], "-", marker=mk, color=c, ms=4, label=f"{lab} (max over $K_c$)")
+        b.plot(x, rs[f"{lab}_at"], "--", marker=mk, mfc="none", color=c, ms=4, lw=0.8, label=f"{lab} at 550 MN/m")
     for ax, t in ((a, "(a) 6D modes M, N"), (b, "(b) 7D / 8D modes O, P")):
         ax.set_xlabel("rotation of the disc, our angle (deg)")
         ax.set_ylabel(r"max $\sigma/2\pi$ (1/s)")
         ax.set_xticks(range(0, 61, 12))
         ax.set_title(t, fontsize=9)
-        ax.legend(fontsize=9)
+        ax.legend(fontsize=9, loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=2, frameon=False)  # off the data
         top = ax.secondary_xaxis("top", functions=(lambda v: v + offset_deg, lambda v: v - offset_deg))
         top.set_xlabel("thesis angle (deg)", fontsize=9)
     return fig
