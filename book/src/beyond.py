@@ -128,7 +128,7 @@ for name, a, fd in checks:
 # reduced model). The dashed line is the pad centreline; the leading edge (where the disc
 # enters the pad, the edge the Appendix II forces favour, Ch 5) is at small $\theta$.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig B.1 (ours, no thesis counterpart). Growth-rate sensitivity ∂σ/∂k_i (1/s per MN/m of nodal contact stiffness) over the inboard and outboard pad friction faces, one row per reproduced Table 7.1 family at its $K_c$ of largest growth.", "name": "fig-beyond-node-maps"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig B.1 (ours, no thesis counterpart). Growth-rate sensitivity \u2202\u03c3/\u2202k_i (1/s per MN/m of nodal contact stiffness) over the inboard and outboard pad friction faces, one row per reproduced Table 7.1 family at its $K_c$ of largest growth.", "name": "fig-beyond-node-maps"}}
 ss.plot_node_maps(study["nodes"]);
 
 # %% tags=["nbval-check-output"]
@@ -191,7 +191,7 @@ damp["window_khz"] = damp.apply(lambda r: f"{r.f_lo_hz / 1e3:.2f}-{r.f_hi_hz / 1
 print(damp.pivot_table(index=["window_khz", "case"], columns="zeta", values="mu_crit", sort=False)
       .round(2).to_string())
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig B.2 (ours, no thesis counterpart). Critical friction coefficient against damping: 2-DOF model (closed form, left) and the main unstable modes of the thesis model at $K_c$ = 300 MN/m (open triangles: stable up to μ = 0.8). Two panels per row, so that the text is shown at its 9–10 pt..", "name": "fig-beyond-damping"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig B.2 (ours, no thesis counterpart). Critical friction coefficient against damping: 2-DOF model (closed form, left) and the main unstable modes of the thesis model at $K_c$ = 300 MN/m (open triangles: stable up to \u03bc = 0.8). Two panels per row, so that the text is shown at its 9\u201310 pt.", "name": "fig-beyond-damping"}}
 ds.plot_damping(damp, par2);
 
 # %% [markdown]

@@ -277,7 +277,7 @@ thesis_parameters_note()
 # %% tags=["hide-input"]
 mt.pad_modes("full").round(2)
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.10 (ours; cf. thesis Fig 4.10). Equal-displacement contours of the transverse displacement of our pad modes in 1–14 kHz (full model), over the back face unrolled along the pad (the ears at both upper corners), scaled to 1 on the central part of the pad so that the ears saturate; heavy lines: nodal lines. Labels by the rule above.", "name": "fig-ch4-pad-modes"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.10 (ours; cf. thesis Fig 4.10). Equal-displacement contours of the transverse displacement of our pad modes in 1\u201314 kHz (full model), over the back face unrolled along the pad (the ears at both upper corners), scaled to 1 on the central part of the pad so that the ears saturate; heavy lines: nodal lines. Labels by the rule above.", "name": "fig-ch4-pad-modes"}}
 fig, axes = plt.subplots(4, 3, figsize=(8.4, 7.5), constrained_layout=True)
 pm.pad_mode_shapes(pad, axes=axes)
 plt.show()

@@ -120,7 +120,7 @@ print(f"baseline solve: {r.result.method}, {r.result.iterations} iterations, {r.
 # default the thesis's baseline: inboard pad, μ = 0.4, 10 bar, both abutments). Exploration,
 # not comparison: the sections after this one use the thesis's load cases.
 
-# %% mystnb={"figure": {"caption": "Fig 5.C (ours, at the page's parameters). Nodal contact forces over the friction face (tile colour; crosses: out of contact) for the parameters cell's pad, μ, line pressure and abutment case.", "name": "fig-ch5-page-parameters"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 5.C (ours, at the page's parameters). Nodal contact forces over the friction face (tile colour; crosses: out of contact) for the parameters cell's pad, \u03bc, line pressure and abutment case.", "name": "fig-ch5-page-parameters"}} tags=["hide-input"]
 r_page = ct5.solve(side, mu, pressure_bar, abutment)
 sm = ct5.summary(r_page)
 print(f"{side} pad, mu = {mu:g}, {pressure_bar:g} bar, abutment {abutment}: {sm['n_contact']} nodes in contact, "
@@ -145,7 +145,7 @@ plt.show()
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% mystnb={"figure": {"caption": "Figs 5.5–5.6 (ours). Nodal contact forces at 10 bar over the friction face (thesis Figs 5.5 and 5.6, drawn there as 3-D bars; here one tile per node, coloured by its force on one scale). Left and middle: ours without and with friction; right: the thesis's forces from the Appendix II deck (μ = 0.4; its μ = 0 figures are lost). Crosses: nodes out of contact. Top row: inboard pad, piston load; bottom row: outboard pad, paw load. The disc moves towards larger θ.", "name": "fig-ch5-bars"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Figs 5.5\u20135.6 (ours). Nodal contact forces at 10 bar over the friction face (thesis Figs 5.5 and 5.6, drawn there as 3-D bars; here one tile per node, coloured by its force on one scale). Left and middle: ours without and with friction; right: the thesis's forces from the Appendix II deck (\u03bc = 0.4; its \u03bc = 0 figures are lost). Crosses: nodes out of contact. Top row: inboard pad, piston load; bottom row: outboard pad, paw load. The disc moves towards larger \u03b8.", "name": "fig-ch5-bars"}} tags=["hide-input"]
 fig, axs = plt.subplots(2, 3, figsize=(8.4, 5.6), sharex=True, sharey=True)
 for row, (side, load) in zip(axs, (("inboard", "piston"), ("outboard", "paw"))):
     panels = [(ct5.solve(side, 0.0), r"ours, $\mu$ = 0"), (ct5.solve(side, 0.4), r"ours, $\mu$ = 0.4"),
@@ -156,7 +156,7 @@ for row, (side, load) in zip(axs, (("inboard", "piston"), ("outboard", "paw"))):
 fig.colorbar(axs[0, 0].collections[0], ax=axs, shrink=0.8, label="nodal force (N)")
 plt.show()
 
-# %% mystnb={"figure": {"caption": "Fig 5.A (ours). The same forces as a map of the face (N, size and colour), ours at μ = 0.4 beside the thesis's. Under the piston, ours loads the inner and outer edge rows (r = 80.5 and 116.5 mm) much more than the thesis, and the 98.5 and 107.5 mm rows less; under the paw, ours peaks at the trailing finger where the thesis peaks at the leading one.", "name": "fig-ch5-maps"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 5.A (ours). The same forces as a map of the face (N, size and colour), ours at \u03bc = 0.4 beside the thesis's. Under the piston, ours loads the inner and outer edge rows (r = 80.5 and 116.5 mm) much more than the thesis, and the 98.5 and 107.5 mm rows less; under the paw, ours peaks at the trailing finger where the thesis peaks at the leading one.", "name": "fig-ch5-maps"}} tags=["hide-input"]
 fig, ax = plt.subplots(2, 2, figsize=(8.4, 6.4), sharex=True, sharey=True)
 for i, side in enumerate(("inboard", "outboard")):
     pc.force_map(ct5.solve(side, 0.4), vmax=125, title=f"{side}: ours, $\\mu$ = 0.4", ax=ax[i, 0])
@@ -224,7 +224,7 @@ ct5.friction_table()
 # exactly (eq 3.2a); the thesis's piston-pad forces add up to 7.9 N less than the FTOT of
 # its own deck, more than their printed rounding explains (the paw-pad forces balance).
 
-# %% mystnb={"figure": {"caption": "Fig 5.B (ours). Our nodal forces against the thesis's (Appendix II), μ = 0.4, 10 bar, one point per friction-face node; the line is equality. Piston: the points well above the line are the inner and outer edge rows (r = 80.5 and 116.5 mm), those well below it mostly the 98.5 mm row and the 42° line.", "name": "fig-ch5-scatter"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 5.B (ours). Our nodal forces against the thesis's (Appendix II), \u03bc = 0.4, 10 bar, one point per friction-face node; the line is equality. Piston: the points well above the line are the inner and outer edge rows (r = 80.5 and 116.5 mm), those well below it mostly the 98.5 mm row and the 42\u00b0 line.", "name": "fig-ch5-scatter"}} tags=["hide-input"]
 fig, ax = plt.subplots(1, 2, figsize=(8.4, 4))
 for a, side, load in zip(ax, ("inboard", "outboard"), ("piston", "paw")):
     st = ct5.nodewise_stats(side)
@@ -253,7 +253,7 @@ ct5.nodewise_table()
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% mystnb={"figure": {"caption": "Fig 5.7 (ours). Displaced shape of the piston-loaded pad (thesis Fig 5.7), side view of the elements at r ≥ 104 mm (the outer band and the ears), displacements × 500 (grey: undeformed); the disc face is the black line. Left: μ = 0; right: μ = 0.4. Bottom: gap between each friction-face node and the disc, coloured by radius (mm).", "name": "fig-ch5-displaced"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 5.7 (ours). Displaced shape of the piston-loaded pad (thesis Fig 5.7), side view of the elements at r \u2265 104 mm (the outer band and the ears), displacements \u00d7 500 (grey: undeformed); the disc face is the black line. Left: \u03bc = 0; right: \u03bc = 0.4. Bottom: gap between each friction-face node and the disc, coloured by radius (mm).", "name": "fig-ch5-displaced"}} tags=["hide-input"]
 fig = plt.figure(figsize=(8.4, 6))
 for i, mu in enumerate((0.0, 0.4)):
     res = ct5.solve("inboard", mu)
@@ -291,7 +291,7 @@ plt.show()
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% mystnb={"figure": {"caption": "Fig 5.8 (ours). Specific reaction force along the outer arc (nodes at r ≥ 116 mm) for 1, 5 and 10 bar (thesis Fig 5.8). Left: μ = 0 (symmetric); right: μ = 0.4 (shifted to the leading edge). Inset numbers: the trapezoidal area under each curve, N.", "name": "fig-ch5-fig58"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 5.8 (ours). Specific reaction force along the outer arc (nodes at r \u2265 116 mm) for 1, 5 and 10 bar (thesis Fig 5.8). Left: \u03bc = 0 (symmetric); right: \u03bc = 0.4 (shifted to the leading edge). Inset numbers: the trapezoidal area under each curve, N.", "name": "fig-ch5-fig58"}} tags=["hide-input"]
 fig, ax = plt.subplots(1, 2, figsize=(8.4, 3.6), sharey=True)
 for a, mu in zip(ax, (0.0, 0.4)):
     res = {p: ct5.solve("inboard", mu, p) for p in (1.0, 5.0, 10.0)}
@@ -323,7 +323,7 @@ ct5.pressure_table()
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% mystnb={"figure": {"caption": "Fig 5.9 (ours). Nodal forces (tile colour, one scale; crosses: out of contact) for the three abutment arrangements, piston load, μ = 0.4, 10 bar (thesis Fig 5.9).", "name": "fig-ch5-abutments"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 5.9 (ours). Nodal forces (tile colour, one scale; crosses: out of contact) for the three abutment arrangements, piston load, \u03bc = 0.4, 10 bar (thesis Fig 5.9).", "name": "fig-ch5-abutments"}} tags=["hide-input"]
 fig, axs = plt.subplots(1, 3, figsize=(8.4, 3.2), sharey=True)
 for ax, ab in zip(axs, ("leading", "trailing", "both")):
     pc.force_tiles(ct5.solve("inboard", 0.4, 10.0, ab), vmax=125, title=f"{ab} abutment", ax=ax)
@@ -355,7 +355,7 @@ ct5.abutment_table()
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% mystnb={"figure": {"caption": "Fig 5.10 (ours). Nodal forces (tile colour, one scale; crosses: out of contact) for the four friction-material moduli, piston load, μ = 0.4, 10 bar, both abutments (thesis Fig 5.10).", "name": "fig-ch5-modulus-bars"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 5.10 (ours). Nodal forces (tile colour, one scale; crosses: out of contact) for the four friction-material moduli, piston load, \u03bc = 0.4, 10 bar, both abutments (thesis Fig 5.10).", "name": "fig-ch5-modulus-bars"}} tags=["hide-input"]
 fig, axs = plt.subplots(2, 2, figsize=(8.4, 5.6), sharex=True, sharey=True)
 for ax, E in zip(axs.flat, ct5.MODULI_PA):
     pc.force_tiles(ct5.solve("inboard", 0.4, 10.0, "both", E), vmax=125, title=f"E = {E / 1e6:.0f} MPa", ax=ax)

@@ -84,7 +84,7 @@ thesis_parameters_note = ParametersNote(THESIS, PAGE, "10 bar")
 # graphs (Figs 6.6 and 6.7, after Thomas & Sayles); those readings are stored as data and
 # plotted here against the exact curves.
 
-# %% mystnb={"figure": {"caption": "Fig 6.A (ours). Left: the GW integrals. Middle and right: the two graphs the Appendix I program digitised (points, joined as the program interpolates) against the exact functions (lines). The shaded band is the range of loads the thesis used (1–11 bar on the disc surface).", "name": "fig-ch6-gw-functions"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 6.A (ours). Left: the GW integrals. Middle and right: the two graphs the Appendix I program digitised (points, joined as the program interpolates) against the exact functions (lines). The shaded band is the range of loads the thesis used (1\u201311 bar on the disc surface).", "name": "fig-ch6-gw-functions"}} tags=["hide-input"]
 h = np.linspace(-1.5, 4.5, 301)
 fig, ax = plt.subplots(1, 3, figsize=(8.4, 3.4))
 for n in (0, 0.5, 1, 1.5):
@@ -203,7 +203,7 @@ om[["rule", "surface", "omega", "beta_mm", "eta_per_mm2", "c_disc_n", "k_10bar_e
 # %% tags=["hide-input"]
 gt.omega_yield_needed().round(2)
 
-# %% mystnb={"figure": {"caption": "Fig 6.B (ours). Bandwidth Ω from the yield strength for both rules (eq 6.30 as printed with E' = 8 GPa; unsquared ratio with the surface's own modulus). Horizontal: the thesis's printed Ω; vertical: the stated yield strengths. Only the unsquared rule meets the printed Ω at the stated yield strengths.", "name": "fig-ch6-omega"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 6.B (ours). Bandwidth \u03a9 from the yield strength for both rules (eq 6.30 as printed with E' = 8 GPa; unsquared ratio with the surface's own modulus). Horizontal: the thesis's printed \u03a9; vertical: the stated yield strengths. Only the unsquared rule meets the printed \u03a9 at the stated yield strengths.", "name": "fig-ch6-omega"}} tags=["hide-input"]
 fig, ax = plt.subplots(1, 2, figsize=(8.4, 3.4))
 t2 = load_table("ch6_table6_2").set_index("surface")
 sf = load_table("ch6_surfaces").set_index("surface")
@@ -355,7 +355,7 @@ gt.table_6_4()
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% mystnb={"figure": {"caption": "Figs 6.13–6.15 recomputed (exact functions, Ω from the materials by the reconstructed rule; points: program path). Left: friction-material modulus at E/σ_y = 400. Middle: disc materials of Table 6.3. Right: disc rms roughness.", "name": "fig-ch6-sensitivity"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Figs 6.13\u20136.15 recomputed (exact functions, \u03a9 from the materials by the reconstructed rule; points: program path). Left: friction-material modulus at E/\u03c3_y = 400. Middle: disc materials of Table 6.3. Right: disc rms roughness.", "name": "fig-ch6-sensitivity"}} tags=["hide-input"]
 cur = gt.sensitivity_curves()
 fig, ax = plt.subplots(1, 3, figsize=(8.4, 3.5), sharey=True)
 for a_, (study, title) in zip(ax, (("fig6.13", "Fig 6.13: pad modulus"), ("fig6.14", "Fig 6.14: disc material"), ("fig6.15", "Fig 6.15: disc rms"))):

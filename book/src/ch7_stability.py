@@ -175,7 +175,7 @@ top = s_page[np.argsort(-s_page.real)][:max(6, len(unst))]  # the unstable modes
 pd.DataFrame({"f (Hz)": np.round(top.imag / TWO_PI, 1), "sigma/2pi (1/s)": np.round(top.real / TWO_PI, 2),
               "unstable": top.real > 1e-6 * np.abs(top)}).set_index("f (Hz)")
 
-# %% mystnb={"figure": {"caption": "Fig 7.A (ours, at the page's parameters). Left: eigenvalues in the band at the parameters cell's $K_c$, μ and $K_s$ (unstable: vermillion diamonds). Right: frequency of the unstable branches over the thesis's $K_c$ grid at the same μ and $K_s$ (thick where unstable).", "name": "fig-ch7-page-parameters"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 7.A (ours, at the page's parameters). Left: eigenvalues in the band at the parameters cell's $K_c$, \u03bc and $K_s$ (unstable: vermillion diamonds). Right: frequency of the unstable branches over the thesis's $K_c$ grid at the same \u03bc and $K_s$ (thick where unstable).", "name": "fig-ch7-page-parameters"}} tags=["hide-input"]
 sw_page = ca.sweep_kc(ca.THESIS_KC_N_PER_M, model=model)
 ep_page = ca.unstable_episodes(sw_page, band_hz=tuple(band_hz))
 fig, (a0, a1) = plt.subplots(1, 2, figsize=(8.4, 3.4))
@@ -210,7 +210,7 @@ matches = st.mode_matches(24.0)
 print("our episodes matched to the thesis letters (K_c range, MN/m):",
       {m: f"{e.kc_first:g}-{e.kc_last:g}" for m, e in matches.items() if e is not None})
 
-# %% mystnb={"figure": {"caption": "Figs 7.5–7.6 (ours; cf. thesis Figs 7.5–7.6). Our eigenvalues in 2–11 kHz at $K_c$ = 100, 150 and 200 MN/m ($K_s$ = 24 MN/m). Unstable modes are red diamonds; the letters mark the branches matched to the thesis's modes.", "name": "fig-ch7-splane"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Figs 7.5\u20137.6 (ours; cf. thesis Figs 7.5\u20137.6). Our eigenvalues in 2\u201311 kHz at $K_c$ = 100, 150 and 200 MN/m ($K_s$ = 24 MN/m). Unstable modes are red diamonds; the letters mark the branches matched to the thesis's modes.", "name": "fig-ch7-splane"}} tags=["hide-input"]
 fig, axs = plt.subplots(1, 3, figsize=(8.4, 3.8), sharey=True)
 for ax, kc in zip(axs, (100e6, 150e6, 200e6)):
     pt = int(np.argmin(np.abs(sw24.values - kc)))
@@ -265,7 +265,7 @@ def named(ks):
 
 BOXES = {ks: st.thesis_boxes(ks) for ks in (24.0, 2.4, 240.0)}   # Table 7.1, §7.3.2 (data/ch7_published.csv)
 
-# %% mystnb={"figure": {"caption": "Fig 7.7 (ours). $K_s$ = 24 MN/m: frequency (top) and real part σ/2π (bottom) of our unstable branches and their coalescing partners against $K_c$ (cf. thesis Fig 7.7). Letters: our episodes matched to the thesis modes; grey boxes: the thesis's unstable $K_c$ and frequency ranges.", "name": "fig-ch7-locus-24"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 7.7 (ours). $K_s$ = 24 MN/m: frequency (top) and real part \u03c3/2\u03c0 (bottom) of our unstable branches and their coalescing partners against $K_c$ (cf. thesis Fig 7.7). Letters: our episodes matched to the thesis modes; grey boxes: the thesis's unstable $K_c$ and frequency ranges.", "name": "fig-ch7-locus-24"}} tags=["hide-input"]
 ps.plot_root_locus(fine[24.0], fine_ep[24.0], names=named(24.0), thesis_boxes=BOXES[24.0],
                    min_sigma_ansys=st.SIGNIFICANT_SIGMA_ANSYS, title=r"$K_s$ = 24 MN/m")
 plt.show()
@@ -382,7 +382,7 @@ def shape_of(letter, kc_ref):
 SHAPES = {m: shape_of(m, kc) for m, kc in (("A", 150), ("C", 150), ("D", 350), ("E", 500), ("F", 500))
           if matches.get(m) is not None}
 
-# %% mystnb={"figure": {"caption": "Fig 7.B (ours). One panel for each of the thesis's modes A, C, D, E and F (its Figs 7.10–7.15): the real shape of our unstable mode matched to it, developed around the disc — transverse displacement of the disc's outer edge and mid-radius and of the pads' friction-face rows against angle (grey: caliper arc). A mode without an unstable counterpart of ours says so on its panel.", "name": "fig-ch7-shapes"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 7.B (ours). One panel for each of the thesis's modes A, C, D, E and F (its Figs 7.10\u20137.15): the real shape of our unstable mode matched to it, developed around the disc \u2014 transverse displacement of the disc's outer edge and mid-radius and of the pads' friction-face rows against angle (grey: caliper arc). A mode without an unstable counterpart of ours says so on its panel.", "name": "fig-ch7-shapes"}} tags=["hide-input"]
 SHAPE_LETTERS = ("A", "C", "D", "E", "F")
 fig, axs = plt.subplots(len(SHAPE_LETTERS), 1, figsize=(7.5, 2.5 * len(SHAPE_LETTERS)), sharex=True)
 for ax, m in zip(axs, SHAPE_LETTERS):

@@ -136,7 +136,7 @@ tables = pt.all_tables(res)
 # 0.05 grid with exact onsets). Exploration, not comparison: Sections 2–11 run the thesis's
 # cases.
 
-# %% mystnb={"figure": {"caption": "Fig 8.D (ours, at the page's parameters). Real part σ/2π of the significant unstable branches against μ at the parameters cell's $K_c$ and $K_s$, with our exact onsets (solid vertical lines).", "name": "fig-ch8-page-parameters"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 8.D (ours, at the page's parameters). Real part \u03c3/2\u03c0 of the significant unstable branches against \u03bc at the parameters cell's $K_c$ and $K_s$, with our exact onsets (solid vertical lines).", "name": "fig-ch8-page-parameters"}} tags=["hide-input"]
 mus = tuple(np.round(np.arange(0.0, mu_max + 1e-9, mu_step), 6))
 page = pm.run_cases([pm.Case.make("page", param="mu", values=mus, kc=kc_mn * 1e6, onsets=True,
                                   ks=ks_mn * 1e6)])["page"]
@@ -198,12 +198,12 @@ print(mesh.to_string(index=False))
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% mystnb={"figure": {"caption": "Figs 8.1–8.4 (ours). Friction coefficient study at $K_c$ = 300 MN/m (left) and 250 MN/m (right): frequency (top, thick where unstable) and real part σ/2π (bottom) of each significant unstable branch and its coalescing partner against μ (cf. thesis Figs 8.1–8.4). Triangles: exact onsets.", "name": "fig-ch8-mu"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Figs 8.1\u20138.4 (ours). Friction coefficient study at $K_c$ = 300 MN/m (left) and 250 MN/m (right): frequency (top, thick where unstable) and real part \u03c3/2\u03c0 (bottom) of each significant unstable branch and its coalescing partner against \u03bc (cf. thesis Figs 8.1\u20138.4). Triangles: exact onsets.", "name": "fig-ch8-mu"}} tags=["hide-input"]
 fig = pp.plot_loci([res["mu_kc300"], res["mu_kc250"]], titles=[r"$K_c$ = 300 MN/m", r"$K_c$ = 250 MN/m"],
                    names=[pt.episode_names(res, n) for n in ("mu_kc300", "mu_kc250")])
 plt.show()
 
-# %% mystnb={"figure": {"caption": "Fig 8.A (ours). Real part σ/2π of the significant unstable branches against μ at $K_c$ = 300 MN/m, with our exact onsets (solid lines) and the thesis's critical μ of its modes A (0.4–0.5, drawn at 0.45), B (0.5) and C (0.35) (dashed).", "name": "fig-ch8-mu-onsets"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 8.A (ours). Real part \u03c3/2\u03c0 of the significant unstable branches against \u03bc at $K_c$ = 300 MN/m, with our exact onsets (solid lines) and the thesis's critical \u03bc of its modes A (0.4\u20130.5, drawn at 0.45), B (0.5) and C (0.35) (dashed).", "name": "fig-ch8-mu-onsets"}} tags=["hide-input"]
 fig = pp.plot_onsets(res["mu_kc300"], thesis={"A": 0.45, "B": 0.5, "C": 0.35},
                      names=pt.episode_names(res, "mu_kc300"))
 plt.show()
@@ -254,7 +254,7 @@ print(pv.verdict_lines(tables, "mu", mesh))
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% mystnb={"figure": {"caption": "Fig 8.5 (ours). Root loci for abutment stiffness 0.0024, 2.4 (baseline) and 2400 MN/m per pad end (cf. thesis Figs 8.5, 7.7, 8.6). Grey: the thesis's band of mode F (10.1–10.6 kHz) from its stated onset.", "name": "fig-ch8-abutment"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 8.5 (ours). Root loci for abutment stiffness 0.0024, 2.4 (baseline) and 2400 MN/m per pad end (cf. thesis Figs 8.5, 7.7, 8.6). Grey: the thesis's band of mode F (10.1\u201310.6 kHz) from its stated onset.", "name": "fig-ch8-abutment"}} tags=["hide-input"]
 abut_boxes = pt.abutment_boxes()   # §8.4 (data/ch8_published.csv)
 fig = pp.plot_loci([res["abutment_low"], res["baseline"], res["abutment_high"]],
                    titles=["0.0024 MN/m per end", "2.4 MN/m (baseline)", "2400 MN/m per end"],
@@ -320,7 +320,7 @@ fig = pp.plot_loci([res["baseline"], res["uniform"], res["trailing"], res["ch5"]
                    names=[pt.episode_names(res, n) for n in ("baseline", "uniform", "trailing", "ch5")])
 plt.show()
 
-# %% mystnb={"figure": {"caption": "Fig 8.C (ours). Largest real part σ/2π of each case (ours) and the thesis's largest printed real part where it gives one.", "name": "fig-ch8-maxreal"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 8.C (ours). Largest real part \u03c3/2\u03c0 of each case (ours) and the thesis's largest printed real part where it gives one.", "name": "fig-ch8-maxreal"}} tags=["hide-input"]
 order = ["baseline", "uniform", "trailing", "ch5", "abutment_low", "abutment_high", "rigid_pads",
          "almmc", "e8000", "rigid_disc"]
 thesis_max = pt.thesis_max_real_parts()   # §8.5-8.7 (data/ch8_published.csv)
@@ -418,7 +418,7 @@ thesis_parameters_note()
 # %% tags=["nbval-check-output"]
 tables["free_disc"]
 
-# %% mystnb={"figure": {"caption": "Figs 8.10–8.12 (ours). Root loci for the Al-MMC disc, the 8000 GPa disc and the rigid disc (cf. thesis Figs 8.10–8.12). Grey: the thesis's rigid-disc bands.", "name": "fig-ch8-material"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Figs 8.10\u20138.12 (ours). Root loci for the Al-MMC disc, the 8000 GPa disc and the rigid disc (cf. thesis Figs 8.10\u20138.12). Grey: the thesis's rigid-disc bands.", "name": "fig-ch8-material"}} tags=["hide-input"]
 fig = pp.plot_loci([res["almmc"], res["e8000"], res["rigid_disc"]],
                    titles=["Al-MMC (E 120 GPa, rho 2250)", "E = 8000 GPa", "rigid disc (E = 120e3 GPa)"],
                    boxes=[{"X": (100, 600, 6950, 7050)}, None,
@@ -481,7 +481,7 @@ thesis_parameters_note()
 # %% tags=["nbval-check-output"]
 tables["slots"]
 
-# %% mystnb={"figure": {"caption": "Fig 8.13 (ours). Doublet separation f₂ − f₁ against the number of slots for orders 2–8: our slotted discs (lines), the thesis's Table 8.4 (circles) and the variant with slots only under the friction face (dotted). Cf. thesis Fig 8.13.", "name": "fig-ch8-splits"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 8.13 (ours). Doublet separation f\u2082 \u2212 f\u2081 against the number of slots for orders 2\u20138: our slotted discs (lines), the thesis's Table 8.4 (circles) and the variant with slots only under the friction face (dotted). Cf. thesis Fig 8.13.", "name": "fig-ch8-splits"}} tags=["hide-input"]
 pub = published(8)
 th_split = {}
 for n in pt.SLOT_COUNTS:
@@ -492,7 +492,7 @@ var_split = {n: pt.slotted_doublets(n, pt.RUBBING_R_MIN_M) if n else pt.slotted_
 fig = pp.plot_slot_splits(ours_split, th_split, variant=var_split)
 plt.show()
 
-# %% mystnb={"figure": {"caption": "Figs 8.14–8.16 (ours). The two 6D modes of our six-slot disc (slots hatched, inner hat ring not slotted): the lower has its antinodes over the slots, the upper its nodes (cf. thesis Figs 8.14–8.16).", "name": "fig-ch8-slot-modes"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Figs 8.14\u20138.16 (ours). The two 6D modes of our six-slot disc (slots hatched, inner hat ring not slotted): the lower has its antinodes over the slots, the upper its nodes (cf. thesis Figs 8.14\u20138.16).", "name": "fig-ch8-slot-modes"}} tags=["hide-input"]
 d6 = pm.slotted_disc_model(6)
 f6 = pt.slotted_doublets(6).set_index("order").loc[6, ["f1_hz", "f2_hz"]].to_list()
 fig = pp.plot_slotted_modes(d6, f6, titles=[f"lower 6D, {f6[0]:.0f} Hz", f"upper 6D, {f6[1]:.0f} Hz"])
@@ -543,13 +543,13 @@ tables["slots_variant"]
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% mystnb={"figure": {"caption": "Fig 8.17 (ours). Root loci of the six-slot disc at our rotation angles 0, 12 and 24° (25 MN/m grid; cf. thesis Fig 8.17 at 0°). Grey: the thesis's M and N ranges at 0° near the free 6D doublet.", "name": "fig-ch8-rot-loci"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 8.17 (ours). Root loci of the six-slot disc at our rotation angles 0, 12 and 24\u00b0 (25 MN/m grid; cf. thesis Fig 8.17 at 0\u00b0). Grey: the thesis's M and N ranges at 0\u00b0 near the free 6D doublet.", "name": "fig-ch8-rot-loci"}} tags=["hide-input"]
 fig = pp.plot_loci([res["rot_0"], res["rot_12"], res["rot_24"]],
                    titles=["rotation 0 deg (thesis 3)", "12 deg (thesis 15)", "24 deg (thesis 27)"],
                    boxes=[{"M": (250, 350, 5700, 6000), "N": (375, 450, 6000, 6300)}, None, None])
 plt.show()
 
-# %% mystnb={"figure": {"caption": "Fig 8.18 (ours). Largest real part σ/2π over the $K_c$ sweep against the rotation angle: (a) modes M (lower 6D) and N (upper 6D), with the thesis's peak angles as dotted lines of the same colour; (b) modes O (7D) and P (8D), over the sweep and at 550 MN/m (cf. thesis Figs 8.18a/b). Bottom axis: our angle; top axis: the thesis's.", "name": "fig-ch8-rotation"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 8.18 (ours). Largest real part \u03c3/2\u03c0 over the $K_c$ sweep against the rotation angle: (a) modes M (lower 6D) and N (upper 6D), with the thesis's peak angles as dotted lines of the same colour; (b) modes O (7D) and P (8D), over the sweep and at 550 MN/m (cf. thesis Figs 8.18a/b). Bottom axis: our angle; top axis: the thesis's.", "name": "fig-ch8-rotation"}} tags=["hide-input"]
 rs = pm.rotation_summary(res)
 fig = pp.plot_rotation(rs, thesis_peaks={"M": [0, 30, 60], "N": [18, 48]})
 plt.show()

@@ -51,7 +51,7 @@ from squeal.chapters.explore import loci
 # the legend to hide it, double-click to show it alone; drag to zoom, double-click the plot to
 # reset.
 
-# %% tags=["remove-input", "strip-stored-output"] mystnb={"figure": {"caption": "Fig B.4 (ours, interactive). Root locus of the as-run model over $K_c$ (50–600 MN/m, 10 MN/m steps; $K_s$ = 24 MN/m, μ = 0.4): frequency (top) and real part σ/2π (bottom) of every unstable episode (thick) and its tracked branch (thin), in the book's colour of each thesis letter.", "name": "fig-explore-locus-ch7"}}
+# %% tags=["remove-input", "strip-stored-output"] mystnb={"figure": {"caption": "Fig B.4 (ours, interactive). Root locus of the as-run model over $K_c$ (50\u2013600 MN/m, 10 MN/m steps; $K_s$ = 24 MN/m, \u03bc = 0.4): frequency (top) and real part \u03c3/2\u03c0 (bottom) of every unstable episode (thick) and its tracked branch (thin), in the book's colour of each thesis letter.", "name": "fig-explore-locus-ch7"}}
 fig7, sw7, letters7 = loci.ch7_locus_figure(24.0)
 display(loci.BookFigure(fig7, first=True, div_id="sq-locus-ch7"))
 
@@ -67,7 +67,7 @@ print(loci.locus_summary(sw7, letters7))
 # compared at its exact onset with the thesis's coalescence frequency and critical μ),
 # otherwise a number in the order in which they become unstable.
 
-# %% tags=["remove-input", "strip-stored-output"] mystnb={"figure": {"caption": "Fig B.5 (ours, interactive). Root locus of the as-run model over μ (0–0.7, steps of 0.025) at $K_c$ = 300 MN/m (§8.3): frequency (top) and real part σ/2π (bottom), the §8.3 letters A–C where the Chapter 8 tables match them.", "name": "fig-explore-locus-ch8"}}
+# %% tags=["remove-input", "strip-stored-output"] mystnb={"figure": {"caption": "Fig B.5 (ours, interactive). Root locus of the as-run model over \u03bc (0\u20130.7, steps of 0.025) at $K_c$ = 300 MN/m (\u00a78.3): frequency (top) and real part \u03c3/2\u03c0 (bottom), the \u00a78.3 letters A\u2013C where the Chapter 8 tables match them.", "name": "fig-explore-locus-ch8"}}
 fig8, sw8, letters8 = loci.ch8_locus_figure(300.0)
 display(loci.BookFigure(fig8, first=False, div_id="sq-locus-ch8"))
 

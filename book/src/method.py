@@ -227,7 +227,7 @@ print(f"solver vs closed form over {len(mus)} values of mu: max |difference| = {
 print(f"first mu of the sweep with sigma > 0: {unstable['mu'].min():.3f} "
       f"(closed form {model2.mu_crit:.4f})")
 
-# %% mystnb={"figure": {"caption": "Fig M.1 (ours). Mode coupling in the two-degree-of-freedom friction model. Left: the two frequencies approach as the friction coefficient grows and merge at the critical value (dashed line); right: up to it both real parts are zero, beyond it they split into a growing (σ > 0, unstable) and a decaying mode of equal frequency. Lines: the complex eigen-solver; dots: the closed form (every tenth point).", "name": "fig-method-coupling"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig M.1 (ours). Mode coupling in the two-degree-of-freedom friction model. Left: the two frequencies approach as the friction coefficient grows and merge at the critical value (dashed line); right: up to it both real parts are zero, beyond it they split into a growing (\u03c3 > 0, unstable) and a decaying mode of equal frequency. Lines: the complex eigen-solver; dots: the closed form (every tenth point).", "name": "fig-method-coupling"}} tags=["hide-input"]
 fig, ax = plt.subplots(1, 2, figsize=(8.4, 3.4), sharex=True)
 for b, colour in ((0, "#0072B2"), (1, "#D55E00")):
     d = locus[locus["branch"] == b]
