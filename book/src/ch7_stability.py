@@ -175,17 +175,24 @@ top = s_page[np.argsort(-s_page.real)][:max(6, len(unst))]  # the unstable modes
 pd.DataFrame({"f (Hz)": np.round(top.imag / TWO_PI, 1), "sigma/2pi (1/s)": np.round(top.real / TWO_PI, 2),
               "unstable": top.real > 1e-6 * np.abs(top)}).set_index("f (Hz)")
 
-# %% mystnb={"figure": {"caption": "Fig 7.A (ours, at the page's parameters). Left: eigenvalues in the band at the parameters cell's $K_c$, \u03bc and $K_s$ (unstable: vermillion diamonds). Right: frequency of the unstable branches over the thesis's $K_c$ grid at the same \u03bc and $K_s$ (thick where unstable).", "name": "fig-ch7-page-parameters"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 7.A (ours, at the page's parameters). Left: eigenvalues in the band at the parameters cell's $K_c$, \u03bc and $K_s$ (unstable: vermillion diamonds). Right: frequency of the unstable branches over the thesis's $K_c$ grid at the same \u03bc and $K_s$ (thick where unstable; in the book's letter colours where they are the thesis's lettered modes, i.e. at the thesis's parameters).", "name": "fig-ch7-page-parameters"}} tags=["hide-input"]
 sw_page = ca.sweep_kc(ca.THESIS_KC_N_PER_M, model=model)
 ep_page = ca.unstable_episodes(sw_page, band_hz=tuple(band_hz))
 fig, (a0, a1) = plt.subplots(1, 2, figsize=(8.4, 3.4))
 ps.plot_splane(s_page, ax=a0, title=f"$K_c$ = {kc_mn:g} MN/m, $\\mu$ = {mu:g}", band_hz=tuple(band_hz))
-for i, (_, e) in enumerate(ep_page.iterrows()):
+# the thesis letters where the page's sweep shares the thesis-grid eigenvalues (thesis parameters)
+lt_page = st.letters_on(sw_page, ks_mn, form) if float(ks_mn) in (2.4, 24.0, 240.0) else {}
+n_plain = 0
+for _, e in ep_page.iterrows():
     g = sw_page.branch(int(e["branch"]))
     kc_g = g["param"].to_numpy() / 1e6
-    a1.plot(kc_g, g["f_hz"], color="0.7", lw=0.8)
+    letter = lt_page.get(int(e["episode"]))
+    colour, marker = ps.letter_style(letter, n_plain)
+    n_plain += letter is None
+    a1.plot(kc_g, g["f_hz"], color="0.8", lw=0.8)
     a1.plot(np.where(g["unstable"], kc_g, np.nan), np.where(g["unstable"], g["f_hz"], np.nan), lw=3,
-            label=f"{0.5 * (e.f_first_hz + e.f_last_hz):.0f} Hz")
+            color=colour, marker=marker, ms=4,
+            label=(f"{letter}: " if letter else "") + f"{0.5 * (e.f_first_hz + e.f_last_hz):.0f} Hz")
 a1.set_xlabel(r"contact stiffness $K_c$ (MN/m)")
 a1.set_ylabel("frequency (Hz)")
 a1.set_title(f"unstable branches, $\\mu$ = {mu:g}, $K_s$ = {ks_mn:g} MN/m")

@@ -160,3 +160,23 @@ def test_plots_run():
     own = pc.model_plan("inboard")            # no ax: the function makes its own figure
     assert own.figure is not fig
     plt.close(own.figure)
+
+
+def test_force_tiles_draw_one_tile_per_loaded_node_and_a_cross_per_free_one():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from squeal.chapters.ch5 import plots as pc
+
+    r = T.solve("inboard", 0.4)
+    f = r.normal_forces
+    ax = pc.force_tiles(r, vmax=125.0)
+    tiles, crosses = ax.collections[0], ax.collections[1]
+    assert len(tiles.get_offsets()) == int((f > 0).sum()) and len(crosses.get_offsets()) == int((f <= 0).sum())
+    assert tiles.get_clim() == (0.0, 125.0)
+    np.testing.assert_allclose(np.sort(tiles.get_array()), np.sort(f[f > 0].to_numpy()))
+    with pytest.raises(ValueError, match="size"):
+        pc.force_tiles(r, size=0.0)
+    plt.close("all")
