@@ -198,7 +198,7 @@ print(mesh.to_string(index=False))
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% mystnb={"figure": {"caption": "Figs 8.1\u20138.4 (ours). Friction coefficient study at $K_c$ = 300 MN/m (left) and 250 MN/m (right): frequency (top, thick where unstable) and real part \u03c3/2\u03c0 (bottom) of each significant unstable branch and its coalescing partner against \u03bc (cf. thesis Figs 8.1\u20138.4). Triangles: exact onsets.", "name": "fig-ch8-mu"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Figs 8.1\u20138.4 (ours). Friction coefficient study at $K_c$ = 300 MN/m (left) and 250 MN/m (right): frequency (top, thick where unstable) and real part \u03c3/2\u03c0 (bottom) of each significant unstable branch and its coalescing partner against \u03bc (cf. thesis Figs 8.1\u20138.4). Triangles: exact onsets; letters: our episodes the \u00a78.3 table matches to the thesis's modes A\u2013C.", "name": "fig-ch8-mu"}} tags=["hide-input"]
 fig = pp.plot_loci([res["mu_kc300"], res["mu_kc250"]], titles=[r"$K_c$ = 300 MN/m", r"$K_c$ = 250 MN/m"],
                    names=[pt.episode_names(res, n) for n in ("mu_kc300", "mu_kc250")])
 plt.show()
@@ -254,7 +254,7 @@ print(pv.verdict_lines(tables, "mu", mesh))
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% mystnb={"figure": {"caption": "Fig 8.5 (ours). Root loci for abutment stiffness 0.0024, 2.4 (baseline) and 2400 MN/m per pad end (cf. thesis Figs 8.5, 7.7, 8.6). Grey: the thesis's band of mode F (10.1\u201310.6 kHz) from its stated onset.", "name": "fig-ch8-abutment"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 8.5 (ours). Root loci for abutment stiffness 0.0024, 2.4 (baseline) and 2400 MN/m per pad end (cf. thesis Figs 8.5, 7.7, 8.6). Grey: the thesis's band of mode F (10.1\u201310.6 kHz) from its stated onset; F: our episode the \u00a78.4 table matches to it (the book's colour and marker of F).", "name": "fig-ch8-abutment"}} tags=["hide-input"]
 abut_boxes = pt.abutment_boxes()   # §8.4 (data/ch8_published.csv)
 fig = pp.plot_loci([res["abutment_low"], res["baseline"], res["abutment_high"]],
                    titles=["0.0024 MN/m per end", "2.4 MN/m (baseline)", "2400 MN/m per end"],
@@ -309,7 +309,7 @@ print("mesh verdicts of the families discussed (Convergence page):", pv.mesh_of(
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% mystnb={"figure": {"caption": "Fig 8.B (ours). Root loci for the leading-edge-biased baseline, the uniform and the trailing-edge-biased contact stiffness, and our own Chapter 5 forces (cf. thesis Figs 7.7, 8.7, 8.8). Grey: the thesis's stated $K_c$ ranges at the Table 7.1 frequencies of the lettered modes.", "name": "fig-ch8-distribution"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 8.B (ours). Root loci for the leading-edge-biased baseline, the uniform and the trailing-edge-biased contact stiffness, and our own Chapter 5 forces (cf. thesis Figs 7.7, 8.7, 8.8). Grey: the thesis's stated $K_c$ ranges at the Table 7.1 frequencies of the lettered modes; letters: our episodes the \u00a78.4\u20138.5 tables match to the thesis's modes, in the book's colour of each letter.", "name": "fig-ch8-distribution"}} tags=["hide-input"]
 p7 = {m: (pt.ch7_mid_frequency(m) - 100, pt.ch7_mid_frequency(m) + 100) for m in "CDEF"}
 fig = pp.plot_loci([res["baseline"], res["uniform"], res["trailing"], res["ch5"]],
                    titles=["leading-edge biased (baseline)", "uniform", "trailing-edge biased",
@@ -374,7 +374,7 @@ print("mesh verdicts of the families discussed (Convergence page):", pv.mesh_of(
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% mystnb={"figure": {"caption": "Fig 8.9 (ours). Root loci with rigid pads (cf. thesis Fig 8.9; the flexible-pad baseline is the first panel of the distribution figure). Grey: the thesis's two unstable frequencies ($K_c$ not stated).", "name": "fig-ch8-rigid-pads"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Fig 8.9 (ours). Root loci with rigid pads (cf. thesis Fig 8.9; the flexible-pad baseline is the first panel of the distribution figure). Grey: the thesis's two unstable frequencies ($K_c$ not stated), R1 = 4227 Hz and R2 = 6253\u20136387 Hz; R1 and R2 also label our episodes the \u00a78.6 table matches to them.", "name": "fig-ch8-rigid-pads"}} tags=["hide-input"]
 fig = pp.plot_loci([res["rigid_pads"]], titles=["rigid pads"], names=[pt.episode_names(res, "rigid_pads")],
                    boxes=[{"R1": (50, 600, 4200, 4250), "R2": (50, 600, 6253, 6387)}])
 plt.show()
@@ -418,10 +418,10 @@ thesis_parameters_note()
 # %% tags=["nbval-check-output"]
 tables["free_disc"]
 
-# %% mystnb={"figure": {"caption": "Figs 8.10\u20138.12 (ours). Root loci for the Al-MMC disc, the 8000 GPa disc and the rigid disc (cf. thesis Figs 8.10\u20138.12). Grey: the thesis's rigid-disc bands.", "name": "fig-ch8-material"}} tags=["hide-input"]
+# %% mystnb={"figure": {"caption": "Figs 8.10\u20138.12 (ours). Root loci for the Al-MMC disc, the 8000 GPa disc and the rigid disc (cf. thesis Figs 8.10\u20138.12). Grey: the thesis's Al-MMC onset frequency and its three rigid-disc bands RD1\u2013RD3; RD1\u2013RD3 also label our episodes the \u00a78.7 table matches to them.", "name": "fig-ch8-material"}} tags=["hide-input"]
 fig = pp.plot_loci([res["almmc"], res["e8000"], res["rigid_disc"]],
                    titles=["Al-MMC (E 120 GPa, rho 2250)", "E = 8000 GPa", "rigid disc (E = 120e3 GPa)"],
-                   boxes=[{"X": (100, 600, 6950, 7050)}, None,
+                   boxes=[{"thesis": (100, 600, 6950, 7050)}, None,
                           {"RD1": (50, 600, 5680, 6609), "RD2": (50, 600, 6975, 7370), "RD3": (50, 600, 8676, 9419)}],
                    names=[pt.episode_names(res, n) for n in ("almmc", "e8000", "rigid_disc")])
 plt.show()
