@@ -391,12 +391,15 @@ SHAPES = {m: shape_of(m, kc) for m, kc in (("A", 150), ("C", 150), ("D", 350), (
 
 # %% mystnb={"figure": {"caption": "Fig 7.B (ours). One panel for each of the thesis's modes A, C, D, E and F (its Figs 7.10\u20137.15): the real shape of our unstable mode matched to it, developed around the disc \u2014 transverse displacement of the disc's outer edge and mid-radius and of the pads' friction-face rows against angle (grey: caliper arc). A mode without an unstable counterpart of ours says so on its panel.", "name": "fig-ch7-shapes"}} tags=["hide-input"]
 SHAPE_LETTERS = ("A", "C", "D", "E", "F")
-fig, axs = plt.subplots(len(SHAPE_LETTERS), 1, figsize=(7.5, 2.5 * len(SHAPE_LETTERS)), sharex=True)
+heights = [1.0 if m in SHAPES else 0.3 for m in SHAPE_LETTERS]     # a letter without a shape: one line
+fig, axs = plt.subplots(len(SHAPE_LETTERS), 1, figsize=(7.5, 2.5 * sum(heights) + 0.6), sharex=True,
+                        gridspec_kw=dict(height_ratios=heights))
 for ax, m in zip(axs, SHAPE_LETTERS):
     if m not in SHAPES:
         ax.text(0.5, 0.5, f"mode {m}: no unstable counterpart of ours (Table 7.1 matching, Section 4)", ha="center",
                 va="center", transform=ax.transAxes, color=ps.letter_style(m)[0], fontsize=10)
         ax.set_yticks([])
+        ax.tick_params(labelbottom=False)
         continue
     mdl, s, v, kc = SHAPES[m]
     h = ca.disc_harmonics(mdl, v)
