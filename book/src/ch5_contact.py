@@ -326,7 +326,7 @@ thesis_parameters_note()
 # %% mystnb={"figure": {"caption": "Fig 5.9 (ours). Nodal forces (tile colour, one scale; crosses: out of contact) for the three abutment arrangements, piston load, \u03bc = 0.4, 10 bar (thesis Fig 5.9).", "name": "fig-ch5-abutments"}} tags=["hide-input"]
 fig, axs = plt.subplots(1, 3, figsize=(8.4, 3.2), sharey=True)
 for ax, ab in zip(axs, ("leading", "trailing", "both")):
-    pc.force_tiles(ct5.solve("inboard", 0.4, 10.0, ab), vmax=125, title=f"{ab} abutment", ax=ax)
+    pc.force_tiles(ct5.solve("inboard", 0.4, 10.0, ab), vmax=125, title=f"{ab} abutment" + ("s" if ab == "both" else ""), ax=ax)
     ax.label_outer()
 fig.colorbar(axs[0].collections[0], ax=axs, shrink=0.9, label="nodal force (N)")
 plt.show()
