@@ -371,10 +371,10 @@ def plot_pressure_frequency(curves, experiment=None, ax=None, title="", letters=
         ax.plot(u["f_hz"], u["p_bar"], "-", marker=mk, color=c, ms=4, lw=2, label=f"{name} (unstable)")
     for j, (lab, f) in enumerate((experiment or {}).items()):
         ax.axvline(f, color="k", ls="--", lw=1)
-        ax.text(f, ax.get_ylim()[1] * 0.95, " " + lab, fontsize=9, va="top")
+        ax.text(f, ax.get_ylim()[1] * 0.95, lab + " ", fontsize=9, va="top", ha="right")   # left of its line
     ax.set_xlabel("frequency (Hz)")
     ax.set_ylabel("line pressure (bar)")
-    ax.legend(fontsize=9, loc="lower right")
+    ax.legend(fontsize=9, loc="upper center", bbox_to_anchor=(0.62, 1.0))   # between the branches
     ax.set_title(title, fontsize=10)
     return fig
 
