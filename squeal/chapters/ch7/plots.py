@@ -65,10 +65,11 @@ def plot_splane(s, ax=None, title="", band_hz=ca.BAND_HZ, labels=None):
         c, _ = letter_style(text)
         ax.annotate(text, (z.real / _TWO_PI, z.imag / _TWO_PI), xytext=(6, 2),
                     textcoords="offset points", fontsize=9, color=c, fontweight="bold")
-    lim = max(10.0, 1.15 * np.abs(s.real).max() / _TWO_PI) if s.size else 10.0
+    lim = max(10.0, 1.3 * np.abs(s.real).max() / _TWO_PI) if s.size else 10.0   # room for the letters
     ax.set_xlim(-lim, lim)
     ax.set_xlabel(r"real part $\sigma/2\pi$ (1/s)")
-    ax.set_ylabel("frequency (Hz)")
+    if ax.get_subplotspec() is None or ax.get_subplotspec().is_first_col():   # once per row of panels
+        ax.set_ylabel("frequency (Hz)")
     ax.set_title(title, fontsize=10)
     ax.legend(fontsize=9, loc="lower left")
     return fig
