@@ -67,7 +67,7 @@ import pandas as pd
 from IPython.display import HTML, Markdown, display
 
 from squeal.chapters.beyond import convergence as cv
-from squeal.chapters.style import letter_style, use_book_style
+from squeal.chapters.style import LETTER_STYLE, UNLABELLED_CYCLE, UNLETTERED_MARKERS, letter_style, use_book_style
 
 use_book_style()
 T0 = time.perf_counter()
@@ -118,17 +118,23 @@ fam["rate (f)"] = table["rate_f"].round(2)
 fam["verdict"] = table["verdict"]
 html(fam)
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig B.3 (ours, no thesis counterpart). Frequency (left) and largest growth rate (right) of each unstable family against the refinement level; a missing point: the family has no unstable episode at that level. Colours and markers: the book's one style per thesis letter.", "name": "fig-convergence-families"}}
-fig, (a1, a2) = plt.subplots(1, 2, figsize=(8.4, 3.6), constrained_layout=True)
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig B.3 (ours, no thesis counterpart). Frequency (left) and largest growth rate (right) of each unstable family against the refinement level; a missing point: the family has no unstable episode at that level. Thesis letters in the book's colour and marker of each letter, on both panels; the other families in colours no letter has.", "name": "fig-convergence-families"}}
+fig, (a1, a2) = plt.subplots(1, 2, figsize=(8.4, 4.8), constrained_layout=True)
 x = np.arange(len(levels))
+n_plain = 0
 for i, r in table.iterrows():
     f = np.array([r[f"f_L{k}_hz"] for k in x], float) / 1e3
     re = np.array([r[f"re_L{k}"] for k in x], float)
-    colour, marker = letter_style(r["family"], i)   # the book's colour and marker of each thesis letter
+    lettered = str(r["family"]).split("/")[0] in LETTER_STYLE
+    if lettered:                                     # the book's colour and marker of each thesis letter
+        colour, marker = letter_style(r["family"])
+    else:                                            # other families: colours no letter has
+        colour, marker = UNLABELLED_CYCLE[n_plain % len(UNLABELLED_CYCLE)], UNLETTERED_MARKERS[n_plain % len(UNLETTERED_MARKERS)]
+        n_plain += 1
     a1.plot(x, f, "-", marker=marker, color=colour, label=f"{r['family']} ({r['verdict']})")
     a2.plot(x, re, "-", marker=marker, color=colour)
     last = np.flatnonzero(np.isfinite(re))
-    if last.size:                                     # the letter on the growth-rate panel too
+    if lettered and last.size:                        # the letter on the growth-rate panel too
         a2.annotate(r["family"], (x[last[-1]], re[last[-1]]), xytext=(4, 0), textcoords="offset points",
                     color=colour, fontsize=9, fontweight="bold", va="center")
 a1.set_ylabel("frequency at max σ (kHz)")
@@ -136,7 +142,7 @@ a2.set_ylabel("max σ/2π (1/s)")
 for a in (a1, a2):
     a.set_xticks(x, [f"disc ×{q}\npads ×{p}" for q, p in levels])
     a.set_xlabel("refinement level")
-a1.legend(fontsize=9, ncol=2, loc="upper left", bbox_to_anchor=(0.0, -0.3))
+fig.legend(*a1.get_legend_handles_labels(), loc="outside lower center", ncol=3, fontsize=9, frameon=False)
 plt.show()
 
 # %% [markdown]
