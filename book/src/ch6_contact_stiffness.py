@@ -217,7 +217,7 @@ for a_, w in zip(ax, ("pad", "disc")):
     a_.axhline(t2.loc[w, "omega"], color="k", ls="--", lw=0.8, label=f"printed $\\Omega$ = {t2.loc[w, 'omega']:g}")
     a_.axvline(sf.loc[w, "yield_mpa"], color="0.4", ls=":", label=f"stated yield {sf.loc[w, 'yield_mpa']:g} MPa")
     a_.set(xlabel="yield strength (MPa)", ylabel=r"bandwidth $\Omega$", title=w)
-    a_.legend(fontsize=9)
+    a_.legend(fontsize=9, loc="lower right")   # the curves leave that corner empty
 plt.show()
 
 # %% tags=["nbval-check-output"]
