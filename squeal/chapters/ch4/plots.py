@@ -191,8 +191,8 @@ def angular_study_plot(study: pd.DataFrame, experiment: pd.Series, thesis: pd.Se
     ax.axhline(0, color="k", lw=0.8)
     ax.invert_xaxis()
     ax.set_xlabel("angular definition (deg per segment)")
-    ax.set_ylabel("FE - experiment (%)")
-    ax.legend(fontsize=9, ncol=2)
+    ax.set_ylabel("FE − experiment (%)")
+    ax.legend(fontsize=9, ncol=4, loc="upper center", bbox_to_anchor=(0.5, -0.2), frameon=False)  # off the data
     return ax
 
 
