@@ -163,7 +163,7 @@ mt.disc_reduced_table()
 thesis_parameters_note()
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.3 (ours). Left: difference of each diametral frequency from the experiment (Table 4.2) against the angular definition, four elements across the rubbing surface (the study of Fig 4.3); crosses: the thesis's 6 degree values. Right: difference from the extrapolated frequency against the number of DOFs when both directions are refined (q = 1, 2, 4); the dashed line is the $O(h^2)$ rate.", "name": "fig-ch4-angular"}}
-fig, (a1, a2) = plt.subplots(1, 2, figsize=(8.4, 3.2))
+fig, (a1, a2) = plt.subplots(1, 2, figsize=(8.4, 3.8))
 thesis_fe = mt.disc_frequency_frame()["thesis_fe_hz"]
 pm.angular_study_plot(mt.angular_study()[exp.index], exp, thesis_fe, ax=a1)
 pm.convergence_plot(mt.convergence_study(), ax=a2)
