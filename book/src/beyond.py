@@ -30,6 +30,7 @@
 # numbers against an independent computation.
 
 # %% tags=["remove-cell"]
+# %matplotlib inline
 import time
 
 import numpy as np
@@ -39,6 +40,9 @@ from squeal import coupled_model
 from squeal.chapters.beyond import damping_study as ds
 from squeal.chapters.beyond import probability as pr
 from squeal.chapters.beyond import sensitivity_study as ss
+from squeal.chapters.style import use_book_style
+
+use_book_style()  # the book style for the session (the plot functions also apply it around each figure)
 
 pd.set_option("display.width", 160)
 T0 = time.perf_counter()
