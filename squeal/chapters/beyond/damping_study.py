@@ -188,7 +188,7 @@ def plot_damping(table: pd.DataFrame, paradox: pd.DataFrame | None = None, ncol:
         ax.set_xlabel("damper c (N s/m)")
         ax.set_ylabel(r"critical $\mu$")
         ax.set_title("2-DOF model", fontsize=10)
-        ax.legend(fontsize=9, loc="upper left", framealpha=0.9)   # the curves run below 0.3 on the left
+        ax.legend(fontsize=9, ncol=2, loc="lower center", bbox_to_anchor=(0.5, 0.1))   # in the empty band
         k = 1
     cases = list(dict.fromkeys(table["case"]))
     colours = {c: OKABE_ITO[i % len(OKABE_ITO)] for i, c in enumerate(cases)}
