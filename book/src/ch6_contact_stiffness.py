@@ -204,7 +204,7 @@ om[["rule", "surface", "omega", "beta_mm", "eta_per_mm2", "c_disc_n", "k_10bar_e
 gt.omega_yield_needed().round(2)
 
 # %% mystnb={"figure": {"caption": "Fig 6.B (ours). Bandwidth \u03a9 from the yield strength for both rules (eq 6.30 as printed with E' = 8 GPa; unsquared ratio with the surface's own modulus). Horizontal: the thesis's printed \u03a9; vertical: the stated yield strengths. Only the unsquared rule meets the printed \u03a9 at the stated yield strengths.", "name": "fig-ch6-omega"}} tags=["hide-input"]
-fig, ax = plt.subplots(1, 2, figsize=(8.4, 3.4))
+fig, ax = plt.subplots(1, 2, figsize=(8.4, 4.2))
 t2 = load_table("ch6_table6_2").set_index("surface")
 sf = load_table("ch6_surfaces").set_index("surface")
 base = interface_stiffness.thesis_interface()
@@ -217,7 +217,7 @@ for a_, w in zip(ax, ("pad", "disc")):
     a_.axhline(t2.loc[w, "omega"], color="k", ls="--", lw=0.8, label=f"printed $\\Omega$ = {t2.loc[w, 'omega']:g}")
     a_.axvline(sf.loc[w, "yield_mpa"], color="0.4", ls=":", label=f"stated yield {sf.loc[w, 'yield_mpa']:g} MPa")
     a_.set(xlabel="yield strength (MPa)", ylabel=r"bandwidth $\Omega$", title=w)
-    a_.legend(fontsize=9, loc="lower right")   # the curves leave that corner empty
+    a_.legend(fontsize=9, ncol=2, loc="upper center", bbox_to_anchor=(0.5, -0.2), frameon=False)  # off the data
 plt.show()
 
 # %% tags=["nbval-check-output"]
