@@ -209,8 +209,8 @@ def convergence_plot(study: pd.DataFrame, ax=None):
     ax.loglog(n, 1.3 * top * (n / n[0]) ** -1.0, "k--", lw=0.8, label="slope -1 (h$^2$)")
     ax.xaxis.set_minor_formatter(mticker.NullFormatter())
     ax.set_xlabel("free DOFs")
-    ax.set_ylabel("FE / extrapolated - 1 (%)")
-    ax.legend(fontsize=9, ncol=2)
+    ax.set_ylabel("FE / extrapolated − 1 (%)")
+    ax.legend(fontsize=9, ncol=2, loc="upper right")   # the lines fall away from that corner
     return ax
 
 
