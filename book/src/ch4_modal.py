@@ -128,7 +128,7 @@ pad_feat[["label", "freq_hz"]].round(1).set_index("label").T
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.7 (ours). Equal-displacement contours of the transverse displacement of the diametral modes 2D-8D on the thesis mesh (one mode of each doublet, scaled to a largest magnitude of 1). The heavy lines are the nodal lines (the thesis's lines marked E): 2n of them, equally spaced, as in Fig 4.7.", "name": "fig-ch4-disc-modes"}}
+# %% mystnb={"figure": {"caption": "Fig 4.7 (ours). Equal-displacement contours of the transverse displacement of the diametral modes 2D-8D on the thesis mesh (one mode of each doublet, scaled to a largest magnitude of 1). The heavy lines are the nodal lines (the thesis's lines marked E): 2n of them, equally spaced, as in Fig 4.7.", "name": "fig-ch4-disc-modes"}} tags=["hide-input"]
 fig, axes = plt.subplots(2, 4, figsize=(8.4, 4.6))
 pm.disc_mode_shapes(disc, axes=axes)
 fig.colorbar(axes.flat[0].collections[0], ax=axes, shrink=0.6, label="w / max |w|")
@@ -162,7 +162,7 @@ mt.disc_reduced_table()
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.3 (ours). Left: difference of each diametral frequency from the experiment (Table 4.2) against the angular definition, four elements across the rubbing surface (the study of Fig 4.3); crosses: the thesis's 6 degree values. Right: difference from the extrapolated frequency against the number of DOFs when both directions are refined (q = 1, 2, 4); the dashed line is the $O(h^2)$ rate.", "name": "fig-ch4-angular"}}
+# %% mystnb={"figure": {"caption": "Fig 4.3 (ours). Left: difference of each diametral frequency from the experiment (Table 4.2) against the angular definition, four elements across the rubbing surface (the study of Fig 4.3); crosses: the thesis's 6 degree values. Right: difference from the extrapolated frequency against the number of DOFs when both directions are refined (q = 1, 2, 4); the dashed line is the $O(h^2)$ rate.", "name": "fig-ch4-angular"}} tags=["hide-input"]
 fig, (a1, a2) = plt.subplots(1, 2, figsize=(8.4, 3.8))
 thesis_fe = mt.disc_frequency_frame()["thesis_fe_hz"]
 pm.angular_study_plot(mt.angular_study()[exp.index], exp, thesis_fe, ax=a1)
@@ -214,7 +214,7 @@ mt.convergence_table()
 # %% tags=["remove-input"]
 thesis_parameters_note()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.6 (ours). Diametral frequencies against the experiment (Table 4.2), as in Fig 4.6: the thesis's simplified model, ours on the same mesh, ours converged, and the pinned and clamped limits of the inner edge on the thesis mesh.", "name": "fig-ch4-disc-exp"}}
+# %% mystnb={"figure": {"caption": "Fig 4.6 (ours). Diametral frequencies against the experiment (Table 4.2), as in Fig 4.6: the thesis's simplified model, ours on the same mesh, ours converged, and the pinned and clamped limits of the inner edge on the thesis mesh.", "name": "fig-ch4-disc-exp"}} tags=["hide-input"]
 var = mt.disc_variants()
 conv = mt.convergence_study().loc["extrapolated", exp.index]
 fig, ax = plt.subplots(figsize=(6, 3.2))
@@ -277,7 +277,7 @@ thesis_parameters_note()
 # %% tags=["hide-input"]
 mt.pad_modes("full").round(2)
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.10 (ours; cf. thesis Fig 4.10). Equal-displacement contours of the transverse displacement of our pad modes in 1\u201314 kHz (full model), over the back face unrolled along the pad (the ears at both upper corners), scaled to 1 on the central part of the pad so that the ears saturate; heavy lines: nodal lines. Labels by the rule above.", "name": "fig-ch4-pad-modes"}}
+# %% mystnb={"figure": {"caption": "Fig 4.10 (ours; cf. thesis Fig 4.10). Equal-displacement contours of the transverse displacement of our pad modes in 1\u201314 kHz (full model), over the back face unrolled along the pad (the ears at both upper corners), scaled to 1 on the central part of the pad so that the ears saturate; heavy lines: nodal lines. Labels by the rule above.", "name": "fig-ch4-pad-modes"}} tags=["hide-input"]
 fig, axes = plt.subplots(4, 3, figsize=(8.4, 7.5), constrained_layout=True)
 pm.pad_mode_shapes(pad, axes=axes)
 plt.show()
@@ -324,7 +324,7 @@ mt.pad_fe_table("full")
 # the Guyan modes mix our full in-plane and ear modes (MAC about 0.5 each), so reduced and
 # full partners of TE and T3 need not be the same mode.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.A (ours). Transverse displacement of our in-plane mode in the full model and in the Guyan-reduced model (expanded), beside the first ear mode (full). Seen through w alone, as in the thesis's contour plots, the in-plane mode looks like a twisting mode.", "name": "fig-ch4-pad-ip"}}
+# %% mystnb={"figure": {"caption": "Fig 4.A (ours). Transverse displacement of our in-plane mode in the full model and in the Guyan-reduced model (expanded), beside the first ear mode (full). Seen through w alone, as in the thesis's contour plots, the in-plane mode looks like a twisting mode.", "name": "fig-ch4-pad-ip"}} tags=["hide-input"]
 full_m = pad.modes(1000, 14000)
 red_m = pad.guyan_modes(pad.master_dofs(), 1000, 14000)
 fig, axes = plt.subplots(1, 3, figsize=(8.4, 2.6), constrained_layout=True)
@@ -345,7 +345,7 @@ mt.pad_reduction_table()
 # %% tags=["hide-input"]
 mt.pad_master_variants()
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig 4.13 (ours). Pad frequencies against the experiment of Table 4.3, as in Fig 4.13: the thesis FE (reduced) and ours (Guyan-reduced and full), each paired with the measured mode through the thesis's labels. BE (7615 Hz) has no FE partner in the thesis or in ours.", "name": "fig-ch4-pad-exp"}}
+# %% mystnb={"figure": {"caption": "Fig 4.13 (ours). Pad frequencies against the experiment of Table 4.3, as in Fig 4.13: the thesis FE (reduced) and ours (Guyan-reduced and full), each paired with the measured mode through the thesis's labels. BE (7615 Hz) has no FE partner in the thesis or in ours.", "name": "fig-ch4-pad-exp"}} tags=["hide-input"]
 pp = mt.pad_pairing()
 pe = pp[pp["exp_label"].notna()]
 fig, ax = plt.subplots(figsize=(6, 3.2))
