@@ -210,7 +210,7 @@ def convergence_plot(study: pd.DataFrame, ax=None):
     ax.xaxis.set_minor_formatter(mticker.NullFormatter())
     ax.set_xlabel("free DOFs")
     ax.set_ylabel("FE / extrapolated − 1 (%)")
-    ax.legend(fontsize=9, ncol=2, loc="upper right")   # the lines fall away from that corner
+    ax.legend(fontsize=9, ncol=3, loc="upper center", bbox_to_anchor=(0.5, -0.2), frameon=False)  # off the data
     return ax
 
 
