@@ -30,6 +30,7 @@
 # numbers against an independent computation.
 
 # %% tags=["remove-cell"]
+# %matplotlib inline
 import time
 
 import numpy as np
@@ -41,6 +42,9 @@ from squeal.chapters.beyond import damping_study as ds
 from squeal.chapters.beyond import probability as pr
 from squeal.chapters.beyond import sensitivity_study as ss
 from squeal.chapters.page import frame
+from squeal.chapters.style import use_book_style
+
+use_book_style()  # the book style for the session (the plot functions also apply it around each figure)
 
 pd.set_option("display.width", 160)
 T0 = time.perf_counter()
@@ -133,7 +137,7 @@ for name, a, fd in checks:
 # reduced model). The dashed line is the pad centreline; the leading edge (where the disc
 # enters the pad, the edge the Appendix II forces favour, Ch 5) is at small $\theta$.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Growth-rate sensitivity dsigma/dk_i (1/s per MN/m of nodal contact stiffness) over the inboard and outboard pad friction faces, one row per reproduced Table 7.1 family at its Kc of largest growth.", "name": "fig-beyond-node-maps"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig B.1 (ours, no thesis counterpart). Growth-rate sensitivity \u2202\u03c3/\u2202k_i (1/s per MN/m of nodal contact stiffness) over the inboard and outboard pad friction faces, one row per reproduced Table 7.1 family at its $K_c$ of largest growth.", "name": "fig-beyond-node-maps"}}
 ss.plot_node_maps(study["nodes"]);
 
 # %% tags=["nbval-check-output"]
@@ -201,7 +205,7 @@ crit = damp.pivot_table(index=["window_khz", "case"], columns="zeta", values="mu
 frame(crit.set_axis([f"critical μ, ζ = {z:g}" for z in crit.columns], axis=1), headers={"window_khz": "window (kHz)"},
       caption="Critical μ of the main unstable modes at Kc = 300 MN/m (–: stable up to μ = 0.8)", text=crit.to_string())
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Critical friction coefficient against damping: 2-DOF model (closed form, left) and the main unstable modes of the thesis model at Kc = 300 MN/m (NaN: stable up to mu = 0.8).", "name": "fig-beyond-damping"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig B.2 (ours, no thesis counterpart). Critical friction coefficient against damping: 2-DOF model (closed form, left) and the main unstable modes of the thesis model at $K_c$ = 300 MN/m (open triangles: stable up to \u03bc = 0.8). Two panels per row, so that the text is shown at its 9\u201310 pt.", "name": "fig-beyond-damping"}}
 ds.plot_damping(damp, par2);
 
 # %% [markdown]

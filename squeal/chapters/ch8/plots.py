@@ -2,7 +2,7 @@
 
 Functions take :class:`squeal.chapters.ch8.studies.CaseResult` objects (or tables made
 from them) and return matplotlib figures; they never save files.  Real parts
-are plotted as ``sigma/2pi`` (1/s, the thesis's printed form), frequencies in
+are plotted as σ/2π (1/s, the thesis's printed form), frequencies in
 Hz, K_c in MN/m.
 """
 
@@ -12,7 +12,15 @@ import matplotlib.pyplot as plt
 import matplotlib.tri as mtri
 import numpy as np
 
-from squeal.chapters.style import OKABE_ITO, book_style, letter_style, use_book_style  # noqa: F401 (pages call it)
+from squeal.chapters.style import (  # noqa: F401 (pages call use_book_style)
+    LETTER_STYLE,
+    OKABE_ITO,
+    UNLABELLED_CYCLE,
+    UNLETTERED_MARKERS,
+    book_style,
+    letter_style,
+    use_book_style,
+)  # noqa: F401 (pages call it)
 from squeal.thesis.components import disc_thickness_m
 
 __all__ = [
@@ -43,10 +51,13 @@ def _draw_locus(res, ax, ax2, boxes=None, names=None, min_sigma_ansys=10.0, onse
     for _, e in ep.iterrows():
         fmid = 0.5 * (e["f_first_hz"] + e["f_last_hz"]) / 1e3
         letter = (names or {}).get(int(e["episode"]))
-        c, mk = (letter_style(letter, n_plain) if names else
-                 (OKABE_ITO[n_plain % len(OKABE_ITO)], "o"))          # one colour and marker per thesis letter
-        n_plain += letter is None
-        lab = letter if letter else f"{fmid:.1f} kHz" + (" (no letter)" if names else "")
+        # one colour and marker per thesis letter; every other episode (also one the tables label
+        # R1, RD2, ...) a colour no letter has
+        lettered = str(letter or "").split("/")[0] in LETTER_STYLE
+        c, mk = (letter_style(letter) if lettered else
+                 (UNLABELLED_CYCLE[n_plain % len(UNLABELLED_CYCLE)], UNLETTERED_MARKERS[n_plain % 3]))
+        n_plain += not lettered
+        lab = f"{letter} ({fmid:.1f} kHz)" if letter else f"{fmid:.1f} kHz"
         for b, lw in ((int(e["branch"]), 1.0), (int(e["partner"]), 0.6)):
             if b < 0:
                 continue
@@ -57,18 +68,22 @@ def _draw_locus(res, ax, ax2, boxes=None, names=None, min_sigma_ansys=10.0, onse
         q = res.points[res.points["track"] == e["track"]].sort_values("point")
         ax.plot(q["param"].to_numpy(float) * sc, q["f_hz"], color=c, lw=3.0, marker=mk, ms=4, label=lab)
         ax2.plot(q["param"].to_numpy(float) * sc, q["sigma_ansys"], color=c, lw=2.0, marker=mk, ms=4)
-        if letter:
+        if letter:                                   # the label on both panels, at the largest growth
             k = int(np.argmax(q["sigma_ansys"].to_numpy()))
-            ax2.annotate(letter, (float(q["param"].iloc[k]) * sc, float(q["sigma_ansys"].iloc[k])),
-                         xytext=(3, 3), textcoords="offset points", fontsize=9, color=c)
+            x_k = float(q["param"].iloc[k]) * sc
+            for a_, y_k in ((ax, q["f_hz"].iloc[k]), (ax2, q["sigma_ansys"].iloc[k])):
+                a_.annotate(letter, (x_k, float(y_k)), xytext=(3, 3), textcoords="offset points", fontsize=9,
+                            color=c, fontweight="bold")
         if onsets and "p_onset" in e and np.isfinite(e["p_onset"]):
             ax2.plot([e["p_onset"] * sc], [0.0], "v", color=c, ms=6)
     ax.set_ylabel("frequency (Hz)")
     ax2.set_ylabel(r"$\sigma/2\pi$ (1/s)")
     ax2.axhline(0, color="0.6", lw=0.6)
     ax2.set_xlabel(xlabel)
-    if len(ep):
-        ax.legend(fontsize=9, loc="best", ncol=2, handlelength=1.2, framealpha=0.8)
+    if len(ep):   # below the real-part panel, off the data
+        h, lab = ax.get_legend_handles_labels()
+        ax2.legend(h, lab, fontsize=9, loc="upper center", bbox_to_anchor=(0.5, -0.32), ncol=2,
+                   handlelength=1.5, frameon=False)
 
 
 @book_style()
@@ -79,10 +94,16 @@ def plot_loci(results, titles=None, boxes=None, names=None, min_sigma_ansys=10.0
     points) and, thin, the tracked branch it lies on and that branch's
     coalescing partner; bottom row: their sigma/2pi.  ``boxes``: per case ``{name: (x0, x1, f0, f1)}`` grey
     rectangles for the thesis's unstable ranges (x in MN/m or mu); ``names``:
-    per case ``{episode: label}``; exact onsets (mu sweeps) as triangles.
+    per case ``{episode: label}`` (e.g. :func:`squeal.chapters.ch8.tables.episode_names`):
+    a thesis letter gets its colour and marker of :data:`squeal.chapters.style.LETTER_STYLE`,
+    every other episode a colour of :data:`~squeal.chapters.style.UNLABELLED_CYCLE` (no letter's),
+    and each label is written on the real-part panel too.
+    Exact onsets (mu sweeps) as triangles; the legend of each case sits below its real-part
+    panel, off the data.
     """
     results = list(results)
     n = len(results)
+    names = [dict(x or {}) for x in names] if names is not None else [{}] * n
     # at most two cases per row, so that a figure fits the book's 8.4 in column at full size
     ncol = min(n, 2)
     nrow = -(-n // ncol)
@@ -96,7 +117,7 @@ def plot_loci(results, titles=None, boxes=None, names=None, min_sigma_ansys=10.0
             continue
         res = results[j]
         a2.sharex(a)
-        _draw_locus(res, a, a2, (boxes or [None] * n)[j], (names or [None] * n)[j], min_sigma_ansys)
+        _draw_locus(res, a, a2, (boxes or [None] * n)[j], names[j], min_sigma_ansys)
         a.tick_params(labelbottom=False)
         a.set_title((titles or [res.name] * n)[j], fontsize=9)
         a.set_ylim(*ylim)
@@ -104,30 +125,41 @@ def plot_loci(results, titles=None, boxes=None, names=None, min_sigma_ansys=10.0
 
 
 @book_style()
-def plot_onsets(res, thesis=None, ax=None):
-    """sigma/2pi of the significant episodes against mu near their onsets (Figs 8.1-8.3).
+def plot_onsets(res, thesis=None, ax=None, names=None):
+    """σ/2π of the significant episodes against mu near their onsets (Figs 8.1-8.3).
 
-    ``thesis``: ``{label: mu}`` onsets drawn as dashed vertical lines.
+    ``thesis``: ``{label: mu}`` onsets drawn as dashed vertical lines (a thesis letter in
+    its colour); ``names``: ``{episode: label}`` (:func:`squeal.chapters.ch8.tables.episode_names`),
+    a lettered episode in its letter's colour and marker, the others in
+    :data:`~squeal.chapters.style.UNLABELLED_CYCLE`.  The legend sits beside the axes.
     """
-    fig, ax = (ax.figure, ax) if ax is not None else plt.subplots(figsize=(5.6, 2.8))
+    fig, ax = (ax.figure, ax) if ax is not None else plt.subplots(figsize=(7.4, 2.9))
     ep = res.significant()
-    for i, (_, e) in enumerate(ep.iterrows()):
-        c = OKABE_ITO[i % len(OKABE_ITO)]
+    n_plain = 0
+    for _, e in ep.iterrows():
+        letter = (names or {}).get(int(e["episode"]))
+        if str(letter or "").split("/")[0] in LETTER_STYLE:
+            c, mk = letter_style(letter)
+        else:
+            c, mk = UNLABELLED_CYCLE[n_plain % len(UNLABELLED_CYCLE)], "o"
+            n_plain += 1
         g = res.branch(int(e["branch"]))
-        ax.plot(g["param"], g["sigma_ansys"], "o-", color=c, ms=3, lw=1,
-                label=f"{0.5 * (e['f_first_hz'] + e['f_last_hz']):.0f} Hz, onset {e['p_onset']:.3f}")
+        head = f"{letter}: " if letter else ""
+        ax.plot(g["param"], g["sigma_ansys"], "-", marker=mk, color=c, ms=3.5, lw=1,
+                label=f"{head}{0.5 * (e['f_first_hz'] + e['f_last_hz']):.0f} Hz, onset {e['p_onset']:.3f}")
         if np.isfinite(e["p_onset"]):
             ax.axvline(e["p_onset"], color=c, lw=0.8)
     y0, y1 = ax.get_ylim()
     for k, (lab, mu) in enumerate(sorted((thesis or {}).items(), key=lambda x: x[1])):
-        ax.axvline(mu, color="0.4", ls="--", lw=0.8)
+        tc = letter_style(lab)[0] if lab in LETTER_STYLE else "0.3"
+        ax.axvline(mu, color=tc, ls="--", lw=0.8)
         # staggered heights: onsets a few hundredths apart must not print on top of each other
-        ax.text(mu, y1 - (0.06 + 0.11 * (k % 3)) * (y1 - y0), f" thesis {lab}", fontsize=9, color="0.3",
+        ax.text(mu, y1 - (0.06 + 0.11 * (k % 3)) * (y1 - y0), f" thesis {lab}", fontsize=9, color=tc,
                 va="top", bbox=dict(facecolor="white", edgecolor="none", alpha=0.8, pad=0.5))
     ax.axhline(0, color="0.6", lw=0.6)
     ax.set_xlabel(r"friction coefficient $\mu$")
     ax.set_ylabel(r"$\sigma/2\pi$ (1/s)")
-    ax.legend(fontsize=9, loc="upper left")
+    ax.legend(fontsize=9, loc="upper left", bbox_to_anchor=(1.01, 1.0))   # beside, off the data
     return fig
 
 
@@ -150,10 +182,10 @@ def plot_slot_splits(ours: dict, thesis: dict, orders=range(2, 9), variant: dict
             yv = [float(variant[n].set_index("order").loc[k, "split_hz"]) for n in ns]
             ax.plot(ns, yv, ":", color=c, lw=1.0)
     ax.set_xlabel("number of slots")
-    ax.set_ylabel("f2 - f1 (Hz)")
+    ax.set_ylabel(r"$f_2 - f_1$ (Hz)")
     ax.set_xticks(ns)
     ax.legend(fontsize=9, ncol=1, title="lines: ours\ncircles: thesis" + ("\ndotted: variant" if variant else ""),
-              title_fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+              title_fontsize=9, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     return fig
 
 
@@ -194,21 +226,23 @@ def plot_rotation(rs, thesis_peaks=None, offset_deg=3.0):
     panel gives the thesis's angle (ours + ``offset_deg``);
     ``thesis_peaks``: ``{label: [angles]}`` (thesis convention) as ticks.
     """
-    fig, (a, b) = plt.subplots(1, 2, figsize=(8.4, 3.1))
+    fig, (a, b) = plt.subplots(1, 2, figsize=(8.4, 3.6))
     x = rs["angle_deg"].to_numpy()
-    for lab, c in (("M", "#c0392b"), ("N", "#2c3e50")):
-        a.plot(x, rs[lab], "o-", color=c, ms=4, label=f"{lab} (max over $K_c$)")
+    for lab in ("M", "N"):
+        c, mk = letter_style(lab)
+        a.plot(x, rs[lab], "-", marker=mk, color=c, ms=4, label=f"{lab} (max over $K_c$)")
         for pk in (thesis_peaks or {}).get(lab, []):
             a.axvline(pk - offset_deg, color=c, ls=":", lw=1)
-    for lab, c in (("O", "#27ae60"), ("P", "#8e44ad")):
-        b.plot(x, rs[lab], "o-", color=c, ms=4, label=f"{lab} (max over $K_c$)")
-        b.plot(x, rs[f"{lab}_at"], "s--", color=c, ms=3, lw=0.8, label=f"{lab} at 550 MN/m")
+    for lab in ("O", "P"):
+        c, mk = letter_style(lab)
+        b.plot(x, rs[lab], "-", marker=mk, color=c, ms=4, label=f"{lab} (max over $K_c$)")
+        b.plot(x, rs[f"{lab}_at"], "--", marker=mk, mfc="none", color=c, ms=4, lw=0.8, label=f"{lab} at 550 MN/m")
     for ax, t in ((a, "(a) 6D modes M, N"), (b, "(b) 7D / 8D modes O, P")):
         ax.set_xlabel("rotation of the disc, our angle (deg)")
         ax.set_ylabel(r"max $\sigma/2\pi$ (1/s)")
         ax.set_xticks(range(0, 61, 12))
         ax.set_title(t, fontsize=9)
-        ax.legend(fontsize=9)
+        ax.legend(fontsize=9, loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=2, frameon=False)  # off the data
         top = ax.secondary_xaxis("top", functions=(lambda v: v + offset_deg, lambda v: v - offset_deg))
         top.set_xlabel("thesis angle (deg)", fontsize=9)
     return fig
