@@ -8,6 +8,7 @@ import numpy as np
 
 import squeal
 from squeal.chapters.scorecard import chapter_tables
+from squeal.io.deferred import DEFERRED
 
 CURATED = ["disc_model", "pad_model", "coupled_model", "CoupledOptions", "complex_modes", "match_modes",
            "solve_contact", "thesis_pad_contact", "piston_area", "contact_stiffness", "gw_integral",
@@ -56,3 +57,25 @@ def test_import_squeal_loads_no_chapter_module_and_no_matplotlib():
             "print(sorted(m for m in sys.modules if m.startswith(('squeal.chapters', 'matplotlib'))))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
+
+
+def _loaded(code):
+    out = subprocess.run([sys.executable, "-c", code + f"\nprint(sorted(m for m in {DEFERRED!r} if m in sys.modules))"],
+                         capture_output=True, text=True, check=True)
+    return out.stdout.strip().splitlines()[-1]
+
+
+def test_import_squeal_and_help_load_no_deferred_module():
+    """``import squeal`` and ``squeal --help`` load none of scipy.optimize, scipy.special, meshio."""
+    assert set(DEFERRED) >= {"scipy.optimize", "scipy.special", "meshio"}
+    assert _loaded("import sys, squeal") == "[]"
+    assert _loaded("import sys\nfrom squeal.cli.app import main\ntry:\n    main(['--help'])\n"
+                   "except SystemExit:\n    pass") == "[]"
+
+
+def test_deferred_modules_load_on_first_use():
+    """The first call imports the module (so the test above can fail)."""
+    code = ("import sys, squeal\nsqueal.gw_integral(0.5, -40.0)\n"
+            "from squeal.io.deferred import linear_sum_assignment, meshio\n"
+            "linear_sum_assignment([[1.0]]); meshio()")
+    assert _loaded(code) == repr(sorted(DEFERRED))

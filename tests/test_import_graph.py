@@ -7,7 +7,9 @@ Layers, top to bottom (README, "The package by layer")::
 (``squeal/__main__.py`` is ``python -m squeal``: it runs the command line.)
 Within a layer any import is allowed as long as the graph has no cycle; the
 top-level ``squeal/__init__.py`` (the curated API) may import every layer.
-No module imports inside a function, and none defines a module-level
+No module imports inside a function -- except the declared deferred
+third-party imports of ``squeal.io.deferred`` (its ``DEFERRED`` list), the one
+module allowed to, and only of those -- and none defines a module-level
 ``__getattr__`` (no lazy re-export shims).
 """
 
@@ -151,9 +153,77 @@ def test_only_the_curated_api_imports_from_the_top_package():
     assert users == []
 
 
+#: The one module that imports inside functions: the declared third-party modules imported on
+#: first use (``squeal.io.deferred.DEFERRED``, read here with ``ast``); every other module imports
+#: them through it, at module level, so the graph still sees every squeal import.
+DEFERRED_IMPORTER = "squeal.io.deferred"
+
+
+def _declared_deferred(path):
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    for node in tree.body:
+        target = node.target if isinstance(node, ast.AnnAssign) else (
+            node.targets[0] if isinstance(node, ast.Assign) and len(node.targets) == 1 else None)
+        if getattr(target, "id", None) == "DEFERRED" and isinstance(node.value, (ast.Tuple, ast.List)):
+            return [e.value for e in node.value.elts]
+    return []
+
+
+DEFERRED = _declared_deferred(MODULES[DEFERRED_IMPORTER])
+
+
+def _is_deferred(module):
+    return any(module == d or module.startswith(d + ".") for d in DEFERRED)
+
+
 @pytest.mark.parametrize("name", sorted(MODULES))
 def test_no_import_inside_a_function(name):
-    assert IN_FUNCTION[name] == [], f"{name}: imports inside functions at lines {IN_FUNCTION[name]}"
+    """Only the deferred importer imports inside functions, and only modules it declares."""
+    allowed = name == DEFERRED_IMPORTER
+    bad = [(m, line) for m, line in IN_FUNCTION[name] if not (allowed and _is_deferred(m))]
+    assert bad == [], f"{name}: imports inside functions at lines {bad}"
+
+
+def test_the_deferred_list_is_declared_third_party_and_current():
+    """``DEFERRED`` names third-party modules only, each imported inside a function there."""
+    inside = {m for m, _ in IN_FUNCTION[DEFERRED_IMPORTER]}
+    assert DEFERRED and len(set(DEFERRED)) == len(DEFERRED)
+    assert not any(d == "squeal" or d.startswith("squeal.") for d in DEFERRED)
+    assert {d for d in DEFERRED if not any(m == d or m.startswith(d + ".") for m in inside)} == set()
+
+
+def _module_level_imports(path):
+    """Every module imported at module level by one file (squeal or third-party, absolute names)."""
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    out = []
+    for node in tree.body:
+        if isinstance(node, ast.Import):
+            out.extend((a.name, node.lineno) for a in node.names)
+        elif isinstance(node, ast.ImportFrom) and not node.level and node.module:
+            out.extend((f"{node.module}.{a.name}" if node.module == "scipy" else node.module, node.lineno)
+                       for a in node.names)
+    return out
+
+
+@pytest.mark.parametrize("name", sorted(MODULES))
+def test_deferred_modules_are_imported_only_through_the_deferred_importer(name):
+    """No module imports a ``DEFERRED`` module at module level (``from scipy import optimize`` too)."""
+    found = [(m, line) for m, line in _module_level_imports(MODULES[name]) if _is_deferred(m)]
+    assert found == [], f"{name} imports deferred modules at module level: {found}"
+
+
+def test_the_function_import_check_sees_deferred_and_squeal_imports(tmp_path):
+    src = tmp_path / "mod.py"
+    src.write_text("import numpy\n"
+                   "from scipy import special\n"
+                   "def f():\n"
+                   "    import meshio\n"
+                   "    from squeal.io import checks\n"
+                   "    return lambda: __import__('x')\n", encoding="utf-8")
+    sq, inside = _imports("squeal.io.mod", src)
+    assert [m for m, _, f in sq if f] == ["squeal.io.checks"]
+    assert [m for m, _ in inside] == ["meshio", "squeal.io.checks"]
+    assert [m for m, _ in _module_level_imports(src) if _is_deferred(m)] == ["scipy.special"]
 
 
 @pytest.mark.parametrize("name", sorted(MODULES))

@@ -22,11 +22,11 @@ from __future__ import annotations
 
 import os
 
-import meshio
 import numpy as np
 
 from squeal.brake.solid import solid_disc_mesh, write_solid_disc_inp
 from squeal.io import checks
+from squeal.io.deferred import meshio
 
 __all__ = ["sector_pad_mesh", "write_example_brake", "EXAMPLE_TOML"]
 
@@ -145,9 +145,10 @@ def write_example_brake(directory, *, solid=False) -> str:
     for side in ("inboard", "outboard"):
         pts, hexes, ns, cs = sector_pad_mesh(side)
         cells = [("hexahedron", hexes)]
-        meshio.write(os.path.join(directory, f"pad_{side}.inp"),
-                     meshio.Mesh(pts, cells, point_sets=ns,
-                                 cell_sets={k: [v] for k, v in cs.items()}), file_format="abaqus")
+        mio = meshio()
+        mio.write(os.path.join(directory, f"pad_{side}.inp"),
+                  mio.Mesh(pts, cells, point_sets=ns, cell_sets={k: [v] for k, v in cs.items()}),
+                  file_format="abaqus")
     if solid:
         write_solid_disc_inp(os.path.join(directory, "disc.inp"),
                              *solid_disc_mesh(0.066, 0.13, _T_DISC, 4, 48, 2, hat_height_m=0.03,

@@ -37,7 +37,6 @@ from __future__ import annotations
 
 import os
 
-import meshio
 import numpy as np
 
 from squeal.brake.build import OwnBrakeModel, brake_model
@@ -45,6 +44,7 @@ from squeal.brake.example import sector_pad_mesh
 from squeal.brake.parts import pad_from_mesh_file
 from squeal.brake.solid import disc_from_solid_mesh_file, write_solid_disc_inp
 from squeal.io import checks
+from squeal.io.deferred import meshio
 
 __all__ = ["hat_disc_mesh", "hat_disc_dofs", "write_hat_brake", "hat_brake_model", "HAT_DISC",
            "PAD_MATERIALS"]
@@ -263,9 +263,10 @@ def write_hat_brake(directory, size_m=0.004, n_thick=3, *, pad_size_m=None, **ge
         p, h, ns, cs = sector_pad_mesh(side, n_r=n_r, n_theta=n_theta, n_friction=int(n_thick),
                                        n_back=1, disc_thickness=t)
         path = os.path.join(directory, f"pad_{side}.inp")
-        meshio.write(path, meshio.Mesh(p, [("hexahedron", h)], point_sets=ns,
-                                       cell_sets={k: [v] for k, v in cs.items()}),
-                     file_format="abaqus")
+        mio = meshio()
+        mio.write(path, mio.Mesh(p, [("hexahedron", h)], point_sets=ns,
+                                 cell_sets={k: [v] for k, v in cs.items()}),
+                  file_format="abaqus")
         paths[f"pad_{side}"] = path
     return paths
 

@@ -28,7 +28,6 @@ import os
 from dataclasses import dataclass, replace
 from typing import NamedTuple
 
-import meshio
 import numpy as np
 import scipy.sparse as sp
 
@@ -36,6 +35,7 @@ from squeal.brake.interface import locate_in_quads
 from squeal.fe.elements.brick import hex8_jacobian
 from squeal.fe.mesh import Mesh, annulus_shell_mesh
 from squeal.io import checks
+from squeal.io.deferred import meshio
 from squeal.io.export import inp_text
 
 __all__ = ["INNER_EDGES", "INNER_EDGES_INPLANE", "SHELLS", "Beneath", "DiscPart", "PadPart", "disc_from_geometry", "disc_from_mesh_file",
@@ -345,7 +345,7 @@ def read_mesh_file(path):
     out = io.StringIO()
     try:
         with contextlib.redirect_stdout(out):
-            return meshio.read(path)
+            return meshio().read(path)
     except SystemExit:
         said = " ".join(out.getvalue().split())
         raise ValueError(f"mesh file {path!r}: meshio cannot read it"

@@ -40,7 +40,6 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass
 
-import meshio
 import numpy as np
 import pandas as pd
 
@@ -58,6 +57,7 @@ from squeal.brake.parts import (
 from squeal.fe.elements.hex20 import HEX20_EDGES, quad8_shape
 from squeal.fe.mesh import Mesh
 from squeal.io import checks
+from squeal.io.deferred import meshio
 
 __all__ = ["SolidDiscPart", "disc_from_solid_mesh_file", "solid_disc_mesh", "write_solid_disc_inp",
            "boundary_faces", "quadratic_bricks", "labelled_field_modes", "FORMULATIONS"]
@@ -508,8 +508,8 @@ def write_solid_disc_inp(path, points, hexes, node_sets):
     """
     hexes = np.asarray(hexes)
     kind = "hexahedron20" if hexes.shape[1] == 20 else "hexahedron"
-    meshio.write(os.fspath(path), meshio.Mesh(np.asarray(points, float), [(kind, hexes)],
-                                               point_sets={k: np.asarray(v) for k, v in
-                                                           node_sets.items()}),
-                 file_format="abaqus")
+    mio = meshio()
+    mio.write(os.fspath(path), mio.Mesh(np.asarray(points, float), [(kind, hexes)],
+                                        point_sets={k: np.asarray(v) for k, v in node_sets.items()}),
+              file_format="abaqus")
     return path

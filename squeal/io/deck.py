@@ -28,10 +28,10 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
-from scipy.optimize import linear_sum_assignment
 
 from squeal.io import checks
 from squeal.io.data import load_table
+from squeal.io.deferred import linear_sum_assignment
 
 __all__ = [
     "DOF_NAMES",

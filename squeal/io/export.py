@@ -33,10 +33,10 @@ import subprocess
 import tempfile
 from dataclasses import dataclass
 
-import meshio
 import numpy as np
 
 from squeal.io.deck import DOF_NAMES
+from squeal.io.deferred import meshio
 
 __all__ = ["write_inp", "inp_text", "write_vtu", "mode_point_data", "ccx_available",
            "run_calculix", "CalculixResult", "parse_dat_frequencies", "parse_frd"]
@@ -249,7 +249,7 @@ def write_vtu(path, mesh, point_data=None):
             eids.append(b.ids)
     pdata = {"node_id": mesh.node_ids.astype(np.int64)}
     pdata.update(point_data or {})
-    m = meshio.Mesh(mesh.coords, cells, point_data=pdata,
+    m = meshio().Mesh(mesh.coords, cells, point_data=pdata,
                     cell_data={"element_id": [np.asarray(e, np.int64) for e in eids]})
     m.write(path)
     return path

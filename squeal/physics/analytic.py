@@ -28,7 +28,8 @@ Euler-Bernoulli beam
 from __future__ import annotations
 
 import numpy as np
-from scipy import optimize, special
+
+from squeal.io.deferred import brentq, special
 
 __all__ = [
     "plate_rigidity",
@@ -56,8 +57,9 @@ def _bessel_derivs(n, x):
     x^2 Z'' + x Z' - (x^2 + n^2) Z = 0 (I, K) and their derivative.
     """
     out = np.empty(x.shape + (4, 4))
-    for i, (f, sgn_prev, mod) in enumerate(((special.jv, 1, False), (special.yv, 1, False),
-                                            (special.iv, 1, True), (special.kv, -1, True))):
+    sf = special()
+    for i, (f, sgn_prev, mod) in enumerate(((sf.jv, 1, False), (sf.yv, 1, False),
+                                            (sf.iv, 1, True), (sf.kv, -1, True))):
         z = f(n, x)
         z1 = sgn_prev * f(n - 1, x) - n * z / x
         c = (1 + n**2 / x**2) if mod else -(1 - n**2 / x**2)
@@ -90,8 +92,8 @@ def _matrix(lam, n, a, b, nu, inner, outer):
                  axis=1)
     # positive column scaling keeps the sign of det and tames I_n, K_n growth
     scale = np.ones(lam.shape + (4,))
-    scale[:, 2] = special.iv(n, k * b)
-    scale[:, 3] = special.kv(n, k * a)
+    scale[:, 2] = special().iv(n, k * b)
+    scale[:, 3] = special().kv(n, k * a)
     A = A / scale[:, None, :]
     return A / np.abs(A).max(axis=2, keepdims=True)
 
@@ -120,7 +122,7 @@ def _roots(n, a, b, nu, inner, outer, n_roots):
         if hi > 800:
             raise RuntimeError("annular plate: roots not found")
     g = lambda v: float(f(v)[0])  # noqa: E731
-    return np.array([optimize.brentq(g, x[i], x[i + 1], xtol=1e-14, rtol=1e-14)
+    return np.array([brentq(g, x[i], x[i + 1], xtol=1e-14, rtol=1e-14)
                      for i in idx[:n_roots]])
 
 
@@ -168,14 +170,14 @@ def annular_plate_mode(a, b, nu, n, freq_index=0, *, inner="clamped", outer="fre
     lam = _roots(n, a, b, nu, inner, outer, freq_index + 1)[freq_index]
     A = _matrix(lam, n, a, b, nu, inner, outer)[0]
     _, _, vt = np.linalg.svd(A)
-    c = vt[-1] / np.array([1.0, 1.0, special.iv(n, lam), special.kv(n, lam * a / b)])
+    sf = special()
+    c = vt[-1] / np.array([1.0, 1.0, sf.iv(n, lam), sf.kv(n, lam * a / b)])
     kb = lam / b
 
     def R(r, m=0):
         r = np.asarray(r, float)
         x = kb * r
-        fs = (special.jvp, special.yvp, special.ivp, special.kvp) if m else \
-             (special.jv, special.yv, special.iv, special.kv)
+        fs = (sf.jvp, sf.yvp, sf.ivp, sf.kvp) if m else (sf.jv, sf.yv, sf.iv, sf.kv)
         vals = [fn(n, x, m) if m else fn(n, x) for fn in fs]
         return kb**m * sum(ci * v for ci, v in zip(c, vals))
 
@@ -224,7 +226,7 @@ def beam_roots(bc="clamped-free", n_modes=4):
             lo, hi = (j - 0.5) * np.pi - 0.6, (j - 0.5) * np.pi + 0.6
         else:
             lo, hi = (j + 0.5) * np.pi - 0.6, (j + 0.5) * np.pi + 0.6
-        out.append(optimize.brentq(f, max(lo, 0.1), hi, xtol=1e-14))
+        out.append(brentq(f, max(lo, 0.1), hi, xtol=1e-14))
     return np.array(out)
 
 

@@ -15,7 +15,8 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
-from scipy.optimize import linear_sum_assignment
+
+from squeal.io.deferred import linear_sum_assignment
 
 __all__ = ["mac_matrix", "track_modes", "branch_summary", "TRACK_MAC_MIN", "TRACK_FREQ_GATE",
            "LINK_MARGIN", "GATE_MARGIN", "gated_assignment", "link_unstable", "link_unstable_points"]

@@ -4,9 +4,9 @@
 from __future__ import annotations
 
 import numpy as np
-from scipy.optimize import brentq
 
 from squeal.chapters.ch8.cases import TWO_PI
+from squeal.io.deferred import brentq
 from squeal.solve.cea import complex_modes, instability_threshold
 
 __all__ = ["critical_value", "episode_onset"]

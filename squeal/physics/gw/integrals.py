@@ -12,9 +12,9 @@ from __future__ import annotations
 from functools import lru_cache
 
 import numpy as np
-from scipy import special
 
 from squeal.io import checks
+from squeal.io.deferred import special
 
 __all__ = ["gw_integral", "stiffness_ratio", "separation_limit", "separation", "clear_caches"]
 
@@ -22,8 +22,7 @@ _SQRT2PI = np.sqrt(2.0 * np.pi)
 # Below this h the parabolic-cylinder form overflows; there the Gaussian tail
 # below h is < 1e-190 and F_n(h) = E[(s - h)^n] is evaluated by Gauss–Hermite.
 _H_NEG = -30.0
-_GH_X, _GH_W = special.roots_hermitenorm(80)
-_GH_W = _GH_W / _SQRT2PI
+_GH_NODES = 80
 
 
 # --------------------------------------------------------------------------- F_n(h)
@@ -33,10 +32,20 @@ _H_GL = 2.5
 _GL_NODES = 80
 
 
+@lru_cache(maxsize=1)
+def _gh_rule():
+    """Nodes and weights (divided by sqrt(2 pi)) of the Gauss-Hermite rule of weight ``e^-x^2/2`` (read-only)."""
+    x, w = special().roots_hermitenorm(_GH_NODES)
+    w = w / _SQRT2PI
+    x.flags.writeable = False
+    w.flags.writeable = False
+    return x, w
+
+
 @lru_cache(maxsize=64)
 def _gl_rule(n: float):
     """Nodes and weights of the generalised Gauss-Laguerre rule of weight ``v^n e^-v`` (read-only)."""
-    x, w = special.roots_genlaguerre(_GL_NODES, n)
+    x, w = special().roots_genlaguerre(_GL_NODES, n)
     x.flags.writeable = False
     w.flags.writeable = False
     return x, w
@@ -51,6 +60,7 @@ def clear_caches() -> None:
     >>> float(round(separation_limit(), 4))
     0.43
     """
+    _gh_rule.cache_clear()
     _gl_rule.cache_clear()
     separation_limit.cache_clear()
 
@@ -114,11 +124,11 @@ def gw_integral(n, h):
     zero = (nb == 0) & ~neg
     big = (hb >= _H_GL) & ~zero
     mid = ~neg & ~zero & ~big
-    out[zero] = 0.5 * special.erfc(hb[zero] / np.sqrt(2.0))
+    out[zero] = 0.5 * special().erfc(hb[zero] / np.sqrt(2.0))
     if np.any(mid):
         ng, hg = nb[mid], hb[mid]
-        d = special.pbdv(-ng - 1.0, hg)[0]
-        out[mid] = np.exp(special.gammaln(ng + 1.0) - 0.25 * hg**2) * d / _SQRT2PI
+        d = special().pbdv(-ng - 1.0, hg)[0]
+        out[mid] = np.exp(special().gammaln(ng + 1.0) - 0.25 * hg**2) * d / _SQRT2PI
     if np.any(big):
         nv, hv = nb[big], hb[big]
         vals = np.empty(nv.shape)
@@ -129,7 +139,8 @@ def gw_integral(n, h):
         out[big] = vals
     if np.any(neg):
         nn, hn = nb[neg], hb[neg]
-        out[neg] = np.sum(_GH_W * (_GH_X - hn[..., None]) ** nn[..., None], axis=-1)
+        gh_x, gh_w = _gh_rule()
+        out[neg] = np.sum(gh_w * (gh_x - hn[..., None]) ** nn[..., None], axis=-1)
     return float(out) if (np.ndim(n) == 0 and np.ndim(h) == 0) else out
 
 
@@ -159,7 +170,7 @@ def separation_limit() -> float:
     §6.2.3.1 requires the mean-plane separation ``d`` to stay positive; with
     eq 6.21 that is ``P/c < F_3/2(0)`` (the thesis rounds it to 0.4, §6.4.4).
     """
-    return 2.0 ** 0.25 * special.gamma(1.25) / _SQRT2PI
+    return 2.0 ** 0.25 * special().gamma(1.25) / _SQRT2PI
 
 
 # h above which F_3/2 underflows relative to double precision

@@ -13,9 +13,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import optimize
 
 from squeal.io import checks
+from squeal.io.deferred import brentq
 
 __all__ = ["NAYAK_FACTOR", "effective_modulus", "effective_radius", "omega_from_m2",
            "yield_strength_for_omega", "Surface"]
@@ -64,7 +64,7 @@ def omega_from_m2(m2, rms, decay) -> float:
     def g(x):  # x - atan(x), with the series for small x (no cancellation)
         return x**3 / 3 - x**5 / 5 + x**7 / 7 if x < 1e-2 else x - np.arctan(x)
 
-    return optimize.brentq(lambda x: g(x) - p, 0.0, p + 2.0, xtol=1e-15, rtol=4 * np.finfo(float).eps)
+    return brentq(lambda x: g(x) - p, 0.0, p + 2.0, xtol=1e-15, rtol=4 * np.finfo(float).eps)
 
 
 def yield_strength_for_omega(omega, rms, decay, modulus, squared: bool = True) -> float:

@@ -7,9 +7,9 @@ import warnings
 import numpy as np
 import pandas as pd
 import scipy.sparse as sp
-from scipy.optimize import linear_sum_assignment
 
 from squeal.io import checks
+from squeal.io.deferred import linear_sum_assignment
 from squeal.solve.cea.solver import complex_modes
 from squeal.solve.modal import TWO_PI
 from squeal.solve.projection import assemble_basis, interface_loads, modal_loads, normal_modes, static_vectors

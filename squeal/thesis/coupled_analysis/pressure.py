@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
-from scipy.optimize import brentq
 
 from squeal.io.data import load_table
+from squeal.io.deferred import brentq
 from squeal.thesis.coupled_analysis.sweeps import CoupledSweep
 from squeal.thesis.interface_stiffness import thesis_contact_stiffness
 
