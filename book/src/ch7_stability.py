@@ -308,8 +308,8 @@ st.mesh_verdict_table(24.0)
 # $\sigma/2\pi$ our maxima would be 2π times larger and far from the thesis's; as
 # $\sigma/2\pi$ they are of the same order, which supports the ANSYS reading. Refined, no
 # family is converged (table below): B and F vanish on a finer mesh, C's episode is cut at
-# an ambiguous continuation on the refined disc, and A has no counterpart on the full model
-# the refinement starts from.
+# an ambiguous continuation on the refined disc, and A is *not on the full model* the
+# refinement starts from.
 
 # %% [markdown]
 # ## 5 Support stiffness (§7.3.2, Figs 7.8–7.9)

@@ -49,8 +49,8 @@
 # **Verdict per family**, between the two finest levels: *converged* (frequency within 1 %
 # and largest σ/2π within 10 %), *drifting* (still changing), *artefact* (vanishes on a
 # finer mesh or changes its circumferential order), *ambiguous* (its following, or one of its
-# episodes, was cut at a near-tie), *no counterpart* (a Chapter 7 family not found on the
-# full model the ladder starts from).
+# episodes, was cut at a near-tie), *not on the full model* (a Chapter 7 family of the
+# as-run model that the full model the ladder starts from does not have).
 
 # %% tags=["parameters"]
 # Refinement ladder (disc_refine, pad_refine), coarse to fine, and whether to add the pad

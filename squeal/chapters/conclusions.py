@@ -46,7 +46,7 @@ import unicodedata
 
 import pandas as pd
 
-from squeal.chapters.beyond.convergence import mesh_verdicts
+from squeal.chapters.beyond.convergence import NOT_ON_FULL_MODEL, mesh_verdicts
 from squeal.chapters.causes import MESH_LEVELS, MESH_WITH_PADS, family_verdicts, row_family
 from squeal.chapters.scorecard import chapter_tables
 
@@ -285,7 +285,7 @@ def mesh_mark(verdicts) -> str:
     >>> mesh_mark([]), mesh_mark(["converged"]), mesh_mark(["converged", "drifting"]), mesh_mark(["artefact"])
     ('', 'mesh-converged', 'not settled by refinement', 'coarse mesh only')
     """
-    v = set(verdicts) - {"no counterpart"}
+    v = set(verdicts) - {NOT_ON_FULL_MODEL}
     if not v:
         return ""
     if "artefact" in v:
@@ -366,7 +366,7 @@ def assess(conclusion: Conclusion, tables: dict, mesh: dict | None = None) -> di
     mesh = mesh or {}
     fams = sorted({f for f, s in zip(core["family"], core["status"]) if f and s in _SUPPORT})
     mark = mesh_mark([mesh[f][0] for f in fams if f in mesh])
-    rests = ", ".join(f"{f} {mesh[f][0]}" for f in fams if f in mesh and mesh[f][0] != "no counterpart")
+    rests = ", ".join(f"{f} {mesh[f][0]}" for f in fams if f in mesh and mesh[f][0] != NOT_ON_FULL_MODEL)
     differing = [f"{r.quantity}: thesis {_num(r.thesis, r.unit)}, ours {_num(r.ours, r.unit)}"
                  for r in core.itertuples() if r.status == "differs"]
     return {"ref": conclusion.ref, "claim": conclusion.claim, "page": conclusion.page,

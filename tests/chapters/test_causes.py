@@ -83,7 +83,7 @@ def test_a_mapping_that_does_not_give_the_rows_own_value_is_not_used():
 
 @pytest.mark.parametrize("verdict, cause", [("artefact", "mesh"), ("drifting", "mesh"),
                                             ("ambiguous", "mesh"), ("converged", "unexplained"),
-                                            ("no counterpart", "unexplained")])
+                                            ("not on the full model", "unexplained")])
 def test_mesh_is_a_cause_only_for_an_unsettled_family(verdict, cause):
     causes, _ = _causes(_ch7(), _evidence(mesh={"F": (verdict, "no unstable episode")}))
     assert causes["mode F: last unstable K_c"] == cause

@@ -109,7 +109,7 @@ def test_a_selector_that_matches_nothing_is_an_error():
 
 
 @pytest.mark.parametrize("verdicts, mark", [
-    ([], ""), (["no counterpart"], ""), (["converged"], "mesh-converged"),
+    ([], ""), (["not on the full model"], ""), (["converged"], "mesh-converged"),
     (["converged", "ambiguous"], "not settled by refinement"), (["drifting"], "not settled by refinement"),
     (["drifting", "artefact"], "coarse mesh only"),
 ])

@@ -34,8 +34,9 @@ Verdict (:func:`verdict`, between the two finest levels)
     ``artefact``: the family vanishes at a finer level, or its dominant
     circumferential order changes; ``drifting``: otherwise (also a family that
     appears only on the finest mesh); ``ambiguous``: its following or one of its
-    episodes was cut at a near-tie; ``no counterpart``: a Ch 7 family not found on
-    the full model.  The letters each level's own matching gives are listed per
+    episodes was cut at a near-tie; ``not on the full model``
+    (:data:`NOT_ON_FULL_MODEL`): a Ch 7 family of the as-run model that the full
+    model the ladder starts from does not have.  The letters each level's own matching gives are listed per
     level (``letter_L<k>``) for reference.  The observed
     convergence rate is :math:`\log_2(|f_1 - f_0| / |f_2 - f_1|)` over three
     levels refined by 2 each (NaN when it is not defined).
@@ -67,7 +68,11 @@ __all__ = ["clear_caches", "DISC_LADDER", "PAD_STEP", "FREQ_TOL", "REAL_TOL", "l
            "convergence_table", "summarise", "verdict", "observed_rate", "baseline_families", "support_study",
            "mesh_dependence", "ORDER_MARGIN", "dominant_order", "level_model", "families_of",
            "mesh_verdicts", "follow_families", "CHAIN", "THESIS_LETTERS", "PAGE_WITH_PADS",
-           "support_statements", "rests_on_sentence"]
+           "support_statements", "rests_on_sentence", "NOT_ON_FULL_MODEL"]
+
+#: The verdict of a family of the as-run model (a Ch 7 letter) that reaches no level of the
+#: ladder: the full model it starts from has no counterpart of it.
+NOT_ON_FULL_MODEL = "not on the full model"
 
 #: Refinement levels (disc_refine, pad_refine) of the default study: the disc x1, x2, x4.
 DISC_LADDER = ((1, 1), (2, 1), (4, 1))
@@ -333,7 +338,7 @@ def summarise(per_level, levels, chain=()) -> pd.DataFrame:
     ``order`` (as :func:`level_families`); ``chain``: the same for the models
     through which the families are named before level 0 (:data:`CHAIN`; empty:
     named by the level-0 letters).  A family of the chain that reaches no
-    level has the verdict ``'no counterpart'``; one whose following is cut at
+    level has the verdict ``'not on the full model'`` (:data:`NOT_ON_FULL_MODEL`); one whose following is cut at
     an ambiguous link on the ladder ``'ambiguous'``.
     """
     if len(per_level) != len(levels) or len(levels) < 2:
@@ -358,7 +363,7 @@ def summarise(per_level, levels, chain=()) -> pd.DataFrame:
         row["df_last"] = abs(f[-1] - f[-2]) / f[-1] if np.isfinite(f[-2:]).all() else np.nan
         row["dre_last"] = abs(re[-1] - re[-2]) / abs(re[-1]) if np.isfinite(re[-2:]).all() else np.nan
         if not np.isfinite(f).any():
-            row["verdict"] = "no counterpart"
+            row["verdict"] = NOT_ON_FULL_MODEL
         elif lad["ambiguous"].any() or (n0 and g[g["level"] < n0]["ambiguous"].any()):
             row["verdict"] = "ambiguous"
         else:
@@ -416,7 +421,7 @@ def support_study(levels=DISC_LADDER, with_pads=False) -> pd.DataFrame:
 
 #: What each family verdict means for the thesis conclusion that rests on that family.
 _RESTS_ON = {"converged": "physics", "artefact": "the coarse mesh", "drifting": "not settled",
-             "ambiguous": "not settled", "no counterpart": "the as-run model only"}
+             "ambiguous": "not settled", NOT_ON_FULL_MODEL: "the as-run model only"}
 
 
 def mesh_dependence(table: pd.DataFrame, support: pd.DataFrame) -> pd.DataFrame:
@@ -466,7 +471,7 @@ def mesh_verdicts(ks_mn=24.0, levels=DISC_LADDER, with_pads=PAGE_WITH_PADS) -> p
 
     One row per family of :func:`convergence_table` that is named by a thesis
     letter (the Ch 7 letters carried along :data:`CHAIN`): ``letter``,
-    ``verdict`` (converged / drifting / artefact / ambiguous / no counterpart),
+    ``verdict`` (converged / drifting / artefact / ambiguous / not on the full model),
     ``rests_on`` (physics / the coarse mesh / not settled / the as-run model
     only) and ``finest`` (frequency and max sigma/2pi on the finest level).
     """
@@ -487,8 +492,8 @@ _RESTS_WORDS = {"physics": "rest on physics (they survive the refinement)",
                 "the coarse mesh": "on the coarse mesh (they vanish or change order)",
                 "not settled": "are not settled (still drifting, cut at an ambiguous link, or a trend "
                                "within tolerance)",
-                "the as-run model only": "exist on the as-run model only (no counterpart on the "
-                                         "full model the refinement starts from)"}
+                "the as-run model only": "exist on the as-run model only (not on the full model "
+                                         "the refinement starts from)"}
 
 
 def rests_on_sentence(dep: pd.DataFrame) -> str:

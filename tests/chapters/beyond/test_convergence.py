@@ -70,7 +70,7 @@ def test_a_near_tie_in_following_is_marked_not_decided():
     per = [_level([("", 8000 * 1.01, 80, 7), ("", 8000 * 0.99, 70, 7)]),
            _level([("", 8050, 80, 7)])]
     t = summarise(per, [(1, 1), (2, 1)], chain).set_index("family")
-    assert t.loc["C", "verdict"] == "no counterpart"
+    assert t.loc["C", "verdict"] == "not on the full model"
     fam = cv.follow_families(chain + per)
     assert fam[(fam.family == "C") & (fam.level == 1)]["ambiguous"].item()
 
