@@ -3,6 +3,9 @@
 * :func:`explore` (:mod:`squeal.chapters.explore.widget`): ipywidgets sliders for mu,
   K_c, K_s, the friction-material modulus factor and choices of distribution, model
   form and friction direction, redrawing the s-plane, a root locus and a mode's shape;
+  its controls (:mod:`~squeal.chapters.explore.controls`), its two figures
+  (:mod:`~squeal.chapters.explore.figures`) and their blitted PNG drawing
+  (:mod:`~squeal.chapters.explore.blit`) are modules of their own;
 * :mod:`squeal.chapters.explore.live`: the projected model behind it (one basis per
   structure, one small dense eigen-solve per point);
 * :mod:`squeal.chapters.explore.lettering`: the thesis letters on the loci (Ch 7's over
