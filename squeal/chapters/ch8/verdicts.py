@@ -14,6 +14,7 @@ import pandas as pd
 from squeal.chapters import conclusions as cc
 from squeal.chapters.beyond import convergence as cv
 from squeal.chapters.causes import MESH_LEVELS, MESH_WITH_PADS, family_verdicts
+from squeal.io import checks
 
 __all__ = ["CH8_CLAIMS", "verdict_lines", "family_mesh_verdicts", "submit_mesh_verdicts", "mesh_of"]
 
@@ -56,7 +57,6 @@ def verdict_lines(tables: dict, section: str, mesh: pd.DataFrame | None = None) 
     ``tables``: the Chapter 8 tables (:func:`squeal.chapters.ch8.tables.all_tables`); the
     claims whose evidence lies in Chapter 8 only are all in them.
     """
-    if section not in CH8_CLAIMS:
-        raise ValueError(f"section must be one of {sorted(CH8_CLAIMS)}, got {section!r}")
+    checks.choice("section", section, sorted(CH8_CLAIMS))
     m = {} if mesh is None else family_verdicts(mesh)
     return "\n".join(cc.verdict_line(cc.claim(ref), {8: tables}, m) for ref in CH8_CLAIMS[section])

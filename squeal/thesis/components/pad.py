@@ -268,6 +268,8 @@ def pad_model_backplate(backplate_m: float, side: str = "inboard", node_reading:
 
     Raises
     ------
+    TypeError
+        ``side`` is not a string.
     ValueError
         If ``backplate_m`` is out of range, or ``side`` or ``node_reading`` is
         not valid.
@@ -275,8 +277,7 @@ def pad_model_backplate(backplate_m: float, side: str = "inboard", node_reading:
     t = float(backplate_m)
     if not (np.isfinite(t) and 1e-3 <= t <= 2e-2):
         raise ValueError(f"backplate_m must lie in [0.001, 0.02] m, got {backplate_m!r}")
-    if side not in deck.SIDES:
-        raise ValueError(f"side must be one of {sorted(deck.SIDES)}, got {side!r}")
+    checks.choice("side", side, sorted(deck.SIDES))
     z_back = deck.z_layout()[f"{side}_back"]
     mesh = pad_mesh(side, node_reading=node_reading, **kwargs)
     nodes = deck.pad_deck(side).nodes

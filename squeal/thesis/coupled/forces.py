@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from squeal.io import deck
+from squeal.io import checks, deck
 from squeal.thesis.coupled.options import DISTRIBUTIONS, SIDES
 from squeal.thesis.pad_contact import ch5_force_distribution
 
@@ -50,8 +50,7 @@ def interface_forces(side, distribution="thesis") -> pd.Series:
     pandas.Series
         Index: the 53 friction-face nodes in ascending order; ``force_n``.
     """
-    if side not in SIDES:
-        raise ValueError(f"side must be one of {SIDES}, got {side!r}")
+    checks.choice("side", side, SIDES)
     F = deck.nodal_forces(side)
     if isinstance(distribution, dict):
         if side not in distribution:

@@ -83,10 +83,6 @@ MAX_DISC_REFINE, MAX_PAD_REFINE = 8, 2
 _DISC_POINTS = ("deck", "beneath")
 
 
-def _choice(name, value, valid):
-    checks.choice(name, value, valid)
-
-
 def rigid_pad_factor(rigid_pads) -> float:
     """Modulus factor for ``rigid_pads``: False -> 1, True -> 1e3, a number >= 1 as given.
 
@@ -242,11 +238,11 @@ class CoupledOptions:
         checks.quantity("force", "ftot (total force of eq 3.3, N)", self.ftot, **ax)
         checks.quantity("friction", "mu (friction coefficient)", self.mu)
         checks.flag("disc_inplane", self.disc_inplane)
-        _choice("support_mode", self.support_mode, _SUPPORT_MODES)
-        _choice("abutments", self.abutments, _ABUTMENTS)
-        _choice("pad_friction_frame", self.pad_friction_frame, ("literal", "tangential"))
-        _choice("pad_nodes", self.pad_nodes, _PAD_NODES)
-        _choice("abutment_nodes", self.abutment_nodes, tuple(ABUTMENT_NODES))
+        checks.choice("support_mode", self.support_mode, _SUPPORT_MODES)
+        checks.choice("abutments", self.abutments, _ABUTMENTS)
+        checks.choice("pad_friction_frame", self.pad_friction_frame, ("literal", "tangential"))
+        checks.choice("pad_nodes", self.pad_nodes, _PAD_NODES)
+        checks.choice("abutment_nodes", self.abutment_nodes, tuple(ABUTMENT_NODES))
         if isinstance(self.distribution, str) and self.distribution not in DISTRIBUTIONS:
             raise ValueError(f"distribution must be one of {DISTRIBUTIONS} or forces by pad "
                              f"node, got {self.distribution!r}")
@@ -264,7 +260,7 @@ class CoupledOptions:
     def _validate_refine(self):
         check_refine("disc_refine", self.disc_refine, MAX_DISC_REFINE)
         check_refine("pad_refine", self.pad_refine, MAX_PAD_REFINE)
-        _choice("disc_points", self.disc_points, _DISC_POINTS)
+        checks.choice("disc_points", self.disc_points, _DISC_POINTS)
         if self.pad_refine > 1 and self.disc_points == "deck":
             raise ValueError("disc_points='deck' (the deck's node-to-node pairs) needs "
                              "pad_refine=1: the new friction-face nodes have no deck partner; "
@@ -275,7 +271,7 @@ class CoupledOptions:
 
     def _validate_form(self):
         check_form(self.form)
-        _choice("masters", self.masters, _MASTERS)
+        checks.choice("masters", self.masters, _MASTERS)
         if self.form == "full" and self.masters != "deck":
             raise ValueError(f"masters={self.masters!r} needs form='reduced' "
                              "(the full model has no masters)")
