@@ -66,8 +66,8 @@ def _loaded(code):
 
 
 def test_import_squeal_and_help_load_no_deferred_module():
-    """``import squeal`` and ``squeal --help`` load none of scipy.optimize, scipy.special, meshio."""
-    assert set(DEFERRED) >= {"scipy.optimize", "scipy.special", "meshio"}
+    """``import squeal`` and ``squeal --help`` load none of scipy.optimize, scipy.special, meshio, rich."""
+    assert set(DEFERRED) >= {"scipy.optimize", "scipy.special", "meshio", "rich"}
     assert _loaded("import sys, squeal") == "[]"
     assert _loaded("import sys\nfrom squeal.cli.app import main\ntry:\n    main(['--help'])\n"
                    "except SystemExit:\n    pass") == "[]"
@@ -76,6 +76,6 @@ def test_import_squeal_and_help_load_no_deferred_module():
 def test_deferred_modules_load_on_first_use():
     """The first call imports the module (so the test above can fail)."""
     code = ("import sys, squeal\nsqueal.gw_integral(0.5, -40.0)\n"
-            "from squeal.io.deferred import linear_sum_assignment, meshio\n"
-            "linear_sum_assignment([[1.0]]); meshio()")
+            "from squeal.io.deferred import linear_sum_assignment, meshio, rich_progress\n"
+            "linear_sum_assignment([[1.0]]); meshio(); rich_progress()")
     assert _loaded(code) == repr(sorted(DEFERRED))

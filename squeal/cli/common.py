@@ -15,10 +15,9 @@ import sys
 import click
 import numpy as np
 import pandas as pd
-from rich.console import Console
-from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
 from squeal.io import checks
+from squeal.io.deferred import rich_console, rich_progress
 from squeal.solve.lcp import ContactError
 
 __all__ = ["OneLineGroup", "package_errors", "Band", "Values", "write_table", "progress_bar",
@@ -173,11 +172,12 @@ class progress_bar:
     def __init__(self, ctx, label, total=None):
         obj = (ctx.find_root().obj or {}) if ctx is not None else {}
         mode = obj.get("progress")            # True / False / None (auto)
-        console = Console(stderr=True, force_terminal=True if mode else None)
+        console = rich_console().Console(stderr=True, force_terminal=True if mode else None)
         show = (mode is True or (mode is None and console.is_terminal)) and not obj.get("quiet")
-        self._progress = Progress(TextColumn("{task.description}"), BarColumn(),
-                                  MofNCompleteColumn(), TimeElapsedColumn(), console=console,
-                                  transient=mode is None) if show else None
+        rp = rich_progress()
+        self._progress = rp.Progress(rp.TextColumn("{task.description}"), rp.BarColumn(),
+                                     rp.MofNCompleteColumn(), rp.TimeElapsedColumn(), console=console,
+                                     transient=mode is None) if show else None
         self._label, self._total = label, total
 
     def __enter__(self):

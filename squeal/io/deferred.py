@@ -4,7 +4,8 @@
 few functions cost about a third of that import: ``scipy.optimize`` (about
 0.25 s, for the Hungarian assignment and Brent's root finder), ``scipy.special``
 (about 0.06 s, for the Greenwood-Williamson integrals and the analytic plate)
-and ``meshio`` (about 0.06 s, for mesh files).  They are imported here, inside the
+and ``meshio`` (about 0.06 s, for mesh files); the command line's progress bar
+needs ``rich`` (about 0.05 s), which ``squeal --help`` does not.  They are imported here, inside the
 functions that need them, on the first call; every other module of the package
 imports this module (and so sees its names) at module level as usual.
 
@@ -18,10 +19,10 @@ wrappers pass their arguments through unchanged, so results (including how
 
 from __future__ import annotations
 
-__all__ = ["DEFERRED", "linear_sum_assignment", "brentq", "special", "meshio"]
+__all__ = ["DEFERRED", "linear_sum_assignment", "brentq", "special", "meshio", "rich_console", "rich_progress"]
 
 #: The third-party modules imported on first use (inside a function of this module only).
-DEFERRED = ("scipy.optimize", "scipy.special", "meshio")
+DEFERRED = ("scipy.optimize", "scipy.special", "meshio", "rich")
 
 
 def linear_sum_assignment(cost_matrix, maximize=False):
@@ -112,5 +113,41 @@ def meshio():
     True
     """
     import meshio as module
+
+    return module
+
+
+def rich_console():
+    """The ``rich.console`` module (the command line's terminal output), imported on the first call.
+
+    Returns
+    -------
+    module
+        ``rich.console``.
+
+    Examples
+    --------
+    >>> hasattr(rich_console(), "Console")
+    True
+    """
+    import rich.console as module
+
+    return module
+
+
+def rich_progress():
+    """The ``rich.progress`` module (the command line's progress bar), imported on the first call.
+
+    Returns
+    -------
+    module
+        ``rich.progress``.
+
+    Examples
+    --------
+    >>> hasattr(rich_progress(), "Progress")
+    True
+    """
+    import rich.progress as module
 
     return module
