@@ -73,6 +73,28 @@ def episodes(name, cols=("p_first", "p_last", "f_first_hz", "f_last_hz", "max_si
                              "f_last_hz": "f to (Hz)", "max_sigma_ansys": "max sigma/2pi",
                              "disc_mode_order": "disc mode order", "e_disc": "disc energy"}).round(3)
 
+
+CASE_WORDS = {"abutment_low": "abutments 0.0024 MN/m per end", "abutment_high": "abutments 2400 MN/m per end",
+              "uniform": "uniform contact", "trailing": "trailing-edge bias", "ch5": "Chapter 5 contact forces",
+              "rigid_pads": "rigid pads", "almmc": "Al-MMC disc", "e8000": "disc modulus 8000 GPa",
+              "rigid_disc": "rigid disc", "mu_kc300": "friction study, Kc = 300 MN/m"}
+EPISODE_HEADERS = {"from": "from (MN/m)", "to": "to (MN/m)", "max sigma/2pi": "max σ/2π (1/s)"}
+EPISODE_DIGITS = {"from": 0, "to": 0, "f from (Hz)": 1, "f to (Hz)": 1, "max sigma/2pi": 1, "disc energy": "{:.2g}"}
+
+
+def episode_tables(names, text_of=lambda e: e.to_string(), cols=None, headers=None, digits=None):
+    """Each case's significant episodes as a table (episode number first).
+
+    Text form: the case name (when there are several) and ``text_of(e)``, as printed before.
+    """
+    out = []
+    for n in names:
+        e = episodes(n) if cols is None else episodes(n, cols)
+        text = (n + "\n" if len(names) > 1 else "") + text_of(e)
+        out.append(frame(e.rename_axis("episode"), index=True, headers=headers or EPISODE_HEADERS, digits=digits or EPISODE_DIGITS,
+                         caption=f"{CASE_WORDS.get(n, n)}: significant unstable episodes", text=text))
+    return out
+
 # %% tags=["hide-input"]
 # The 23 studies of Sections 2-10 and the Convergence page's mesh verdicts, run first so that
 # the page opens with its verdicts (Section 1 says how).
@@ -109,27 +131,6 @@ pv.verdict_box(res, mesh)
 # significant unstable modes lies within 8 % of its frequency has no counterpart, and every
 # row about it is counted as "differs"; rows that only show our nearest stable branch
 # ("stand-in") are for reading and are not counted.
-
-CASE_WORDS = {"abutment_low": "abutments 0.0024 MN/m per end", "abutment_high": "abutments 2400 MN/m per end",
-              "uniform": "uniform contact", "trailing": "trailing-edge bias", "ch5": "Chapter 5 contact forces",
-              "rigid_pads": "rigid pads", "almmc": "Al-MMC disc", "e8000": "disc modulus 8000 GPa",
-              "rigid_disc": "rigid disc", "mu_kc300": "friction study, Kc = 300 MN/m"}
-EPISODE_HEADERS = {"from": "from (MN/m)", "to": "to (MN/m)", "max sigma/2pi": "max σ/2π (1/s)"}
-EPISODE_DIGITS = {"from": 0, "to": 0, "f from (Hz)": 1, "f to (Hz)": 1, "max sigma/2pi": 1, "disc energy": "{:.2g}"}
-
-
-def episode_tables(names, text_of=lambda e: e.to_string(), cols=None, headers=None, digits=None):
-    """Each case's significant episodes as a table (episode number first).
-
-    Text form: the case name (when there are several) and ``text_of(e)``, as printed before.
-    """
-    out = []
-    for n in names:
-        e = episodes(n) if cols is None else episodes(n, cols)
-        text = (n + "\n" if len(names) > 1 else "") + text_of(e)
-        out.append(frame(e.rename_axis("episode"), index=True, headers=headers or EPISODE_HEADERS, digits=digits or EPISODE_DIGITS,
-                         caption=f"{CASE_WORDS.get(n, n)}: significant unstable episodes", text=text))
-    return out
 
 
 # %% [markdown]
