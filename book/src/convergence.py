@@ -74,8 +74,8 @@ T0 = time.perf_counter()
 
 
 def html(df, **kw):
-    """A DataFrame as an HTML table without its index, missing values as a dash."""
-    return HTML(df.to_html(index=False, na_rep="\u2014", **kw))
+    """A DataFrame as an HTML table without its index, missing values as a dash, scrolling sideways when wide."""
+    return HTML('<div class="sq-table-wrap">' + df.to_html(index=False, na_rep="\u2014", **kw) + "</div>")
 
 
 # %% [markdown]

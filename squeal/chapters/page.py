@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import html
 import math
+import re
 from dataclasses import dataclass, field
 from typing import Mapping
 
@@ -21,7 +22,8 @@ import pandas as pd
 
 from squeal.validation.table_html import breakable_html
 
-__all__ = ["ParametersNote", "Frame", "frame", "header_words", "HEADER_WORDS", "UNIT_SUFFIXES", "MISSING"]
+__all__ = ["ParametersNote", "Frame", "frame", "header_words", "header_html", "HEADER_WORDS", "UNIT_SUFFIXES", "MISSING",
+           "NUMBER"]
 
 
 @dataclass(frozen=True)
@@ -142,6 +144,22 @@ def _cell_text(x, fmt) -> tuple[str, bool]:
     return str(x), False
 
 
+#: A cell whose whole text is one number (``-9.909e-06``, ``4751.9``, ``12 %``): shown in a
+#: numeric cell that never wraps, even in a column of mixed text and numbers.
+NUMBER = re.compile(r"[-+\u2212]?\d[\d,.]*(?:[eE][-+]?\d+)?\s?%?")
+
+
+def header_html(header: str) -> str:
+    """A header as HTML that wraps between its words only (each word in a no-wrap span).
+
+    Examples
+    --------
+    >>> header_html("critical μ, Routh-Hurwitz")
+    '<span class="sq-word">critical</span> <span class="sq-word">μ,</span> <span class="sq-word">Routh-Hurwitz</span>'
+    """
+    return " ".join(f'<span class="sq-word">{html.escape(w)}</span>' for w in str(header).split())
+
+
 @dataclass(frozen=True)
 class Frame:
     """A data frame as a book page shows it (made by :func:`frame`).
@@ -183,11 +201,12 @@ class Frame:
                 cells.append(text)
             body.append(cells)
         out.append("<thead><tr>" + "".join(
-            f'<th class="sq-num">{e(h)}</th>' if numeric[j] else f"<th>{e(h)}</th>"
+            f'<th class="sq-num">{header_html(h)}</th>' if numeric[j] else f"<th>{header_html(h)}</th>"
             for j, h in enumerate(self.headers)) + "</tr></thead><tbody>")
         for cells in body:
             out.append("<tr>" + "".join(
-                f'<td class="sq-num">{e(c)}</td>' if numeric[j] or c == MISSING else f"<td>{breakable_html(c)}</td>"
+                f'<td class="sq-num">{e(c)}</td>' if numeric[j] or c == MISSING or NUMBER.fullmatch(c)
+                else f"<td>{breakable_html(c)}</td>"
                 for j, c in enumerate(cells)) + "</tr>")
         out.append("</tbody></table></div>")
         return "".join(out)

@@ -62,16 +62,16 @@ _H6 = {"inputs": "2 Inputs (Tables 6.1–6.3)", "t62": "3 Table 6.2 and the band
 FIGURES = {
     _h("§9.1 (ii), first"): ("fig-ch4-disc-exp", "Fig 4.6"), _H4["fe"]: ("fig-ch4-disc-modes", "Fig 4.7"),
     _H4["angular"]: ("fig-ch4-angular", "Fig 4.3"), _H4["pad"]: ("fig-ch4-pad-exp", "Fig 4.13"),
-    _h("§9.1 (ii), second b"): ("fig-ch5-bars", "Figs 5.5-5.6"), _h("§9.1 (ii), second a"): ("fig-ch5-fig58", "Fig 5.8"),
+    _h("§9.1 (ii), second b"): ("fig-ch5-bars", "Figs 5.5–5.6"), _h("§9.1 (ii), second a"): ("fig-ch5-fig58", "Fig 5.8"),
     _h("§9.1 (ii), second c"): ("fig-ch5-abutments", "Fig 5.9"), _h("§9.1 (ii), second d"): ("fig-ch5-fig511", "Fig 5.11"),
     _H6["t62"]: ("fig-ch6-omega", "Fig 6.B"),
-    _h("§9.1 (iii) a"): ("fig-ch6-fig612", "Fig 6.12"), _h("§9.1 (iii) b"): ("fig-ch6-sensitivity", "Figs 6.13-6.15"),
-    _h("§9.1 (vi)"): ("fig-ch7-splane", "Figs 7.5-7.6"), _h("§9.1 (iv)"): ("fig-ch7-locus-24", "Fig 7.7"),
+    _h("§9.1 (iii) a"): ("fig-ch6-fig612", "Fig 6.12"), _h("§9.1 (iii) b"): ("fig-ch6-sensitivity", "Figs 6.13–6.15"),
+    _h("§9.1 (vi)"): ("fig-ch7-splane", "Figs 7.5–7.6"), _h("§9.1 (iv)"): ("fig-ch7-locus-24", "Fig 7.7"),
     _h("§9.1 (v)"): ("fig-ch7-locus-ks240", "Fig 7.9"), _h("§9.1 (vii)"): ("fig-ch7-shapes", "Fig 7.B"),
     _h("§9.1 (viii)"): ("fig-ch7-phase", "Fig 7.16"),
-    _h("§9.1 (ix)"): ("fig-ch8-mu", "Figs 8.1-8.4"), _h("§9.1 (xi)"): ("fig-ch8-abutment", "Fig 8.5"),
+    _h("§9.1 (ix)"): ("fig-ch8-mu", "Figs 8.1–8.4"), _h("§9.1 (xi)"): ("fig-ch8-abutment", "Fig 8.5"),
     _h("§9.1 (x)"): ("fig-ch8-distribution", "Fig 8.B"), _h("§9.1 (xii)"): ("fig-ch8-rigid-pads", "Fig 8.9"),
-    _h("§9.1 (xiii)"): ("fig-ch8-material", "Figs 8.10-8.12"), _h("§9.1 (xiv) b"): ("fig-ch8-rotation", "Fig 8.18"),
+    _h("§9.1 (xiii)"): ("fig-ch8-material", "Figs 8.10–8.12"), _h("§9.1 (xiv) b"): ("fig-ch8-rotation", "Fig 8.18"),
 }
 
 #: Chapter -> {table name: section heading}: where each comparison table is shown (chapters

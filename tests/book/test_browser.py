@@ -28,7 +28,8 @@ And, at both widths (issue 19):
   (``table.sq-comparison``), and has both;
 * every figure has a numbered caption: each ``figure`` (and each image outside one, and each
   animation's ``.sq-animation`` box) has a ``figcaption`` / ``.caption`` starting with
-  "Fig", "Figs" or "Figure" and a number;
+  "Fig", "Figs", "Figure" or "Animation" and its number in the page's scheme (``4.7``,
+  ``6.B``, ``M.1``, ``B.3``: chapter or page letter, dot, number or letter);
 * no ``NaN``, no ``Warning``, no ``Traceback`` in the article's visible text or in any cell
   output (collapsed outputs included);
 * no table cell whose text wraps inside a number (a number whose rendered text spans two
@@ -139,7 +140,7 @@ CONTENT_JS = r"""
 const art = document.querySelector('article.bd-article') || document.querySelector('article');
 if (!art) return null;
 const y = el => el ? Math.round(el.getBoundingClientRect().top + window.scrollY) : null;
-const NUMBERED = /^\s*(Figs?\.?|Figures?)\s*\d+/;
+const NUMBERED = /^\s*(Figs?\.?|Figures?|Animations?)\s*(\d+|[A-Z])(\.[0-9A-Za-z]+)?\b/;
 const caption = el => { const c = el && el.querySelector('figcaption, .caption'); return c ? c.innerText.trim() : ''; };
 const unnumbered = [];
 for (const f of art.querySelectorAll('figure, div.figure'))

@@ -10,6 +10,11 @@ from IPython.core.formatters import PlainTextFormatter
 from squeal.chapters.page import MISSING, frame, header_words
 
 
+def _headers(h):
+    """The header texts of a frame's HTML (its word spans joined)."""
+    return [re.sub(r"<[^>]+>", "", x) for x in re.findall(r"<th[^>]*>(.*?)</th>", h)]
+
+
 def _df():
     return pd.DataFrame({"kc_first_mn": [100.0, 150.0, np.nan], "f_first_hz": [8917.04, None, 1019727.0],
                          "label": ["A", None, "C"], "unstable": [True, False, True]})
@@ -24,7 +29,7 @@ def test_text_plain_is_the_frames_repr_or_the_given_text():
 def test_html_has_no_nan_no_index_and_headers_in_words():
     h = frame(_df(), headers={"f_first_hz": "f at onset (Hz)"}, digits=1)._repr_html_()
     assert "NaN" not in h and "None" not in h and "nan" not in h
-    heads = re.findall(r"<th[^>]*>([^<]*)</th>", h)
+    heads = _headers(h)
     assert heads == ["K_c first (MN/m)", "f at onset (Hz)", "label", "unstable"]
     assert not any("_" in x and "K_c" not in x for x in heads)
     assert h.count(f">{MISSING}<") == 3
@@ -74,7 +79,7 @@ def test_header_words():
 def test_an_unnamed_index_has_an_empty_header():
     df = pd.DataFrame({"2D": [1145.04], "3D": [1961.0]}, index=["disc frequency (Hz)"])
     h = frame(df, digits=1)._repr_html_()
-    assert re.findall(r"<th[^>]*>([^<]*)</th>", h) == ["", "2D", "3D"]
+    assert _headers(h) == ["", "2D", "3D"]
     assert ">disc frequency (Hz)<" in h and ">1145.0<" in h
 
 
@@ -87,3 +92,11 @@ def test_long_identifiers_get_break_opportunities_words_do_not():
     h = frame(pd.DataFrame({"why": ["see squeal.chapters.readings.readings_study for it"]})).html()
     assert "squeal.<wbr>chapters.<wbr>readings.<wbr>readings_<wbr>study" in h
     assert "<wbr>" not in h.replace("squeal.<wbr>chapters.<wbr>readings.<wbr>readings_<wbr>study", "")
+
+
+def test_a_number_in_a_text_column_gets_a_numeric_cell_and_header_words_do_not_break():
+    df = pd.DataFrame({"what": ["growth", "-9.909e-06", "12 %"], "critical μ, Routh-Hurwitz": [0.1, 0.2, 0.3]})
+    h = frame(df).html()
+    assert '<td class="sq-num">-9.909e-06</td>' in h and '<td class="sq-num">12 %</td>' in h
+    assert '<td class="sq-num">growth</td>' not in h
+    assert '<span class="sq-word">Routh-Hurwitz</span>' in h

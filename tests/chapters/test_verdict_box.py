@@ -8,6 +8,7 @@ link names a section (and a figure of that section) of the page.
 """
 
 import dataclasses
+import json
 import re
 from pathlib import Path
 
@@ -41,7 +42,8 @@ def test_every_link_names_a_section_and_a_figure_of_that_section(chapter):
             name, label = vb.FIGURES[h]
             caption = re.search(rf'"caption": "([^"]*)", "name": "{re.escape(name)}"', sections[h])
             assert caption, (page, h, name)
-            assert caption.group(1).startswith(label), (name, caption.group(1)[:40], label)
+            text = json.loads(f'"{caption.group(1)}"')  # the cell metadata is JSON (\\u2013 for an en dash)
+            assert text.startswith(label), (name, text[:40], label)
 
 
 @pytest.mark.parametrize("chapter", sorted(vb.PAGES))
