@@ -259,13 +259,48 @@ def table_html(title: str, rows: list, counts_line: str, fmt, short_source) -> s
     Returns
     -------
     str
-        A ``<div class="sq-table-wrap">`` holding the table and the counts line.
+        A ``<div class="sq-table-wrap">`` holding the table and the counts line.  Stand-in
+        rows and real parts read as σ (quantity ending ``as sigma``) follow the table in a
+        collapsed ``<details class="sq-reading">`` (one click away; the text form keeps every
+        row in place), unless every row is one.
     """
+    e = html.escape
+    main = [r for r in rows if not _for_reading(r)]
+    reading = [r for r in rows if _for_reading(r)] if main else []
+    if not reading:
+        main = list(rows)
+    out = ['<div class="sq-table-wrap">', _table(title, main, fmt, short_source)]
+    if reading:
+        n_stand = sum(1 for r in reading if not r.counted)
+        parts = []
+        if n_stand:
+            parts.append(f"{n_stand} stand-in row{'s' if n_stand > 1 else ''} (our nearest branch; shown, not counted)")
+        if len(reading) - n_stand:
+            k = len(reading) - n_stand
+            parts.append(f"{k} real part{'s' if k > 1 else ''} read as σ instead of σ/2π "
+                         "(counted, never evidence for a conclusion)")
+        out.append(f'<details class="sq-reading"><summary>For reading: {e("; ".join(parts))}</summary>'
+                   + _table(title + " (rows for reading)", reading, fmt, short_source) + "</details>")
+    out.append(f'<p class="sq-counts">{e(counts_line)}</p></div>')
+    return "".join(out)
+
+
+#: A row compares a real part as σ, the thesis's less likely convention (its quantity ends so).
+_AS_SIGMA = re.compile(r"as sigma$")
+
+
+def _for_reading(r) -> bool:
+    """A stand-in row or a real part read as σ: shown one click away, below the table."""
+    return (not r.counted) or bool(_AS_SIGMA.search(r.quantity))
+
+
+def _table(title: str, rows: list, fmt, short_source) -> str:
+    """One ``<table class="sq-comparison">`` of ``rows`` (groups, shared reasons)."""
     e = html.escape
     cols = len(_HEADERS)
     head = "".join(f'<th class="{c}" title="{e(t)}">{e(h)}</th>' if c else f'<th title="{e(t)}">{e(h)}</th>'
                    for h, c, t in _HEADERS)
-    out = ['<div class="sq-table-wrap"><table class="sq-comparison">', f"<caption>{e(title)}</caption>",
+    out = ['<table class="sq-comparison">', f"<caption>{e(title)}</caption>",
            f"<thead><tr>{head}</tr></thead><tbody>"]
     first_with: dict[str, str] = {}
     after_group = False
@@ -300,7 +335,7 @@ def table_html(title: str, rows: list, counts_line: str, fmt, short_source) -> s
                 rs = f' rowspan="{span}"' if span > 1 else ""
                 cells.append(f'<td class="sq-reason"{rs}>{cell}</td>')
             out.append(f'<tr class="sq-row-{word}">' + "".join(cells) + "</tr>")
-    out.append(f'</tbody></table><p class="sq-counts">{e(counts_line)}</p></div>')
+    out.append("</tbody></table>")
     return "".join(out)
 
 

@@ -143,9 +143,24 @@ def test_rows_are_grouped_per_mode():
                           stand_in=True),
                       Row("lowest K_c", 100.0, 100.0, kind="kc_grid", unit="MN/m")])
     h = t._repr_html_()
-    groups = re.findall(r'<tr class="sq-group"><th colspan="8" scope="rowgroup">([^<]+)</th></tr>', h)
-    assert groups == ["mode A", "mode D"]
-    assert ">nearest mode: frequency <" in h and ">lowest K_c <" in h
+    main, reading = h.split('<details class="sq-reading">')
+    groups = re.findall(r'<tr class="sq-group"><th colspan="8" scope="rowgroup">([^<]+)</th></tr>', main)
+    assert groups == ["mode A"]            # mode D keeps one row here: no group of one
+    assert ">mode D: frequency <" in main and ">lowest K_c <" in main
+    # the stand-in row: one click away, below the table, still under its mode
+    assert "1 stand-in row" in reading and ">nearest mode to D: frequency <" in reading
+    assert "nearest mode" not in main
+
+
+def test_rows_read_as_sigma_follow_the_table_and_every_row_is_shown_once():
+    rows = [Row("mode A: max real part", 10.0, 10.0, kind="real_part", unit="1/s"),
+            Row("mode A: max real part as sigma", 10.0, 62.8, kind="real_part", unit="1/s")]
+    h = compare("T", rows)._repr_html_()
+    main, reading = h.split('<details class="sq-reading">')
+    assert "max real part as sigma" in reading and "as sigma" not in main
+    assert "1 real part read as σ" in reading
+    only = compare("T", rows[1:])._repr_html_()      # nothing left for the table: no split
+    assert "<details" not in only and "as sigma" in only
     assert group_of("Ks = 2.4: mode A: first unstable K_c") == ("Ks = 2.4: mode A", "first unstable K_c")
 
 
