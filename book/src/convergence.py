@@ -68,6 +68,7 @@ from IPython.display import HTML, Markdown, display
 
 from squeal.chapters.beyond import convergence as cv
 from squeal.chapters.style import LETTER_STYLE, UNLABELLED_CYCLE, UNLETTERED_MARKERS, letter_style, use_book_style
+from squeal.chapters.page import header_words
 
 use_book_style()
 T0 = time.perf_counter()
@@ -75,6 +76,7 @@ T0 = time.perf_counter()
 
 def html(df, **kw):
     """A DataFrame as an HTML table without its index, missing values as a dash, scrolling sideways when wide."""
+    df = df.rename(columns=header_words)  # no snake_case header ("rests_on" -> "rests on")
     return HTML('<div class="sq-table-wrap">' + df.to_html(index=False, na_rep="\u2014", **kw) + "</div>")
 
 
