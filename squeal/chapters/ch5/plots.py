@@ -105,6 +105,14 @@ def force_bars(forces, *, zmax: float | None = None, title: str | None = None, c
     return ax
 
 
+def _face_points(forces, vmax):
+    """``(theta in deg, r in mm, force, colour-scale top, in contact)`` of a pad face's nodal forces."""
+    f = _series(forces)
+    c = face_coordinates(_side(f)).loc[f.index]
+    F = f.to_numpy(float)
+    return c["theta_deg"].to_numpy(), 1e3 * c["r_m"].to_numpy(), F, vmax or float(F.max()), F > 0
+
+
 @book_style()
 def force_tiles(forces, *, vmax: float | None = None, cmap: str = "viridis", title: str | None = None,
                 size: float = 95.0, ax=None):
@@ -133,11 +141,7 @@ def force_tiles(forces, *, vmax: float | None = None, cmap: str = "viridis", tit
     if not size > 0:
         raise ValueError(f"force_tiles: size must be > 0 (points²); got {size!r}")
     ax = _axes(ax)
-    f = _series(forces)
-    c = face_coordinates(_side(f)).loc[f.index]
-    th, r, F = c["theta_deg"].to_numpy(), 1e3 * c["r_m"].to_numpy(), f.to_numpy(float)
-    vmax = vmax or float(F.max())
-    on = F > 0
+    th, r, F, vmax, on = _face_points(forces, vmax)
     ax.scatter(th[on], r[on], c=F[on], marker="s", s=size, cmap=cmap, vmin=0, vmax=vmax, edgecolors="0.3",
                linewidths=0.3)
     ax.scatter(th[~on], r[~on], marker="x", color="0.35", s=22)
@@ -156,11 +160,7 @@ def force_map(forces, *, vmax: float | None = None, cmap: str = "viridis", title
     Returns the axes (the colour bar's mappable is ``ax.collections[0]``).
     """
     ax = _axes(ax)
-    f = _series(forces)
-    c = face_coordinates(_side(f)).loc[f.index]
-    th, r, F = c["theta_deg"].to_numpy(), 1e3 * c["r_m"].to_numpy(), f.to_numpy(float)
-    vmax = vmax or float(F.max())
-    on = F > 0
+    th, r, F, vmax, on = _face_points(forces, vmax)
     ax.scatter(th[on], r[on], c=F[on], s=40 + 260 * F[on] / vmax, cmap=cmap, vmin=0, vmax=vmax,
                     edgecolors="k", linewidths=0.4)
     ax.scatter(th[~on], r[~on], marker="x", color="0.4", s=18)
