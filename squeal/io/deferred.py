@@ -4,7 +4,8 @@
 few functions cost about a third of that import: ``scipy.optimize`` (about
 0.25 s, for the Hungarian assignment and Brent's root finder), ``scipy.special``
 (about 0.06 s, for the Greenwood-Williamson integrals and the analytic plate)
-and ``meshio`` (about 0.06 s, for mesh files); the command line's progress bar
+and ``meshio`` (about 0.06 s, for mesh files); METIS (``pymetis``, for the nested-dissection
+ordering of large factorisations) is needed only above 20 000 DOF; the command line's progress bar
 needs ``rich`` (about 0.05 s), which ``squeal --help`` does not.  They are imported here, inside the
 functions that need them, on the first call; every other module of the package
 imports this module (and so sees its names) at module level as usual.
@@ -19,10 +20,13 @@ wrappers pass their arguments through unchanged, so results (including how
 
 from __future__ import annotations
 
-__all__ = ["DEFERRED", "linear_sum_assignment", "brentq", "special", "meshio", "rich_console", "rich_progress"]
+import numpy as np
+
+__all__ = ["DEFERRED", "linear_sum_assignment", "brentq", "special", "meshio", "rich_console",
+           "rich_progress", "metis_nested_dissection"]
 
 #: The third-party modules imported on first use (inside a function of this module only).
-DEFERRED = ("scipy.optimize", "scipy.special", "meshio", "rich")
+DEFERRED = ("scipy.optimize", "scipy.special", "meshio", "rich", "pymetis")
 
 
 def linear_sum_assignment(cost_matrix, maximize=False):
@@ -115,6 +119,34 @@ def meshio():
     import meshio as module
 
     return module
+
+
+def metis_nested_dissection(indptr, indices, weights=None):
+    """METIS's nested-dissection ordering of a graph (``pymetis.nested_dissection``), imported on the first call.
+
+    Parameters
+    ----------
+    indptr, indices : array_like of int
+        The graph in compressed sparse row form (no self loops, each edge both ways).
+    weights : array_like of int, optional
+        Vertex weights (e.g. the number of matrix rows a vertex stands for).
+
+    Returns
+    -------
+    ndarray of int
+        The elimination order: ``order[k]`` is the vertex eliminated k-th.
+
+    Examples
+    --------
+    >>> sorted(metis_nested_dissection([0, 1, 3, 4], [1, 0, 2, 1]).tolist())
+    [0, 1, 2]
+    """
+    import pymetis
+
+    graph = pymetis.CSRAdjacency(np.asarray(indptr, np.int32), np.asarray(indices, np.int32))
+    vw = None if weights is None else np.asarray(weights, np.int32)
+    perm, _ = pymetis.nested_dissection(graph, vweights=vw)
+    return np.asarray(perm, dtype=np.int64)
 
 
 def rich_console():

@@ -354,7 +354,7 @@ def assemble_basis(M, lam, Phi, X, L, a, n_static, rank_tol, cutoff_hz, *, stati
 
 
 def component_basis(K, M, cutoff_hz, L, *, components=None, static_shift_hz=0.0,
-                    static_tol=None, rank_tol=1e-10, k_max=120, coupling=None,
+                    static_tol=None, rank_tol=1e-10, k_max=None, coupling=None,
                     interface="pairs"):
     r"""Component modes + interface vectors, one factorisation per component.
 
@@ -403,8 +403,10 @@ def component_basis(K, M, cutoff_hz, L, *, components=None, static_shift_hz=0.0,
         Relative singular-value tolerance of the interface-vector compression.
     rank_tol : float
         Relative threshold for dependent directions.
-    k_max : int
-        Eigenpairs per Lanczos solve (larger bands are bisected).
+    k_max : int, optional
+        Eigenpairs per Lanczos solve (larger bands are bisected; ``None``: 120 per ARPACK
+        solve, 400 per block-Lanczos solve of a component of 20 000 DOFs or more,
+        :data:`squeal.solve.modal.band.BLOCK_K_MAX`).
     coupling : sequence of (n, n) sparse matrices, optional
         Needed for ``interface='modal'`` / ``'auto'``.
     interface : {'pairs', 'modal', 'auto'}

@@ -26,13 +26,28 @@ import scipy.sparse.linalg as spla
 from squeal.solve.linalg import rayleigh_ritz
 from squeal.solve.modal.lanczos import block_lanczos
 from squeal.solve.modal.modes import TWO_PI, Modes, frequency_hz
+from squeal.solve.modal.ordering import fill_reducing_order
 from squeal.solve.modal.shift import ShiftInvert, dense_pairs, shift_scale, start_vector
 
-__all__ = ["BLOCK_MIN_DOF", "solve_modes", "band_pairs"]
+__all__ = ["BLOCK_MIN_DOF", "K_MAX", "BLOCK_K_MAX", "solve_modes", "band_pairs"]
 
 #: Components with at least this many DOFs are solved by block shift-invert Lanczos
 #: (:func:`~squeal.solve.modal.lanczos.block_lanczos`); smaller ones (the thesis model's) by ARPACK as before.
 BLOCK_MIN_DOF = 20_000
+#: Eigenpairs per ARPACK solve (``k_max=None``): larger bands are bisected.
+K_MAX = 120
+#: Eigenpairs per block-Lanczos solve (``k_max=None``, components of ``BLOCK_MIN_DOF`` DOFs
+#: or more).  Each bisection costs two more factorisations, which on a large component cost
+#: more than the longer Lanczos run they save: on the 57 465-DOF hat disc (202 modes to
+#: 33 kHz, nested-dissection factors) one run of 202 took 17.5 s with 2 factorisations, three
+#: pieces of at most 120 took 19 s with 6 (14.5 s of factorisations); 25.5 s of CPU saved.
+BLOCK_K_MAX = 400
+
+
+def _k_max(k_max, n):
+    if k_max is not None:
+        return int(k_max)
+    return BLOCK_K_MAX if n >= BLOCK_MIN_DOF else K_MAX
 
 
 def _eigsh(K, M, shift, k, tol):
@@ -40,7 +55,7 @@ def _eigsh(K, M, shift, k, tol):
                       v0=start_vector(K.shape[0]))
 
 
-def solve_modes(K, M, band_hz=None, n_modes=None, *, sigma_hz=None, k_max=120,
+def solve_modes(K, M, band_hz=None, n_modes=None, *, sigma_hz=None, k_max=None,
                 dense_below=200, tol=0.0):
     """Eigenpairs of K phi = omega^2 M phi in a frequency band or the n lowest.
 
@@ -56,8 +71,9 @@ def solve_modes(K, M, band_hz=None, n_modes=None, *, sigma_hz=None, k_max=120,
         (default: the lowest).
     sigma_hz : float, optional
         Shift for ``n_modes`` (Hz).
-    k_max : int
-        Largest number of eigenpairs requested per shift.
+    k_max : int, optional
+        Largest number of eigenpairs requested per shift (``None``: :data:`K_MAX`, or
+        :data:`BLOCK_K_MAX` for block Lanczos).
     dense_below : int
         Systems with fewer DOFs are solved densely.
     tol : float
@@ -121,7 +137,7 @@ def solve_modes(K, M, band_hz=None, n_modes=None, *, sigma_hz=None, k_max=120,
     return Modes(frequency_hz(lam), lam, Phi, solves)
 
 
-def band_pairs(Ks, Ms, lam_lo, lam_hi, *, k_max=120, tol=0.0, edges=None):
+def band_pairs(Ks, Ms, lam_lo, lam_hi, *, k_max=None, tol=0.0, edges=None):
     """Raw eigenpairs ``lam_lo <= lam < lam_hi`` of sparse (K, M) (the band algorithm).
 
     The algorithm of :func:`solve_modes` (Sturm counts at the band edges,
@@ -132,13 +148,19 @@ def band_pairs(Ks, Ms, lam_lo, lam_hi, *, k_max=120, tol=0.0, edges=None):
     them.  A piece with no eigenvalue below its lower edge is solved with the
     lower edge's own factorisation as the shift (its ``cnt`` nearest eigenvalues
     are exactly those in the piece), so the lowest piece costs no extra
-    factorisation.  Returns ``(lam, V, n_solves)``, unsorted.
+    factorisation.  Every factorisation uses one fill-reducing ordering, that of a given
+    edge or else :func:`~squeal.solve.modal.ordering.fill_reducing_order` computed once
+    (it depends on the pattern only).  ``k_max=None``: :data:`K_MAX` pairs per ARPACK
+    solve, :data:`BLOCK_K_MAX` per block-Lanczos solve.  Returns ``(lam, V, n_solves)``,
+    unsorted.
     """
     n = Ks.shape[0]
+    k_max = _k_max(k_max, n)
     edges = {} if edges is None else edges
+    order = next(iter(edges.values())).order if edges else fill_reducing_order(Ks)
     for e in (lam_lo, lam_hi):
         if e not in edges:
-            edges[e] = ShiftInvert(Ks, Ms, e)
+            edges[e] = ShiftInvert(Ks, Ms, e, order)
     found_l, found_v = [], []
     solves = 0
     queue = [(lam_lo, lam_hi)]
@@ -154,10 +176,11 @@ def band_pairs(Ks, Ms, lam_lo, lam_hi, *, k_max=120, tol=0.0, edges=None):
             continue
         if cnt > min(k_max, n - 2):
             mid = 0.5 * (a + b)
-            edges[mid] = ShiftInvert(Ks, Ms, mid)
+            edges[mid] = ShiftInvert(Ks, Ms, mid, order)
             queue += [(a, mid), (mid, b)]
             continue
-        shift = edges[a] if ca == 0 else ShiftInvert(Ks, Ms, 0.5 * (a + b) + 1e-7 * (b - a))
+        shift = edges[a] if ca == 0 else ShiftInvert(Ks, Ms, 0.5 * (a + b) + 1e-7 * (b - a),
+                                                     order)
         found = block_lanczos(Ks, Ms, shift, cnt, a, b) if n >= BLOCK_MIN_DOF else None
         lam, V = found if found is not None else _eigsh(Ks, Ms, shift, min(cnt + 2, n - 1), tol)
         solves += 1
@@ -170,7 +193,7 @@ def band_pairs(Ks, Ms, lam_lo, lam_hi, *, k_max=120, tol=0.0, edges=None):
     k = 16
     while fallback:            # interval certification without Sturm counts
         a, b = fallback.pop()
-        shift = ShiftInvert(Ks, Ms, 0.5 * (a + b) + 1e-7 * (b - a))
+        shift = ShiftInvert(Ks, Ms, 0.5 * (a + b) + 1e-7 * (b - a), order)
         kk = int(min(max(k, 6), k_max, n - 1))
         lam, V = _eigsh(Ks, Ms, shift, kk, tol)
         solves += 1

@@ -12,6 +12,8 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
+from squeal.solve.modal.ordering import factorise, fill_reducing_order
+
 __all__ = ["ShiftInvert", "start_vector", "shift_scale", "dense_pairs"]
 
 
@@ -64,6 +66,11 @@ class ShiftInvert:
         Symmetric stiffness and mass.
     sigma : float
         The shift (rad^2/s^2).
+    order : "auto", None or (n,) ndarray of int
+        The fill-reducing ordering (:mod:`squeal.solve.modal.ordering`): ``"auto"`` computes
+        :func:`~squeal.solve.modal.ordering.fill_reducing_order` (nested dissection from
+        20 000 DOF); ``None`` is SuperLU's minimum degree; an array is used as given (the
+        ordering of another shift of the same pencil: it depends on the pattern only).
 
     Attributes
     ----------
@@ -71,8 +78,10 @@ class ShiftInvert:
         The shift.
     count : int or None
         Eigenvalues of ``(K, M)`` below ``sigma``; ``None`` without inertia.
-    lu : scipy.sparse.linalg.SuperLU
-        The factorisation.
+    lu : scipy.sparse.linalg.SuperLU or squeal.solve.modal.ordering.PermutedLU
+        The factorisation (``lu.solve`` in the pencil's own numbering).
+    order : ndarray of int or None
+        The ordering used.
     op : scipy.sparse.linalg.LinearOperator
         ``(K - sigma M)^-1`` (the ``OPinv`` of :func:`scipy.sparse.linalg.eigsh`).
 
@@ -84,13 +93,15 @@ class ShiftInvert:
     2
     """
 
-    def __init__(self, K, M, sigma):
+    def __init__(self, K, M, sigma, order="auto"):
         self.sigma = sigma
         A = (K - sigma * M).tocsc()
         self.count = None
+        if isinstance(order, str):
+            order = fill_reducing_order(A)
+        self.order = order
         try:
-            lu = spla.splu(A, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
-                           options=dict(SymmetricMode=True))
+            lu = factorise(A, order)
             x = np.cos(np.arange(A.shape[0]) * 0.7 + 0.3)
             y = lu.solve(A @ x)
             ok = np.all(np.isfinite(y)) and np.abs(y - x).max() < 1e-6 * np.abs(x).max()
@@ -100,7 +111,7 @@ class ShiftInvert:
             if np.array_equal(lu.perm_r, lu.perm_c):
                 self.count = int(np.sum(lu.U.diagonal() < 0))
         else:
-            lu = spla.splu(A, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=1.0)
+            lu = factorise(A, order, symmetric=False)
         self.lu = lu
         self.op = spla.LinearOperator(A.shape, matvec=lu.solve, dtype=float)
 
