@@ -15,7 +15,8 @@ and read back through the own-brake path (``disc_from_solid_mesh_file``, ``pad_f
 * ``peak_basis_mb`` (peak after build, basis and sweep) and ``peak_mb`` (after the direct
   solves too); ``est_mb``: the memory guard's estimate
   (:func:`squeal.io.checks.model_memory_bytes`, ``'thin_solid'``, largest component = the disc);
-* ``nnz_lu``: stored entries of the SuperLU factors of the disc at the band top (measured
+* ``nnz_lu``: stored entries of the SuperLU factors of the disc at the band top, in the
+  ordering the basis uses (METIS nested dissection from 20 000 DOF; measured
   after the peaks, on levels up to ``FILL_MAX_DOF``);
 * the load average at the start and end of the level (the machine is shared).
 
@@ -74,11 +75,10 @@ def _rss_mb():
 
 def child(size_m, n_thick, direct=True, fill=True):
     """One level, in this process (see the module docstring); a dict."""
-    import scipy.sparse.linalg as spla
-
     from squeal.brake.hat import hat_brake_model
     from squeal.io import checks
     from squeal.solve.cea import complex_modes, match_modes
+    from squeal.solve.modal.ordering import factorise, fill_reducing_order
 
     row = dict(size_mm=1e3 * size_m, n_thick=n_thick, load_start=_load(), rss0_mb=_rss_mb())
     # rss0_mb: the interpreter with numpy, scipy and squeal imported (the estimate is above it)
@@ -121,8 +121,7 @@ def child(size_m, n_thick, direct=True, fill=True):
     row["peak_mb"] = _rss_mb()
     if fill and len(d) <= FILL_MAX_DOF:
         A = (m.K_struct[d][:, d] - (2 * np.pi * 3 * BAND[1]) ** 2 * m.M[d][:, d]).tocsc()
-        lu = spla.splu(A, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
-                       options=dict(SymmetricMode=True))
+        lu = factorise(A, fill_reducing_order(A))
         row["nnz_lu"] = int(lu.L.nnz + lu.U.nnz)
     row["load_end"] = _load()
     return row

@@ -10,7 +10,9 @@ brake, held at its bolts) the script times, on the same matrices, in this proces
   ``sigma = 0``) with that solver's factorisation of ``K`` as the inverse operator,
   factorisation included; and their largest relative frequency difference to SuperLU's.
 
-Candidates: scipy's SuperLU (symmetric mode, minimum degree on A + A^T: what squeal uses),
+Candidates: scipy's SuperLU (symmetric mode, minimum degree on A + A^T: what squeal used before
+issue 21, and still uses below 20 000 DOF), SuperLU on the METIS nested-dissection ordering
+(``pymetis``; what squeal uses from 20 000 DOF, :mod:`squeal.solve.modal.ordering`),
 MKL PARDISO (``pypardiso``, real symmetric indefinite, METIS nested dissection), MUMPS
 (``python-mumps``) and, instead of a factorisation, LOBPCG preconditioned by smoothed
 aggregation AMG (``pyamg``, rigid-body near-nullspace; no shift-invert, so ``factor`` is the
@@ -37,6 +39,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from squeal.brake.hat import hat_brake_model
+from squeal.solve.modal.ordering import factorise, nested_dissection_order
 
 try:
     import pypardiso
@@ -89,6 +92,17 @@ class _SuperLU:
         return self.lu.solve(B)
 
 
+class _SuperLUMetis:
+    name = "SuperLU + METIS nested dissection (squeal)"
+
+    def __init__(self, A):
+        self.lu = factorise(A.tocsc(), nested_dissection_order(A))
+        self.nnz = int(self.lu.L.nnz + self.lu.U.nnz)
+
+    def solve(self, B):
+        return self.lu.solve(B)
+
+
 class _Pardiso:
     name = "PARDISO (pypardiso, MKL)"
 
@@ -117,7 +131,7 @@ class _Mumps:
 
 
 def _candidates():
-    out = [_SuperLU]
+    out = [_SuperLU, _SuperLUMetis]
     out.append(_Pardiso if pypardiso is not None else "PARDISO (pypardiso): not importable")
     out.append(_Mumps if mumps is not None else "MUMPS (python-mumps): not importable")
     return out

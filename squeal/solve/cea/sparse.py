@@ -9,6 +9,7 @@ from scipy.sparse.csgraph import connected_components
 
 from squeal.solve.cea.dense import roots_from_lambda
 from squeal.solve.modal import TWO_PI, start_vector
+from squeal.solve.modal.ordering import factorise, fill_reducing_order
 
 __all__ = ["sparse_modes"]
 
@@ -110,6 +111,16 @@ def _sparse_solver(A, B, nev, ncv, tol, maxiter, complex_shift):
     nev = int(min(nev, n - 2))
     ncv = int(min(n - 1, ncv if ncv else max(2 * nev + 1, 20)))
     real = not complex_shift and not np.iscomplexobj(A.data)
+    # large systems: (A - sigma B)^-1 through a nested-dissection factorisation (one ordering
+    # for every shift, squeal.solve.modal.ordering); small ones: ARPACK's own SuperLU
+    order = fill_reducing_order(A + B)
+
+    def inverse(sigma):
+        if order is None:
+            return None
+        lu = factorise(A - sigma * B, order, symmetric=False)
+        dtype = complex if (complex_shift or np.iscomplexobj(A.data)) else float
+        return spla.LinearOperator(A.shape, matvec=lu.solve, dtype=dtype)
 
     def solve_at(c):
         sigma = 1j * c if complex_shift else c
@@ -117,7 +128,8 @@ def _sparse_solver(A, B, nev, ncv, tol, maxiter, complex_shift):
         for _ in range(4):
             try:
                 vals, vecs = spla.eigs(A, k=nev, M=B, sigma=sigma, which="LM",
-                                       ncv=nc, tol=tol, maxiter=mi, v0=start_vector(A.shape[0]))
+                                       ncv=nc, tol=tol, maxiter=mi, v0=start_vector(A.shape[0]),
+                                       OPinv=inverse(sigma))
                 break
             except spla.ArpackNoConvergence:
                 mi = 10 * max(n, 1000) if mi is None else 4 * mi
