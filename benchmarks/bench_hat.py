@@ -16,7 +16,7 @@ and read back through the own-brake path (``disc_from_solid_mesh_file``, ``pad_f
   solves too); ``est_mb``: the memory guard's estimate
   (:func:`squeal.io.checks.model_memory_bytes`, ``'thin_solid'``, largest component = the disc);
 * ``nnz_lu``: stored entries of the SuperLU factors of the disc at the band top, in the
-  ordering the basis uses (METIS nested dissection from 20 000 DOF; measured
+  ordering the basis uses (METIS nested dissection from 10 000 DOF; measured
   after the peaks, on levels up to ``FILL_MAX_DOF``);
 * the load average at the start and end of the level (the machine is shared).
 

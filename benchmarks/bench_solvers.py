@@ -11,8 +11,8 @@ brake, held at its bolts) the script times, on the same matrices, in this proces
   factorisation included; and their largest relative frequency difference to SuperLU's.
 
 Candidates: scipy's SuperLU (symmetric mode, minimum degree on A + A^T: what squeal used before
-issue 21, and still uses below 20 000 DOF), SuperLU on the METIS nested-dissection ordering
-(``pymetis``; what squeal uses from 20 000 DOF, :mod:`squeal.solve.modal.ordering`),
+issue 21, and still uses below 10 000 DOF), SuperLU on the METIS nested-dissection ordering
+(``pymetis``; what squeal uses from 10 000 DOF, :mod:`squeal.solve.modal.ordering`),
 MKL PARDISO (``pypardiso``, real symmetric indefinite, METIS nested dissection), MUMPS
 (``python-mumps``) and, instead of a factorisation, LOBPCG preconditioned by smoothed
 aggregation AMG (``pyamg``, rigid-body near-nullspace; no shift-invert, so ``factor`` is the

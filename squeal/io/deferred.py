@@ -5,7 +5,7 @@ few functions cost about a third of that import: ``scipy.optimize`` (about
 0.25 s, for the Hungarian assignment and Brent's root finder), ``scipy.special``
 (about 0.06 s, for the Greenwood-Williamson integrals and the analytic plate)
 and ``meshio`` (about 0.06 s, for mesh files); METIS (``pymetis``, for the nested-dissection
-ordering of large factorisations) is needed only above 20 000 DOF; the command line's progress bar
+ordering of large factorisations) is needed only from 10 000 DOF; the command line's progress bar
 needs ``rich`` (about 0.05 s), which ``squeal --help`` does not.  They are imported here, inside the
 functions that need them, on the first call; every other module of the package
 imports this module (and so sees its names) at module level as usual.

@@ -405,7 +405,7 @@ def component_basis(K, M, cutoff_hz, L, *, components=None, static_shift_hz=0.0,
         Relative threshold for dependent directions.
     k_max : int, optional
         Eigenpairs per Lanczos solve (larger bands are bisected; ``None``: 120 per ARPACK
-        solve, 400 per block-Lanczos solve of a component of 20 000 DOFs or more,
+        solve, 400 per block-Lanczos solve of a component of 10 000 DOFs or more,
         :data:`squeal.solve.modal.band.BLOCK_K_MAX`).
     coupling : sequence of (n, n) sparse matrices, optional
         Needed for ``interface='modal'`` / ``'auto'``.

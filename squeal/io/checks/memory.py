@@ -96,7 +96,7 @@ def memory_guard(name, n_dof, bytes_per_dof, *, what="the model", fraction=0.8, 
 # 13 926 / 30 852 / 66 825 DOF), about six factorisations' worth, so N_FACTORS 6 there
 # (estimate 2.4 / 1.7 / 1.6x the measured peaks; a direct complex solve afterwards is not
 # covered: 1.04 and 3.0 GB at the first two).
-_FILL = {"shell": 14.0, "solid": 48.0, "thin_solid": 24.0}
+_FILL = {"shell": 14.0, "solid": 48.0, "thin_solid": 12.0}
 _BASE = {"shell": 5200.0, "solid": 4000.0, "thin_solid": 20000.0}
 _KINDS = tuple(_FILL)
 #: Bytes per stored factor entry at the peak: 8-byte value, SuperLU's indices and its work
@@ -105,7 +105,7 @@ _BYTES_PER_ENTRY = 25
 #: Factorisations of the largest component alive at the peak (static shift and band top;
 #: six on a solid disc, whose band is solved in several shifted pieces, see above).
 _N_FACTORS = 2
-_N_FACTORS_KIND = {"thin_solid": 6}
+_N_FACTORS_KIND = {"thin_solid": 2}
 
 
 def factor_fill(n_dof, kind="shell") -> float:

@@ -32,8 +32,10 @@ from squeal.solve.modal.shift import ShiftInvert, dense_pairs, shift_scale, star
 __all__ = ["BLOCK_MIN_DOF", "K_MAX", "BLOCK_K_MAX", "solve_modes", "band_pairs"]
 
 #: Components with at least this many DOFs are solved by block shift-invert Lanczos
-#: (:func:`~squeal.solve.modal.lanczos.block_lanczos`); smaller ones (the thesis model's) by ARPACK as before.
-BLOCK_MIN_DOF = 20_000
+#: (:func:`~squeal.solve.modal.lanczos.block_lanczos`); smaller ones (the thesis model's) by ARPACK as
+#: before.  Lowered from 20 000 with the nested-dissection ordering (same threshold,
+#: :data:`squeal.solve.modal.ordering.ND_MIN_DOF`): 2x faster on the 11 910-DOF hat disc.
+BLOCK_MIN_DOF = 10_000
 #: Eigenpairs per ARPACK solve (``k_max=None``): larger bands are bisected.
 K_MAX = 120
 #: Eigenpairs per block-Lanczos solve (``k_max=None``, components of ``BLOCK_MIN_DOF`` DOFs

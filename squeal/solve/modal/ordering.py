@@ -6,7 +6,7 @@ ordering for that mode is multiple minimum degree on the pattern of ``A + A^T``.
 three-dimensional (brick) mesh a nested-dissection ordering fills in markedly less
 (George's theorem: :math:`O(n^{4/3})` factor entries on a 3-D grid against the minimum degree's
 larger growth in practice); METIS's multilevel nested dissection (``pymetis``) is used for
-components of at least :data:`ND_MIN_DOF` DOFs, and SuperLU then factorises the permuted
+components of at least :data:`ND_MIN_DOF` (10 000) DOFs, and SuperLU then factorises the permuted
 matrix in its natural order.  Measured (``benchmarks/bench_solvers.py``, one BLAS thread):
 
 =====================================  ================  =================  ===================
@@ -39,9 +39,11 @@ __all__ = ["ND_MIN_DOF", "supervariables", "nested_dissection_order", "fill_redu
            "PermutedLU", "factorise"]
 
 #: Components with at least this many DOFs are factorised in METIS's nested-dissection order;
-#: smaller ones (the thesis model's) keep SuperLU's minimum-degree ordering.  Near 20 000 DOF
-#: both take well under a second (METIS's ordering costs 0.1-0.2 s there).
-ND_MIN_DOF = 20_000
+#: smaller ones (the thesis model's discs, 1 020-3 840 DOF, and pads) keep SuperLU's
+#: minimum-degree ordering.  Measured with block Lanczos (:data:`squeal.solve.modal.band.BLOCK_MIN_DOF`,
+#: the same threshold) against SuperLU's ordering and ARPACK: the 11 910-DOF hat disc's basis
+#: 14.7 s -> 7.4 s, the thesis disc x4 (14 880 DOF) 2.2 s -> 1.8 s.
+ND_MIN_DOF = 10_000
 
 
 def _pattern(A):

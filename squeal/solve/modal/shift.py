@@ -69,7 +69,7 @@ class ShiftInvert:
     order : "auto", None or (n,) ndarray of int
         The fill-reducing ordering (:mod:`squeal.solve.modal.ordering`): ``"auto"`` computes
         :func:`~squeal.solve.modal.ordering.fill_reducing_order` (nested dissection from
-        20 000 DOF); ``None`` is SuperLU's minimum degree; an array is used as given (the
+        10 000 DOF); ``None`` is SuperLU's minimum degree; an array is used as given (the
         ordering of another shift of the same pencil: it depends on the pattern only).
 
     Attributes
