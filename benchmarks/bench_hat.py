@@ -77,7 +77,7 @@ def child(size_m, n_thick, direct=True, fill=True):
     """One level, in this process (see the module docstring); a dict."""
     from squeal.brake.hat import hat_brake_model
     from squeal.io import checks
-    from squeal.solve.cea import complex_modes, match_modes
+    from squeal.solve.cea import complex_modes
     from squeal.solve.modal.ordering import factorise, fill_reducing_order
 
     row = dict(size_mm=1e3 * size_m, n_thick=n_thick, load_start=_load(), rss0_mb=_rss_mb())
@@ -105,19 +105,10 @@ def child(size_m, n_thick, direct=True, fill=True):
     c.put(row, "sweep12_s")
     row["peak_basis_mb"] = _rss_mb()
     if direct:
-        ts, tc, ds = [], [], []
-        for k in DIRECT_KC:
-            t, c = time.perf_counter(), time.process_time()
-            sd, _ = m.complex_modes(*BAND, kc=k, vectors=False)
-            ts.append(time.perf_counter() - t)
-            tc.append(time.process_time() - c)
-            spk, _ = complex_modes(*fam(k), **WIDE, vectors=False)
-            sel = (spk.imag >= 2 * np.pi * BAND[0]) & (spk.imag <= 2 * np.pi * BAND[1])
-            i, j = match_modes(sd, spk[sel])
-            ds.append(float(np.abs(spk[sel][j].real - sd[i].real).max()) if i.size else np.nan)
-            row.setdefault("n_unstable", int(np.sum(sd.real > 0)))
-        row.update(direct_s=float(np.median(ts)), direct_cpu_s=float(np.median(tc)),
-                   dsigma=float(np.nanmax(ds)))
+        try:
+            _direct(m, fam, row)
+        except (MemoryError, RuntimeError) as e:     # reported, not lost: the basis numbers stay
+            row["direct_error"] = f"{type(e).__name__}: {e}"[:120]
     row["peak_mb"] = _rss_mb()
     if fill and len(d) <= FILL_MAX_DOF:
         A = (m.K_struct[d][:, d] - (2 * np.pi * 3 * BAND[1]) ** 2 * m.M[d][:, d]).tocsc()
@@ -125,6 +116,25 @@ def child(size_m, n_thick, direct=True, fill=True):
         row["nnz_lu"] = int(lu.L.nnz + lu.U.nnz)
     row["load_end"] = _load()
     return row
+
+
+def _direct(m, fam, row):
+    """Direct solves at DIRECT_KC and the projected-direct |d sigma| there, into ``row``."""
+    from squeal.solve.cea import complex_modes, match_modes
+
+    ts, tc, ds = [], [], []
+    for k in DIRECT_KC:
+        t, c = time.perf_counter(), time.process_time()
+        sd, _ = m.complex_modes(*BAND, kc=k, vectors=False)
+        ts.append(time.perf_counter() - t)
+        tc.append(time.process_time() - c)
+        spk, _ = complex_modes(*fam(k), **WIDE, vectors=False)
+        sel = (spk.imag >= 2 * np.pi * BAND[0]) & (spk.imag <= 2 * np.pi * BAND[1])
+        i, j = match_modes(sd, spk[sel])
+        ds.append(float(np.abs(spk[sel][j].real - sd[i].real).max()) if i.size else np.nan)
+        row.setdefault("n_unstable", int(np.sum(sd.real > 0)))
+    row.update(direct_s=float(np.median(ts)), direct_cpu_s=float(np.median(tc)),
+               dsigma=float(np.nanmax(ds)))
 
 
 def run_level(size_m, n_thick, direct=True, mem_limit_gb=20.0):

@@ -137,12 +137,18 @@ def unit_interface_matrices(G, unit, side):
 
 
 def interface_load_patterns(G, active):
-    """Dense (n, p) load patterns: normal and friction row of every active pair, interleaved."""
-    Gy, Gz = (g[np.asarray(active, bool)] for g in G)
-    L = np.zeros((Gz.shape[1], 2 * Gz.shape[0]))
-    L[:, 0::2] = Gz.T.toarray()
-    L[:, 1::2] = Gy.T.toarray()
-    return L[:, np.abs(L).sum(axis=0) > 0]
+    """Sparse (n, p) load patterns (csc): normal and friction row of every active pair, interleaved.
+
+    Columns that are all zero are dropped.  Sparse, because a refined interface has thousands
+    of pairs: the dense patterns of the 250 000-DOF hat brake would take 6.4 GB.
+    """
+    Gy, Gz = (sp.csr_matrix(g[np.asarray(active, bool)]) for g in G)
+    m = Gz.shape[0]
+    rows = np.empty(2 * m, dtype=np.int64)
+    rows[0::2], rows[1::2] = np.arange(m), m + np.arange(m)
+    L = sp.csc_matrix(sp.vstack([Gz, Gy], format="csr")[rows].T)
+    used = np.asarray(abs(L).sum(axis=0)).ravel() > 0
+    return L[:, np.flatnonzero(used)]
 
 
 def sliding_directions(xyz, axis=(0.0, 0.0, 1.0), centre=(0.0, 0.0, 0.0)) -> np.ndarray:

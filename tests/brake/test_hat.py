@@ -2,10 +2,10 @@
 
 import numpy as np
 import pytest
-import scipy.sparse.linalg as spla
 
 from squeal.brake.hat import HAT_DISC, hat_brake_model, hat_disc_dofs, hat_disc_mesh
 from squeal.io import checks
+from squeal.solve.modal import ShiftInvert
 
 
 def _volume(points, hexes):
@@ -72,16 +72,16 @@ def test_bad_geometry(kw, msg):
 
 
 def test_memory_estimate_covers_the_measured_fill_of_a_hat_disc(tmp_path):
-    """The guard's fill estimate is an upper bound of SuperLU's fill on a hat disc (issue 21, 6).
+    """The guard's fill estimate is an upper bound of the basis's fill on a hat disc (issue 21, 4).
 
-    Measured (benchmarks/bench_hat.py): 4.8 M entries at 11 910 disc DOF to 114-132 M at
-    117 000-123 000, 18-23 n^(4/3); the estimate must not be below, nor more than 3x above.
+    The factorisation the basis makes (:class:`ShiftInvert`: METIS nested dissection from
+    10 000 DOF).  Measured (benchmarks/bench_hat.py): 3.6 M entries at 11 910 disc DOF,
+    9.4 M at 26 100, 25.0 M at 57 465: 13.4-11.3 n^(4/3); the estimate (14 n^(4/3)) must not
+    be below, nor more than 3x above.
     """
     m = hat_brake_model(tmp_path, 0.008, 2)
     d = m.component_dofs()["disc"]
-    A = (m.K_struct[d][:, d] - (2 * np.pi * 33000.0) ** 2 * m.M[d][:, d]).tocsc()
-    lu = spla.splu(A, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
-                   options=dict(SymmetricMode=True))
+    lu = ShiftInvert(m.K_struct[d][:, d].tocsc(), m.M[d][:, d].tocsc(), (2 * np.pi * 33000.0) ** 2).lu
     nnz = lu.L.nnz + lu.U.nnz
     est = checks.factor_fill(len(d), "thin_solid")
     assert nnz <= est <= 3 * nnz, (nnz, est)

@@ -96,7 +96,7 @@ def memory_guard(name, n_dof, bytes_per_dof, *, what="the model", fraction=0.8, 
 # 13 926 / 30 852 / 66 825 DOF), about six factorisations' worth, so N_FACTORS 6 there
 # (estimate 2.4 / 1.7 / 1.6x the measured peaks; a direct complex solve afterwards is not
 # covered: 1.04 and 3.0 GB at the first two).
-_FILL = {"shell": 14.0, "solid": 48.0, "thin_solid": 12.0}
+_FILL = {"shell": 14.0, "solid": 48.0, "thin_solid": 14.0}
 _BASE = {"shell": 5200.0, "solid": 4000.0, "thin_solid": 20000.0}
 _KINDS = tuple(_FILL)
 #: Bytes per stored factor entry at the peak: 8-byte value, SuperLU's indices and its work
