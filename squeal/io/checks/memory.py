@@ -87,25 +87,23 @@ def memory_guard(name, n_dof, bytes_per_dof, *, what="the model", fraction=0.8, 
 # (growing faster than n^(4/3) there: minimum degree is not nested dissection).
 # The upper values are used (an estimate that errs high by at most 2.8x on strip discs). BASE:
 # the rest of the peak per DOF (matrices, element work arrays, mode and Lanczos vectors).
-# 'thin_solid': a solid a few bricks thick (a solid brake disc, squeal.brake.hat; fill per n^(4/3)
-# measured 17.8-23.0 on hat discs of 11 910-123 345 DOF, 2-4 bricks through the ring,
-# benchmarks/bench_hat.py), about half the fill of the chunky plates of 'solid'; but its
-# ~400 modes below 33 kHz are solved in sub-bands of at most k_max = 120 (one shifted
-# factorisation each): the measured peak of build + basis of the hat brake is 110-161 bytes
-# per entry of one disc factorisation (0.53 / 1.96 / 5.71 GB above the interpreter at
-# 13 926 / 30 852 / 66 825 DOF), about six factorisations' worth, so N_FACTORS 6 there
-# (estimate 2.4 / 1.7 / 1.6x the measured peaks; a direct complex solve afterwards is not
-# covered: 1.04 and 3.0 GB at the first two).
+# 'thin_solid': a solid a few bricks thick (a solid brake disc, squeal.brake.hat), factorised in
+# METIS's nested-dissection order from 10 000 DOF (squeal.solve.modal.ordering): fill per n^(4/3)
+# measured 13.4 / 12.1 / 11.3 on hat discs of 11 910 / 26 100 / 57 465 DOF (2 bricks through the
+# ring; 17.8-23.0 with minimum degree), so 14; the band of its ~200 disc modes below 33 kHz is
+# solved in one block-Lanczos run (squeal.solve.modal.band.BLOCK_K_MAX), so two disc
+# factorisations are alive at the peak (static shift and band top; six in sub-bands before).
+# Measured peak of build + basis + sweep above the interpreter (benchmarks/bench_hat.py):
+# 1.02 / 2.59 GB at 30 852 / 66 825 DOF against estimates of 1.16 / 2.89 GB (a direct complex
+# solve afterwards is not covered: 1.34 / 3.22 GB).
 _FILL = {"shell": 14.0, "solid": 48.0, "thin_solid": 14.0}
 _BASE = {"shell": 5200.0, "solid": 4000.0, "thin_solid": 20000.0}
 _KINDS = tuple(_FILL)
 #: Bytes per stored factor entry at the peak: 8-byte value, SuperLU's indices and its work
 #: arrays grown during the factorisation (measured peak / entries: 25 per factorisation).
 _BYTES_PER_ENTRY = 25
-#: Factorisations of the largest component alive at the peak (static shift and band top;
-#: six on a solid disc, whose band is solved in several shifted pieces, see above).
+#: Factorisations of the largest component alive at the peak (static shift and band top).
 _N_FACTORS = 2
-_N_FACTORS_KIND = {"thin_solid": 2}
 
 
 def factor_fill(n_dof, kind="shell") -> float:
@@ -129,7 +127,7 @@ def model_memory_bytes(n_dof, kind="shell", *, largest_component=None, n_factors
     plates (``benchmarks/bench_memory.py``).
     """
     kind = choice("kind", kind, _KINDS)
-    n_factors = _N_FACTORS_KIND.get(kind, _N_FACTORS) if n_factors is None else n_factors
+    n_factors = _N_FACTORS if n_factors is None else n_factors
     n = float(n_dof)
     big = n if largest_component is None else float(largest_component)
     return n * _BASE[kind] + n_factors * _BYTES_PER_ENTRY * factor_fill(big, kind)

@@ -148,14 +148,25 @@ class PermutedLU:
 
     Attributes
     ----------
-    L, U, perm_r, perm_c, shape, nnz
-        Those of ``lu`` (of the permuted matrix; the inertia of ``diag(U)`` is ``A``'s).
+    perm_r, perm_c, shape, nnz
+        Those of ``lu`` (of the permuted matrix).
+    L, U
+        Those of ``lu``, built on access (each a sparse copy of a factor: not kept; the
+        inertia of ``diag(U)`` is ``A``'s).
     """
 
     def __init__(self, lu, order):
         self.lu, self.order = lu, np.asarray(order)
-        self.L, self.U, self.perm_r, self.perm_c = lu.L, lu.U, lu.perm_r, lu.perm_c
+        self.perm_r, self.perm_c = lu.perm_r, lu.perm_c
         self.shape, self.nnz = lu.shape, lu.nnz
+
+    @property
+    def L(self):
+        return self.lu.L
+
+    @property
+    def U(self):
+        return self.lu.U
 
     def solve(self, rhs):
         """``A^-1 rhs`` for a vector or the columns of a matrix (original numbering)."""
