@@ -162,10 +162,12 @@ class PermutedLU:
 
     @property
     def L(self):
+        """The unit lower factor of the permuted matrix (a new sparse copy per access)."""
         return self.lu.L
 
     @property
     def U(self):
+        """The upper factor of the permuted matrix (a new sparse copy per access)."""
         return self.lu.U
 
     def solve(self, rhs):
