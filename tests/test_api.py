@@ -76,6 +76,6 @@ def test_import_squeal_and_help_load_no_deferred_module():
 def test_deferred_modules_load_on_first_use():
     """The first call imports the module (so the test above can fail)."""
     code = ("import sys, squeal\nsqueal.gw_integral(0.5, -40.0)\n"
-            "from squeal.io.deferred import linear_sum_assignment, meshio, rich_progress\n"
-            "linear_sum_assignment([[1.0]]); meshio(); rich_progress()")
+            "from squeal.io.deferred import linear_sum_assignment, meshio, metis_nested_dissection, rich_progress\n"
+            "linear_sum_assignment([[1.0]]); meshio(); rich_progress(); metis_nested_dissection([0, 1, 2], [1, 0])")
     assert _loaded(code) == repr(sorted(DEFERRED))

@@ -28,7 +28,8 @@ def test_supervariables_group_rows_of_identical_pattern_only(plate):
     K, _, n_nodes = plate
     labels, n = ordering.supervariables(K)
     assert n_nodes < n < K.shape[0]
-    P = ordering._pattern(K)
+    P = (abs(K) + abs(K.T) + sp.eye(K.shape[0])).tocsr()  # the pattern of A + A^T + I
+    P.sort_indices()
     for g in np.flatnonzero(np.bincount(labels) > 1)[:200]:
         rows = np.flatnonzero(labels == g)
         first = P.indices[P.indptr[rows[0]]:P.indptr[rows[0] + 1]]
