@@ -23,9 +23,15 @@ from scipy.sparse.csgraph import connected_components
 from squeal.io import checks
 from squeal.solve.linalg import as_dense, rayleigh_ritz
 from squeal.solve.modal import TWO_PI, ShiftInvert, band_pairs, start_vector
+from squeal.solve.modal.ordering import fill_reducing_order
 
 __all__ = ["assemble_basis", "static_vectors", "ModalBasis", "interface_loads", "build_basis",
            "component_basis", "project", "LinearFamily", "normal_modes", "modal_loads"]
+
+#: Load columns per triangular solve of the static vectors: a 64-column SuperLU solve costs 0.29
+#: of a single solve per column on the 57 465-DOF hat disc (16 columns: 0.31), and the dense
+#: blocks stay small (the 275 370-DOF disc's 528 modal-force columns at once: 3 x 1.2 GB).
+SOLVE_BLOCK = 64
 
 #: What the reference stiffness of a projection basis is (in the message when it is not symmetric).
 _SYM_WHAT = " (the reference stiffness without the friction part)"
@@ -255,16 +261,16 @@ def _block_solve(X, lu, dofs, Ls):
     """``X[dofs, c] = lu^-1 L[dofs, c]`` for the columns c of sparse L loading ``dofs``."""
     Lb = Ls[dofs]
     cols = np.flatnonzero(np.diff(sp.csc_matrix(Lb).indptr))
-    if cols.size:
-        Y = lu.solve(np.asarray(Lb[:, cols].toarray(), dtype=float))
+    for c in np.array_split(cols, -(-cols.size // SOLVE_BLOCK)) if cols.size else ():
+        Y = lu.solve(np.asarray(Lb[:, c].toarray(), dtype=float))
         if not np.all(np.isfinite(Y)):
             raise ValueError(_SINGULAR)
-        X[np.ix_(dofs, cols)] = Y
+        X[np.ix_(dofs, c)] = Y
 
 
-def _factor(K, M, a):
+def _factor(K, M, a, order="auto"):
     try:
-        return ShiftInvert(K, M, a)
+        return ShiftInvert(K, M, a, order)
     except RuntimeError as e:
         raise ValueError(_SINGULAR) from e
 
@@ -435,7 +441,11 @@ def component_basis(K, M, cutoff_hz, L, *, components=None, static_shift_hz=0.0,
     lams, cols, lus = [], [], []
     for dofs in comps:
         Kc, Mc = Ks[dofs][:, dofs].tocsc(), Ms[dofs][:, dofs].tocsc()
-        edges = {a: _factor(Kc, Mc, a)}
+        # the band top first, for its Sturm count only (released before the static shift's
+        # factorisation is made: one large factorisation alive at a time), both in one ordering
+        order = fill_reducing_order(Kc)
+        edges = {lam_hi: ShiftInvert(Kc, Mc, lam_hi, order).release()} if lam_hi > a else {}
+        edges[a] = _factor(Kc, Mc, a, order)
         if edges[a].count not in (None, 0):
             raise ValueError(_SINGULAR.replace("singular", "indefinite at the static shift"))
         lam, V, _ = band_pairs(Kc, Mc, a, lam_hi, k_max=k_max, edges=edges)

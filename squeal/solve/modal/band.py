@@ -150,7 +150,8 @@ def band_pairs(Ks, Ms, lam_lo, lam_hi, *, k_max=None, tol=0.0, edges=None):
     them.  A piece with no eigenvalue below its lower edge is solved with the
     lower edge's own factorisation as the shift (its ``cnt`` nearest eigenvalues
     are exactly those in the piece), so the lowest piece costs no extra
-    factorisation.  Every factorisation uses one fill-reducing ordering, that of a given
+    factorisation; every other edge made here is kept for its count only
+    (:meth:`~squeal.solve.modal.shift.ShiftInvert.release`).  Every factorisation uses one fill-reducing ordering, that of a given
     edge or else :func:`~squeal.solve.modal.ordering.fill_reducing_order` computed once
     (it depends on the pattern only).  ``k_max=None``: :data:`K_MAX` pairs per ARPACK
     solve, :data:`BLOCK_K_MAX` per block-Lanczos solve.  Returns ``(lam, V, n_solves)``,
@@ -160,9 +161,13 @@ def band_pairs(Ks, Ms, lam_lo, lam_hi, *, k_max=None, tol=0.0, edges=None):
     k_max = _k_max(k_max, n)
     edges = {} if edges is None else edges
     order = next(iter(edges.values())).order if edges else fill_reducing_order(Ks)
+    def edge(e):      # a new edge; only one with no eigenvalue below it can become a shift
+        si = ShiftInvert(Ks, Ms, e, order)
+        return si if si.count == 0 else si.release()
+
     for e in (lam_lo, lam_hi):
         if e not in edges:
-            edges[e] = ShiftInvert(Ks, Ms, e, order)
+            edges[e] = edge(e)
     found_l, found_v = [], []
     solves = 0
     queue = [(lam_lo, lam_hi)]
@@ -178,7 +183,7 @@ def band_pairs(Ks, Ms, lam_lo, lam_hi, *, k_max=None, tol=0.0, edges=None):
             continue
         if cnt > min(k_max, n - 2):
             mid = 0.5 * (a + b)
-            edges[mid] = ShiftInvert(Ks, Ms, mid, order)
+            edges[mid] = edge(mid)
             queue += [(a, mid), (mid, b)]
             continue
         shift = edges[a] if ca == 0 else ShiftInvert(Ks, Ms, 0.5 * (a + b) + 1e-7 * (b - a),

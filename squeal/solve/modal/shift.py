@@ -84,6 +84,7 @@ class ShiftInvert:
         The ordering used.
     op : scipy.sparse.linalg.LinearOperator
         ``(K - sigma M)^-1`` (the ``OPinv`` of :func:`scipy.sparse.linalg.eigsh`).
+        ``lu`` and ``op`` are ``None`` after :meth:`release` (a count-only edge).
 
     Examples
     --------
@@ -114,6 +115,15 @@ class ShiftInvert:
             lu = factorise(A, order, symmetric=False)
         self.lu = lu
         self.op = spla.LinearOperator(A.shape, matvec=lu.solve, dtype=float)
+
+    def release(self):
+        """Drop the factorisation, keep ``sigma``, ``count`` and ``order``; returns ``self``.
+
+        For an edge needed for its Sturm count only: on the 275 370-DOF hat disc one
+        factorisation holds 2.0e8 entries (about 2.4 GB).
+        """
+        self.lu = self.op = None
+        return self
 
 
 def start_vector(n: int) -> np.ndarray:
