@@ -62,6 +62,41 @@ def _bilinear(xi, eta):
                             (1 + xi) * (1 + eta), (1 - xi) * (1 + eta)], -1)
 
 
+def _bbox_candidates(lo, hi, xy):
+    """``f(i)``: the boxes ``lo <= xy[i] <= hi`` (ascending index), from a uniform grid of cells.
+
+    Each box is listed in every cell it overlaps, so a point's cell lists every box that
+    holds it (``floor`` is monotone): the same boxes as testing them all, in O(boxes + points).
+    """
+    if len(lo) == 0:
+        return lambda i: np.zeros(0, np.int64)
+    h = float(np.median(np.max(hi - lo, axis=1)))
+    h = h if h > 0 else 1.0
+    x0 = lo.min(axis=0)
+    clo = np.floor((lo - x0) / h).astype(np.int64)
+    chi = np.floor((hi - x0) / h).astype(np.int64)
+    ny = int(chi[:, 1].max()) + 2
+    span = chi - clo + 1
+    cells, boxes = [], []
+    for dx in range(int(span[:, 0].max())):
+        for dy in range(int(span[:, 1].max())):
+            k = np.flatnonzero((dx < span[:, 0]) & (dy < span[:, 1]))
+            cells.append((clo[k, 0] + dx) * ny + clo[k, 1] + dy)
+            boxes.append(k)
+    cells, boxes = np.concatenate(cells), np.concatenate(boxes)
+    by = np.lexsort((boxes, cells))
+    cells, boxes = cells[by], boxes[by]
+    c = np.floor((xy - x0) / h).astype(np.int64)
+    inside = np.all((c >= 0) & (c[:, 1:] < ny - 1), axis=1)
+    key = np.where(inside, c[:, 0] * ny + c[:, 1], -1)
+    first, last = np.searchsorted(cells, key), np.searchsorted(cells, key, side="right")
+
+    def candidates(i):
+        k = boxes[first[i]:last[i]]
+        return k[np.all((xy[i] >= lo[k]) & (xy[i] <= hi[k]), axis=1)]
+    return candidates
+
+
 def locate_in_quads(quad_xy, xy, tol=1e-9, *, missing="raise"):
     """Quad and bilinear weights of points ``xy`` (m, 2) in the plane quads ``quad_xy`` (n, 4, 2).
 
@@ -70,11 +105,13 @@ def locate_in_quads(quad_xy, xy, tol=1e-9, *, missing="raise"):
     weights (``missing='mark'``: the caller names it).
     """
     quad_xy = np.asarray(quad_xy, float)
-    lo, hi = quad_xy.min(axis=1), quad_xy.max(axis=1)
+    xy = np.asarray(xy, float).reshape(-1, 2)
+    lo, hi = quad_xy.min(axis=1) - 1e-9, quad_xy.max(axis=1) + 1e-9
+    candidates = _bbox_candidates(lo, hi, xy)
     out_q = np.empty(len(xy), np.int64)
     out_w = np.empty((len(xy), 4))
-    for i, p in enumerate(np.asarray(xy, float)):
-        cand = np.flatnonzero(np.all((p >= lo - 1e-9) & (p <= hi + 1e-9), axis=1))
+    for i, p in enumerate(xy):
+        cand = candidates(i)
         best = None
         for q in cand:
             X = quad_xy[q]
