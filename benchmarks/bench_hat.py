@@ -73,6 +73,35 @@ def _rss_mb():
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 
 
+def _partial(row):
+    """The row so far, on stdout (a level that fails later still reports its stages)."""
+    print("PARTIAL", json.dumps(row), flush=True)
+
+
+def rss_watchdog(limit_gb, period_s=0.2):
+    """Exit this process (status 3, a message on stderr) once its resident memory passes ``limit_gb``.
+
+    A limit on resident memory, which is what the machine runs out of (``RLIMIT_AS`` caps the
+    address space instead, which the allocator's reserved but untouched pages inflate: the
+    250 k level failed under a 20 GB ``RLIMIT_AS`` at 7.5 GB resident).
+    """
+    import threading
+
+    page = os.sysconf("SC_PAGE_SIZE")
+
+    def watch():
+        while True:
+            with open("/proc/self/statm", encoding="ascii") as f:
+                rss = int(f.read().split()[1]) * page
+            if rss > limit_gb * 2**30:
+                print(f"resident memory {rss / 2**30:.1f} GiB passed the benchmark's limit of "
+                      f"{limit_gb:g} GiB", file=sys.stderr, flush=True)
+                os._exit(3)
+            time.sleep(period_s)
+
+    threading.Thread(target=watch, daemon=True).start()
+
+
 def child(size_m, n_thick, direct=True, fill=True):
     """One level, in this process (see the module docstring); a dict."""
     from squeal.brake.hat import hat_brake_model
@@ -87,13 +116,15 @@ def child(size_m, n_thick, direct=True, fill=True):
         m = hat_brake_model(tmp, size_m, n_thick)
     c.put(row, "build_s")
     row["n_dof"] = m.n_dof
+    _partial(row)
     d = m.component_dofs()["disc"]
     row.update(disc_dof=len(d), pairs=len(m.pairs),
                est_mb=checks.model_memory_bytes(m.n_dof, "thin_solid", largest_component=len(d)) / 1e6)
     c = _Clock()
     basis = m.basis()
     c.put(row, "basis_s")
-    row.update(basis_size=basis.size, n_static=basis.n_static)
+    row.update(basis_size=basis.size, n_static=basis.n_static, peak_basis_only_mb=_rss_mb())
+    _partial(row)
     fam = basis.reduce_family(m.family("kc"))
     c = _Clock()
     complex_modes(*fam(KC), **WIDE)
@@ -104,6 +135,7 @@ def child(size_m, n_thick, direct=True, fill=True):
         complex_modes(*fam(k), **WIDE, vectors=False)
     c.put(row, "sweep12_s")
     row["peak_basis_mb"] = _rss_mb()
+    _partial(row)
     if direct:
         try:
             _direct(m, fam, row)
@@ -137,19 +169,28 @@ def _direct(m, fam, row):
                dsigma=float(np.nanmax(ds)))
 
 
-def run_level(size_m, n_thick, direct=True, mem_limit_gb=20.0):
-    """Run :func:`child` in a fresh process (address space capped at ``mem_limit_gb``)."""
-    code = ("import json, resource, sys; sys.path.insert(0, sys.argv[1]); "
-            f"resource.setrlimit(resource.RLIMIT_AS, ({int(mem_limit_gb * 2**30)},) * 2); "
-            "import bench_hat as b; "
+def run_level(size_m, n_thick, direct=True, mem_limit_gb=18.0):
+    """Run :func:`child` in a fresh process (stopped at ``mem_limit_gb`` resident, :func:`rss_watchdog`).
+
+    A level that fails returns the stages it finished (``PARTIAL`` rows) with ``error``: the
+    last line of the child's error output and the line of the package or benchmark it came from.
+    """
+    code = ("import json, sys; sys.path.insert(0, sys.argv[1]); import bench_hat as b; "
+            f"b.rss_watchdog({mem_limit_gb!r}); "
             f"print('RESULT', json.dumps(b.child({size_m!r}, {n_thick!r}, {direct!r})))")
     p = subprocess.run([sys.executable, "-c", code, os.path.dirname(os.path.abspath(__file__))],
                        capture_output=True, text=True)
+    row = dict(size_mm=1e3 * size_m, n_thick=n_thick)
     for line in p.stdout.splitlines():
         if line.startswith("RESULT "):
             return json.loads(line[7:])
-    return dict(size_mm=1e3 * size_m, n_thick=n_thick, error=(p.stderr.strip().splitlines()
-                                                              or ["no output"])[-1][:200])
+        if line.startswith("PARTIAL "):
+            row = json.loads(line[8:])
+    err = p.stderr.strip().splitlines() or [f"no output (exit status {p.returncode})"]
+    where = [ln.strip() for ln in err if ln.strip().startswith("File ") and
+             ("squeal" in ln or "bench_hat" in ln)]
+    row["error"] = (err[-1] + (f" (at {where[-1]})" if where else ""))[:300]
+    return row
 
 
 def fit_exponents(rows, cols=("build_cpu_s", "basis_cpu_s", "direct_cpu_s", "point_cpu_s",

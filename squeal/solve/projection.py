@@ -28,10 +28,35 @@ from squeal.solve.modal.ordering import fill_reducing_order
 __all__ = ["assemble_basis", "static_vectors", "ModalBasis", "interface_loads", "build_basis",
            "component_basis", "project", "LinearFamily", "normal_modes", "modal_loads"]
 
-#: Load columns per triangular solve of the static vectors: a 64-column SuperLU solve costs 0.29
-#: of a single solve per column on the 57 465-DOF hat disc (16 columns: 0.31), and the dense
-#: blocks stay small (the 275 370-DOF disc's 528 modal-force columns at once: 3 x 1.2 GB).
+#: Dense work arrays of a basis (load columns, their solves, the residual vectors) are formed in
+#: column blocks of at most this many bytes, and of at least :data:`SOLVE_BLOCK` columns: a
+#: 64-column SuperLU solve costs 0.29 of a single solve per column on the 57 465-DOF hat disc
+#: (16 columns: 0.31).  The thesis model's arrays fit in one block (its results are those of
+#: one product); the 275 370-DOF hat disc's 528 modal-force columns would take 3 x 1.2 GB at once.
+BLOCK_BYTES = 256 * 2**20
 SOLVE_BLOCK = 64
+
+
+def _sparse_modal_loads(coupling, Phi):
+    """``[K_1 Phi | K_2 Phi | ...]`` as csr, formed on the rows each ``K_j`` has (the interface's).
+
+    The entries of the dense products, without their all-zero rows (n x 528 dense on the 250 k
+    brake: 1.3 GB for some 10^4 nonzero rows).
+    """
+    n, blocks = Phi.shape[0], []
+    for Kj in coupling:
+        Kj = sp.csr_matrix(Kj)
+        rows = np.flatnonzero(np.diff(Kj.indptr))
+        D = sp.coo_matrix(np.asarray(Kj[rows] @ Phi))
+        blocks.append(sp.csr_matrix((D.data, (rows[D.row], D.col)), shape=(n, Phi.shape[1])))
+    return sp.hstack(blocks, format="csr")
+
+
+def _column_blocks(n_rows, cols):
+    """``cols`` (an index array or a count) in consecutive pieces of at most BLOCK_BYTES of rows."""
+    cols = np.arange(cols) if np.ndim(cols) == 0 else np.asarray(cols)
+    per = max(SOLVE_BLOCK, BLOCK_BYTES // max(8 * int(n_rows), 1))
+    return [cols[i:i + per] for i in range(0, cols.size, per)]
 
 #: What the reference stiffness of a projection basis is (in the message when it is not symmetric).
 _SYM_WHAT = " (the reference stiffness without the friction part)"
@@ -261,7 +286,7 @@ def _block_solve(X, lu, dofs, Ls):
     """``X[dofs, c] = lu^-1 L[dofs, c]`` for the columns c of sparse L loading ``dofs``."""
     Lb = Ls[dofs]
     cols = np.flatnonzero(np.diff(sp.csc_matrix(Lb).indptr))
-    for c in np.array_split(cols, -(-cols.size // SOLVE_BLOCK)) if cols.size else ():
+    for c in _column_blocks(len(dofs), cols):
         Y = lu.solve(np.asarray(Lb[:, c].toarray(), dtype=float))
         if not np.all(np.isfinite(Y)):
             raise ValueError(_SINGULAR)
@@ -303,7 +328,8 @@ def static_vectors(K, M, L, shift_hz):
     return X, a
 
 
-def assemble_basis(M, lam, Phi, X, L, a, n_static, rank_tol, cutoff_hz, *, static_tol=None):
+def assemble_basis(M, lam, Phi, X, L, a, n_static, rank_tol, cutoff_hz, *, static_tol=None,
+                   overwrite_x=False):
     r"""``[Phi | R]``: modes and M-orthonormal residual attachment modes (see :func:`build_basis`).
 
     Residual attachment modes ``X_r = X - Phi (Lam - a)^{-1} Phi^T L``; the interface
@@ -314,12 +340,17 @@ def assemble_basis(M, lam, Phi, X, L, a, n_static, rank_tol, cutoff_hz, *, stati
     to the largest (the compression of the interface vectors; ``None``: ``sqrt(rank_tol)``,
     i.e. only numerically dependent directions dropped).  ``n_static`` caps the count.
     ``rank_tol`` also drops dependent directions of the M-orthonormalisation.
+    ``overwrite_x``: ``X_r`` is formed in ``X`` itself (a caller that has no further use
+    for ``X``: one dense n x p array less).
     """
     if X is not None and X.shape[1] and n_static != 0:
         Ls = sp.csc_matrix(L)
         # residual attachment modes G_res L = X - Phi (Lam - a)^-1 Phi^T L
         PhiL = np.asarray((Ls.T @ Phi).T)
-        Xr = X - Phi @ (PhiL / (lam - a)[:, None])
+        D = PhiL / (lam - a)[:, None]
+        Xr = X if overwrite_x else X.copy()       # formed in column blocks (memory)
+        for c in _column_blocks(X.shape[0], X.shape[1]):
+            Xr[:, c] -= Phi @ D[:, c]
         G = np.asarray(Ls.T @ Xr)
         G = 0.5 * (G + G.T)  # residual flexibility seen by the loads (p x p)
         w, Q = np.linalg.eigh(G)
@@ -464,14 +495,14 @@ def component_basis(K, M, cutoff_hz, L, *, components=None, static_shift_hz=0.0,
     if interface == "auto":
         interface = "modal" if len(coupling) * lam.size < Ls.shape[1] else "pairs"
     if interface == "modal":
-        Ls = sp.csr_matrix(np.hstack([np.asarray(Kj @ Phi) for Kj in coupling]))
+        Ls = _sparse_modal_loads(coupling, Phi)
     X = np.zeros(Ls.shape)
     for dofs, lu in zip(comps, lus):
         if Ls.shape[1]:
             _block_solve(X, lu, dofs, Ls)
     del lus
     return assemble_basis(Ms, lam, Phi, X if Ls.shape[1] else None, Ls, a, None, rank_tol,
-                          cutoff_hz, static_tol=static_tol)
+                          cutoff_hz, static_tol=static_tol, overwrite_x=True)
 
 
 def build_basis(K_sym, M, fmax_hz, interface_dofs=None, *, pairs=None, coupling=None,

@@ -126,3 +126,26 @@ def test_projected_vs_direct_refined(refined):
     m, s_dir = refined
     ds, df = _diff(s_dir, _projected(m.basis(), m))
     assert ds < 0.5 and df < 1.0, (ds, df)
+
+
+def test_basis_in_small_column_blocks_equals_one_block(monkeypatch):
+    """The memory-bounded column blocks (static solves, residual vectors) and the sparse modal
+    loads change no result: the thesis model's full-form basis, with pair-pattern and with
+    modal interface vectors, in blocks of 8 columns equals the one-block basis to round-off."""
+    import squeal.solve.projection as proj
+    m = coupled_model(form="full")
+    active = m.pairs["force_n"].to_numpy() > 0
+    L = interface_loads(m.n_dof, pairs=m.interface_dofs[active])
+    comps = list(m.component_dofs().values())
+    kw = dict(components=comps, coupling=[m.K_normal_unit, m.K_friction_unit], static_tol=1e-3)
+
+    def bases():
+        return [component_basis(m.K_struct, m.M, CUT, L, interface=i, **kw) for i in ("pairs", "modal")]
+
+    one = bases()
+    monkeypatch.setattr(proj, "BLOCK_BYTES", 1)
+    monkeypatch.setattr(proj, "SOLVE_BLOCK", 8)
+    many = bases()
+    for a, b in zip(one, many):
+        assert (a.n_modes, a.n_static) == (b.n_modes, b.n_static)
+        assert np.allclose(a.Phi, b.Phi, rtol=0, atol=1e-10 * np.abs(a.Phi).max())
