@@ -226,23 +226,21 @@ fine = {ks: ca.sweep_kc(ca.FINE_KC_N_PER_M, ks=ks * 1e6, mu=THESIS["mu"]) for ks
 fine_ep = {ks: ca.unstable_episodes(sw) for ks, sw in fine.items()}
 t_fine = time.perf_counter() - t0
 
-
-def named(ks):
-    """Letters of the thesis-grid matching, carried to the fine grid (never decided anew)."""
-    return st.letters_on(fine[ks], ks)
+# the letters of the thesis-grid matching, carried to the fine grid (never decided anew)
+named = {ks: st.letters_on(fine[ks], ks) for ks in fine}
 
 
 BOXES = {ks: st.thesis_boxes(ks) for ks in (24.0, 2.4, 240.0)}   # Table 7.1, §7.3.2 (data/ch7_published.csv)
 
 # %% mystnb={"figure": {"caption": "Fig 7.7 (ours). $K_s$ = 24 MN/m: frequency (top) and real part \u03c3/2\u03c0 (bottom) of our unstable branches and their coalescing partners against $K_c$ (cf. thesis Fig 7.7). Letters: our episodes matched to the thesis modes; grey boxes: the thesis's unstable $K_c$ and frequency ranges.", "name": "fig-ch7-locus-24"}} tags=["hide-input"]
-ps.plot_root_locus(fine[24.0], fine_ep[24.0], names=named(24.0), thesis_boxes=BOXES[24.0],
+ps.plot_root_locus(fine[24.0], fine_ep[24.0], names=named[24.0], thesis_boxes=BOXES[24.0],
                    min_sigma_ansys=st.SIGNIFICANT_SIGMA_ANSYS, title=r"$K_s$ = 24 MN/m")
 plt.show()
 
 # %% tags=["hide-input"]
 show = fine_ep[24.0].assign(kc_first=lambda d: mn(d.p_first), kc_last=lambda d: mn(d.p_last),
                             kc_at_max=lambda d: mn(d.p_at_max),
-                            letter=lambda d: d.episode.map(named(24.0)).fillna("-"))
+                            letter=lambda d: d.episode.map(named[24.0]).fillna("-"))
 frame(show[["episode", "letter", "kc_first", "kc_last", "f_first_hz", "f_last_hz", "max_sigma_ansys",
             "max_sigma", "kc_at_max"]].round(1), digits=1,
       headers={"kc_first": "first K_c (MN/m)", "kc_last": "last K_c (MN/m)", "f_first_hz": "f at first (Hz)",
@@ -295,12 +293,12 @@ frame(st.mesh_verdict_table(24.0))
 thesis_parameters_note()
 
 # %% mystnb={"figure": {"caption": "Fig 7.8 (ours). Root loci for $K_s$ = 2.4 MN/m, as in the previous figure (cf. thesis Fig 7.8).", "name": "fig-ch7-locus-ks2"}} tags=["hide-input"]
-ps.plot_root_locus(fine[2.4], fine_ep[2.4], names=named(2.4), thesis_boxes=BOXES[2.4],
+ps.plot_root_locus(fine[2.4], fine_ep[2.4], names=named[2.4], thesis_boxes=BOXES[2.4],
                    min_sigma_ansys=st.SIGNIFICANT_SIGMA_ANSYS, title=r"$K_s$ = 2.4 MN/m")
 plt.show()
 
 # %% mystnb={"figure": {"caption": "Fig 7.9 (ours). Root loci for $K_s$ = 240 MN/m, as in the previous figures (cf. thesis Fig 7.9).", "name": "fig-ch7-locus-ks240"}} tags=["hide-input"]
-ps.plot_root_locus(fine[240.0], fine_ep[240.0], names=named(240.0), thesis_boxes=BOXES[240.0],
+ps.plot_root_locus(fine[240.0], fine_ep[240.0], names=named[240.0], thesis_boxes=BOXES[240.0],
                    min_sigma_ansys=st.SIGNIFICANT_SIGMA_ANSYS, title=r"$K_s$ = 240 MN/m")
 plt.show()
 
@@ -345,13 +343,7 @@ display(Markdown("**§9.1 (v), stated once for the book.** " + st.support_senten
 thesis_parameters_note()
 
 # %% tags=["hide-input"]
-def shape_of(letter, kc_ref):
-    sw, b, kc = st.unstable_point(24.0, letter, kc_ref)
-    s, v = sw.mode(b, value=kc * 1e6)
-    return sw.model, s, v, kc
-
-
-SHAPES = {m: shape_of(m, kc) for m, kc in (("A", 150), ("C", 150), ("D", 350), ("E", 500), ("F", 500))
+SHAPES = {m: st.unstable_mode(24.0, m, kc) for m, kc in (("A", 150), ("C", 150), ("D", 350), ("E", 500), ("F", 500))
           if matches.get(m) is not None}
 
 # %% mystnb={"figure": {"caption": "Fig 7.B (ours). One panel for each of the thesis's modes A, C, D, E and F (its Figs 7.10\u20137.15): the real shape of our unstable mode matched to it, developed around the disc \u2014 transverse displacement of the disc's outer edge and mid-radius and of the pads' friction-face rows against angle (grey: caliper arc). A mode without an unstable counterpart of ours says so on its panel.", "name": "fig-ch7-shapes"}} tags=["hide-input"]
@@ -475,7 +467,7 @@ st.phase_table()
 thesis_parameters_note()
 
 # %% mystnb={"figure": {"caption": "Fig 7.17 (ours). Line pressure against frequency of our modes C and F ($K_s$ = 24 MN/m; thick: unstable), converted with the exact Chapter 6 relation (solid) and with eq 6.49 (dashed, thin); dashed vertical line: the experimental low-pressure squeal frequency (cf. thesis Fig 7.17).", "name": "fig-ch7-pressure"}} tags=["hide-input"]
-lab24 = named(24.0)
+lab24 = named[24.0]
 inv = {v: k for k, v in lab24.items()}
 curves = {}
 for m in ("C", "F"):
@@ -516,21 +508,7 @@ for name, d in curves.items():
 thesis_parameters_note()
 
 # %% tags=["hide-input"]
-def families(ks):
-    rows = []
-    for form in ("reduced", "full"):
-        ep = st.thesis_episodes(ks, form=form)
-        for m, e in st.mode_matches(ks, form=form).items():
-            rows.append({"model": form, "letter": m,
-                         "Kc (MN/m)": "-" if e is None else f"{e.kc_first:.0f}-{e.kc_last:.0f}",
-                         "f (Hz)": "-" if e is None else f"{e.f_first_hz:.0f}-{e.f_last_hz:.0f}",
-                         "max sigma/2pi (1/s)": None if e is None else round(e.max_sigma_ansys, 1)})
-        rows.append({"model": form, "letter": "significant",
-                     "Kc (MN/m)": str(int((ep.max_sigma_ansys >= st.SIGNIFICANT_SIGMA_ANSYS).sum()))})
-    return pd.DataFrame(rows).pivot(index="letter", columns="model").swaplevel(axis=1).sort_index(axis=1)
-
-
-frame(families(24.0), digits=1)
+frame(st.family_table(24.0), digits=1)
 
 # %% tags=["nbval-check-output"]
 FULL = st.all_tables("full")

@@ -45,6 +45,7 @@ from IPython.display import display
 
 from squeal import declared_deviations, published
 from squeal.chapters.ch8 import ParametersNote, frame
+from squeal.chapters.ch8.episode_tables import episode_tables
 from squeal.chapters.ch8 import plots as pp
 from squeal.chapters.ch8 import studies as pm
 from squeal.chapters.ch8 import tables as pt
@@ -60,40 +61,6 @@ THESIS = dict(kc_mn=300.0, ks_mn=24.0, mu_max=0.7, mu_step=0.05)
 PAGE = dict(kc_mn=kc_mn, ks_mn=ks_mn, mu_max=mu_max, mu_step=mu_step)
 thesis_parameters_note = ParametersNote(THESIS, PAGE, "Kc = 300 MN/m, Ks = 24 MN/m, mu 0-0.7")
 
-
-def episodes(name, cols=("p_first", "p_last", "f_first_hz", "f_last_hz", "max_sigma_ansys",
-                         "disc_mode_order", "e_disc")):
-    """Significant episodes of a case, K_c in MN/m, for display."""
-    e = res[name].significant().loc[:, list(cols)].copy()
-    if res[name].case.param == "kc":
-        for c in ("p_first", "p_last"):
-            e[c] = e[c] / 1e6
-    return e.rename(columns={"p_first": "from", "p_last": "to", "p_onset": "onset", "f_onset_hz": "f onset (Hz)",
-                             "p_at_max": "at max", "f_first_hz": "f from (Hz)",
-                             "f_last_hz": "f to (Hz)", "max_sigma_ansys": "max sigma/2pi",
-                             "disc_mode_order": "disc mode order", "e_disc": "disc energy"}).round(3)
-
-
-CASE_WORDS = {"abutment_low": "abutments 0.0024 MN/m per end", "abutment_high": "abutments 2400 MN/m per end",
-              "uniform": "uniform contact", "trailing": "trailing-edge bias", "ch5": "Chapter 5 contact forces",
-              "rigid_pads": "rigid pads", "almmc": "Al-MMC disc", "e8000": "disc modulus 8000 GPa",
-              "rigid_disc": "rigid disc", "mu_kc300": "friction study, Kc = 300 MN/m"}
-EPISODE_HEADERS = {"from": "from (MN/m)", "to": "to (MN/m)", "max sigma/2pi": "max σ/2π (1/s)"}
-EPISODE_DIGITS = {"from": 0, "to": 0, "f from (Hz)": 1, "f to (Hz)": 1, "max sigma/2pi": 1, "disc energy": "{:.2g}"}
-
-
-def episode_tables(names, text_of=lambda e: e.to_string(), cols=None, headers=None, digits=None):
-    """Each case's significant episodes as a table (episode number first).
-
-    Text form: the case name (when there are several) and ``text_of(e)``, as printed before.
-    """
-    out = []
-    for n in names:
-        e = episodes(n) if cols is None else episodes(n, cols)
-        text = (n + "\n" if len(names) > 1 else "") + text_of(e)
-        out.append(frame(e.rename_axis("episode"), index=True, headers=headers or EPISODE_HEADERS, digits=digits or EPISODE_DIGITS,
-                         caption=f"{CASE_WORDS.get(n, n)}: significant unstable episodes", text=text))
-    return out
 
 # %% tags=["hide-input"]
 # The 23 studies of Sections 2-10 and the Convergence page's mesh verdicts, run first so that
@@ -224,7 +191,7 @@ plt.show()
 
 # %% tags=["nbval-check-output"]
 with pd.option_context("display.precision", 3):
-    (mu_episodes,) = episode_tables(["mu_kc300"], lambda e: e.round(3).to_string(),
+    (mu_episodes,) = episode_tables(res, ["mu_kc300"], lambda e: e.round(3).to_string(),
                                     cols=("p_first", "p_onset", "f_onset_hz", "max_sigma_ansys", "p_at_max",
                                           "disc_mode_order"),
                                     headers={"from": "from (μ)", "onset": "onset (μ)", "at max": "at max (μ)",
@@ -282,7 +249,7 @@ fig = pp.plot_loci([res["abutment_low"], res["baseline"], res["abutment_high"]],
 plt.show()
 
 # %% tags=["nbval-check-output"]
-display(*episode_tables(["abutment_low", "abutment_high"]))
+display(*episode_tables(res, ["abutment_low", "abutment_high"]))
 print()
 display(tables["abutment"])
 
@@ -345,7 +312,7 @@ fig = pp.plot_max_real_parts({k: res[k].significant()["max_sigma_ansys"].max() f
 plt.show()
 
 # %% tags=["nbval-check-output"]
-display(*episode_tables(["uniform", "trailing", "ch5"]))
+display(*episode_tables(res, ["uniform", "trailing", "ch5"]))
 print()
 display(tables["distribution"])
 
@@ -395,7 +362,7 @@ fig = pp.plot_loci([res["rigid_pads"]], titles=["rigid pads"], names=[pt.episode
 plt.show()
 
 # %% tags=["nbval-check-output"]
-display(*episode_tables(["rigid_pads"]))
+display(*episode_tables(res, ["rigid_pads"]))
 print()
 display(tables["rigid_pads"])
 
@@ -442,7 +409,7 @@ fig = pp.plot_loci([res["almmc"], res["e8000"], res["rigid_disc"]],
 plt.show()
 
 # %% tags=["nbval-check-output"]
-display(*episode_tables(["almmc", "e8000", "rigid_disc"]))
+display(*episode_tables(res, ["almmc", "e8000", "rigid_disc"]))
 print()
 display(tables["material"])
 

@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 
 from squeal.chapters.ch7.rows import (
     NEAREST,
@@ -27,7 +28,7 @@ from squeal.validation import claims
 from squeal.validation.published import published, unstable_range
 from squeal.validation.table import ComparisonTable, Row, compare
 
-__all__ = ["thesis_boxes", "table_7_1", "support_table", "largest_growth", "support_trend"]
+__all__ = ["thesis_boxes", "table_7_1", "support_table", "largest_growth", "support_trend", "family_table"]
 
 
 # ----------------------------------------------------------------------------- sweeps
@@ -225,3 +226,23 @@ def support_trend(form: str = "reduced") -> str:
         'lower', 'higher' or 'within tolerance'.
     """
     return claims.trend(largest_growth(24.0, form), largest_growth(240.0, form))
+
+
+def family_table(ks_mn: float = 24.0) -> pd.DataFrame:
+    """Each thesis letter's matched episode on the reduced and the full model, side by side.
+
+    Columns (model, quantity): the K_c range (MN/m) and frequency range (Hz) of the episode and its
+    largest sigma/2pi (1/s), "-" without counterpart; a row "significant" counts the episodes
+    whose sigma/2pi reaches :data:`~squeal.chapters.ch7.rows.SIGNIFICANT_SIGMA_ANSYS`.
+    """
+    rows = []
+    for form in ("reduced", "full"):
+        ep = thesis_episodes(ks_mn, form=form)
+        for m, e in mode_matches(ks_mn, form=form).items():
+            rows.append({"model": form, "letter": m,
+                         "Kc (MN/m)": "-" if e is None else f"{e.kc_first:.0f}-{e.kc_last:.0f}",
+                         "f (Hz)": "-" if e is None else f"{e.f_first_hz:.0f}-{e.f_last_hz:.0f}",
+                         "max sigma/2pi (1/s)": None if e is None else round(e.max_sigma_ansys, 1)})
+        rows.append({"model": form, "letter": "significant",
+                     "Kc (MN/m)": str(int((ep.max_sigma_ansys >= SIGNIFICANT_SIGMA_ANSYS).sum()))})
+    return pd.DataFrame(rows).pivot(index="letter", columns="model").swaplevel(axis=1).sort_index(axis=1)

@@ -22,7 +22,7 @@ from squeal.validation.published import published
 from squeal.validation.table import NO_COUNTERPART, ComparisonTable, Row, compare
 from squeal.validation.tolerances import round_sig
 
-__all__ = ["unstable_point", "shapes_table"]
+__all__ = ["unstable_point", "unstable_mode", "shapes_table"]
 
 
 # ----------------------------------------------------------------------------- shapes
@@ -55,6 +55,20 @@ def unstable_point(ks_mn, letter, kc_mn, form="reduced"):
     kcs = g["param"].to_numpy(float) / 1e6
     k = int(np.argmin(np.abs(kcs - kc_mn)))   # the first of two equally near points
     return sw, int(g["branch"].iloc[k]), float(kcs[k])
+
+
+def unstable_mode(ks_mn, letter, kc_mn, form="reduced"):
+    """``(model, s, v, kc_mn)``: our mode matched to ``letter`` at :func:`unstable_point` (Fig 7.B).
+
+    The eigenvalue ``s`` (1/s) and vector ``v`` of the matched branch at the K_c it is
+    taken at; raises ``KeyError`` for a letter without counterpart (callers check
+    :func:`~squeal.thesis.matching.mode_matches` first).
+    """
+    sw, b, kc = unstable_point(ks_mn, letter, kc_mn, form)
+    if b is None:
+        raise KeyError(f"mode {letter}: no unstable counterpart of ours at Ks = {ks_mn:g} MN/m")
+    s, v = sw.mode(b, value=kc * 1e6)
+    return sw.model, s, v, kc
 
 
 def _r_shape(kind, q, key, ours, reason, unit, **flags):

@@ -47,9 +47,16 @@ import numpy as np
 
 from squeal.chapters.caching import disk_cached
 from squeal.chapters.ch7.phases import PHASE_GRID_MN, PHASE_KC_MN, phase_table, thesis_phase_folds
-from squeal.chapters.ch7.ranges import largest_growth, support_table, support_trend, table_7_1, thesis_boxes
+from squeal.chapters.ch7.ranges import (
+    family_table,
+    largest_growth,
+    support_table,
+    support_trend,
+    table_7_1,
+    thesis_boxes,
+)
 from squeal.chapters.ch7.rows import MATCH_FREQ_GATE, SIGNIFICANT_SIGMA_ANSYS, published7, published_row, six_figures
-from squeal.chapters.ch7.shapes import shapes_table, unstable_point
+from squeal.chapters.ch7.shapes import shapes_table, unstable_mode, unstable_point
 from squeal.chapters.ch7.splane import splane_table
 from squeal.chapters.ch7.support import (
     SUPPORT_MODELS,
@@ -87,6 +94,8 @@ __all__ = [
     "shapes_table",
     "phase_table",
     "unstable_point",
+    "unstable_mode",
+    "family_table",
     "thesis_phase_folds",
     "PHASE_KC_MN",
     "PHASE_GRID_MN",
