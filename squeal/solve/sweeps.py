@@ -91,10 +91,15 @@ class _SweepPoint:
 
 
 class _Call:
-    """Picklable task of a cluster sweep: apply the (scattered) worker to one value."""
+    """Picklable task of a cluster sweep: apply the (scattered) worker to a batch of values.
 
-    def __call__(self, worker, value):
-        return worker(value)
+    One task per point cost a dask cluster about 10 ms each (scheduling and result transfer):
+    1 024 samples of the probability study took 23.4 s on a local cluster of 2 against 13.5 s
+    on a 2-process pool.  The worker itself is scattered to every worker once.
+    """
+
+    def __call__(self, worker, values):
+        return [worker(v) for v in values]
 
 
 class _Batch:
@@ -115,6 +120,11 @@ class _Batch:
 #: Batches per pool worker: few enough that the shared data is sent about once per worker,
 #: enough to even out unequal points.
 BATCHES_PER_WORKER = 2
+#: A dask cluster gets more, smaller batches (the worker is scattered once anyway): its
+#: scheduler places a task where its data already is, so a few long batches can all land on
+#: the first worker to hold the scattered solver; with 2 x 4 = 8 batches per thread queued
+#: (a point each for short sweeps) idle workers take or steal the rest.
+CLUSTER_BATCHES_PER_THREAD = 4
 
 
 def _pool_size(ex) -> int:
@@ -127,6 +137,25 @@ def _batches(n, workers):
     """Contiguous index batches of ``range(n)``, ``BATCHES_PER_WORKER * workers`` at most."""
     k = max(1, min(n, BATCHES_PER_WORKER * workers))
     return [b for b in np.array_split(np.arange(n), k) if b.size]
+
+
+def _cluster_size(client) -> int:
+    """Threads of a dask cluster (``Client.nthreads()`` summed), else 4."""
+    try:
+        n = sum(int(v) for v in client.nthreads().values())
+    except Exception:      # a stand-in client, or a scheduler that cannot answer now
+        return 4
+    return n if n > 0 else 4
+
+
+def _spread(batches, got, n):
+    """Per-point results from per-batch ones (a failed batch: its failure for each point)."""
+    raw = [None] * n
+    for b, r in zip(batches, got):
+        rows = r if isinstance(r, list) else [r] * b.size
+        for i, row in zip(b, rows):
+            raw[i] = row
+    return raw
 
 
 def _is_client(obj) -> bool:
@@ -331,8 +360,10 @@ def sweep(build_system: Callable, values: Sequence, *, kind="system", fmin_hz=0.
         if client is not None and n:
             # one copy of the solver per worker (a dask replica survives a lost worker)
             task, first = _Call(), client.scatter(worker, broadcast=True, hash=False)
-            futures = [ex.submit(task, first, v) for v in values]
-            raw = _collect(futures, report, timeout, t0)
+            batches = _batches(n, CLUSTER_BATCHES_PER_THREAD * _cluster_size(client))
+            futures = [ex.submit(task, first, [values[i] for i in b]) for b in batches]
+            raw = _spread(batches, _collect(futures, report, timeout, t0,
+                                            weights=[b.size for b in batches]), n)
         elif not isinstance(ex, cf.ProcessPoolExecutor):
             # threads or a custom executor: nothing is pickled, one task per point
             raw = _collect([ex.submit(worker, v) for v in values], report, timeout, t0)
@@ -340,12 +371,8 @@ def sweep(build_system: Callable, values: Sequence, *, kind="system", fmin_hz=0.
             batches = _batches(n, _pool_size(ex))
             task = _Batch(worker)
             futures = [ex.submit(task, [values[i] for i in b]) for b in batches]
-            got = _collect(futures, report, timeout, t0, weights=[b.size for b in batches])
-            raw = [None] * n
-            for b, r in zip(batches, got):
-                rows = r if isinstance(r, list) else [r] * b.size   # a failed batch: each point
-                for i, row in zip(b, rows):
-                    raw[i] = row
+            raw = _spread(batches, _collect(futures, report, timeout, t0,
+                                            weights=[b.size for b in batches]), n)
 
     modes, err_rows = [], []
     for i, (v, r) in enumerate(zip(values, raw)):

@@ -89,21 +89,24 @@ def memory_guard(name, n_dof, bytes_per_dof, *, what="the model", fraction=0.8, 
 # the rest of the peak per DOF (matrices, element work arrays, mode and Lanczos vectors).
 # 'thin_solid': a solid a few bricks thick (a solid brake disc, squeal.brake.hat), factorised in
 # METIS's nested-dissection order from 10 000 DOF (squeal.solve.modal.ordering): fill per n^(4/3)
-# measured 13.4 / 12.1 / 11.3 on hat discs of 11 910 / 26 100 / 57 465 DOF (2 bricks through the
-# ring; 17.8-23.0 with minimum degree), so 14; the band of its ~200 disc modes below 33 kHz is
-# solved in one block-Lanczos run (squeal.solve.modal.band.BLOCK_K_MAX), so two disc
-# factorisations are alive at the peak (static shift and band top; six in sub-bands before).
-# Measured peak of build + basis + sweep above the interpreter (benchmarks/bench_hat.py):
-# 1.02 / 2.59 GB at 30 852 / 66 825 DOF against estimates of 1.16 / 2.89 GB (a direct complex
-# solve afterwards is not covered: 1.34 / 3.22 GB).
+# measured 13.4 / 12.1 / 11.3 / 11.2 on hat discs of 11 910 / 26 100 / 57 465 / 275 370 DOF (2
+# bricks through the ring; 17.8-23.0 with minimum degree), so 14. One large factorisation is
+# alive at a time (the band top's is made first and dropped once its Sturm count is read; the
+# count's copy of U is transient), and the ~400 dense basis columns (modes, modal-force columns,
+# their static solves, residual vectors) dominate: measured peak of build + basis + sweep above
+# the interpreter (benchmarks/bench_hat.py, idle machine) 0.455 / 0.811 / 1.87 / 8.86 GB at
+# 13 926 / 30 852 / 66 825 / 308 778 DOF; 0.1 GB + 24 kB per DOF + 10 bytes per estimated factor
+# entry gives 0.47 / 0.95 / 2.02 / 10.0 GB (1.04-1.17x the measured). A direct complex solve
+# afterwards is not covered: 0.92 / 2.06 / 11.8 GB at the last three.
 _FILL = {"shell": 14.0, "solid": 48.0, "thin_solid": 14.0}
-_BASE = {"shell": 5200.0, "solid": 4000.0, "thin_solid": 20000.0}
+_BASE = {"shell": 5200.0, "solid": 4000.0, "thin_solid": 24000.0}
 _KINDS = tuple(_FILL)
-#: Bytes per stored factor entry at the peak: 8-byte value, SuperLU's indices and its work
-#: arrays grown during the factorisation (measured peak / entries: 25 per factorisation).
-_BYTES_PER_ENTRY = 25
-#: Factorisations of the largest component alive at the peak (static shift and band top).
-_N_FACTORS = 2
+#: Bytes per estimated factor entry at the peak.  Shells and chunky solids (bench_memory.py):
+#: 2 factorisations alive at 25 bytes per entry (8-byte value, SuperLU's indices and its work
+#: arrays grown during the factorisation); 'thin_solid': 10 (above).
+_FACTOR_BYTES = {"shell": 50.0, "solid": 50.0, "thin_solid": 10.0}
+#: Fixed part of the peak (bytes): 'thin_solid' 0.1 GB (the fit above); 0 for the others.
+_FIXED = {"shell": 0.0, "solid": 0.0, "thin_solid": 1e8}
 
 
 def factor_fill(n_dof, kind="shell") -> float:
@@ -118,19 +121,19 @@ def factor_fill(n_dof, kind="shell") -> float:
     return _FILL[kind] * (n * math.log2(n) if kind == "shell" else n ** (4.0 / 3.0))
 
 
-def model_memory_bytes(n_dof, kind="shell", *, largest_component=None, n_factors=None) -> float:
+def model_memory_bytes(n_dof, kind="shell", *, largest_component=None) -> float:
     """Estimated peak resident memory (bytes) of building a model and solving its modes or basis.
 
-    ``n_dof * BASE + n_factors * 25 * fill(largest_component)``: the model's share per DOF and the
-    sparse factorisations alive at once (fill-in included, :func:`factor_fill`) of its largest
-    component (default: the whole model). Calibrated on measured peaks of shell discs and solid
-    plates (``benchmarks/bench_memory.py``).
+    ``FIXED + n_dof * BASE + FACTOR_BYTES * fill(largest_component)``: the model's share per DOF
+    and the sparse factorisations alive at once (fill-in included, :func:`factor_fill`) of its
+    largest component (default: the whole model), constants per ``kind`` calibrated on measured
+    peaks of shell discs and solid plates (``benchmarks/bench_memory.py``) and of hat-disc brakes
+    (``'thin_solid'``, ``benchmarks/bench_hat.py``).
     """
     kind = choice("kind", kind, _KINDS)
-    n_factors = _N_FACTORS if n_factors is None else n_factors
     n = float(n_dof)
     big = n if largest_component is None else float(largest_component)
-    return n * _BASE[kind] + n_factors * _BYTES_PER_ENTRY * factor_fill(big, kind)
+    return _FIXED[kind] + n * _BASE[kind] + _FACTOR_BYTES[kind] * factor_fill(big, kind)
 
 
 def model_memory_guard(name, n_dof, kind="shell", *, what="the model", largest_component=None,
@@ -156,7 +159,7 @@ def model_memory_guard(name, n_dof, kind="shell", *, what="the model", largest_c
     """
     n = int(n_dof)
     est = model_memory_bytes(n, kind, largest_component=largest_component)
-    fac = est - n * _BASE[kind]
+    fac = est - n * _BASE[kind] - _FIXED[kind]
     free = available_memory_bytes() if available is None else int(available)
     if est > fraction * free:
         raise MemoryError(f"{name}: {what} ({n} DOFs, {kind} mesh) would need about {est / 1e9:.3g} GB "
