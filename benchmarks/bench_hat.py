@@ -12,7 +12,7 @@ and read back through the own-brake path (``disc_from_solid_mesh_file``, ``pad_f
 * ``sweep12_s``: the 12-point K_c sweep (50-600 MN/m) on the cached basis;
 * ``direct_s``: one direct sparse complex eigen-solve (median over the ``direct`` points) and
   ``dsigma``: the largest |sigma_projected - sigma_direct| (1/s) of the matched modes there;
-* ``peak_basis_mb`` (peak after build, basis and sweep) and ``peak_mb`` (after the direct
+* ``peak_basis_only_mb`` (peak after build and basis), ``peak_basis_mb`` (after the sweep too) and ``peak_mb`` (after the direct
   solves too); ``est_mb``: the memory guard's estimate
   (:func:`squeal.io.checks.model_memory_bytes`, ``'thin_solid'``, largest component = the disc);
 * ``nnz_lu``: stored entries of the SuperLU factors of the disc at the band top, in the
@@ -221,7 +221,8 @@ def fill_extrapolation(rows, n_target):
 
 COLS = ["size_mm", "n_thick", "n_dof", "disc_dof", "pairs", "basis_size", "build_s",
         "build_cpu_s", "basis_s", "basis_cpu_s", "point_s", "point_cpu_s", "sweep12_s",
-        "sweep12_cpu_s", "direct_s", "direct_cpu_s", "dsigma", "peak_basis_mb", "peak_mb", "est_mb",
+        "sweep12_cpu_s", "direct_s", "direct_cpu_s", "dsigma", "peak_basis_only_mb", "peak_basis_mb", "peak_mb",
+        "est_mb",
         "nnz_lu", "load_start", "load_end"]
 
 
