@@ -50,4 +50,4 @@ if __name__ == "__main__":
     print("\n== parallel: a 200-point K_c sweep, serial vs 2-process pool vs local dask ==")
     bench_parallel.main(200, 3)
     print("\n== parallel: probability-study samples, serial vs 2-process pool vs local dask ==")
-    bench_probability.main(256, 1)
+    bench_probability.main(1024, 1)
