@@ -469,7 +469,7 @@ def component_basis(K, M, cutoff_hz, L, *, components=None, static_shift_hz=0.0,
                                                         for c in components]
     a = -(TWO_PI * static_shift_hz) ** 2
     lam_hi = (TWO_PI * cutoff_hz) ** 2
-    lams, cols, lus = [], [], []
+    parts, lus = [], []            # (dofs, lam, V) of each component, V on its own DOFs
     for dofs in comps:
         Kc, Mc = Ks[dofs][:, dofs].tocsc(), Ms[dofs][:, dofs].tocsc()
         # the band top first, for its Sturm count only (released before the static shift's
@@ -481,17 +481,21 @@ def component_basis(K, M, cutoff_hz, L, *, components=None, static_shift_hz=0.0,
             raise ValueError(_SINGULAR.replace("singular", "indefinite at the static shift"))
         lam, V, _ = band_pairs(Kc, Mc, a, lam_hi, k_max=k_max, edges=edges)
         if lam.size:
-            lam, V = rayleigh_ritz(Kc, Mc, V)
-            P = np.zeros((n, lam.size))
-            P[dofs] = V
-            lams.append(lam)
-            cols.append(P)
+            parts.append((dofs, *rayleigh_ritz(Kc, Mc, V)))
         lus.append(edges[a].lu)
-        del edges
-    lam = np.concatenate(lams) if lams else np.zeros(0)
-    Phi = np.hstack(cols) if cols else np.zeros((n, 0))
+        del edges, V
+    # the modes in ascending order, each component's written once into its rows and columns
+    # (no full-height copy per component: 0.65 GB each on the 250 k brake)
+    lam = np.concatenate([p[1] for p in parts]) if parts else np.zeros(0)
     order = np.argsort(lam, kind="stable")
-    lam, Phi = lam[order], Phi[:, order]
+    where = np.empty(lam.size, np.int64)
+    where[order] = np.arange(lam.size)
+    Phi, start = np.zeros((n, lam.size)), 0
+    for dofs, lam_c, V in parts:
+        Phi[np.ix_(dofs, where[start:start + lam_c.size])] = V
+        start += lam_c.size
+    lam = lam[order]
+    del parts
     if interface == "auto":
         interface = "modal" if len(coupling) * lam.size < Ls.shape[1] else "pairs"
     if interface == "modal":
