@@ -70,7 +70,9 @@ class _Clock:
 
 
 def _rss_mb():
-    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    """Peak resident memory so far, in MB of 10^6 bytes (``ru_maxrss`` is in KiB on Linux), the
+    unit of the guard's estimate ``est_mb``."""
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024 / 1e6
 
 
 def _partial(row):

@@ -33,7 +33,7 @@ __all__ = ["assemble_basis", "static_vectors", "ModalBasis", "interface_loads", 
 #: 64-column SuperLU solve costs 0.29 of a single solve per column on the 57 465-DOF hat disc
 #: (16 columns: 0.31).  The thesis model's arrays fit in one block (its results are those of
 #: one product); the 275 370-DOF hat disc's 528 modal-force columns would take 3 x 1.2 GB at once.
-BLOCK_BYTES = 256 * 2**20
+BLOCK_BYTES = 128 * 2**20
 SOLVE_BLOCK = 64
 
 

@@ -94,10 +94,10 @@ def memory_guard(name, n_dof, bytes_per_dof, *, what="the model", fraction=0.8, 
 # alive at a time (the band top's is made first and dropped once its Sturm count is read; the
 # count's copy of U is transient), and the ~400 dense basis columns (modes, modal-force columns,
 # their static solves, residual vectors) dominate: measured peak of build + basis + sweep above
-# the interpreter (benchmarks/bench_hat.py, idle machine) 0.455 / 0.811 / 1.87 / 8.86 GB at
-# 13 926 / 30 852 / 66 825 / 308 778 DOF; 0.1 GB + 24 kB per DOF + 10 bytes per estimated factor
-# entry gives 0.47 / 0.95 / 2.02 / 10.0 GB (1.04-1.17x the measured). A direct complex solve
-# afterwards is not covered: 0.92 / 2.06 / 11.8 GB at the last three.
+# the interpreter (benchmarks/bench_hat.py, idle machine, 10^9 bytes) 0.48 / 0.85 / 1.95 / 8.32 GB
+# at 13 926 / 30 852 / 66 825 / 308 778 DOF; 0.15 GB + 24 kB per DOF + 10 bytes per estimated
+# factor entry gives 0.52 / 1.00 / 2.06 / 10.1 GB (1.06-1.21x the measured). A direct complex
+# solve afterwards is not covered: 0.96 / 2.16 / 12.4 GB at the last three.
 _FILL = {"shell": 14.0, "solid": 48.0, "thin_solid": 14.0}
 _BASE = {"shell": 5200.0, "solid": 4000.0, "thin_solid": 24000.0}
 _KINDS = tuple(_FILL)
@@ -105,8 +105,8 @@ _KINDS = tuple(_FILL)
 #: 2 factorisations alive at 25 bytes per entry (8-byte value, SuperLU's indices and its work
 #: arrays grown during the factorisation); 'thin_solid': 10 (above).
 _FACTOR_BYTES = {"shell": 50.0, "solid": 50.0, "thin_solid": 10.0}
-#: Fixed part of the peak (bytes): 'thin_solid' 0.1 GB (the fit above); 0 for the others.
-_FIXED = {"shell": 0.0, "solid": 0.0, "thin_solid": 1e8}
+#: Fixed part of the peak (bytes): 'thin_solid' 0.15 GB (above); 0 for the others.
+_FIXED = {"shell": 0.0, "solid": 0.0, "thin_solid": 1.5e8}
 
 
 def factor_fill(n_dof, kind="shell") -> float:
