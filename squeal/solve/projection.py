@@ -305,7 +305,8 @@ def static_vectors(K, M, L, shift_hz):
 
     Sparse (K, M): each uncoupled block of the matrices (e.g. the components of
     a substructured model) is factorised on its own, in SuperLU's symmetric mode
-    with the minimum-degree ordering of ``A + A^T`` (:class:`squeal.solve.modal.ShiftInvert`;
+    with the minimum-degree ordering of ``A + A^T``, or METIS nested dissection from
+    10 000 DOF (:class:`squeal.solve.modal.ShiftInvert`, :mod:`squeal.solve.modal.ordering`;
     several times less fill than the default column ordering on shell and brick
     meshes), and solved only for the load columns that touch it.
     """
@@ -399,13 +400,15 @@ def component_basis(K, M, cutoff_hz, L, *, components=None, static_shift_hz=0.0,
     (index arrays; default: the connected blocks of the matrices), each
     component ``c`` is factorised once at the static shift,
     ``K_c - a M_c = L D U`` (SuperLU symmetric mode, minimum degree on
-    ``A + A^T``; ``a = -(2 pi static_shift_hz)^2``), and that one factorisation
+    ``A + A^T`` or nested dissection from 10 000 DOF, one ordering for every shift;
+    ``a = -(2 pi static_shift_hz)^2``), and that one factorisation
     serves three purposes: the Sturm count at the bottom of the band, the
     shift-invert Lanczos solve of the component's modes
     ``(K_c - omega^2 M_c) phi = 0`` up to ``cutoff_hz``
     (:func:`squeal.solve.modal.band_pairs`; one more factorisation at the top of
-    the band gives its count), and the static solves ``(K_c - a M_c)^{-1} L_c``
-    of the load columns that touch the component.  The modes get a
+    the band, made first and dropped once read, gives its count), and the static
+    solves ``(K_c - a M_c)^{-1} L_c`` of the load columns that touch the component
+    (in column blocks of at most :data:`BLOCK_BYTES`).  The modes get a
     Rayleigh-Ritz step per component (M-orthonormal).
 
     Interface vectors: the residual attachment modes of :func:`assemble_basis` for
@@ -475,7 +478,7 @@ def component_basis(K, M, cutoff_hz, L, *, components=None, static_shift_hz=0.0,
         # the band top first, for its Sturm count only (released before the static shift's
         # factorisation is made: one large factorisation alive at a time), both in one ordering
         order = fill_reducing_order(Kc)
-        edges = {lam_hi: ShiftInvert(Kc, Mc, lam_hi, order).release()} if lam_hi > a else {}
+        edges = {lam_hi: _factor(Kc, Mc, lam_hi, order).release()} if lam_hi > a else {}
         edges[a] = _factor(Kc, Mc, a, order)
         if edges[a].count not in (None, 0):
             raise ValueError(_SINGULAR.replace("singular", "indefinite at the static shift"))

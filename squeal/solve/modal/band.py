@@ -161,6 +161,7 @@ def band_pairs(Ks, Ms, lam_lo, lam_hi, *, k_max=None, tol=0.0, edges=None):
     k_max = _k_max(k_max, n)
     edges = {} if edges is None else edges
     order = next(iter(edges.values())).order if edges else fill_reducing_order(Ks)
+
     def edge(e):      # a new edge; only one with no eigenvalue below it can become a shift
         si = ShiftInvert(Ks, Ms, e, order)
         return si if si.count == 0 else si.release()
