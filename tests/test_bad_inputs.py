@@ -23,6 +23,7 @@ from click.testing import CliRunner
 
 import squeal
 import squeal.brake.build
+import squeal.brake.hat
 import squeal.brake.modelfile
 import squeal.brake.parts
 import squeal.brake.solid
@@ -205,6 +206,9 @@ add("sweep", "too many points", lambda: squeal.sweep(lambda p: (K2, np.eye(2)), 
     r"values: 1000000 points, more than the 100000 a sweep or table accepts")
 add("checks.points_guard", "too many points", lambda: checks.points_guard("pressure", 10**6), ValueError,
     r"pressure: 1000000 points, more than the 100000")
+add("hat_disc_mesh", "huge mesh", lambda: squeal.brake.hat.hat_disc_mesh(0.0006, 2), MemoryError,
+    r"size_m, n_thick: the hat disc \(\d+ DOFs, thin_solid mesh\) would need about .* GB at its peak .*"
+    r"choose a larger size_m or a smaller n_thick")
 add("model_memory_guard", "huge model", lambda: checks.model_memory_guard("n", 10**6, "solid", available=24e9),
     MemoryError, r"n: the model \(1000000 DOFs, solid mesh\) would need about 244 GB at its peak")
 

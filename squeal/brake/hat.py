@@ -172,8 +172,8 @@ def hat_disc_mesh(size_m=0.004, n_thick=3, *, n_segments=None, **geometry):
         for dj in (0, 1):
             used[ci + di, cj + dj] = True
     n2 = int(used.sum())
-    checks.model_memory_guard("size_m, n_thick", 3 * n2 * n_t, "thin_solid",
-                              what="the hat disc")
+    checks.model_memory_guard("size_m, n_thick", 3 * n2 * n_t, "thin_solid", what="the hat disc",
+                              advice="choose a larger size_m or a smaller n_thick")
     num = -np.ones(used.shape, np.int64)
     num[used] = np.arange(n2)
     th = np.linspace(0.0, 2 * np.pi, n_t, endpoint=False)

@@ -137,11 +137,13 @@ def model_memory_bytes(n_dof, kind="shell", *, largest_component=None) -> float:
 
 
 def model_memory_guard(name, n_dof, kind="shell", *, what="the model", largest_component=None,
-                       fraction=0.8, available=None) -> float:
+                       fraction=0.8, available=None, advice=None) -> float:
     """Refuse, before building, a model whose estimated peak memory exceeds what is free.
 
     The estimate is :func:`model_memory_bytes` (fill-in of the factorisation included); it must
     stay below ``fraction`` of :func:`available_memory_bytes` (or of ``available``).
+    ``advice`` ends the message (default ``"choose a smaller <name>"``; a mesh size, where
+    larger means fewer DOFs, says so).
 
     Raises
     ------
@@ -164,7 +166,8 @@ def model_memory_guard(name, n_dof, kind="shell", *, what="the model", largest_c
     if est > fraction * free:
         raise MemoryError(f"{name}: {what} ({n} DOFs, {kind} mesh) would need about {est / 1e9:.3g} GB "
                           f"at its peak ({fac / 1e9:.3g} GB of it the sparse factorisations), more than "
-                          f"{fraction:g} of the {free / 1e9:.3g} GB of memory free; choose a smaller {name}")
+                          f"{fraction:g} of the {free / 1e9:.3g} GB of memory free; "
+                          f"{advice or f'choose a smaller {name}'}")
     return est
 
 
