@@ -40,6 +40,7 @@ from squeal.cli.points import KsPoint
 from squeal.io import checks
 from squeal.solve.cluster import InsecureClusterWarning, plaintext_warning
 from squeal.solve.sweeps import sweep as run_sweep
+from squeal.solve.threads import one_blas_thread
 from squeal.thesis.coupled import CoupledOptions, coupled_model
 
 __all__ = ["sweep", "sweep_table", "PARAMS"]
@@ -260,7 +261,8 @@ def sweep(ctx, kc, ks, mu, method, band, model_file, workers, scheduler, tls_ca_
                 fn = m.reduced_family(param, fmax) if method == "projected" else m.family(param)
                 kind = "system"
             bar.label(f"sweep over {param} ({method})")
-            pool = ProcessPoolExecutor(workers) if workers else None
+            # one BLAS thread per worker: the workers share the cores (squeal.solve.threads)
+            pool = ProcessPoolExecutor(workers, initializer=one_blas_thread) if workers else None
             try:
                 with warnings.catch_warnings():
                     warnings.simplefilter("ignore", RuntimeWarning)  # failures are reported below

@@ -19,7 +19,7 @@ from functools import lru_cache
 
 from threadpoolctl import ThreadpoolController
 
-__all__ = ["SMALL_DENSE_N", "dense_blas_limit", "clear_caches"]
+__all__ = ["SMALL_DENSE_N", "dense_blas_limit", "one_blas_thread", "clear_caches"]
 
 #: Dense problems up to this many unknowns run on one BLAS thread.
 SMALL_DENSE_N = 2000
@@ -67,4 +67,26 @@ def dense_blas_limit(n: int):
     """
     if int(n) > SMALL_DENSE_N:
         return nullcontext()
+    return _controller().limit(limits=1, user_api="blas")
+
+
+def one_blas_thread():
+    """Set this process's BLAS pools to one thread for good (a process-pool worker's initializer).
+
+    Workers of a pool on an N-core machine each inherit the BLAS default of N threads, so
+    two workers on two cores run four: the command line's 200-point sweep on 2 workers took
+    9.6 s so, 5.9 s with one BLAS thread per worker (1 worker: 10.8 s and 8.0 s).
+
+    Returns
+    -------
+    threadpoolctl limiter
+        Its ``restore_original_limits()`` undoes the setting.
+
+    Examples
+    --------
+    >>> lim = one_blas_thread()
+    >>> all(p["num_threads"] == 1 for p in _controller().select(user_api="blas").info())
+    True
+    >>> lim.restore_original_limits()
+    """
     return _controller().limit(limits=1, user_api="blas")
